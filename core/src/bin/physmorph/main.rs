@@ -1,0 +1,5 @@
+//! The `physmorph` command line (contract: shared/cli.md).
+
+fn main() {
+    println!("physmorph {}", env!("CARGO_PKG_VERSION"));
+}

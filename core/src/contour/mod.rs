@@ -1,0 +1,1 @@
+//! Contours from images: decode, threshold, trace (marching squares), resample (issue #6).

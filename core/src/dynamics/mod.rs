@@ -1,0 +1,1 @@
+//! Dynamic equilibrium by mode superposition and Newmark integration (eq. 10-22, method.md §4-6, issue #5).

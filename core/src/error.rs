@@ -1,0 +1,17 @@
+//! The crate-wide error: every module's error, converted once at the boundary (CLI message,
+//! JavaScript `Error`).
+
+use crate::geometry::ShapeError;
+use crate::render::RenderError;
+
+/// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
+/// what to do.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// Invalid nodes.
+    #[error(transparent)]
+    Shape(#[from] ShapeError),
+    /// A picture could not be drawn.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+}

@@ -1,0 +1,1 @@
+//! Exports: PNG frames, animated GIF, SVG (issue #7).

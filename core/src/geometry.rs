@@ -1,0 +1,473 @@
+//! Plane geometry: points, shapes (ordered node lists) and their normalised frame.
+//!
+//! Conventions (method.md §0): coordinates are image pixels with y pointing down; a closed
+//! contour's node m-1 is adjacent to node 0; contours are stored counter-clockwise *as the image
+//! shows them*, which with y down means a negative shoelace sum in raw coordinates.
+
+use serde::{Deserialize, Serialize};
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
+/// A point or vector of the plane, in pixels unless stated otherwise.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(from = "[f64; 2]", into = "[f64; 2]")]
+pub struct Point {
+    /// Horizontal coordinate, growing to the right.
+    pub x: f64,
+    /// Vertical coordinate, growing downwards (image convention).
+    pub y: f64,
+}
+
+impl Point {
+    /// The point (x, y).
+    pub const fn new(x: f64, y: f64) -> Point {
+        Point { x, y }
+    }
+
+    /// Dot product.
+    pub fn dot(self, o: Point) -> f64 {
+        self.x * o.x + self.y * o.y
+    }
+
+    /// z component of the cross product `self × o`.
+    pub fn cross(self, o: Point) -> f64 {
+        self.x * o.y - self.y * o.x
+    }
+
+    /// Squared Euclidean norm.
+    pub fn norm2(self) -> f64 {
+        self.dot(self)
+    }
+
+    /// Euclidean norm.
+    pub fn norm(self) -> f64 {
+        self.norm2().sqrt()
+    }
+
+    /// Distance to another point.
+    pub fn distance(self, o: Point) -> f64 {
+        (self - o).norm()
+    }
+
+    /// Both coordinates are finite.
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite()
+    }
+
+    /// Linear interpolation `self + t (o - self)`.
+    pub fn lerp(self, o: Point, t: f64) -> Point {
+        self + (o - self) * t
+    }
+}
+
+impl From<[f64; 2]> for Point {
+    fn from(p: [f64; 2]) -> Point {
+        Point::new(p[0], p[1])
+    }
+}
+
+impl From<Point> for [f64; 2] {
+    fn from(p: Point) -> [f64; 2] {
+        [p.x, p.y]
+    }
+}
+
+impl Add for Point {
+    type Output = Point;
+    fn add(self, o: Point) -> Point {
+        Point::new(self.x + o.x, self.y + o.y)
+    }
+}
+
+impl AddAssign for Point {
+    fn add_assign(&mut self, o: Point) {
+        *self = *self + o;
+    }
+}
+
+impl Sub for Point {
+    type Output = Point;
+    fn sub(self, o: Point) -> Point {
+        Point::new(self.x - o.x, self.y - o.y)
+    }
+}
+
+impl SubAssign for Point {
+    fn sub_assign(&mut self, o: Point) {
+        *self = *self - o;
+    }
+}
+
+impl Mul<f64> for Point {
+    type Output = Point;
+    fn mul(self, s: f64) -> Point {
+        Point::new(self.x * s, self.y * s)
+    }
+}
+
+impl Div<f64> for Point {
+    type Output = Point;
+    fn div(self, s: f64) -> Point {
+        Point::new(self.x / s, self.y / s)
+    }
+}
+
+impl Neg for Point {
+    type Output = Point;
+    fn neg(self) -> Point {
+        Point::new(-self.x, -self.y)
+    }
+}
+
+/// Why a list of nodes is not a usable shape.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ShapeError {
+    /// Fewer nodes than an element needs.
+    #[error("a shape needs at least 3 nodes, got {0} (sample the contour with more nodes)")]
+    TooFewNodes(usize),
+    /// A coordinate is NaN or infinite.
+    #[error("node {index} has a non-finite coordinate ({x}, {y}) (every coordinate must be a finite number)")]
+    NonFinite {
+        /// Index of the offending node.
+        index: usize,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// Two nodes at (numerically) the same place make G singular.
+    #[error(
+        "nodes {first} and {second} coincide (remove duplicate nodes or resample the contour)"
+    )]
+    Duplicate {
+        /// The earlier node.
+        first: usize,
+        /// The later node.
+        second: usize,
+    },
+    /// All nodes on one line: the shape has no extent in one direction.
+    #[error("all nodes lie on one line (a shape needs extent in two directions)")]
+    Collinear,
+}
+
+/// An ordered list of nodes in pixels: the object's contour (method.md §0).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Shape {
+    /// The nodes, in contour order.
+    pub nodes: Vec<Point>,
+    /// Whether node m-1 is adjacent to node 0.
+    pub closed: bool,
+}
+
+impl Shape {
+    /// A closed shape from nodes, validated: at least 3 nodes, all finite, no two coinciding
+    /// (relative to the shape's size), not all collinear.
+    pub fn new(nodes: Vec<Point>) -> Result<Shape, ShapeError> {
+        Shape::with_closed(nodes, true)
+    }
+
+    /// A shape, closed or open, validated as [`Shape::new`].
+    pub fn with_closed(nodes: Vec<Point>, closed: bool) -> Result<Shape, ShapeError> {
+        validate(&nodes)?;
+        Ok(Shape { nodes, closed })
+    }
+
+    /// Number of nodes m.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// True when there are no nodes (never for a validated shape).
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Arithmetic mean of the nodes.
+    pub fn centroid(&self) -> Point {
+        centroid(&self.nodes)
+    }
+
+    /// Signed shoelace area in raw (y-down) coordinates. Negative for a contour that runs
+    /// counter-clockwise as the image shows it.
+    pub fn signed_area(&self) -> f64 {
+        signed_area(&self.nodes)
+    }
+
+    /// Enclosed area in px², whatever the orientation.
+    pub fn area(&self) -> f64 {
+        self.signed_area().abs()
+    }
+
+    /// True when the contour runs counter-clockwise as the image shows it (method.md §0).
+    pub fn is_counter_clockwise(&self) -> bool {
+        self.signed_area() < 0.0
+    }
+
+    /// The same shape running counter-clockwise as the image shows it, keeping node 0 first.
+    pub fn to_counter_clockwise(&self) -> Shape {
+        if self.is_counter_clockwise() {
+            return self.clone();
+        }
+        let mut nodes = self.nodes.clone();
+        nodes[1..].reverse();
+        Shape {
+            nodes,
+            closed: self.closed,
+        }
+    }
+
+    /// Mean distance between neighbouring nodes (including m-1 → 0 when closed), in pixels.
+    /// σ is given relative to it (method.md §0).
+    pub fn mean_spacing(&self) -> f64 {
+        let segs = self.segment_lengths();
+        segs.iter().sum::<f64>() / segs.len().max(1) as f64
+    }
+
+    /// Lengths of the segments between neighbouring nodes, in contour order.
+    pub fn segment_lengths(&self) -> Vec<f64> {
+        let m = self.nodes.len();
+        let count = if self.closed { m } else { m.saturating_sub(1) };
+        (0..count)
+            .map(|i| self.nodes[i].distance(self.nodes[(i + 1) % m]))
+            .collect()
+    }
+
+    /// Total contour length in pixels.
+    pub fn perimeter(&self) -> f64 {
+        self.segment_lengths().iter().sum()
+    }
+
+    /// The frame of method.md §0: centroid and RMS distance of the nodes to it.
+    pub fn normalization(&self) -> Normalization {
+        Normalization::of(&self.nodes)
+    }
+
+    /// The nodes in a given normalised frame.
+    pub fn normalized_nodes(&self, frame: &Normalization) -> Vec<Point> {
+        self.nodes.iter().map(|&p| frame.to_normalized(p)).collect()
+    }
+
+    /// True when two non-adjacent segments of the closed polyline cross (O(m²), exact
+    /// orientation tests).
+    pub fn self_intersects(&self) -> bool {
+        polyline_self_intersects(&self.nodes, self.closed)
+    }
+}
+
+fn validate(nodes: &[Point]) -> Result<(), ShapeError> {
+    if nodes.len() < 3 {
+        return Err(ShapeError::TooFewNodes(nodes.len()));
+    }
+    for (index, p) in nodes.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(ShapeError::NonFinite {
+                index,
+                x: p.x,
+                y: p.y,
+            });
+        }
+    }
+    let frame = Normalization::of(nodes);
+    if frame.scale <= f64::EPSILON * (1.0 + frame.centroid.norm()) {
+        return Err(ShapeError::Duplicate {
+            first: 0,
+            second: 1,
+        });
+    }
+    // Two nodes closer than 1e-9 of the shape's size make G exactly singular in f64.
+    let tol2 = (1e-9 * frame.scale).powi(2);
+    let mut order: Vec<usize> = (0..nodes.len()).collect();
+    order.sort_by(|&a, &b| nodes[a].x.total_cmp(&nodes[b].x));
+    for w in 0..order.len() {
+        for v in order.iter().skip(w + 1) {
+            let (a, b) = (nodes[order[w]], nodes[*v]);
+            if (b.x - a.x).powi(2) > tol2 {
+                break;
+            }
+            if (b - a).norm2() <= tol2 {
+                let (first, second) = (order[w].min(*v), order[w].max(*v));
+                return Err(ShapeError::Duplicate { first, second });
+            }
+        }
+    }
+    // Collinear: the smaller principal second moment vanishes relative to the larger one.
+    let c = frame.centroid;
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for &p in nodes {
+        let d = p - c;
+        sxx += d.x * d.x;
+        syy += d.y * d.y;
+        sxy += d.x * d.y;
+    }
+    let tr = sxx + syy;
+    let det = sxx * syy - sxy * sxy;
+    if det <= 1e-12 * tr * tr {
+        return Err(ShapeError::Collinear);
+    }
+    Ok(())
+}
+
+/// Arithmetic mean of points (the origin for an empty slice).
+pub fn centroid(points: &[Point]) -> Point {
+    if points.is_empty() {
+        return Point::default();
+    }
+    let sum = points.iter().fold(Point::default(), |s, &p| s + p);
+    sum / points.len() as f64
+}
+
+/// Signed shoelace area of a closed polygon, in raw coordinates.
+pub fn signed_area(points: &[Point]) -> f64 {
+    let m = points.len();
+    (0..m)
+        .map(|i| points[i].cross(points[(i + 1) % m]))
+        .sum::<f64>()
+        * 0.5
+}
+
+/// True when two non-adjacent segments of the polyline cross or touch.
+pub fn polyline_self_intersects(points: &[Point], closed: bool) -> bool {
+    let m = points.len();
+    let segs = if closed { m } else { m.saturating_sub(1) };
+    for i in 0..segs {
+        let (a, b) = (points[i], points[(i + 1) % m]);
+        for j in (i + 2)..segs {
+            if closed && i == 0 && j == m - 1 {
+                continue;
+            }
+            let (c, d) = (points[j], points[(j + 1) % m]);
+            if segments_intersect(a, b, c, d) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let d1 = (b - a).cross(c - a);
+    let d2 = (b - a).cross(d - a);
+    let d3 = (d - c).cross(a - c);
+    let d4 = (d - c).cross(b - c);
+    (d1 * d2 < 0.0) && (d3 * d4 < 0.0)
+}
+
+/// The normalised frame of method.md §0: p_norm = (p − centroid) / scale.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Normalization {
+    /// Centroid of the nodes, in pixels.
+    pub centroid: Point,
+    /// Length scale L in pixels: RMS distance of the nodes to the centroid.
+    pub scale: f64,
+}
+
+impl Normalization {
+    /// The frame of a set of points: centroid and RMS distance to it.
+    pub fn of(points: &[Point]) -> Normalization {
+        let c = centroid(points);
+        let n = points.len().max(1) as f64;
+        let rms = (points.iter().map(|&p| (p - c).norm2()).sum::<f64>() / n).sqrt();
+        Normalization {
+            centroid: c,
+            scale: rms,
+        }
+    }
+
+    /// Pixels → normalised units.
+    pub fn to_normalized(&self, p: Point) -> Point {
+        (p - self.centroid) / self.scale
+    }
+
+    /// Normalised units → pixels.
+    pub fn to_pixels(&self, p: Point) -> Point {
+        p * self.scale + self.centroid
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Vec<Point> {
+        // Counter-clockwise on screen (y down): right, up, left, down.
+        vec![
+            Point::new(0.0, 0.0),
+            Point::new(0.0, 10.0),
+            Point::new(10.0, 10.0),
+            Point::new(10.0, 0.0),
+        ]
+    }
+
+    #[test]
+    fn orientation_and_area() {
+        let s = Shape::new(square()).unwrap();
+        assert_eq!(s.area(), 100.0);
+        assert!(s.is_counter_clockwise());
+        let mut rev = square();
+        rev.reverse();
+        let r = Shape::new(rev).unwrap();
+        assert!(!r.is_counter_clockwise());
+        assert!(r.to_counter_clockwise().is_counter_clockwise());
+        assert_eq!(r.to_counter_clockwise().nodes[0], r.nodes[0]);
+    }
+
+    #[test]
+    fn normalization_round_trip() {
+        let s = Shape::new(square()).unwrap();
+        let f = s.normalization();
+        assert_eq!(f.centroid, Point::new(5.0, 5.0));
+        assert!((f.scale - 50f64.sqrt()).abs() < 1e-12);
+        for &p in &s.nodes {
+            let q = f.to_pixels(f.to_normalized(p));
+            assert!((q - p).norm() < 1e-12);
+        }
+        let rms = (s
+            .normalized_nodes(&f)
+            .iter()
+            .map(|p| p.norm2())
+            .sum::<f64>()
+            / 4.0)
+            .sqrt();
+        assert!((rms - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_bad_nodes() {
+        assert_eq!(
+            Shape::new(vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)]),
+            Err(ShapeError::TooFewNodes(2))
+        );
+        let mut nan = square();
+        nan[2].y = f64::NAN;
+        assert!(matches!(
+            Shape::new(nan),
+            Err(ShapeError::NonFinite { index: 2, .. })
+        ));
+        let mut dup = square();
+        dup[3] = dup[1];
+        assert_eq!(
+            Shape::new(dup),
+            Err(ShapeError::Duplicate {
+                first: 1,
+                second: 3
+            })
+        );
+        let line = (0..5)
+            .map(|i| Point::new(i as f64, 2.0 * i as f64))
+            .collect();
+        assert_eq!(Shape::new(line), Err(ShapeError::Collinear));
+    }
+
+    #[test]
+    fn self_intersection() {
+        let s = Shape::new(square()).unwrap();
+        assert!(!s.self_intersects());
+        let bow = Shape::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 10.0),
+            Point::new(10.0, 0.0),
+            Point::new(0.0, 10.0),
+        ])
+        .unwrap();
+        assert!(bow.self_intersects());
+    }
+}

@@ -1,0 +1,1 @@
+//! Reading and writing images and the JSON formats of shared/cli.md.

@@ -1,0 +1,20 @@
+//! physmorph: morphing of image-represented objects by physics.
+//!
+//! The data flows one way (method.md): image → [`contour`] → [`fem`] model → [`modal`] modes →
+//! [`matching`] → [`dynamics`] trajectory → [`render`] frames. Each stage's output is a plain,
+//! serialisable value that the next stage takes.
+
+pub mod contour;
+pub mod dynamics;
+pub mod error;
+pub mod examples;
+pub mod export;
+pub mod fem;
+pub mod geometry;
+pub mod io;
+pub mod matching;
+pub mod modal;
+pub mod render;
+
+pub use error::Error;
+pub use geometry::{Normalization, Point, Shape, ShapeError};
