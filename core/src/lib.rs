@@ -12,6 +12,7 @@ pub mod export;
 pub mod fem;
 pub mod geometry;
 pub mod io;
+mod linalg;
 pub mod matching;
 pub mod modal;
 pub mod render;

@@ -1,0 +1,122 @@
+//! Rayleigh damping C = α̂ M + β̂ K (eq. 5, method.md §2).
+//!
+//! In mass-normalised modal coordinates ΦᵀCΦ = α̂ I + β̂ Ω², diagonal, so each mode j has the
+//! damping coefficient c_j = α̂ + β̂ ω_j² and the critical damping ratio
+//! ξ(ω) = α̂ / (2ω) + β̂ ω / 2. The user gives ξ at two frequencies (the paper: 0.5 % to 3 %
+//! at the lowest and highest non-rigid frequency used) and the two coefficients follow.
+
+use super::FemError;
+use serde::{Deserialize, Serialize};
+
+/// Rayleigh damping coefficients: C = α̂ M + β̂ K (eq. 5).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Rayleigh {
+    /// Mass-proportional coefficient α̂ (1/time).
+    pub alpha: f64,
+    /// Stiffness-proportional coefficient β̂ (time).
+    pub beta: f64,
+}
+
+impl Rayleigh {
+    /// The coefficients giving critical damping ratio `xi1` at circular frequency `omega1` and
+    /// `xi2` at `omega2` (rad per unit time), by solving ξ = α̂/(2ω) + β̂ω/2 at both:
+    /// β̂ = 2 (ξ₂ω₂ − ξ₁ω₁) / (ω₂² − ω₁²), α̂ = 2ξ₁ω₁ − β̂ω₁².
+    ///
+    /// Errors when a ratio is negative or not finite, a frequency is not positive and finite,
+    /// the two frequencies coincide, or the ratios would make α̂ or β̂ negative (some modes
+    /// would then gain energy).
+    pub fn from_ratios(xi1: f64, omega1: f64, xi2: f64, omega2: f64) -> Result<Rayleigh, FemError> {
+        for xi in [xi1, xi2] {
+            if !(xi.is_finite() && xi >= 0.0) {
+                return Err(FemError::InvalidDampingRatio(xi));
+            }
+        }
+        for w in [omega1, omega2] {
+            if !(w.is_finite() && w > 0.0) {
+                return Err(FemError::InvalidFrequency(w));
+            }
+        }
+        let span = omega2 * omega2 - omega1 * omega1;
+        if span.abs() <= 1e-12 * omega1.max(omega2).powi(2) {
+            return Err(FemError::EqualFrequencies(omega1));
+        }
+        let beta = 2.0 * (xi2 * omega2 - xi1 * omega1) / span;
+        let alpha = 2.0 * xi1 * omega1 - beta * omega1 * omega1;
+        // Rounding can leave −ε where the exact value is 0 (e.g. ξ₁ = ξ₂ = 0).
+        let tol = 1e-12 * (2.0 * xi1 * omega1).max(2.0 * xi2 * omega2);
+        if alpha < -tol || beta * omega1.max(omega2).powi(2) < -tol {
+            return Err(FemError::NegativeDamping {
+                xi1,
+                omega1,
+                xi2,
+                omega2,
+            });
+        }
+        Ok(Rayleigh {
+            alpha: alpha.max(0.0),
+            beta: beta.max(0.0),
+        })
+    }
+
+    /// Coefficient of Ẋ_j in the modal equation of a mode with eigenvalue ω² (= ω_j²):
+    /// α̂ + β̂ ω² (method.md §2).
+    pub fn modal_damping(&self, omega2: f64) -> f64 {
+        self.alpha + self.beta * omega2
+    }
+
+    /// Critical damping ratio ξ(ω) = α̂/(2ω) + β̂ω/2 at circular frequency ω > 0.
+    pub fn ratio(&self, omega: f64) -> f64 {
+        self.alpha / (2.0 * omega) + self.beta * omega / 2.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reproduces_the_requested_ratios() {
+        let r = Rayleigh::from_ratios(0.005, 0.02, 0.03, 1.5).unwrap();
+        // Two linear equations solved in closed form: exact to rounding.
+        assert!((r.ratio(0.02) - 0.005).abs() < 1e-14);
+        assert!((r.ratio(1.5) - 0.03).abs() < 1e-14);
+        assert!(r.alpha > 0.0 && r.beta > 0.0);
+        // c = 2ξω for an underdamped single-degree-of-freedom oscillator.
+        assert!((r.modal_damping(1.5 * 1.5) - 2.0 * 0.03 * 1.5).abs() < 1e-14);
+        let swapped = Rayleigh::from_ratios(0.03, 1.5, 0.005, 0.02).unwrap();
+        assert!((swapped.alpha - r.alpha).abs() < 1e-15);
+        assert!((swapped.beta - r.beta).abs() < 1e-15);
+    }
+
+    #[test]
+    fn zero_damping_is_allowed() {
+        let r = Rayleigh::from_ratios(0.0, 0.1, 0.0, 2.0).unwrap();
+        assert_eq!((r.alpha, r.beta), (0.0, 0.0));
+    }
+
+    #[test]
+    fn bad_ratios_and_frequencies_are_errors() {
+        assert!(matches!(
+            Rayleigh::from_ratios(-0.01, 0.1, 0.03, 1.0),
+            Err(FemError::InvalidDampingRatio(_))
+        ));
+        assert!(matches!(
+            Rayleigh::from_ratios(0.01, 0.0, 0.03, 1.0),
+            Err(FemError::InvalidFrequency(_))
+        ));
+        assert!(matches!(
+            Rayleigh::from_ratios(0.01, 1.0, 0.03, 1.0),
+            Err(FemError::EqualFrequencies(_))
+        ));
+        // ξ rising faster than ω forces α̂ < 0: low modes would be driven, not damped.
+        assert!(matches!(
+            Rayleigh::from_ratios(0.001, 0.1, 0.5, 1.0),
+            Err(FemError::NegativeDamping { .. })
+        ));
+        // ξ falling faster than 1/ω forces β̂ < 0.
+        assert!(matches!(
+            Rayleigh::from_ratios(0.5, 0.1, 0.001, 1.0),
+            Err(FemError::NegativeDamping { .. })
+        ));
+    }
+}

@@ -1,0 +1,422 @@
+//! Sclaroff's Gaussian isoparametric element (eq. 1-4) and its mass and stiffness matrices in
+//! closed form (method.md §1).
+//!
+//! Every node X_i carries a Gaussian g_i(X) = exp(−|X − X_i|² / (2σ²)) (eq. 1). The matrix
+//! G_ij = g_j(X_i) (eq. 3) is symmetric positive definite; with A = G⁻¹ the interpolation
+//! functions h_i(X) = Σ_k A_ik g_k(X) (eq. 2) are 1 at node i and 0 at the others, and the
+//! displacement of any point of the plane is u(X) = Σ_i h_i(X) u_i, likewise v (eq. 4).
+//!
+//! G is never inverted blindly: it is factored by Cholesky, its condition number is computed
+//! from its eigenvalues, and the element is refused when that exceeds [`MAX_CONDITION`]. Past
+//! it A has too few correct digits for M = ρ A Γ A to stay positive definite. method.md §1
+//! allows a ridge as a fallback; we refuse instead, because a ridge silently breaks
+//! h_i(X_j) = δ_ij, and say which parameter to change.
+//!
+//! The integrals over the infinite plane (unit thickness), with d = X_i − X_j:
+//! Γ_ij = ∫ g_i g_j = π σ² exp(−|d|² / (4σ²)),
+//! Dxx_ij = ∫ ∂x g_i ∂x g_j = Γ_ij (1/(2σ²) − d_x²/(4σ⁴)), Dyy likewise,
+//! Dxy_ij = ∫ ∂x g_i ∂y g_j = −Γ_ij d_x d_y / (4σ⁴) (symmetric, so Dyx = Dxyᵀ = Dxy).
+//! They become the interpolation basis' integrals by the congruence X ↦ A X A.
+
+use super::material::Material;
+use super::FemError;
+use crate::geometry::{Point, Shape};
+use crate::linalg::{self, Cholesky};
+use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
+
+/// Largest condition number of G accepted. A carries about 16 − log10(cond) correct digits
+/// and M = ρ A Γ A loses about twice that; beyond 1e12 M is no longer reliably positive
+/// definite in f64.
+pub const MAX_CONDITION: f64 = 1e12;
+
+/// Sclaroff's isoparametric element over a set of nodes in normalised coordinates.
+#[derive(Clone, Debug)]
+pub struct Element {
+    nodes: Vec<Point>,
+    sigma: f64,
+    coefficients: DMatrix<f64>,
+    condition: f64,
+}
+
+/// The gradient integrals of the Gaussians over the plane (method.md §1), each m × m.
+#[derive(Clone, Debug)]
+pub struct GradientIntegrals {
+    /// Dxx_ij = ∫ ∂x g_i ∂x g_j.
+    pub xx: DMatrix<f64>,
+    /// Dyy_ij = ∫ ∂y g_i ∂y g_j.
+    pub yy: DMatrix<f64>,
+    /// Dxy_ij = ∫ ∂x g_i ∂y g_j (symmetric).
+    pub xy: DMatrix<f64>,
+}
+
+impl Element {
+    /// The element over `nodes` (normalised coordinates) with Gaussian width `sigma` (same
+    /// units). Errors: invalid nodes (fewer than 3, non-finite, coincident, collinear),
+    /// σ not a positive finite number, or G too ill-conditioned for f64 (σ too large for the
+    /// node spacing).
+    pub fn new(nodes: &[Point], sigma: f64) -> Result<Element, FemError> {
+        Shape::new(nodes.to_vec())?;
+        if !(sigma.is_finite() && sigma > 0.0) {
+            return Err(FemError::InvalidSigma(sigma));
+        }
+        let g = gaussian_matrix(nodes, sigma);
+        let ill = |condition| FemError::IllConditioned { sigma, condition };
+        let eigenvalues = linalg::symmetric_eigenvalues(&g).ok_or(ill(f64::INFINITY))?;
+        let (lo, hi) = (eigenvalues[0], eigenvalues[eigenvalues.len() - 1]);
+        let condition = if lo > 0.0 { hi / lo } else { f64::INFINITY };
+        if condition.is_nan() || condition > MAX_CONDITION {
+            return Err(ill(condition));
+        }
+        let coefficients = Cholesky::new(&g).ok_or(ill(condition))?.inverse();
+        Ok(Element {
+            nodes: nodes.to_vec(),
+            sigma,
+            coefficients,
+            condition,
+        })
+    }
+
+    /// The nodes X_i, normalised coordinates.
+    pub fn nodes(&self) -> &[Point] {
+        &self.nodes
+    }
+
+    /// Number of nodes m.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Always false: an element has at least 3 nodes.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Gaussian width σ (eq. 1), normalised units.
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// Condition number λ_max / λ_min of G (2-norm), at most [`MAX_CONDITION`].
+    pub fn condition_number(&self) -> f64 {
+        self.condition
+    }
+
+    /// The Gaussian matrix G_ij = g_j(X_i) (eq. 3).
+    pub fn gaussian_matrix(&self) -> DMatrix<f64> {
+        gaussian_matrix(&self.nodes, self.sigma)
+    }
+
+    /// The interpolation coefficients A = G⁻¹ (eq. 2-3), symmetric.
+    pub fn coefficients(&self) -> &DMatrix<f64> {
+        &self.coefficients
+    }
+
+    /// The Gaussians g(X) = (g_1(X), …, g_m(X)) at a point (eq. 1).
+    pub fn gaussians(&self, x: Point) -> DVector<f64> {
+        let s2 = 2.0 * self.sigma * self.sigma;
+        DVector::from_iterator(
+            self.nodes.len(),
+            self.nodes.iter().map(|&n| (-(x - n).norm2() / s2).exp()),
+        )
+    }
+
+    /// The interpolation functions h(X) = A g(X) at a point of the plane (eq. 2-4), length m:
+    /// the displacement there is Σ_i h_i(X) (u_i, v_i).
+    pub fn interpolation(&self, x: Point) -> DVector<f64> {
+        &self.coefficients * self.gaussians(x)
+    }
+
+    /// h at many points at once: row p is h(points[p])ᵀ (a dense product, much faster than
+    /// one [`Element::interpolation`] per point when warping images).
+    pub fn interpolation_matrix(&self, points: &[Point]) -> DMatrix<f64> {
+        let s2 = 2.0 * self.sigma * self.sigma;
+        let g = DMatrix::from_fn(points.len(), self.nodes.len(), |p, k| {
+            (-(points[p] - self.nodes[k]).norm2() / s2).exp()
+        });
+        linalg::product(&g, &self.coefficients)
+    }
+
+    /// Γ_ij = ∫ g_i g_j over the plane = π σ² exp(−|X_i − X_j|² / (4σ²)) (method.md §1).
+    pub fn overlap(&self) -> DMatrix<f64> {
+        let s2 = self.sigma * self.sigma;
+        self.pairwise(|d| PI * s2 * (-d.norm2() / (4.0 * s2)).exp())
+    }
+
+    /// The gradient integrals Dxx, Dyy, Dxy over the plane (method.md §1).
+    pub fn gradient_integrals(&self) -> GradientIntegrals {
+        let s2 = self.sigma * self.sigma;
+        let s4 = s2 * s2;
+        let gamma = |d: Point| PI * s2 * (-d.norm2() / (4.0 * s2)).exp();
+        GradientIntegrals {
+            xx: self.pairwise(|d| gamma(d) * (0.5 / s2 - d.x * d.x / (4.0 * s4))),
+            yy: self.pairwise(|d| gamma(d) * (0.5 / s2 - d.y * d.y / (4.0 * s4))),
+            xy: self.pairwise(|d| -gamma(d) * d.x * d.y / (4.0 * s4)),
+        }
+    }
+
+    /// Mass matrix M = [[ρ A Γ A, 0], [0, ρ A Γ A]] (2m × 2m, layout [u…, v…]; method.md §1),
+    /// for density ρ per unit area of the (unit-thickness) plate.
+    pub fn mass(&self, density: f64) -> DMatrix<f64> {
+        let muu = linalg::congruence(&self.coefficients, &self.overlap()) * density;
+        let m = self.len();
+        let mut mass = DMatrix::zeros(2 * m, 2 * m);
+        mass.view_mut((0, 0), (m, m)).copy_from(&muu);
+        mass.view_mut((m, m), (m, m)).copy_from(&muu);
+        mass
+    }
+
+    /// Stiffness matrix of a plane-stress isotropic plate of unit thickness (method.md §1),
+    /// 2m × 2m, layout [u…, v…]:
+    /// K_uu = A (C11 Dxx + C33 Dyy) A, K_vv = A (C22 Dyy + C33 Dxx) A,
+    /// K_uv = A (C12 Dxy + C33 Dyx) A = K_vuᵀ.
+    pub fn stiffness(&self, material: &Material) -> DMatrix<f64> {
+        let c = material.plane_stress();
+        let d = self.gradient_integrals();
+        let a = &self.coefficients;
+        let (pxx, pyy) = (linalg::congruence(a, &d.xx), linalg::congruence(a, &d.yy));
+        // Dyx = Dxyᵀ = Dxy, so K_uv = (C12 + C33) A Dxy A, itself symmetric.
+        let kuv = linalg::congruence(a, &d.xy) * (c.c12 + c.c33);
+        let m = self.len();
+        let mut k = DMatrix::zeros(2 * m, 2 * m);
+        k.view_mut((0, 0), (m, m))
+            .copy_from(&(&pxx * c.c11 + &pyy * c.c33));
+        k.view_mut((m, m), (m, m))
+            .copy_from(&(&pyy * c.c11 + &pxx * c.c33));
+        k.view_mut((0, m), (m, m)).copy_from(&kuv);
+        k.view_mut((m, 0), (m, m)).copy_from(&kuv);
+        k
+    }
+
+    fn pairwise(&self, f: impl Fn(Point) -> f64) -> DMatrix<f64> {
+        let n = &self.nodes;
+        DMatrix::from_fn(n.len(), n.len(), |i, j| f(n[i] - n[j]))
+    }
+}
+
+fn gaussian_matrix(nodes: &[Point], sigma: f64) -> DMatrix<f64> {
+    let s2 = 2.0 * sigma * sigma;
+    DMatrix::from_fn(nodes.len(), nodes.len(), |i, j| {
+        (-(nodes[i] - nodes[j]).norm2() / s2).exp()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::ShapeError;
+
+    /// An irregular closed contour of `m` nodes around the origin, RMS radius ≈ 1.
+    fn blob(m: usize) -> Vec<Point> {
+        (0..m)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / m as f64;
+                let r = 1.0 + 0.25 * (3.0 * t).cos() + 0.1 * (5.0 * t + 0.3).sin();
+                Point::new(1.3 * r * t.cos(), r * t.sin())
+            })
+            .collect()
+    }
+
+    fn spacing(nodes: &[Point]) -> f64 {
+        let m = nodes.len();
+        (0..m)
+            .map(|i| nodes[i].distance(nodes[(i + 1) % m]))
+            .sum::<f64>()
+            / m as f64
+    }
+
+    /// A uniform grid covering every node's Gaussian to ±8σ (beyond which g_i g_j <
+    /// e^-64 relative), spacing σ/3. For Gaussian integrands the trapezoidal rule converges
+    /// spectrally: the aliasing error is about exp(−π²σ²/h²) = exp(−9π²) ≈ 1e-39, so the
+    /// sums are exact to rounding (≈ 1e-14 relative over ~1e4 terms).
+    fn grid(nodes: &[Point], sigma: f64) -> (Vec<Point>, f64) {
+        let h = sigma / 3.0;
+        let pad = 8.0 * sigma;
+        let (mut lo, mut hi) = (nodes[0], nodes[0]);
+        for p in nodes {
+            lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+            hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+        }
+        let nx = ((hi.x - lo.x + 2.0 * pad) / h).ceil() as usize + 1;
+        let ny = ((hi.y - lo.y + 2.0 * pad) / h).ceil() as usize + 1;
+        let mut pts = Vec::with_capacity(nx * ny);
+        for a in 0..nx {
+            for b in 0..ny {
+                pts.push(Point::new(
+                    lo.x - pad + a as f64 * h,
+                    lo.y - pad + b as f64 * h,
+                ));
+            }
+        }
+        (pts, h * h)
+    }
+
+    fn rel_err(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
+        (a - b).amax() / b.amax()
+    }
+
+    #[test]
+    fn closed_forms_agree_with_quadrature() {
+        // Few irregular nodes within ~3σ of each other, so every entry is significant.
+        let nodes = [
+            Point::new(0.0, 0.0),
+            Point::new(0.31, 0.12),
+            Point::new(-0.22, 0.40),
+            Point::new(0.45, -0.37),
+            Point::new(-0.5, -0.2),
+            Point::new(0.1, 0.7),
+        ];
+        let sigma = 0.3;
+        let e = Element::new(&nodes, sigma).unwrap();
+        let (pts, w) = grid(&nodes, sigma);
+        let m = nodes.len();
+        let (mut gamma, mut dxx, mut dyy, mut dxy) = (
+            DMatrix::zeros(m, m),
+            DMatrix::zeros(m, m),
+            DMatrix::zeros(m, m),
+            DMatrix::zeros(m, m),
+        );
+        for &p in &pts {
+            let g = e.gaussians(p);
+            let gx = DVector::from_fn(m, |k, _| -(p.x - nodes[k].x) / (sigma * sigma) * g[k]);
+            let gy = DVector::from_fn(m, |k, _| -(p.y - nodes[k].y) / (sigma * sigma) * g[k]);
+            gamma += &g * g.transpose() * w;
+            dxx += &gx * gx.transpose() * w;
+            dyy += &gy * gy.transpose() * w;
+            dxy += &gx * gy.transpose() * w;
+        }
+        let d = e.gradient_integrals();
+        assert!(rel_err(&e.overlap(), &gamma) < 1e-8);
+        assert!(rel_err(&d.xx, &dxx) < 1e-8);
+        assert!(rel_err(&d.yy, &dyy) < 1e-8);
+        assert!(rel_err(&d.xy, &dxy) < 1e-8);
+    }
+
+    #[test]
+    fn mass_and_strain_energy_agree_with_quadrature() {
+        // Checks the assembly (layout [u…, v…], placement of C11/C12/C33) through the
+        // energies UᵀMU = ρ∫|u|² and UᵀKU = ∫ εᵀ C ε of an arbitrary displacement field.
+        let nodes = blob(12);
+        let sigma = spacing(&nodes);
+        let e = Element::new(&nodes, sigma).unwrap();
+        let mat = Material::custom(3.0, 0.3, 2.0).unwrap();
+        let c = mat.plane_stress();
+        let m = nodes.len();
+        let u = DVector::from_fn(2 * m, |i, _| (1.7 * i as f64).sin() + 0.2);
+        let (cu, cv) = (
+            e.coefficients() * u.rows(0, m),
+            e.coefficients() * u.rows(m, m),
+        );
+        let (pts, w) = grid(&nodes, sigma);
+        let (mut kinetic, mut strain) = (0.0, 0.0);
+        let s2 = sigma * sigma;
+        for &p in &pts {
+            let g = e.gaussians(p);
+            let (mut uu, mut vv, mut ux, mut uy, mut vx, mut vy) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            for k in 0..m {
+                let (dx, dy) = (
+                    -(p.x - nodes[k].x) / s2 * g[k],
+                    -(p.y - nodes[k].y) / s2 * g[k],
+                );
+                uu += cu[k] * g[k];
+                vv += cv[k] * g[k];
+                ux += cu[k] * dx;
+                uy += cu[k] * dy;
+                vx += cv[k] * dx;
+                vy += cv[k] * dy;
+            }
+            kinetic += (uu * uu + vv * vv) * w;
+            let gxy = uy + vx;
+            strain += (c.c11 * (ux * ux + vy * vy) + 2.0 * c.c12 * ux * vy + c.c33 * gxy * gxy) * w;
+        }
+        let mu = (u.transpose() * e.mass(mat.density) * &u)[0];
+        let ku = (u.transpose() * e.stiffness(&mat) * &u)[0];
+        // A = G⁻¹ (cond ≈ 1e2 here) costs a few digits; 1e-8 leaves ample room.
+        assert!((mu - mat.density * kinetic).abs() < 1e-8 * mu.abs());
+        assert!((ku - strain).abs() < 1e-8 * ku.abs());
+    }
+
+    #[test]
+    fn interpolation_is_one_at_its_node_and_zero_at_the_others() {
+        let nodes = blob(40);
+        let e = Element::new(&nodes, spacing(&nodes)).unwrap();
+        // Rounding in A = G⁻¹ is amplified by cond(G) (reported, ≈ 1e2 here): 1e-10 is safe.
+        assert!(e.condition_number() < 1e4);
+        for (j, &x) in nodes.iter().enumerate() {
+            let h = e.interpolation(x);
+            for i in 0..nodes.len() {
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((h[i] - want).abs() < 1e-10, "h_{i}(X_{j}) = {}", h[i]);
+            }
+        }
+        let pts = [nodes[3], Point::new(0.1, -0.2), Point::new(3.0, 3.0)];
+        let hm = e.interpolation_matrix(&pts);
+        for (p, &x) in pts.iter().enumerate() {
+            let h = e.interpolation(x);
+            assert!((hm.row(p).transpose() - h).amax() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn mass_is_spd_and_stiffness_is_psd() {
+        let nodes = blob(50);
+        let e = Element::new(&nodes, spacing(&nodes)).unwrap();
+        let mass = e.mass(1.5);
+        let k = e.stiffness(&Material::default().normalized());
+        assert_eq!(mass, mass.transpose());
+        assert_eq!(k, k.transpose());
+        assert!(Cholesky::new(&mass).is_some());
+        let mass_ev = linalg::symmetric_eigenvalues(&mass).unwrap();
+        assert!(mass_ev[0] > 0.0);
+        // K is PSD in exact arithmetic; rounding may leave eigenvalues of order ε‖K‖·cond(G)
+        // on either side of zero.
+        let k_ev = linalg::symmetric_eigenvalues(&k).unwrap();
+        let top = k_ev[k_ev.len() - 1];
+        assert!(k_ev[0] > -1e-10 * top, "{} vs {}", k_ev[0], top);
+        // Off-diagonal mass blocks are exactly zero (method.md §1).
+        let m = nodes.len();
+        assert_eq!(mass.view((0, m), (m, m)).amax(), 0.0);
+    }
+
+    #[test]
+    fn invalid_input_is_an_error() {
+        let nodes = blob(10);
+        assert!(matches!(
+            Element::new(&nodes[..2], 0.1),
+            Err(FemError::Shape(ShapeError::TooFewNodes(2)))
+        ));
+        let mut dup = nodes.clone();
+        dup[4] = dup[1];
+        assert!(matches!(
+            Element::new(&dup, 0.1),
+            Err(FemError::Shape(ShapeError::Duplicate { .. }))
+        ));
+        let mut nan = nodes.clone();
+        nan[0].x = f64::INFINITY;
+        assert!(matches!(
+            Element::new(&nan, 0.1),
+            Err(FemError::Shape(ShapeError::NonFinite { .. }))
+        ));
+        for s in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                Element::new(&nodes, s),
+                Err(FemError::InvalidSigma(_))
+            ));
+        }
+    }
+
+    #[test]
+    fn sigma_too_large_for_the_spacing_is_refused_naming_sigma() {
+        let nodes = blob(60);
+        let s = spacing(&nodes);
+        let err = Element::new(&nodes, 8.0 * s).unwrap_err();
+        match &err {
+            FemError::IllConditioned { sigma, condition } => {
+                assert_eq!(*sigma, 8.0 * s);
+                assert!(*condition > MAX_CONDITION);
+            }
+            other => panic!("unexpected {other:?}"),
+        }
+        assert!(err.to_string().contains("sigma"));
+    }
+}

@@ -1,0 +1,231 @@
+//! Dense linear-algebra kernels on nalgebra matrices, computed by faer.
+//!
+//! This is the one place the numerical backend is chosen. nalgebra stays the type at every
+//! public API; its `DMatrix` is column-major and contiguous like faer's `Mat`, so faer works on
+//! views of the same memory without copies. faer is used because its blocked, SIMD Cholesky,
+//! triangular solves, products and symmetric eigensolver are several times faster than
+//! nalgebra's at the orders of a contour model (2m = 400..2000), and it builds for
+//! `wasm32-unknown-unknown` without threads. With the crate feature `parallel` it spreads the
+//! work over rayon's global pool (native only).
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor as llt;
+use faer::linalg::evd;
+use faer::linalg::matmul::matmul;
+use faer::linalg::triangular_solve;
+use faer::{Accum, MatMut, MatRef, Par};
+use nalgebra::DMatrix;
+
+/// The parallelism faer may use: rayon's global pool when the `parallel` feature is on.
+fn par() -> Par {
+    #[cfg(feature = "parallel")]
+    {
+        Par::rayon(0)
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        Par::Seq
+    }
+}
+
+fn view(a: &DMatrix<f64>) -> MatRef<'_, f64> {
+    MatRef::from_column_major_slice(a.as_slice(), a.nrows(), a.ncols())
+}
+
+fn view_mut(a: &mut DMatrix<f64>) -> MatMut<'_, f64> {
+    let (r, c) = a.shape();
+    MatMut::from_column_major_slice_mut(a.as_mut_slice(), r, c)
+}
+
+/// A lower-triangular Cholesky factor L of a symmetric positive definite matrix, A = L Lᵀ.
+#[derive(Clone, Debug)]
+pub struct Cholesky {
+    l: DMatrix<f64>,
+}
+
+impl Cholesky {
+    /// Factors the symmetric matrix `a` (only its lower triangle is read); `None` when a
+    /// pivot is not positive, i.e. `a` is not numerically positive definite.
+    pub fn new(a: &DMatrix<f64>) -> Option<Cholesky> {
+        if !a.is_square() {
+            return None;
+        }
+        let mut l = a.clone();
+        let n = l.nrows();
+        let mut mem = MemBuffer::new(llt::cholesky_in_place_scratch::<f64>(
+            n,
+            par(),
+            Default::default(),
+        ));
+        llt::cholesky_in_place(
+            view_mut(&mut l),
+            Default::default(),
+            par(),
+            MemStack::new(&mut mem),
+            Default::default(),
+        )
+        .ok()?;
+        l.fill_upper_triangle(0.0, 1);
+        Some(Cholesky { l })
+    }
+
+    /// B ← L⁻¹ B.
+    pub fn solve_l_in_place(&self, b: &mut DMatrix<f64>) {
+        triangular_solve::solve_lower_triangular_in_place(view(&self.l), view_mut(b), par());
+    }
+
+    /// B ← L⁻ᵀ B.
+    pub fn solve_lt_in_place(&self, b: &mut DMatrix<f64>) {
+        triangular_solve::solve_upper_triangular_in_place(
+            view(&self.l).transpose(),
+            view_mut(b),
+            par(),
+        );
+    }
+
+    /// B ← A⁻¹ B = L⁻ᵀ L⁻¹ B.
+    pub fn solve_in_place(&self, b: &mut DMatrix<f64>) {
+        self.solve_l_in_place(b);
+        self.solve_lt_in_place(b);
+    }
+
+    /// A⁻¹, symmetrised so that rounding leaves no asymmetry.
+    pub fn inverse(&self) -> DMatrix<f64> {
+        let mut inv = DMatrix::identity(self.l.nrows(), self.l.nrows());
+        self.solve_in_place(&mut inv);
+        symmetrize(&mut inv);
+        inv
+    }
+}
+
+/// Eigenvalues of a symmetric matrix (lower triangle read), ascending; `None` when the
+/// iteration fails to converge or the input is not finite.
+pub fn symmetric_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<f64>> {
+    symmetric_evd(a, false).map(|(values, _)| values)
+}
+
+/// Eigen decomposition A = U diag(λ) Uᵀ of a symmetric matrix (lower triangle read):
+/// eigenvalues ascending, orthonormal eigenvectors as the columns of U.
+pub fn symmetric_eigen(a: &DMatrix<f64>) -> Option<(Vec<f64>, DMatrix<f64>)> {
+    symmetric_evd(a, true).map(|(values, u)| (values, u.unwrap_or_default()))
+}
+
+fn symmetric_evd(a: &DMatrix<f64>, vectors: bool) -> Option<(Vec<f64>, Option<DMatrix<f64>>)> {
+    if !a.is_square() || a.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let n = a.nrows();
+    let compute = if vectors {
+        evd::ComputeEigenvectors::Yes
+    } else {
+        evd::ComputeEigenvectors::No
+    };
+    let mut s = faer::diag::Diag::<f64>::zeros(n);
+    let mut u = vectors.then(|| DMatrix::<f64>::zeros(n, n));
+    let mut mem = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
+        n,
+        compute,
+        par(),
+        Default::default(),
+    ));
+    evd::self_adjoint_evd(
+        view(a),
+        s.as_mut(),
+        u.as_mut().map(view_mut),
+        par(),
+        MemStack::new(&mut mem),
+        Default::default(),
+    )
+    .ok()?;
+    let values: Vec<f64> = s.column_vector().iter().copied().collect();
+    Some((values, u))
+}
+
+/// The product A B.
+pub fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut c = DMatrix::zeros(a.nrows(), b.ncols());
+    matmul(
+        view_mut(&mut c),
+        Accum::Replace,
+        view(a),
+        view(b),
+        1.0,
+        par(),
+    );
+    c
+}
+
+/// S X S for symmetric S and X, symmetrised: the congruence that maps Gaussian-basis
+/// integrals to interpolation-basis ones (M = ρ A Γ A, method.md §1).
+pub fn congruence(s: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut c = product(&product(s, x), s);
+    symmetrize(&mut c);
+    c
+}
+
+/// Replaces A by (A + Aᵀ)/2.
+pub fn symmetrize(a: &mut DMatrix<f64>) {
+    let n = a.nrows().min(a.ncols());
+    for j in 0..n {
+        for i in (j + 1)..n {
+            let v = 0.5 * (a[(i, j)] + a[(j, i)]);
+            a[(i, j)] = v;
+            a[(j, i)] = v;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spd(n: usize) -> DMatrix<f64> {
+        // A Gaussian kernel on scattered points plus a ridge: SPD and moderately conditioned.
+        let pts: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let t = i as f64;
+                ((t * 0.7).sin() * 3.0, (t * 1.3).cos() * 2.0 + 0.1 * t)
+            })
+            .collect();
+        DMatrix::from_fn(n, n, |i, j| {
+            let d2 = (pts[i].0 - pts[j].0).powi(2) + (pts[i].1 - pts[j].1).powi(2);
+            (-d2).exp() + if i == j { 0.5 } else { 0.0 }
+        })
+    }
+
+    #[test]
+    fn cholesky_reconstructs_and_inverts() {
+        let a = spd(40);
+        let c = Cholesky::new(&a).unwrap();
+        let l = &c.l;
+        // Backward-stable factorisation: residual at rounding level of ‖A‖ (~1e-16 · n).
+        assert!((l * l.transpose() - &a).amax() < 1e-12);
+        assert!((&a * c.inverse() - DMatrix::identity(40, 40)).amax() < 1e-10);
+        let mut not_pd = a.clone();
+        not_pd[(3, 3)] = -1.0;
+        assert!(Cholesky::new(&not_pd).is_none());
+    }
+
+    #[test]
+    fn eigen_decomposes() {
+        let a = spd(30);
+        let (values, u) = symmetric_eigen(&a).unwrap();
+        assert!(values.windows(2).all(|w| w[0] <= w[1]));
+        let recon = &u
+            * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(values.clone()))
+            * u.transpose();
+        assert!((recon - &a).amax() < 1e-12);
+        assert!((u.transpose() * &u - DMatrix::identity(30, 30)).amax() < 1e-12);
+        let only = symmetric_eigenvalues(&a).unwrap();
+        for (x, y) in only.iter().zip(&values) {
+            assert!((x - y).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn products_match_nalgebra() {
+        let a = DMatrix::from_fn(7, 5, |i, j| (i as f64 - 2.0 * j as f64).sin());
+        let b = DMatrix::from_fn(5, 3, |i, j| (i * j) as f64 + 0.5);
+        assert!((product(&a, &b) - &a * &b).amax() < 1e-12);
+    }
+}
