@@ -2,6 +2,7 @@
 //! JavaScript `Error`).
 
 use crate::geometry::ShapeError;
+use crate::io::image::ImageError;
 use crate::render::RenderError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
@@ -14,4 +15,7 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// An image file could not be decoded.
+    #[error(transparent)]
+    Image(#[from] ImageError),
 }

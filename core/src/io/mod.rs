@@ -1,1 +1,3 @@
 //! Reading and writing images and the JSON formats of shared/cli.md.
+
+pub mod image;
