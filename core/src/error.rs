@@ -3,6 +3,7 @@
 
 use crate::geometry::ShapeError;
 use crate::io::image::ImageError;
+use crate::io::shape_json::ShapeJsonError;
 use crate::render::RenderError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
@@ -18,4 +19,7 @@ pub enum Error {
     /// An image file could not be decoded.
     #[error(transparent)]
     Image(#[from] ImageError),
+    /// A shape file could not be read.
+    #[error(transparent)]
+    ShapeJson(#[from] ShapeJsonError),
 }
