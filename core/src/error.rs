@@ -1,6 +1,7 @@
 //! The crate-wide error: every module's error, converted once at the boundary (CLI message,
 //! JavaScript `Error`).
 
+use crate::contour::ContourError;
 use crate::geometry::ShapeError;
 use crate::io::image::ImageError;
 use crate::io::shape_json::ShapeJsonError;
@@ -19,6 +20,9 @@ pub enum Error {
     /// An image file could not be decoded.
     #[error(transparent)]
     Image(#[from] ImageError),
+    /// No contour could be traced from an image.
+    #[error(transparent)]
+    Contour(#[from] ContourError),
     /// A shape file could not be read.
     #[error(transparent)]
     ShapeJson(#[from] ShapeJsonError),

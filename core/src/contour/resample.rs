@@ -1,0 +1,330 @@
+//! From the traced polyline to the shape's N nodes: orientation, start node, even spacing.
+//!
+//! - Orientation: counter-clockwise as the image shows it (negative shoelace sum in raw, y-down
+//!   coordinates; method.md §0).
+//! - Start node: node 0 is where the horizontal line through the contour's area centroid meets
+//!   the contour furthest to the right ("three o'clock"). Unlike the topmost or leftmost point,
+//!   it does not jump along a flat top or side under a sub-pixel change, and the line always
+//!   meets the contour, since the centroid's height lies strictly between the contour's top and
+//!   bottom. From there the nodes run upwards on screen.
+//! - Spacing: first evenly by arc length from node 0; then each node is moved along the contour,
+//!   between its neighbours, to where it is as far from the one before as from the one after
+//!   (Gauss-Seidel sweeps, node 0 fixed), whose fixed point has all N chords equal. On smooth
+//!   stretches this changes next to nothing; at a sharp corner of angle θ, where equal arcs
+//!   shorten the chord straddling it to sin(θ/2) of the others (half at 60°, a third at a
+//!   star's 36° tip), it spreads the shortfall over the neighbouring nodes. The more even of the
+//!   two spacings (largest over smallest chord) is kept.
+
+use crate::geometry::{signed_area, Point};
+
+/// The closed polyline's length, in pixels.
+pub fn perimeter(points: &[Point]) -> f64 {
+    let m = points.len();
+    (0..m)
+        .map(|i| points[i].distance(points[(i + 1) % m]))
+        .sum()
+}
+
+/// The area centroid of a closed polygon (Green's theorem: C = 1/(6A) Σ (pᵢ + pᵢ₊₁)(pᵢ × pᵢ₊₁));
+/// the mean of the vertices when the area vanishes.
+pub fn area_centroid(points: &[Point]) -> Point {
+    let m = points.len();
+    let a = signed_area(points);
+    if a.abs() <= f64::EPSILON {
+        return crate::geometry::centroid(points);
+    }
+    let mut c = Point::default();
+    for i in 0..m {
+        let (p, q) = (points[i], points[(i + 1) % m]);
+        c += (p + q) * p.cross(q);
+    }
+    c / (6.0 * a)
+}
+
+/// N nodes on the closed polyline `points` (any orientation, at least 3 points with non-zero
+/// area), counter-clockwise on screen, starting at three o'clock, evenly spaced.
+pub fn resample(points: &[Point], n: usize) -> Vec<Point> {
+    let ring = Ring::new(points);
+    let arcs = ring.equal_arcs(n);
+    let even = ring.points_at(&arcs);
+    let relaxed = ring.points_at(&ring.relaxed(arcs));
+    if spacing_ratio(&relaxed) <= spacing_ratio(&even) {
+        relaxed
+    } else {
+        even
+    }
+}
+
+/// Largest over smallest distance between neighbouring nodes of a closed polygon.
+pub fn spacing_ratio(nodes: &[Point]) -> f64 {
+    let m = nodes.len();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for i in 0..m {
+        let d = nodes[i].distance(nodes[(i + 1) % m]);
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    hi / lo
+}
+
+/// The polyline oriented counter-clockwise on screen, rotated to start at three o'clock,
+/// repeated start point at the end, zero-length segments removed.
+struct Ring {
+    points: Vec<Point>,
+    /// Arc length from the start to each point.
+    arc: Vec<f64>,
+}
+
+impl Ring {
+    fn new(points: &[Point]) -> Ring {
+        let mut pts = points.to_vec();
+        if signed_area(&pts) > 0.0 {
+            pts.reverse();
+        }
+        let (k, start) = three_oclock(&pts);
+        let m = pts.len();
+        let mut ring = vec![start];
+        let mut last = start;
+        for j in 1..=m {
+            let p = pts[(k + j) % m];
+            if p.distance(last) > 1e-12 && p.distance(start) > 1e-12 {
+                ring.push(p);
+                last = p;
+            }
+        }
+        ring.push(start);
+        let mut arc = Vec::with_capacity(ring.len());
+        let mut s = 0.0;
+        arc.push(0.0);
+        for w in ring.windows(2) {
+            s += w[0].distance(w[1]);
+            arc.push(s);
+        }
+        Ring { points: ring, arc }
+    }
+
+    fn length(&self) -> f64 {
+        self.arc.last().copied().unwrap_or(0.0)
+    }
+
+    /// The point at arc length s ∈ [0, length].
+    fn at(&self, s: f64) -> Point {
+        let j = self
+            .arc
+            .partition_point(|&a| a <= s)
+            .clamp(1, self.arc.len() - 1);
+        let (a0, a1) = (self.arc[j - 1], self.arc[j]);
+        let t = if a1 > a0 { (s - a0) / (a1 - a0) } else { 0.0 };
+        self.points[j - 1].lerp(self.points[j], t.clamp(0.0, 1.0))
+    }
+
+    fn equal_arcs(&self, n: usize) -> Vec<f64> {
+        let step = self.length() / n as f64;
+        (0..n).map(|k| k as f64 * step).collect()
+    }
+
+    fn points_at(&self, s: &[f64]) -> Vec<Point> {
+        s.iter().map(|&t| self.at(t)).collect()
+    }
+
+    /// Arc positions of the nodes adjusted so that every node is as far from its predecessor
+    /// as from its successor (node 0 fixed): at the fixed point all N chords are equal.
+    /// Gauss-Seidel sweeps, alternately forwards and backwards, each node found by bisection
+    /// on its arc interval between its neighbours.
+    fn relaxed(&self, mut s: Vec<f64>) -> Vec<f64> {
+        let n = s.len();
+        let end = self.length();
+        for sweep in 0..MAX_SWEEPS {
+            let mut moved = 0.0f64;
+            for k in 1..n {
+                let i = if sweep % 2 == 0 { k } else { n - k };
+                let (lo, hi) = (s[i - 1], if i + 1 < n { s[i + 1] } else { end });
+                let (a, b) = (self.at(lo), self.at(hi));
+                // g goes from −|ab|² at a to +|ab|² at b, so it has a root in between.
+                let g = |t: f64| (self.at(t) - a).norm2() - (self.at(t) - b).norm2();
+                let (mut l, mut h) = (lo, hi);
+                for _ in 0..40 {
+                    let mid = 0.5 * (l + h);
+                    if g(mid) < 0.0 {
+                        l = mid;
+                    } else {
+                        h = mid;
+                    }
+                }
+                let t = 0.5 * (l + h);
+                moved = moved.max((t - s[i]).abs());
+                s[i] = t;
+            }
+            if moved < 1e-6 {
+                break;
+            }
+        }
+        s
+    }
+}
+
+/// Most relaxation sweeps: the corrections are local (a corner's deficit spreads over a few
+/// neighbours), so the spacing is even long before the sweeps could carry length round the
+/// whole contour.
+const MAX_SWEEPS: usize = 64;
+
+/// The rightmost crossing of the closed polygon with the horizontal line through its area
+/// centroid: (index of the segment's first vertex, crossing point).
+fn three_oclock(points: &[Point]) -> (usize, Point) {
+    let cy = area_centroid(points).y;
+    let m = points.len();
+    let mut best: Option<(usize, Point)> = None;
+    for i in 0..m {
+        let (a, b) = (points[i], points[(i + 1) % m]);
+        if (a.y > cy) != (b.y > cy) {
+            let x = a.x + (cy - a.y) / (b.y - a.y) * (b.x - a.x);
+            if best.is_none_or(|(_, p)| x > p.x) {
+                best = Some((i, Point::new(x, cy)));
+            }
+        }
+    }
+    best.unwrap_or_else(|| {
+        let i = (0..m)
+            .max_by(|&a, &b| points[a].x.total_cmp(&points[b].x))
+            .unwrap_or(0);
+        (i, points[i])
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A fine polygon on the circle of radius r about c, clockwise on screen (positive
+    /// shoelace), starting at an arbitrary angle.
+    fn circle(c: Point, r: f64, m: usize, phase: f64) -> Vec<Point> {
+        (0..m)
+            .map(|k| {
+                let a = phase + 2.0 * PI * k as f64 / m as f64;
+                c + Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn centroid_of_a_rectangle() {
+        let rect = [
+            Point::new(1.0, 2.0),
+            Point::new(7.0, 2.0),
+            Point::new(7.0, 4.0),
+            Point::new(1.0, 4.0),
+        ];
+        assert_eq!(area_centroid(&rect), Point::new(4.0, 3.0));
+        // Vertex mean is biased by uneven vertices; the area centroid is not.
+        let mut dense = rect.to_vec();
+        dense.splice(1..1, (1..20).map(|k| Point::new(1.0 + 0.3 * k as f64, 2.0)));
+        let c = area_centroid(&dense);
+        assert!((c - Point::new(4.0, 3.0)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn circle_orientation_start_and_spacing() {
+        let c = Point::new(50.0, 40.0);
+        let nodes = resample(&circle(c, 20.0, 1000, 0.7), 60);
+        assert_eq!(nodes.len(), 60);
+        assert!(signed_area(&nodes) < 0.0, "counter-clockwise on screen");
+        // Three o'clock, then upwards on screen (y decreasing).
+        assert!(
+            (nodes[0] - Point::new(70.0, 40.0)).norm() < 1e-3,
+            "{:?}",
+            nodes[0]
+        );
+        assert!(nodes[1].y < nodes[0].y);
+        assert!(spacing_ratio(&nodes) < 1.0 + 1e-6);
+        for p in &nodes {
+            assert!(((*p - c).norm() - 20.0).abs() < 0.01);
+        }
+    }
+
+    #[test]
+    fn triangle_corners_keep_chords_equal() {
+        // Equal arcs would make the chord across a 60° corner half the others (sin 30°); the
+        // relaxation brings every chord within a few per cent of the others (observed ≤ 1.04).
+        let tri = [
+            Point::new(0.0, 0.0),
+            Point::new(100.0, 0.0),
+            Point::new(50.0, 86.6),
+        ];
+        for n in [7, 30, 61, 100, 400] {
+            let nodes = resample(&tri, n);
+            assert_eq!(nodes.len(), n);
+            assert!(
+                spacing_ratio(&nodes) < 1.1,
+                "n = {n}: {}",
+                spacing_ratio(&nodes)
+            );
+            assert!(signed_area(&nodes) < 0.0);
+        }
+    }
+
+    #[test]
+    fn star_tips_keep_chords_even() {
+        // Five-pointed star, 36° tips: equal arcs would shorten a chord to sin 18° = 0.31 of the
+        // others (observed ≤ 1.07 after relaxation; 1.5 is the contract).
+        let star: Vec<Point> = (0..10)
+            .map(|k| {
+                let r = if k % 2 == 0 { 100.0 } else { 38.2 };
+                let a = PI * k as f64 / 5.0;
+                Point::new(r * a.sin(), -r * a.cos())
+            })
+            .collect();
+        for n in [20, 60, 200] {
+            let nodes = resample(&star, n);
+            assert!(
+                spacing_ratio(&nodes) < 1.5,
+                "n = {n}: {}",
+                spacing_ratio(&nodes)
+            );
+        }
+    }
+
+    #[test]
+    fn start_is_stable_under_a_shift_of_the_trace_start() {
+        let c = Point::new(0.0, 0.0);
+        let a = resample(&circle(c, 10.0, 400, 0.0), 24);
+        let b = resample(&circle(c, 10.0, 400, 1.234), 24);
+        for (p, q) in a.iter().zip(&b) {
+            assert!((*p - *q).norm() < 0.01, "{p:?} {q:?}");
+        }
+    }
+
+    #[test]
+    fn c_shape_with_centroid_outside() {
+        // A "C" opening to the right: its centroid lies in the gap, outside the shape; the
+        // line through it still meets the contour, furthest right on the inside of the C's back.
+        let c_shape = [
+            Point::new(0.0, 0.0),
+            Point::new(0.0, 30.0),
+            Point::new(30.0, 30.0),
+            Point::new(30.0, 20.0),
+            Point::new(10.0, 20.0),
+            Point::new(10.0, 10.0),
+            Point::new(30.0, 10.0),
+            Point::new(30.0, 0.0),
+        ];
+        let nodes = resample(&c_shape, 40);
+        assert_eq!(nodes[0], Point::new(10.0, 15.0));
+        assert!(signed_area(&nodes) < 0.0);
+        assert!(spacing_ratio(&nodes) < 1.5);
+    }
+
+    #[test]
+    fn perimeter_of_a_square() {
+        let sq = [
+            Point::new(0.0, 0.0),
+            Point::new(3.0, 0.0),
+            Point::new(3.0, 3.0),
+            Point::new(0.0, 3.0),
+        ];
+        assert_eq!(perimeter(&sq), 12.0);
+        // Marching-squares-like chamfers aside, the corners are right angles: even chords.
+        let nodes = resample(&sq, 12);
+        assert!(spacing_ratio(&nodes) < 1.1, "{}", spacing_ratio(&nodes));
+    }
+}
