@@ -1,8 +1,11 @@
 //! The crate-wide error: every module's error, converted once at the boundary (CLI message,
 //! JavaScript `Error`).
 
+use crate::contour::ContourError;
 use crate::fem::FemError;
 use crate::geometry::ShapeError;
+use crate::io::image::ImageError;
+use crate::io::shape_json::ShapeJsonError;
 use crate::modal::ModalError;
 use crate::render::RenderError;
 
@@ -22,4 +25,13 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// An image file could not be decoded.
+    #[error(transparent)]
+    Image(#[from] ImageError),
+    /// No contour could be traced from an image.
+    #[error(transparent)]
+    Contour(#[from] ContourError),
+    /// A shape file could not be read.
+    #[error(transparent)]
+    ShapeJson(#[from] ShapeJsonError),
 }
