@@ -3,6 +3,7 @@
 
 use crate::geometry::ShapeError;
 use crate::render::RenderError;
+use crate::rigid::RigidError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
 /// what to do.
@@ -14,4 +15,7 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// No similarity transform could be estimated from the matches.
+    #[error(transparent)]
+    Rigid(#[from] RigidError),
 }

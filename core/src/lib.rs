@@ -15,6 +15,7 @@ pub mod io;
 pub mod matching;
 pub mod modal;
 pub mod render;
+pub mod rigid;
 
 pub use error::Error;
 pub use geometry::{Normalization, Point, Shape, ShapeError};

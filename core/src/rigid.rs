@@ -1,0 +1,317 @@
+//! The similarity transform that best maps one set of matched nodes onto another (method.md §8,
+//! paper §6.2): rotation about the origin, uniform scale, translation, never a reflection.
+//!
+//! The estimate is Horn's closed form, which in the plane coincides with Umeyama's: with the
+//! centred points written as complex numbers, the best rotation and scale are the argument and
+//! modulus of Σ conj(aᵢ) bᵢ / Σ |aᵢ|², and the translation maps the centroid of A onto that of B.
+//! Restricting the fit to a rotation (no reflection) is what makes a mirrored input come out as
+//! the best proper rotation rather than a flip.
+//!
+//! Angles follow the image convention of method.md §0: positive turns counter-clockwise *as the
+//! image shows it* (y pointing down), as the angles of [`crate::examples`] do.
+
+use crate::geometry::{centroid, Point};
+use serde::{Deserialize, Serialize};
+
+/// Why no similarity could be estimated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RigidError {
+    /// The two point lists differ in length.
+    #[error("{from} source points but {to} target points (give one target per source point)")]
+    LengthMismatch {
+        /// Number of source points.
+        from: usize,
+        /// Number of target points.
+        to: usize,
+    },
+    /// A similarity has four degrees of freedom: two pairs at least.
+    #[error("a similarity needs at least 2 matched pairs, got {0} (match more nodes)")]
+    TooFewPairs(usize),
+    /// A coordinate is NaN or infinite.
+    #[error(
+        "matched point {0} has a non-finite coordinate (every coordinate must be a finite number)"
+    )]
+    NonFinite(usize),
+    /// All source points coincide: rotation and scale are undetermined.
+    #[error("the matched source points all coincide (match nodes spread over the shape)")]
+    DegenerateSource,
+    /// The best fit would shrink the shape to a point.
+    #[error(
+        "the matched target points all coincide or are unrelated to the source (check the matches)"
+    )]
+    DegenerateTarget,
+}
+
+/// A similarity transform p ↦ s R(θ) p + t of the image plane, in pixels (method.md §8).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Similarity {
+    /// Rotation angle θ in radians, counter-clockwise as the image shows it.
+    pub angle_rad: f64,
+    /// Uniform scale factor s (> 0, dimensionless).
+    pub scale: f64,
+    /// Translation t in pixels, applied after rotation and scale.
+    pub translation: Point,
+}
+
+impl Default for Similarity {
+    fn default() -> Similarity {
+        Similarity::identity()
+    }
+}
+
+impl Similarity {
+    /// The transform that leaves every point where it is.
+    pub const fn identity() -> Similarity {
+        Similarity {
+            angle_rad: 0.0,
+            scale: 1.0,
+            translation: Point::new(0.0, 0.0),
+        }
+    }
+
+    /// The image of `p`: s R(θ) p + t.
+    pub fn apply(&self, p: Point) -> Point {
+        self.linear(p) + self.translation
+    }
+
+    /// The images of several points.
+    pub fn apply_all(&self, points: &[Point]) -> Vec<Point> {
+        points.iter().map(|&p| self.apply(p)).collect()
+    }
+
+    /// s R(θ) p without the translation. In raw (y-down) coordinates a counter-clockwise turn
+    /// on screen is the matrix [[cos θ, sin θ], [−sin θ, cos θ]].
+    fn linear(&self, p: Point) -> Point {
+        let (sin, cos) = self.angle_rad.sin_cos();
+        Point::new(cos * p.x + sin * p.y, -sin * p.x + cos * p.y) * self.scale
+    }
+
+    /// The fraction `t` of the way from the identity (t = 0) to `self` (t = 1): angle and
+    /// log-scale interpolated linearly, translation linearly.
+    pub fn interpolate(&self, t: f64) -> Similarity {
+        Similarity {
+            angle_rad: self.angle_rad * t,
+            scale: self.scale.powf(t),
+            translation: self.translation * t,
+        }
+    }
+
+    /// The transform undoing `self`: p = R(−θ) (q − t) / s.
+    pub fn inverse(&self) -> Similarity {
+        let rot = Similarity {
+            angle_rad: -self.angle_rad,
+            scale: 1.0 / self.scale,
+            translation: Point::default(),
+        };
+        Similarity {
+            translation: -rot.apply(self.translation),
+            ..rot
+        }
+    }
+
+    /// Root mean square distance in pixels between the images of `from` and `to`.
+    pub fn rms_error(&self, from: &[Point], to: &[Point]) -> f64 {
+        let n = from.len().min(to.len());
+        if n == 0 {
+            return 0.0;
+        }
+        let sum: f64 = from
+            .iter()
+            .zip(to)
+            .map(|(&a, &b)| (self.apply(a) - b).norm2())
+            .sum();
+        (sum / n as f64).sqrt()
+    }
+}
+
+/// The similarity minimising Σ |s R aᵢ + t − bᵢ|² over the pairs (aᵢ, bᵢ) = (from[i], to[i])
+/// (Horn 1987 / Umeyama 1991 in the plane, method.md §8). Never returns a reflection.
+pub fn estimate(from: &[Point], to: &[Point]) -> Result<Similarity, RigidError> {
+    if from.len() != to.len() {
+        return Err(RigidError::LengthMismatch {
+            from: from.len(),
+            to: to.len(),
+        });
+    }
+    if from.len() < 2 {
+        return Err(RigidError::TooFewPairs(from.len()));
+    }
+    if let Some(i) = (0..from.len()).find(|&i| !from[i].is_finite() || !to[i].is_finite()) {
+        return Err(RigidError::NonFinite(i));
+    }
+    let (ca, cb) = (centroid(from), centroid(to));
+    // Σ a·b and Σ b×a over centred points: the real and imaginary parts of Σ conj(a) b in the
+    // on-screen counter-clockwise convention.
+    let (mut dot, mut cross, mut norm_a, mut norm_b) = (0.0, 0.0, 0.0, 0.0);
+    for (&a, &b) in from.iter().zip(to) {
+        let (a, b) = (a - ca, b - cb);
+        dot += a.dot(b);
+        cross += b.cross(a);
+        norm_a += a.norm2();
+        norm_b += b.norm2();
+    }
+    let extent = ca.norm2().max(cb.norm2()).max(1.0);
+    // Below this the centred coordinates are rounding noise of the centroid.
+    let negligible = 1e-24 * extent * from.len() as f64;
+    if norm_a <= negligible {
+        return Err(RigidError::DegenerateSource);
+    }
+    let modulus = dot.hypot(cross);
+    if norm_b <= negligible || modulus <= 1e-12 * (norm_a * norm_b).sqrt() {
+        return Err(RigidError::DegenerateTarget);
+    }
+    let mut s = Similarity {
+        angle_rad: cross.atan2(dot),
+        scale: modulus / norm_a,
+        translation: Point::default(),
+    };
+    s.translation = cb - s.linear(ca);
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::examples;
+
+    fn contour() -> Vec<Point> {
+        examples::flower(Point::new(200.0, 180.0), 90.0, 5, 0.2, 40)
+    }
+
+    fn known() -> Similarity {
+        Similarity {
+            angle_rad: 25f64.to_radians(),
+            scale: 1.18,
+            translation: Point::new(-31.0, 12.5),
+        }
+    }
+
+    #[test]
+    fn recovers_a_known_similarity_exactly() {
+        let a = contour();
+        let truth = known();
+        let b = truth.apply_all(&a);
+        let s = estimate(&a, &b).unwrap();
+        // Coordinates are O(300 px); a closed form in f64 is exact to ~1e-13 relative.
+        assert!((s.angle_rad - truth.angle_rad).abs() <= 1e-9);
+        assert!((s.scale - truth.scale).abs() <= 1e-9);
+        assert!((s.translation - truth.translation).norm() <= 1e-9);
+        assert!(s.rms_error(&a, &b) <= 1e-9);
+    }
+
+    #[test]
+    fn angle_follows_the_on_screen_convention() {
+        // The rotated-ellipse example turns its ellipse 50° counter-clockwise on screen.
+        let p = examples::pair("rotated-ellipse").unwrap();
+        let s = estimate(&p.a.nodes, &p.b.nodes).unwrap();
+        assert!((s.angle_rad.to_degrees() - 50.0).abs() < 1e-9);
+        assert!((s.scale - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn degrades_gracefully_with_noise() {
+        let a = contour();
+        let truth = known();
+        let clean = truth.apply_all(&a);
+        let mut previous = 0.0;
+        for amplitude in [0.5, 2.0, 8.0] {
+            // Deterministic pseudo-noise, bounded by `amplitude` pixels.
+            let b: Vec<Point> = clean
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| {
+                    let t = i as f64;
+                    p + Point::new((1.7 * t).sin(), (2.3 * t + 1.0).cos()) * amplitude
+                })
+                .collect();
+            let s = estimate(&a, &b).unwrap();
+            let error = (s.angle_rad - truth.angle_rad).abs()
+                + (s.scale / truth.scale).ln().abs()
+                + (s.translation - truth.translation).norm() / 100.0;
+            // Noise of amplitude e on a contour of radius ~100 px moves the estimate by about
+            // e/(100 √m); allow a factor of a few.
+            assert!(
+                error < 0.05 * amplitude / 100.0 * 10.0,
+                "{amplitude}: {error}"
+            );
+            assert!(error > previous * 0.5, "error should grow with the noise");
+            previous = error;
+            // The fit is the least-squares optimum: no nearby transform does better.
+            let base = s.rms_error(&a, &b);
+            for d in [1e-4, -1e-4] {
+                let turned = Similarity {
+                    angle_rad: s.angle_rad + d,
+                    ..s
+                };
+                let scaled = Similarity {
+                    scale: s.scale * (1.0 + d),
+                    ..s
+                };
+                assert!(turned.rms_error(&a, &b) >= base);
+                assert!(scaled.rms_error(&a, &b) >= base);
+            }
+        }
+    }
+
+    #[test]
+    fn a_mirror_image_is_not_fitted_by_a_reflection() {
+        let a = examples::ellipse(Point::new(180.0, 200.0), 120.0, 60.0, 0.35, 40);
+        let mirrored: Vec<Point> = a.iter().map(|p| Point::new(400.0 - p.x, p.y)).collect();
+        let s = estimate(&a, &mirrored).unwrap();
+        assert!(s.scale > 0.0 && s.scale.is_finite());
+        // A proper similarity keeps the orientation: the image of a counter-clockwise contour
+        // is still counter-clockwise.
+        let image = s.apply_all(&a);
+        assert!(crate::geometry::signed_area(&image) < 0.0);
+        assert!(crate::geometry::signed_area(&a) < 0.0);
+        // And it cannot explain a reflection: the residual is of the size of the shape.
+        assert!(s.rms_error(&a, &mirrored) > 10.0);
+        // A mirror-symmetric shape has no proper similarity to its mirror image but the
+        // collapse to a point: refused rather than returned.
+        let flower = contour();
+        let flipped: Vec<Point> = flower.iter().map(|p| Point::new(-p.x, p.y)).collect();
+        assert_eq!(
+            estimate(&flower, &flipped),
+            Err(RigidError::DegenerateTarget)
+        );
+    }
+
+    #[test]
+    fn interpolate_and_inverse() {
+        let s = known();
+        let id = s.interpolate(0.0);
+        let p = Point::new(13.0, -7.0);
+        assert!((id.apply(p) - p).norm() < 1e-12);
+        let full = s.interpolate(1.0);
+        assert!((full.apply(p) - s.apply(p)).norm() < 1e-12);
+        let half = s.interpolate(0.5);
+        assert!((half.scale * half.scale - s.scale).abs() < 1e-12);
+        assert!((half.angle_rad * 2.0 - s.angle_rad).abs() < 1e-15);
+        let back = s.inverse().apply(s.apply(p));
+        assert!((back - p).norm() < 1e-12);
+        let json = serde_json::to_value(s).unwrap();
+        assert_eq!(json["translation"], serde_json::json!([-31.0, 12.5]));
+        assert!(json["angle_rad"].is_f64() && json["scale"].is_f64());
+    }
+
+    #[test]
+    fn rejects_unusable_pairs() {
+        let p = [Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
+        assert_eq!(
+            estimate(&p, &p[..1]),
+            Err(RigidError::LengthMismatch { from: 2, to: 1 })
+        );
+        assert_eq!(estimate(&p[..1], &p[..1]), Err(RigidError::TooFewPairs(1)));
+        let same = [Point::new(3.0, 3.0); 3];
+        assert_eq!(
+            estimate(&same, &[p[0], p[1], p[0]]),
+            Err(RigidError::DegenerateSource)
+        );
+        assert_eq!(
+            estimate(&[p[0], p[1], p[0]], &same),
+            Err(RigidError::DegenerateTarget)
+        );
+        let nan = [Point::new(f64::NAN, 0.0), p[1]];
+        assert_eq!(estimate(&nan, &p), Err(RigidError::NonFinite(0)));
+    }
+}
