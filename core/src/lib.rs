@@ -16,6 +16,7 @@ pub mod matching;
 pub mod modal;
 pub mod render;
 pub mod rigid;
+pub mod synth;
 
 pub use error::Error;
 pub use geometry::{Normalization, Point, Shape, ShapeError};

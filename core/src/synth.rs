@@ -1,0 +1,382 @@
+//! Synthetic pairs of shapes with a known node correspondence, for measuring matching and
+//! morphing (issue #4; reused by the dynamics and quality tests).
+//!
+//! A pair is made the way real inputs arise: a smooth random contour A, the same contour carried
+//! through a smooth non-rigid deformation and a similarity transform (rotation up to 30°, scale
+//! 0.8–1.25, a shift), both contours resampled evenly in arc length as contour tracing does,
+//! B's numbering started at a random point (a cyclic shift), and noise of a fraction of a pixel
+//! on every node of both. The truth maps node i of A to the node of B nearest, along B, to the
+//! image of A's node i. Everything is drawn from a seeded generator, so a seed always gives
+//! the same pairs on every platform.
+
+use crate::geometry::{Point, Shape};
+use crate::rigid::Similarity;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// How strongly B differs from A besides the similarity transform.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    /// Local strain of a few per cent (non-rigid displacement ≈ 5 % of the size), noise 0.4 %
+    /// of the size: the changes under which the paper's modal matching is meant to work.
+    Mild,
+    /// Twice the deformation and the noise of `Mild`.
+    Moderate,
+}
+
+impl Severity {
+    /// Multiplier of the deformation and noise amplitudes.
+    fn factor(self) -> f64 {
+        match self {
+            Severity::Mild => 1.0,
+            Severity::Moderate => 2.0,
+        }
+    }
+}
+
+/// What pairs to make.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PairSpec {
+    /// Nodes of shape A (at least 3 are made).
+    pub nodes_a: usize,
+    /// Nodes of shape B (at least 3 are made).
+    pub nodes_b: usize,
+    /// Strength of the non-rigid change and the noise.
+    pub severity: Severity,
+}
+
+impl Default for PairSpec {
+    /// 60 nodes on each shape (the paper's contours had 59–61), mild changes.
+    fn default() -> PairSpec {
+        PairSpec {
+            nodes_a: 60,
+            nodes_b: 60,
+            severity: Severity::Mild,
+        }
+    }
+}
+
+/// A generated pair with its ground truth.
+#[derive(Clone, Debug)]
+pub struct Pair {
+    /// Source shape, pixels, counter-clockwise on screen.
+    pub a: Shape,
+    /// Target shape, pixels, counter-clockwise on screen.
+    pub b: Shape,
+    /// `truth[i]` is the node of B that node i of A truly corresponds to.
+    pub truth: Vec<usize>,
+    /// The similarity part of the change from A to B (the non-rigid part comes first).
+    pub similarity: Similarity,
+}
+
+/// How well a set of pairs agrees with the truth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Score {
+    /// Share of the reported pairs whose B node is within the tolerance of the truth.
+    pub correct: f64,
+    /// Share of A's nodes that appear in a pair.
+    pub matched: f64,
+}
+
+impl Pair {
+    /// Scores `pairs` (node of A, node of B): a pair is correct when its B node is at most
+    /// `tolerance` nodes, along B's closed contour, from the truth.
+    pub fn score(&self, pairs: &[(usize, usize)], tolerance: usize) -> Score {
+        let n = self.b.len();
+        let correct = pairs
+            .iter()
+            .filter(|&&(i, j)| {
+                let d = (j + n - self.truth[i] % n) % n;
+                d.min(n - d) <= tolerance
+            })
+            .count();
+        let mut seen = vec![false; self.a.len()];
+        for &(i, _) in pairs {
+            seen[i] = true;
+        }
+        Score {
+            correct: correct as f64 / pairs.len().max(1) as f64,
+            matched: seen.iter().filter(|&&s| s).count() as f64 / self.a.len() as f64,
+        }
+    }
+}
+
+/// `count` pairs drawn from `seed`. The first k pairs do not depend on `count`.
+pub fn pairs(count: usize, seed: u64, spec: &PairSpec) -> Vec<Pair> {
+    let mut rng = Gen(fastrand::Rng::with_seed(seed));
+    (0..count).map(|_| make_pair(&mut rng, spec)).collect()
+}
+
+/// One pair drawn from `seed`.
+pub fn pair(seed: u64, spec: &PairSpec) -> Pair {
+    make_pair(&mut Gen(fastrand::Rng::with_seed(seed)), spec)
+}
+
+/// Mean radius of the base contour, pixels.
+const RADIUS: f64 = 100.0;
+/// Centre of shape A on the 400 px canvas of [`crate::examples`].
+const CENTER: Point = Point::new(200.0, 200.0);
+/// Samples of the dense polyline that stands for the continuous contour.
+const DENSE: usize = 4096;
+/// Base contours whose radius varies less than this (coefficient of variation) are near-circles
+/// whose correspondence is undetermined up to a turn; they are drawn again.
+const MIN_RADIUS_VARIATION: f64 = 0.1;
+
+struct Gen(fastrand::Rng);
+
+impl Gen {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.0.f64()
+    }
+
+    /// Standard normal deviate (Box–Muller).
+    fn normal(&mut self) -> f64 {
+        let u = 1.0 - self.0.f64();
+        let v = self.0.f64();
+        (-2.0 * u.ln()).sqrt() * (TAU * v).cos()
+    }
+}
+
+fn make_pair(rng: &mut Gen, spec: &PairSpec) -> Pair {
+    loop {
+        if let Some(p) = try_pair(rng, spec) {
+            return p;
+        }
+    }
+}
+
+fn try_pair(rng: &mut Gen, spec: &PairSpec) -> Option<Pair> {
+    let f = spec.severity.factor();
+    let base = base_contour(rng);
+    // Non-rigid part in units of RADIUS: a small affine strain plus two smooth waves.
+    let strain = [
+        0.05 * f * rng.normal(),
+        0.05 * f * rng.normal(),
+        0.05 * f * rng.normal(),
+        0.05 * f * rng.normal(),
+    ];
+    let waves: Vec<(Point, f64, Point)> = (0..2)
+        .map(|_| {
+            let k = Point::new(1.5 * rng.normal(), 1.5 * rng.normal());
+            let phase = rng.uniform(0.0, TAU);
+            let amp = Point::new(0.03 * f * rng.normal(), 0.03 * f * rng.normal());
+            (k, phase, amp)
+        })
+        .collect();
+    let similarity = Similarity {
+        angle_rad: rng.uniform(-30.0, 30.0).to_radians(),
+        scale: rng.uniform(0.8f64.ln(), 1.25f64.ln()).exp(),
+        translation: Point::new(rng.uniform(-40.0, 40.0), rng.uniform(-40.0, 40.0)),
+    };
+    let deform = |p: Point| {
+        let q = (p - CENTER) / RADIUS;
+        let mut d = Point::new(
+            q.x + strain[0] * q.x + strain[1] * q.y,
+            q.y + strain[2] * q.x + strain[3] * q.y,
+        );
+        for &(k, phase, amp) in &waves {
+            d += amp * (k.dot(q) + phase).sin();
+        }
+        // Rotate and scale about the centre, then shift.
+        let turned = Similarity {
+            translation: Point::default(),
+            ..similarity
+        }
+        .apply(d * RADIUS);
+        turned + CENTER + similarity.translation
+    };
+    let dense_b: Vec<Point> = base.iter().map(|&p| deform(p)).collect();
+
+    let arc_a = cumulative_arc(&base);
+    let arc_b = cumulative_arc(&dense_b);
+    let (m, n) = (spec.nodes_a.max(3), spec.nodes_b.max(3));
+    let (len_a, len_b) = (arc_a[DENSE], arc_b[DENSE]);
+    let start_b = rng.uniform(0.0, 1.0);
+    let mut truth = Vec::with_capacity(m);
+    let mut nodes_a = Vec::with_capacity(m);
+    for i in 0..m {
+        let at = locate(&arc_a, len_a * i as f64 / m as f64);
+        nodes_a.push(sample(&base, at));
+        // Arc position of the image of A's node along B, as a fraction of B's length.
+        let s = arc_b[at.0] + at.1 * (arc_b[at.0 + 1] - arc_b[at.0]);
+        let fraction = (s / len_b - start_b).rem_euclid(1.0);
+        truth.push((fraction * n as f64).round() as usize % n);
+    }
+    let nodes_b: Vec<Point> = (0..n)
+        .map(|j| {
+            let s = len_b * ((start_b + j as f64 / n as f64) % 1.0);
+            sample(&dense_b, locate(&arc_b, s))
+        })
+        .collect();
+    let noise = 0.004 * f * RADIUS;
+    let mut jitter = |nodes: Vec<Point>| -> Vec<Point> {
+        nodes
+            .into_iter()
+            .map(|p| p + Point::new(rng.normal(), rng.normal()) * noise)
+            .collect()
+    };
+    let (nodes_a, nodes_b) = (jitter(nodes_a), jitter(nodes_b));
+    let a = Shape::new(nodes_a).ok()?;
+    let b = Shape::new(nodes_b).ok()?;
+    if !a.is_counter_clockwise() || !b.is_counter_clockwise() {
+        return None;
+    }
+    if a.self_intersects() || b.self_intersects() {
+        return None;
+    }
+    Some(Pair {
+        a,
+        b,
+        truth,
+        similarity,
+    })
+}
+
+/// A random star-shaped contour around CENTER: r(θ) = R (1 + Σₖ aₖ cos(kθ + φₖ)), k = 1..5,
+/// squeezed vertically by up to 40 %, densely sampled counter-clockwise on screen. Closed: the
+/// last sample is followed by the first.
+fn base_contour(rng: &mut Gen) -> Vec<Point> {
+    loop {
+        let harmonics: Vec<(f64, f64, f64)> = (1..=5)
+            .map(|k| {
+                let amp = if k == 1 {
+                    rng.uniform(0.0, 0.08)
+                } else {
+                    rng.uniform(0.02, 0.12)
+                };
+                (k as f64, amp, rng.uniform(0.0, TAU))
+            })
+            .collect();
+        let squeeze = rng.uniform(0.6, 1.0);
+        let radius = |t: f64| {
+            RADIUS
+                * (1.0
+                    + harmonics
+                        .iter()
+                        .map(|&(k, a, p)| a * (k * t + p).cos())
+                        .sum::<f64>())
+        };
+        let dense: Vec<Point> = (0..DENSE)
+            .map(|i| {
+                let t = TAU * i as f64 / DENSE as f64;
+                let r = radius(t);
+                Point::new(CENTER.x + r * t.cos(), CENTER.y - squeeze * r * t.sin())
+            })
+            .collect();
+        let radii: Vec<f64> = dense.iter().map(|&p| p.distance(CENTER)).collect();
+        let mean = radii.iter().sum::<f64>() / DENSE as f64;
+        let var = radii.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / DENSE as f64;
+        let min = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+        if var.sqrt() / mean >= MIN_RADIUS_VARIATION && min > 0.3 * RADIUS {
+            return dense;
+        }
+    }
+}
+
+/// Cumulative arc length of a closed polyline: DENSE + 1 entries, the last the perimeter.
+fn cumulative_arc(points: &[Point]) -> Vec<f64> {
+    let mut arc = Vec::with_capacity(points.len() + 1);
+    arc.push(0.0);
+    for i in 0..points.len() {
+        let next = points[(i + 1) % points.len()];
+        arc.push(arc[i] + points[i].distance(next));
+    }
+    arc
+}
+
+/// Segment index and fraction along it of the arc position `s` (0 ≤ s < perimeter).
+fn locate(arc: &[f64], s: f64) -> (usize, f64) {
+    let k = arc.partition_point(|&a| a <= s).clamp(1, arc.len() - 1) - 1;
+    let len = arc[k + 1] - arc[k];
+    let w = if len > 0.0 { (s - arc[k]) / len } else { 0.0 };
+    (k, w.clamp(0.0, 1.0))
+}
+
+fn sample(points: &[Point], (k, w): (usize, f64)) -> Point {
+    points[k].lerp(points[(k + 1) % points.len()], w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rigid;
+
+    #[test]
+    fn pairs_are_valid_deterministic_and_varied() {
+        let spec = PairSpec::default();
+        let first = pairs(5, 7, &spec);
+        let again = pairs(3, 7, &spec);
+        for (p, q) in first.iter().zip(&again) {
+            assert_eq!(p.a, q.a);
+            assert_eq!(p.truth, q.truth);
+        }
+        assert_ne!(first[0].a, first[1].a);
+        for p in &first {
+            assert_eq!((p.a.len(), p.b.len(), p.truth.len()), (60, 60, 60));
+            assert!(p.a.is_counter_clockwise() && p.b.is_counter_clockwise());
+            assert!(p.truth.iter().all(|&j| j < 60));
+        }
+    }
+
+    #[test]
+    fn truth_is_a_cyclic_order_preserving_map() {
+        for spec in [
+            PairSpec::default(),
+            PairSpec {
+                nodes_a: 48,
+                nodes_b: 60,
+                severity: Severity::Moderate,
+            },
+        ] {
+            for p in pairs(10, 3, &spec) {
+                let n = p.b.len();
+                // Steps along B between consecutive A nodes: all small and forward, and they
+                // wind once around B.
+                let steps: Vec<usize> = (0..p.a.len())
+                    .map(|i| (p.truth[(i + 1) % p.a.len()] + n - p.truth[i]) % n)
+                    .collect();
+                assert!(steps.iter().all(|&s| s <= 4), "{steps:?}");
+                assert_eq!(steps.iter().sum::<usize>(), n);
+            }
+        }
+    }
+
+    #[test]
+    fn truth_points_at_the_deformed_image() {
+        // Undo the similarity: the true partner of each node lies near it, within the
+        // non-rigid displacement (≈ 5 % of the 100 px radius, a few times that at most) .
+        let made = pairs(10, 11, &PairSpec::default());
+        for p in &made {
+            let back = rigid::Similarity {
+                translation: p.similarity.translation + CENTER,
+                ..p.similarity
+            };
+            let worst = (0..p.a.len())
+                .map(|i| {
+                    let image = back.apply(p.a.nodes[i] - CENTER);
+                    image.distance(p.b.nodes[p.truth[i]]) / p.similarity.scale
+                })
+                .fold(0.0, f64::max);
+            assert!(worst < 0.3 * RADIUS, "{worst}");
+        }
+        // The numbering of B starts anywhere along it.
+        let mut starts: Vec<usize> = made.iter().map(|p| p.truth[0]).collect();
+        starts.sort_unstable();
+        starts.dedup();
+        assert!(starts.len() >= 5, "{starts:?}");
+    }
+
+    #[test]
+    fn score_counts_within_tolerance_cyclically() {
+        let mut p = pair(1, &PairSpec::default());
+        p.truth = (0..60).map(|i| (i + 59) % 60).collect();
+        let exact: Vec<(usize, usize)> = (0..60).map(|i| (i, (i + 59) % 60)).collect();
+        assert_eq!(p.score(&exact, 0).correct, 1.0);
+        let off_by_one: Vec<(usize, usize)> = (0..30).map(|i| (i, i)).collect();
+        let s = p.score(&off_by_one, 1);
+        assert_eq!(s.correct, 1.0);
+        assert_eq!(s.matched, 0.5);
+        assert_eq!(p.score(&off_by_one, 0).correct, 0.0);
+    }
+}
