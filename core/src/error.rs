@@ -2,6 +2,7 @@
 //! JavaScript `Error`).
 
 use crate::geometry::ShapeError;
+use crate::matching::MatchError;
 use crate::render::RenderError;
 use crate::rigid::RigidError;
 
@@ -15,6 +16,9 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// Matching failed or matches were refused.
+    #[error(transparent)]
+    Match(#[from] MatchError),
     /// No similarity transform could be estimated from the matches.
     #[error(transparent)]
     Rigid(#[from] RigidError),

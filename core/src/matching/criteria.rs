@@ -1,0 +1,310 @@
+//! The three ways of reading pairs off the affinity matrix Z (m × n, eq. 9; small is similar):
+//! the paper's mutual best, a globally optimal one-to-one assignment, and an order-preserving
+//! cyclic assignment (method.md §3).
+
+use super::{MatchError, Matches, Method};
+use nalgebra::DMatrix;
+use pathfinding::kuhn_munkres::kuhn_munkres_min;
+use pathfinding::matrix::Matrix;
+
+/// Pairs read off `z` by `method`, each with its cost Z_ij. `closed` tells whether both shapes
+/// are closed contours (the ordered criterion then wraps around).
+pub fn assign(z: &DMatrix<f64>, method: Method, closed: bool) -> Result<Matches, MatchError> {
+    if z.nrows() == 0 || z.ncols() == 0 {
+        return Err(MatchError::EmptyAffinity);
+    }
+    if z.iter().any(|v| !v.is_finite()) {
+        return Err(MatchError::NonFiniteAffinity);
+    }
+    let pairs = match method {
+        Method::Mutual => mutual(z),
+        Method::Optimal => optimal(z)?,
+        Method::Ordered => ordered(z, closed),
+    };
+    let scored = pairs.into_iter().map(|(i, j)| (i, j, z[(i, j)])).collect();
+    Matches::computed(method.name(), scored, z.nrows(), z.ncols())
+}
+
+/// The paper's criterion (§3): (i, j) match when Z_ij is the smallest of its row and of its
+/// column. Ties go to the lowest index.
+pub fn mutual(z: &DMatrix<f64>) -> Vec<(usize, usize)> {
+    let argmin = |values: &mut dyn Iterator<Item = f64>| {
+        values
+            .enumerate()
+            .fold(
+                (0, f64::INFINITY),
+                |best, (k, v)| {
+                    if v < best.1 {
+                        (k, v)
+                    } else {
+                        best
+                    }
+                },
+            )
+            .0
+    };
+    let row_best: Vec<usize> = (0..z.nrows())
+        .map(|i| argmin(&mut z.row(i).iter().copied()))
+        .collect();
+    let col_best: Vec<usize> = (0..z.ncols())
+        .map(|j| argmin(&mut z.column(j).iter().copied()))
+        .collect();
+    (0..z.nrows())
+        .filter(|&i| col_best[row_best[i]] == i)
+        .map(|i| (i, row_best[i]))
+        .collect()
+}
+
+/// Resolution of the integer costs handed to the assignment solver: Z is scaled so that its
+/// largest entry becomes this. 2⁴⁰ keeps ~12 significant digits per entry while sums over
+/// thousands of rows stay far below i64::MAX.
+const INTEGER_SCALE: f64 = (1u64 << 40) as f64;
+
+/// One-to-one assignment of min(m, n) pairs minimising Σ Z_ij (Kuhn–Munkres, O(max(m,n)³)).
+/// The `pathfinding` solver works on integers; Z is scaled to 2⁴⁰ first.
+pub fn optimal(z: &DMatrix<f64>) -> Result<Vec<(usize, usize)>, MatchError> {
+    let transpose = z.nrows() > z.ncols();
+    let (rows, cols) = if transpose {
+        (z.ncols(), z.nrows())
+    } else {
+        (z.nrows(), z.ncols())
+    };
+    let largest = z.iter().fold(0.0f64, |a, &v| a.max(v.abs()));
+    let scale = if largest > 0.0 {
+        INTEGER_SCALE / largest
+    } else {
+        1.0
+    };
+    let entry = |r: usize, c: usize| {
+        let v = if transpose { z[(c, r)] } else { z[(r, c)] };
+        (v * scale).round() as i64
+    };
+    let data: Vec<i64> = (0..rows)
+        .flat_map(|r| (0..cols).map(move |c| (r, c)))
+        .map(|(r, c)| entry(r, c))
+        .collect();
+    let weights = Matrix::from_vec(rows, cols, data).map_err(|_| MatchError::EmptyAffinity)?;
+    let (_, assignment) = kuhn_munkres_min(&weights);
+    Ok(assignment
+        .into_iter()
+        .enumerate()
+        .map(|(r, c)| if transpose { (c, r) } else { (r, c) })
+        .collect())
+}
+
+/// Order-preserving assignment: every node of the smaller shape is matched, the partners keep
+/// the contour order, and the surplus nodes of the larger shape are skipped where that costs
+/// least. For closed contours the numbering of the larger shape may start anywhere (every
+/// cyclic offset is tried); both are counter-clockwise (method.md §0), so no reversal. With
+/// m = n this is the best cyclic shift of the numbering.
+///
+/// For a start s, rows i = 0..k of the smaller side take columns s + i + dᵢ with
+/// 0 = d₀ ≤ d₁ ≤ … ≤ d_max = (larger − smaller): a DP over (i, dᵢ) with a running minimum,
+/// O(k · (d_max + 1)) per start.
+pub fn ordered(z: &DMatrix<f64>, closed: bool) -> Vec<(usize, usize)> {
+    let transpose = z.nrows() > z.ncols();
+    let (k, l) = if transpose {
+        (z.ncols(), z.nrows())
+    } else {
+        (z.nrows(), z.ncols())
+    };
+    let cost = |r: usize, c: usize| if transpose { z[(c, r)] } else { z[(r, c)] };
+    let slack = l - k;
+    let starts = if closed { l } else { 1 };
+    let mut best: Option<(f64, Vec<usize>)> = None;
+    // For open contours the first row may also skip: d₀ ranges over 0..=slack.
+    let first_free = !closed;
+    let width = slack + 1;
+    let mut acc = vec![0.0; k * width];
+    let mut from = vec![0usize; k * width];
+    for s in 0..starts {
+        for (d, slot) in acc.iter_mut().take(width).enumerate() {
+            *slot = if d == 0 || first_free {
+                cost(0, (s + d) % l)
+            } else {
+                f64::INFINITY
+            };
+        }
+        for i in 1..k {
+            let (mut run, mut arg) = (f64::INFINITY, 0);
+            for d in 0..width {
+                let prev = acc[(i - 1) * width + d];
+                if prev < run {
+                    run = prev;
+                    arg = d;
+                }
+                acc[i * width + d] = run + cost(i, (s + i + d) % l);
+                from[i * width + d] = arg;
+            }
+        }
+        let last = (k - 1) * width;
+        let (d_end, total) = (0..width).fold((0, f64::INFINITY), |b, d| {
+            if acc[last + d] < b.1 {
+                (d, acc[last + d])
+            } else {
+                b
+            }
+        });
+        if best.as_ref().is_none_or(|b| total < b.0) {
+            let mut cols = vec![0; k];
+            let mut d = d_end;
+            for i in (0..k).rev() {
+                cols[i] = (s + i + d) % l;
+                if i > 0 {
+                    d = from[i * width + d];
+                }
+            }
+            best = Some((total, cols));
+        }
+    }
+    let cols = best.map(|b| b.1).unwrap_or_default();
+    cols.into_iter()
+        .enumerate()
+        .map(|(r, c)| if transpose { (c, r) } else { (r, c) })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Z for a hidden correspondence: small along `truth`, growing with the cyclic distance.
+    fn planted(m: usize, n: usize, truth: &dyn Fn(usize) -> usize) -> DMatrix<f64> {
+        DMatrix::from_fn(m, n, |i, j| {
+            let d = (j + n - truth(i)) % n;
+            let d = d.min(n - d) as f64;
+            d * d + 0.01 * ((i * 7 + j * 3) % 5) as f64
+        })
+    }
+
+    fn brute_force_min(z: &DMatrix<f64>) -> f64 {
+        fn go(z: &DMatrix<f64>, i: usize, used: &mut Vec<bool>) -> f64 {
+            if i == z.nrows() {
+                return 0.0;
+            }
+            let mut best = f64::INFINITY;
+            for j in 0..z.ncols() {
+                if !used[j] {
+                    used[j] = true;
+                    best = best.min(z[(i, j)] + go(z, i + 1, used));
+                    used[j] = false;
+                }
+            }
+            best
+        }
+        go(z, 0, &mut vec![false; z.ncols()])
+    }
+
+    #[test]
+    fn every_criterion_recovers_a_planted_shift() {
+        let z = planted(12, 12, &|i| (i + 5) % 12);
+        for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
+            let m = assign(&z, method, true).unwrap();
+            assert_eq!(m.method, method.name());
+            assert_eq!(m.pairs.len(), 12, "{method:?}");
+            assert!(m.pairs.iter().all(|&(i, j)| j == (i + 5) % 12));
+            assert!(m.unmatched_a.is_empty() && m.unmatched_b.is_empty());
+            assert_eq!(m.costs.len(), 12);
+            assert!(m
+                .costs
+                .iter()
+                .zip(&m.pairs)
+                .all(|(&c, &(i, j))| c == z[(i, j)]));
+        }
+    }
+
+    #[test]
+    fn mutual_leaves_contested_nodes_unmatched() {
+        // Rows 0 and 1 both prefer column 0; only row 0 is column 0's best.
+        let z = DMatrix::from_row_slice(3, 3, &[0.0, 5.0, 5.0, 1.0, 2.0, 5.0, 5.0, 5.0, 0.0]);
+        assert_eq!(mutual(&z), vec![(0, 0), (2, 2)]);
+        let m = assign(&z, Method::Mutual, true).unwrap();
+        assert_eq!(m.unmatched_a, vec![1]);
+        assert_eq!(m.unmatched_b, vec![1]);
+    }
+
+    #[test]
+    fn optimal_is_the_minimum_cost_assignment() {
+        for (m, n) in [(6, 6), (5, 7), (7, 5)] {
+            let z = DMatrix::from_fn(m, n, |i, j| (((i * 31 + j * 17) % 11) as f64).sqrt());
+            let pairs = optimal(&z).unwrap();
+            assert_eq!(pairs.len(), m.min(n));
+            let total: f64 = pairs.iter().map(|&(i, j)| z[(i, j)]).sum();
+            let best = if m <= n {
+                brute_force_min(&z)
+            } else {
+                brute_force_min(&z.transpose())
+            };
+            // The integer scaling rounds each entry to 2⁻⁴⁰ of the largest.
+            assert!((total - best).abs() < 1e-9, "{m}x{n}: {total} vs {best}");
+        }
+    }
+
+    #[test]
+    fn ordered_keeps_the_order_and_matches_the_smaller_shape() {
+        // A of 8 nodes into B of 11: truth spreads A evenly over B, starting at 4.
+        let truth = |i: usize| (4 + (i * 11) / 8) % 11;
+        let z = planted(8, 11, &truth);
+        let pairs = ordered(&z, true);
+        assert_eq!(pairs.len(), 8);
+        assert!(pairs.iter().all(|&(i, j)| j == truth(i)), "{pairs:?}");
+        // Cyclically increasing, winding once.
+        let steps: usize = (0..8)
+            .map(|i| (pairs[(i + 1) % 8].1 + 11 - pairs[i].1) % 11)
+            .sum();
+        assert_eq!(steps, 11);
+        // Transposed: B's 8 nodes into A's 11.
+        let zt = z.transpose();
+        let back = ordered(&zt, true);
+        assert_eq!(back.len(), 8);
+        assert!(back.iter().all(|&(i, j)| i == truth(j)));
+        // It is the cheapest order-preserving choice: brute force over starts and skips for a
+        // small case.
+        let small = DMatrix::from_fn(4, 6, |i, j| (((i * 5 + j * 7) % 9) as f64) + 0.1 * j as f64);
+        let got: f64 = ordered(&small, true)
+            .iter()
+            .map(|&(i, j)| small[(i, j)])
+            .sum();
+        let mut best = f64::INFINITY;
+        for s in 0..6 {
+            for mask in 0u32..(1 << 5) {
+                // choose 3 more columns among the 5 after s, in order
+                if mask.count_ones() != 3 {
+                    continue;
+                }
+                let cols: Vec<usize> = std::iter::once(s)
+                    .chain(
+                        (1..6)
+                            .filter(|b| mask & (1 << (b - 1)) != 0)
+                            .map(|b| (s + b) % 6),
+                    )
+                    .collect();
+                let c: f64 = cols.iter().enumerate().map(|(i, &j)| small[(i, j)]).sum();
+                best = best.min(c);
+            }
+        }
+        assert!((got - best).abs() < 1e-12, "{got} vs {best}");
+    }
+
+    #[test]
+    fn ordered_open_contours_do_not_wrap() {
+        let z = planted(5, 5, &|i| (i + 2) % 5);
+        let pairs = ordered(&z, false);
+        // Without wrapping the only order-preserving map of 5 onto 5 is the identity.
+        assert_eq!(pairs, (0..5).map(|i| (i, i)).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn rejects_unusable_affinities() {
+        let mut z = DMatrix::from_element(3, 3, 1.0);
+        z[(1, 1)] = f64::NAN;
+        assert_eq!(
+            assign(&z, Method::Optimal, true),
+            Err(MatchError::NonFiniteAffinity)
+        );
+        assert_eq!(
+            assign(&DMatrix::zeros(0, 3), Method::Mutual, true),
+            Err(MatchError::EmptyAffinity)
+        );
+    }
+}

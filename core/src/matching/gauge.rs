@@ -1,0 +1,300 @@
+//! Making the mode bases of two shapes agree before eq. 9 compares them (method.md §3).
+//!
+//! An eigenvector is defined up to its sign, and modes of (nearly) equal frequency only up to
+//! a rotation within their common eigenspace: a circle's modes come in exactly degenerate
+//! pairs (cos kθ, sin kθ), and under a mild deformation modes closer in frequency than the
+//! deformation exchange shape. Eq. 9 on bases chosen independently for the two shapes would
+//! compare unrelated vectors. So the band is cut into *clusters* — runs of consecutive modes
+//! whose ω² lie within [`CLUSTER_TOLERANCE`] of the run's first on both shapes; a lone mode is a
+//! cluster of one — and B's basis of each cluster is turned onto A's by an orthogonal matrix Q
+//! (for a lone mode, Q = ±1: the sign).
+//!
+//! Q is found by orthogonal Procrustes (Q = U Vᵀ for the SVD U Σ Vᵀ of the cross-correlation
+//! Bᵀ A of the cluster's signatures) given a rough correspondence, and the rough correspondence
+//! of two closed contours is one number: where along B node 0 of A lies. Every node of B is
+//! tried as that place, B's signatures are read at A's arc-length positions from there, and the
+//! offset is kept whose best Procrustes fit is closest — the sum over clusters of the nuclear
+//! norms ‖Bᵀ A‖_* (Σ of singular values), which is invariant to the very signs and rotations
+//! being sought. Open contours are read end to end (offset 0). The offset only fixes the basis;
+//! the pairs are then read off Z by the chosen criterion, so nodes still find partners away from
+//! the arc-length guess.
+
+use super::signature::Signatures;
+use super::MatchError;
+use nalgebra::{DMatrix, SVD};
+use std::ops::Range;
+
+/// Relative width of a cluster of near-degenerate modes: a mode joins the run of the mode k it
+/// follows while its ω² is within 10 % of ω²_k on both shapes. Measured on the synthetic mild
+/// pairs (issue #4): 5 % to 20 % give the same matching; exact degeneracy alone (0 %) loses a
+/// quarter of the mutual matches.
+pub const CLUSTER_TOLERANCE: f64 = 0.1;
+
+/// A's nodes used in the offset search at most: a subsample evenly spread along A keeps the
+/// search O(n · 256 · modes) for large shapes; the final Procrustes fit uses every node.
+const SEARCH_NODES: usize = 256;
+
+/// How B's modes were aligned with A's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Alignment {
+    /// B's signature rows in A's basis (m_B × 2c).
+    pub rows: DMatrix<f64>,
+    /// Where along B (fraction of its length) node 0 of A lies in the rough correspondence.
+    pub offset: f64,
+    /// The clusters, as ranges of band indices.
+    pub clusters: Vec<Range<usize>>,
+}
+
+/// Turns B's mode basis onto A's (signs and near-degenerate clusters), see the module doc.
+pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
+    let c = a.modes();
+    if b.modes() != c {
+        return Err(MatchError::BandMismatch { a: c, b: b.modes() });
+    }
+    let clusters = clusters(&a.eigenvalues, &b.eigenvalues, CLUSTER_TOLERANCE);
+    let closed = a.closed && b.closed;
+    let search: Vec<usize> = if a.len() <= SEARCH_NODES {
+        (0..a.len()).collect()
+    } else {
+        (0..SEARCH_NODES)
+            .map(|k| k * a.len() / SEARCH_NODES)
+            .collect()
+    };
+    let offsets: Vec<f64> = if closed { b.arc.clone() } else { vec![0.0] };
+    let mut best = (f64::NEG_INFINITY, 0.0);
+    for &offset in &offsets {
+        let cross = cross_correlations(a, b, &clusters, &search, offset, closed);
+        let mut score = 0.0;
+        for m in &cross {
+            score += nuclear_norm(m)?;
+        }
+        if score > best.0 {
+            best = (score, offset);
+        }
+    }
+    let offset = best.1;
+    let all: Vec<usize> = (0..a.len()).collect();
+    let cross = cross_correlations(a, b, &clusters, &all, offset, closed);
+    let mut rows = b.rows.clone();
+    for (range, m) in clusters.iter().zip(&cross) {
+        let q = procrustes(m)?;
+        for block in [0, c] {
+            let cols = block + range.start..block + range.end;
+            let turned = b.rows.columns(cols.start, cols.len()) * &q;
+            rows.columns_mut(cols.start, cols.len()).copy_from(&turned);
+        }
+    }
+    Ok(Alignment {
+        rows,
+        offset,
+        clusters,
+    })
+}
+
+/// Runs of consecutive band modes whose ω² stay within `tol` (relative) of the run's first on
+/// both shapes. Eigenvalues near zero are measured against 1e-9 of the band's largest so that
+/// rigid-like modes do not all merge.
+pub fn clusters(wa: &[f64], wb: &[f64], tol: f64) -> Vec<Range<usize>> {
+    let c = wa.len().min(wb.len());
+    let floor = |w: &[f64]| 1e-9 * w.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
+    let (fa, fb) = (floor(wa), floor(wb));
+    let mut out = Vec::new();
+    let mut start = 0;
+    while start < c {
+        let mut end = start + 1;
+        while end < c
+            && wa[end] - wa[start] <= tol * wa[start].abs().max(fa)
+            && wb[end] - wb[start] <= tol * wb[start].abs().max(fb)
+        {
+            end += 1;
+        }
+        out.push(start..end);
+        start = end;
+    }
+    out
+}
+
+/// For each cluster, Σ_i b(fᵢ + offset)ᵀ aᵢ over the chosen nodes i of A, where b(f) is B's
+/// signature interpolated linearly at arc fraction f and both components (tangential, normal)
+/// are summed: a |cluster| × |cluster| matrix, rows B's modes, columns A's.
+fn cross_correlations(
+    a: &Signatures,
+    b: &Signatures,
+    clusters: &[Range<usize>],
+    nodes: &[usize],
+    offset: f64,
+    closed: bool,
+) -> Vec<DMatrix<f64>> {
+    let c = a.modes();
+    let mut out: Vec<DMatrix<f64>> = clusters
+        .iter()
+        .map(|r| DMatrix::zeros(r.len(), r.len()))
+        .collect();
+    let mut row = vec![0.0; 2 * c];
+    for &i in nodes {
+        let f = a.arc[i] + offset;
+        let (j0, j1, w) = locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed);
+        for (k, value) in row.iter_mut().enumerate() {
+            *value = (1.0 - w) * b.rows[(j0, k)] + w * b.rows[(j1, k)];
+        }
+        for (range, m) in clusters.iter().zip(out.iter_mut()) {
+            for block in [0, c] {
+                for (p, kb) in range.clone().enumerate() {
+                    let vb = row[block + kb];
+                    for (q, ka) in range.clone().enumerate() {
+                        m[(p, q)] += vb * a.rows[(i, block + ka)];
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The two nodes of B around arc fraction `f` and the weight of the second.
+fn locate(arc: &[f64], f: f64, closed: bool) -> (usize, usize, f64) {
+    let n = arc.len();
+    let k = arc.partition_point(|&s| s <= f).max(1) - 1;
+    let (next, end) = if k + 1 < n {
+        (k + 1, arc[k + 1])
+    } else if closed {
+        (0, 1.0)
+    } else {
+        return (k, k, 0.0);
+    };
+    let span = end - arc[k];
+    let w = if span > 0.0 {
+        ((f - arc[k]) / span).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (k, next, w)
+}
+
+fn svd(m: &DMatrix<f64>) -> Result<SVD<f64, nalgebra::Dyn, nalgebra::Dyn>, MatchError> {
+    SVD::try_new(m.clone(), true, true, f64::EPSILON, 100 * (m.nrows() + 1))
+        .ok_or(MatchError::NoConvergence)
+}
+
+/// Σ of singular values: max over orthogonal Q of trace(Qᵀ M).
+fn nuclear_norm(m: &DMatrix<f64>) -> Result<f64, MatchError> {
+    Ok(match m.nrows() {
+        1 => m[(0, 0)].abs(),
+        // (σ₁ + σ₂)² = ‖M‖²_F + 2 |det M| for 2 × 2.
+        2 => (m.norm_squared() + 2.0 * m.determinant().abs()).sqrt(),
+        _ => svd(m)?.singular_values.sum(),
+    })
+}
+
+/// The orthogonal Q maximising trace(Qᵀ M), i.e. minimising ‖A − B Q‖ when M = Bᵀ A.
+fn procrustes(m: &DMatrix<f64>) -> Result<DMatrix<f64>, MatchError> {
+    if m.nrows() == 1 {
+        let sign = if m[(0, 0)] < 0.0 { -1.0 } else { 1.0 };
+        return Ok(DMatrix::from_element(1, 1, sign));
+    }
+    let d = svd(m)?;
+    match (d.u, d.v_t) {
+        (Some(u), Some(v_t)) => Ok(u * v_t),
+        _ => Err(MatchError::NoConvergence),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::examples;
+    use crate::geometry::Point;
+    use crate::matching::criteria;
+    use crate::matching::signature::affinity;
+
+    /// Smooth, distinct "mode" fields over an irregular contour, with chosen eigenvalues.
+    fn shape_and_modes(m: usize) -> (Vec<Point>, Vec<f64>, DMatrix<f64>) {
+        let nodes = examples::polar(Point::new(0.0, 0.0), m, |t| {
+            1.0 + 0.2 * (2.0 * t).cos() + 0.1 * (3.0 * t + 1.0).sin()
+        });
+        // Eigenvalues: a degenerate pair (2, 2) among simple ones.
+        let w = vec![1.0, 2.0, 2.0, 3.0, 4.5, 6.0];
+        let raw = DMatrix::from_fn(2 * m, w.len(), |r, k| {
+            let t = std::f64::consts::TAU * (r % m) as f64 / m as f64;
+            let f = (k + 1) as f64;
+            if r < m {
+                (f * t + 0.3 * k as f64).cos() + 0.4 * (t + k as f64).sin()
+            } else {
+                (f * t).sin() * (1.0 + 0.3 * t.cos()) - 0.2 * k as f64
+            }
+        });
+        // Orthonormal columns, as mass-normalised modes are in the mass inner product: a turn
+        // within an eigenspace then keeps every mode's length.
+        (nodes, w, raw.qr().q())
+    }
+
+    #[test]
+    fn clusters_group_near_degenerate_runs_only() {
+        let wa = [0.01, 0.011, 1.0, 1.05, 1.3, 2.0, 2.001, 2.002, 4.0];
+        let wb = [0.01, 0.0105, 1.0, 1.02, 1.4, 2.0, 2.0, 2.1, 4.0];
+        let c = clusters(&wa, &wb, 0.1);
+        // 0.011 vs 0.01 is 10 % on A, 5 % on B: joined. 2.1 is within 10 % of 2.0.
+        assert_eq!(c, vec![0..2, 2..4, 4..5, 5..8, 8..9]);
+        assert_eq!(clusters(&wa, &wb, 0.0).len(), 9);
+    }
+
+    #[test]
+    fn undoes_signs_degenerate_rotations_and_renumbering() {
+        let m = 40;
+        let (nodes, w, phi) = shape_and_modes(m);
+        let a = Signatures::new(&nodes, true, &w, &phi, 0, 6).unwrap();
+        // B: the same shape numbered from node 13, mode 0 and 4 flipped, the degenerate pair
+        // (modes 1, 2) turned by 50° within its plane.
+        let shift = 13;
+        let renumber = |v: &DMatrix<f64>| {
+            DMatrix::from_fn(2 * m, v.ncols(), |r, k| {
+                let (block, i) = (r / m, r % m);
+                v[(block * m + (i + shift) % m, k)]
+            })
+        };
+        let mut phi_b = renumber(&phi);
+        for k in [0, 4] {
+            phi_b.column_mut(k).neg_mut();
+        }
+        let (s, co) = 50f64.to_radians().sin_cos();
+        let (c1, c2) = (phi_b.column(1).clone_owned(), phi_b.column(2).clone_owned());
+        phi_b.set_column(1, &(&c1 * co + &c2 * s));
+        phi_b.set_column(2, &(&c2 * co - &c1 * s));
+        let nodes_b: Vec<Point> = (0..m).map(|i| nodes[(i + shift) % m]).collect();
+        let b = Signatures::new(&nodes_b, true, &w, &phi_b, 0, 6).unwrap();
+
+        let al = align(&a, &b).unwrap();
+        assert!(al.clusters.contains(&(1..3)));
+        // Node 0 of A is node m − shift of B, at that arc fraction of B.
+        assert!((al.offset - b.arc[m - shift]).abs() < 1e-12);
+        let z = affinity(&a.rows, &al.rows);
+        let truth = |i: usize| (i + m - shift) % m;
+        for i in 0..m {
+            // Exact data: the aligned signatures (rows of squared length ~6) coincide up to
+            // rounding, and Z's |x|² + |y|² − 2 x·y leaves ~1e-15 of that.
+            assert!(z[(i, truth(i))] < 1e-12, "{}", z[(i, truth(i))]);
+        }
+        let pairs = criteria::mutual(&z);
+        assert_eq!(pairs.len(), m);
+        assert!(pairs.iter().all(|&(i, j)| j == truth(i)));
+        // Without the alignment the flipped and turned modes scramble the mutual best.
+        let raw = affinity(&a.rows, &b.rows);
+        let unaligned = criteria::mutual(&raw);
+        let right = unaligned.iter().filter(|&&(i, j)| j == truth(i)).count();
+        assert!(right < m / 2, "{right}");
+    }
+
+    #[test]
+    fn helpers_agree_with_the_svd() {
+        let m = DMatrix::from_row_slice(2, 2, &[0.3, -1.2, 0.8, 0.5]);
+        let s = svd(&m).unwrap().singular_values.sum();
+        assert!((nuclear_norm(&m).unwrap() - s).abs() < 1e-12);
+        let q = procrustes(&m).unwrap();
+        assert!((q.transpose() * &q - DMatrix::identity(2, 2)).abs().max() < 1e-12);
+        assert!(((q.transpose() * &m).trace() - s).abs() < 1e-12);
+        let flip = procrustes(&DMatrix::from_element(1, 1, -0.2)).unwrap();
+        assert_eq!(flip[(0, 0)], -1.0);
+        assert_eq!(locate(&[0.0, 0.5], 0.75, true), (1, 0, 0.5));
+        assert_eq!(locate(&[0.0, 0.5, 1.0], 1.0, false), (2, 2, 0.0));
+    }
+}
