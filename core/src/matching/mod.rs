@@ -272,6 +272,86 @@ pub fn match_modal(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::TAU;
+
+    /// A closed curve sampled at `m` nodes starting at parameter `start`, with smooth
+    /// displacement fields of the curve parameter standing in for modes (distinct
+    /// eigenvalues, so only signs are ambiguous).
+    fn sampled(m: usize, start: f64, flip: &[usize]) -> (Vec<Point>, Vec<f64>, DMatrix<f64>) {
+        let curve = |t: f64| 1.0 + 0.25 * (2.0 * t).cos() + 0.12 * (3.0 * t + 0.5).sin();
+        let nodes: Vec<Point> = (0..m)
+            .map(|i| {
+                let t = start + TAU * i as f64 / m as f64;
+                let r = curve(t);
+                Point::new(100.0 * r * t.cos(), -100.0 * r * t.sin())
+            })
+            .collect();
+        let modes = 8;
+        let w: Vec<f64> = (0..modes).map(|k| 1.0 + k as f64).collect();
+        let phi = DMatrix::from_fn(2 * m, modes, |r, k| {
+            let t = start + TAU * (r % m) as f64 / m as f64;
+            let f = 1.0 + k as f64;
+            let sign = if flip.contains(&k) { -1.0 } else { 1.0 };
+            sign * if r < m {
+                (f * t + 0.7 * k as f64).cos() + 0.3 * (t - 1.0).sin()
+            } else {
+                (f * t).sin() * (1.2 + 0.5 * (2.0 * t).cos())
+            }
+        });
+        (nodes, w, phi)
+    }
+
+    #[test]
+    fn matches_differently_sampled_shapes_through_the_whole_pipeline() {
+        let (m, n) = (40, 50);
+        let (na, wa, pa) = sampled(m, 0.0, &[]);
+        // B starts 17 of its nodes later along the curve and has modes 1 and 5 flipped.
+        let (nb, wb, pb) = sampled(n, TAU * 17.0 / n as f64, &[1, 5]);
+        let a = ModalShape {
+            nodes: &na,
+            closed: true,
+            eigenvalues: &wa,
+            vectors: &pa,
+        };
+        let b = ModalShape {
+            nodes: &nb,
+            closed: true,
+            eigenvalues: &wb,
+            vectors: &pb,
+        };
+        // Node i of A sits at parameter fraction i/m; B's node j at j/n + 17/n.
+        let truth = |i: usize| {
+            ((i as f64 * n as f64 / m as f64 - 17.0).rem_euclid(n as f64)).round() as usize % n
+        };
+        for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
+            let params = MatchParams {
+                method,
+                skip_low: 0,
+                count: Some(8),
+            };
+            let found = match_modal(a, b, &params).unwrap();
+            let z = found.affinity.as_ref().unwrap();
+            assert_eq!((z.len(), z[0].len()), (m, n));
+            let near = found.pairs.iter().filter(|&&(i, j)| {
+                let d = (j + n - truth(i)) % n;
+                d.min(n - d) <= 1
+            });
+            assert_eq!(
+                near.count(),
+                found.pairs.len(),
+                "{method:?}: {:?}",
+                found.pairs
+            );
+            if method == Method::Mutual {
+                assert!(found.pairs.len() >= m * 4 / 5, "{}", found.pairs.len());
+            } else {
+                assert_eq!(found.pairs.len(), m);
+                assert_eq!(found.unmatched_b.len(), n - m);
+            }
+        }
+        // Counter-clockwise on screen, as every shape is (method.md §0).
+        assert!(crate::geometry::signed_area(&na) < 0.0);
+    }
 
     #[test]
     fn band_defaults_and_limits() {
