@@ -6,8 +6,10 @@ use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::io::image::ImageError;
 use crate::io::shape_json::ShapeJsonError;
+use crate::matching::MatchError;
 use crate::modal::ModalError;
 use crate::render::RenderError;
+use crate::rigid::RigidError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
 /// what to do.
@@ -34,4 +36,10 @@ pub enum Error {
     /// A shape file could not be read.
     #[error(transparent)]
     ShapeJson(#[from] ShapeJsonError),
+    /// Matching failed or matches were refused.
+    #[error(transparent)]
+    Match(#[from] MatchError),
+    /// No similarity transform could be estimated from the matches.
+    #[error(transparent)]
+    Rigid(#[from] RigidError),
 }
