@@ -1,5 +1,107 @@
-//! Drawing of shapes and morph frames into RGBA pixmaps with tiny-skia.
+//! Drawing of shapes, morph frames and teaching pictures into RGBA pixmaps with tiny-skia.
+//!
+//! The renderer only draws what it is given: plain slices of points and values
+//! ([`Trajectory`]), never the dynamics types. Every picture is opaque, so its premultiplied
+//! bytes are also plain RGBA.
 
+mod colormap;
+mod colormap_tables;
+mod draw;
+mod frame;
+mod legend;
 mod outline;
+mod text;
+mod trajectory;
+mod view;
 
-pub use outline::{outline, RenderError};
+#[cfg(test)]
+pub(crate) mod test_support;
+
+pub use colormap::{lightness, Palette, Scale};
+pub use frame::{draw_frame, frame, frame_sequence, Backdrop, FrameStyle, ViewMode};
+pub use legend::{format_value, nice_ticks, Legend, Tick};
+pub use outline::outline;
+pub use trajectory::{ColorMode, StepData, Trajectory};
+pub use view::{Bounds, PixelRect, View};
+
+use tiny_skia::{Color, Pixmap};
+
+/// Why a picture could not be drawn.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RenderError {
+    /// Width or height is zero or beyond what a pixmap can hold.
+    #[error("cannot draw a {width}×{height} picture (width and height must be 1 to 16384 pixels)")]
+    BadSize {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+    },
+    /// A morph without any step.
+    #[error("the trajectory has no steps (run the morph first)")]
+    NoSteps,
+    /// A per-node list whose length is not the number of nodes.
+    #[error("step {step} has {got} {what} values for {expected} nodes (give one value per node)")]
+    Length {
+        /// Which list.
+        what: &'static str,
+        /// The step it belongs to.
+        step: usize,
+        /// Number of nodes.
+        expected: usize,
+        /// Its length.
+        got: usize,
+    },
+    /// A NaN or infinite coordinate or value.
+    #[error(
+        "the {what} contain a non-finite number (the computation diverged or the input is corrupt)"
+    )]
+    NonFinite {
+        /// Which values.
+        what: &'static str,
+    },
+    /// A step index past the end.
+    #[error("step {step} does not exist, the morph has {count} steps (pick a step from 0 to {count} - 1)")]
+    StepOutOfRange {
+        /// Requested step.
+        step: usize,
+        /// Number of steps.
+        count: usize,
+    },
+    /// A match naming a node that does not exist.
+    #[error("match ({a}, {b}) names a node beyond the shapes' {m} and {n} nodes (check the matches file)")]
+    PairOutOfRange {
+        /// Node of the initial shape.
+        a: usize,
+        /// Node of the target shape.
+        b: usize,
+        /// Nodes of the initial shape.
+        m: usize,
+        /// Nodes of the target shape.
+        n: usize,
+    },
+    /// A name (palette, colour mode) that is not known.
+    #[error("unknown {kind} '{name}' (use {expected})")]
+    UnknownName {
+        /// What was named.
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The names accepted.
+        expected: &'static str,
+    },
+}
+
+/// Largest side of a pixmap we allocate, in pixels.
+pub const MAX_SIDE: u32 = 16384;
+
+/// Allocates a pixmap filled with `background` (RGBA 0-255).
+pub(crate) fn canvas(width: u32, height: u32, background: [u8; 4]) -> Result<Pixmap, RenderError> {
+    if width > MAX_SIDE || height > MAX_SIDE {
+        return Err(RenderError::BadSize { width, height });
+    }
+    let mut p = Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height })?;
+    let [r, g, b, a] = background;
+    p.fill(Color::from_rgba8(r, g, b, a));
+    Ok(p)
+}

@@ -1,34 +1,8 @@
 //! The simplest picture: closed polylines with node markers, one colour per shape.
 
+use super::{canvas, RenderError};
 use crate::geometry::Shape;
-use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
-
-/// Why a picture could not be drawn.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum RenderError {
-    /// Width or height is zero or beyond what a pixmap can hold.
-    #[error("cannot draw a {width}×{height} picture (width and height must be 1 to 16384 pixels)")]
-    BadSize {
-        /// Requested width.
-        width: u32,
-        /// Requested height.
-        height: u32,
-    },
-}
-
-/// Largest side of a pixmap we allocate, in pixels.
-pub const MAX_SIDE: u32 = 16384;
-
-/// Allocates a pixmap filled with `background` (RGBA 0-255).
-pub(crate) fn canvas(width: u32, height: u32, background: [u8; 4]) -> Result<Pixmap, RenderError> {
-    if width > MAX_SIDE || height > MAX_SIDE {
-        return Err(RenderError::BadSize { width, height });
-    }
-    let mut p = Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height })?;
-    let [r, g, b, a] = background;
-    p.fill(Color::from_rgba8(r, g, b, a));
-    Ok(p)
-}
+use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 /// Draws each shape as a closed polyline with a dot per node, in pixel coordinates, on a white
 /// background. `colors` gives each shape's RGBA colour, cycling when shorter than `shapes`.

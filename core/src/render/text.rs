@@ -1,0 +1,108 @@
+//! Labels in a public-domain 8×8 bitmap font (the `font8x8` crate, after D. Hepper's
+//! font8x8), drawn as pixel blocks at an integer scale.
+//!
+//! tiny-skia draws no text. A vector font with a rasteriser would add about a hundred
+//! kilobytes to the wasm bundle for a few numbers and words; a bitmap font of printable ASCII
+//! is a kilobyte, crisp at integer scales, and identical on every platform, which keeps the
+//! reference-image tests exact. Characters outside printable ASCII are drawn as `?`.
+
+use font8x8::legacy::BASIC_LEGACY;
+use tiny_skia::{Pixmap, PremultipliedColorU8};
+
+/// Glyph cell side at scale 1, in pixels (the cell includes the spacing to the next glyph).
+pub(crate) const CELL: u32 = 8;
+
+/// The integer scale at which labels read well in a picture of this size: 1 up to about
+/// 1000 px on the shorter side, 2 up to 2000 px, and so on.
+pub(crate) fn scale_for(width: u32, height: u32) -> u32 {
+    (width.min(height) / 1000 + 1).min(8)
+}
+
+/// Width of `text` at `scale`, in pixels.
+pub(crate) fn width(text: &str, scale: u32) -> u32 {
+    text.chars().count() as u32 * CELL * scale
+}
+
+/// Height of a line at `scale`, in pixels.
+pub(crate) fn height(scale: u32) -> u32 {
+    CELL * scale
+}
+
+/// Draws `text` with its top-left corner at (x, y), overwriting the covered pixels with the
+/// opaque `color`; whatever falls outside the pixmap is clipped.
+pub(crate) fn draw(pixmap: &mut Pixmap, x: i32, y: i32, text: &str, scale: u32, color: [u8; 4]) {
+    let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
+    let [r, g, b, _] = color;
+    let Some(ink) = PremultipliedColorU8::from_rgba(r, g, b, 255) else {
+        return;
+    };
+    let s = scale.max(1) as i32;
+    let pixels = pixmap.pixels_mut();
+    for (k, ch) in text.chars().enumerate() {
+        let code = if (' '..='~').contains(&ch) {
+            ch as usize
+        } else {
+            '?' as usize
+        };
+        let glyph = BASIC_LEGACY[code];
+        let gx = x + k as i32 * CELL as i32 * s;
+        for (row, bits) in glyph.iter().enumerate() {
+            for col in 0..8 {
+                if bits & (1 << col) == 0 {
+                    continue;
+                }
+                let px = gx + col * s;
+                let py = y + row as i32 * s;
+                for yy in py.max(0)..(py + s).min(h) {
+                    for xx in px.max(0)..(px + s).min(w) {
+                        pixels[(yy * w + xx) as usize] = ink;
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn inked(p: &Pixmap) -> Vec<(u32, u32)> {
+        let w = p.width();
+        p.pixels()
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.red() == 0)
+            .map(|(i, _)| (i as u32 % w, i as u32 / w))
+            .collect()
+    }
+
+    #[test]
+    fn text_stays_in_its_cells_and_scales() {
+        let mut p = Pixmap::new(64, 32).unwrap();
+        p.fill(tiny_skia::Color::WHITE);
+        draw(&mut p, 2, 3, "1.5", 1, [0, 0, 0, 255]);
+        let px = inked(&p);
+        assert!(!px.is_empty());
+        assert!(px
+            .iter()
+            .all(|&(x, y)| (2..2 + width("1.5", 1)).contains(&x) && (3..11).contains(&y)));
+        let mut q = Pixmap::new(64, 32).unwrap();
+        q.fill(tiny_skia::Color::WHITE);
+        draw(&mut q, 2, 3, "1.5", 2, [0, 0, 0, 255]);
+        assert_eq!(inked(&q).len(), 4 * px.len());
+    }
+
+    #[test]
+    fn clips_at_the_edges_and_replaces_unknown_characters() {
+        let mut p = Pixmap::new(10, 10).unwrap();
+        draw(&mut p, -4, -4, "Wσ", 3, [0, 0, 0, 255]);
+        draw(&mut p, 8, 8, "σ", 1, [0, 0, 0, 255]);
+        let mut q = Pixmap::new(10, 10).unwrap();
+        draw(&mut q, -4, -4, "W?", 3, [0, 0, 0, 255]);
+        draw(&mut q, 8, 8, "?", 1, [0, 0, 0, 255]);
+        assert_eq!(p.data(), q.data());
+        assert_eq!(scale_for(800, 600), 1);
+        assert_eq!(scale_for(2400, 2400), 3);
+    }
+}
