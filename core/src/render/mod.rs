@@ -4,11 +4,14 @@
 //! ([`Trajectory`]), never the dynamics types. Every picture is opaque, so its premultiplied
 //! bytes are also plain RGBA.
 
+mod chart;
 mod colormap;
 mod colormap_tables;
 mod draw;
 mod frame;
+mod heatmap;
 mod legend;
+mod mode_view;
 mod outline;
 mod text;
 mod trajectory;
@@ -17,9 +20,12 @@ mod view;
 #[cfg(test)]
 pub(crate) mod test_support;
 
+pub use chart::{chart, energy_displacement_chart, Series};
 pub use colormap::{lightness, Palette, Scale};
 pub use frame::{draw_frame, frame, frame_sequence, Backdrop, FrameStyle, ViewMode};
+pub use heatmap::{heatmap, HeatMap};
 pub use legend::{format_value, nice_ticks, Legend, Tick};
+pub use mode_view::{mode_view, ModeView};
 pub use outline::outline;
 pub use trajectory::{ColorMode, StepData, Trajectory};
 pub use view::{Bounds, PixelRect, View};
@@ -80,6 +86,12 @@ pub enum RenderError {
         /// Nodes of the target shape.
         n: usize,
     },
+    /// A heat map of a matrix without rows or columns.
+    #[error("the matrix is empty (give at least one row and one column)")]
+    EmptyMatrix,
+    /// A chart asked for no series or more than its two axes can show.
+    #[error("a chart shows 1 or 2 series, got {0} (plot at most two quantities at once)")]
+    SeriesCount(usize),
     /// A name (palette, colour mode) that is not known.
     #[error("unknown {kind} '{name}' (use {expected})")]
     UnknownName {

@@ -1,0 +1,344 @@
+//! A line chart of one or two quantities per morph step, each on its own vertical axis (left,
+//! right): the paper's figure 9, "global strain energy and displacement evolution during
+//! morphing", is [`energy_displacement_chart`].
+
+use super::draw::{self, Marker};
+use super::legend::nice_ticks;
+use super::trajectory::{ColorMode, Trajectory};
+use super::{canvas, text, RenderError};
+use tiny_skia::Pixmap;
+
+/// One quantity to plot against the step number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Series<'a> {
+    /// What it is, e.g. "global strain energy".
+    pub label: &'a str,
+    /// Its unit; empty for none.
+    pub unit: &'a str,
+    /// One value per step, step 0 first.
+    pub values: &'a [f64],
+}
+
+/// Line colours of the first and second series: blue and vermillion of the Okabe-Ito palette,
+/// distinguishable with every common colour-vision deficiency.
+const COLORS: [[u8; 4]; 2] = [[0, 114, 178, 255], [213, 94, 0, 255]];
+const BACKGROUND: [u8; 4] = [255, 255, 255, 255];
+const INK: [u8; 4] = [34, 34, 34, 255];
+const GRID: [u8; 4] = [225, 225, 225, 255];
+
+/// An axis from `lo` to `hi` with its labelled ticks.
+struct Axis {
+    lo: f64,
+    hi: f64,
+    ticks: Vec<(f64, String)>,
+}
+
+impl Axis {
+    /// An axis from 0 (or below, for negative values) to past the largest value, ending on
+    /// round ticks.
+    fn for_values(values: &[f64], count: usize) -> Axis {
+        let lo = values.iter().copied().fold(0.0, f64::min);
+        let mut hi = values.iter().copied().fold(0.0, f64::max);
+        if hi - lo <= f64::MIN_POSITIVE || hi - lo <= 1e-12 * lo.abs().max(hi.abs()) {
+            hi = lo + lo.abs().max(1.0);
+        }
+        let step = nice_ticks(lo, hi, count)
+            .windows(2)
+            .next()
+            .map(|w| w[1].0 - w[0].0)
+            .unwrap_or(hi - lo);
+        let (lo, hi) = ((lo / step).floor() * step, (hi / step).ceil() * step);
+        let ticks = nice_ticks(lo, hi, count);
+        Axis { lo, hi, ticks }
+    }
+
+    fn widest_label(&self, ts: u32) -> u32 {
+        self.ticks
+            .iter()
+            .map(|(_, l)| text::width(l, ts))
+            .max()
+            .unwrap_or(0)
+    }
+}
+
+/// Plots one or two series against the step number on a white background; the first uses the
+/// left axis, the second the right one, each axis labelled in its series' colour.
+pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, RenderError> {
+    if series.is_empty() || series.len() > 2 {
+        return Err(RenderError::SeriesCount(series.len()));
+    }
+    if series
+        .iter()
+        .any(|s| s.values.iter().any(|v| !v.is_finite()))
+    {
+        return Err(RenderError::NonFinite {
+            what: "chart values",
+        });
+    }
+    let mut p = canvas(width, height, BACKGROUND)?;
+    let ts = text::scale_for(width, height);
+    let s = ts as f64;
+    let lh = text::height(ts) as f64;
+    let steps = series
+        .iter()
+        .map(|s| s.values.len())
+        .max()
+        .unwrap_or(0)
+        .max(2);
+    let y_count = ((height as f64 / (60.0 * s)) as usize).clamp(2, 8);
+    let axes: Vec<Axis> = series
+        .iter()
+        .map(|s| Axis::for_values(s.values, y_count))
+        .collect();
+    let left = axes[0].widest_label(ts) as f64 + 12.0 * s;
+    let right = axes
+        .get(1)
+        .map_or(16.0 * s, |a| a.widest_label(ts) as f64 + 12.0 * s);
+    let (x0, x1) = (left, (width as f64 - right).max(left + 1.0));
+    let (y0, y1) = (
+        lh + 14.0 * s,
+        (height as f64 - 2.0 * lh - 14.0 * s).max(lh + 15.0 * s),
+    );
+
+    // Key: one swatch and caption per series.
+    let mut kx = x0;
+    for (k, sr) in series.iter().enumerate() {
+        let caption = if sr.unit.is_empty() {
+            sr.label.to_string()
+        } else {
+            format!("{} ({})", sr.label, sr.unit)
+        };
+        let cy = (4.0 * s + lh / 2.0) as f32;
+        draw::segments(
+            &mut p,
+            &[((kx as f32, cy), ((kx + 14.0 * s) as f32, cy))],
+            COLORS[k],
+            2.0 * s as f32,
+        );
+        text::draw(
+            &mut p,
+            (kx + 18.0 * s) as i32,
+            (4.0 * s) as i32,
+            &caption,
+            ts,
+            INK,
+        );
+        kx += 18.0 * s + text::width(&caption, ts) as f64 + 20.0 * s;
+    }
+
+    let x_of = |i: f64| x0 + (x1 - x0) * i / (steps - 1) as f64;
+    let y_of = |a: &Axis, v: f64| y1 - (y1 - y0) * (v - a.lo) / (a.hi - a.lo);
+    for (v, label) in &axes[0].ticks {
+        let y = y_of(&axes[0], *v);
+        draw::rect(&mut p, x0 as f32, y as f32, x1 as f32, y as f32 + 1.0, GRID);
+        let lx = x0 - 6.0 * s - text::width(label, ts) as f64;
+        text::draw(
+            &mut p,
+            lx as i32,
+            (y - lh / 2.0) as i32,
+            label,
+            ts,
+            COLORS[0],
+        );
+    }
+    if let Some(a) = axes.get(1) {
+        for (v, label) in &a.ticks {
+            let y = y_of(a, *v);
+            draw::rect(
+                &mut p,
+                x1 as f32,
+                y as f32,
+                (x1 + 4.0 * s) as f32,
+                y as f32 + 1.0,
+                INK,
+            );
+            let lx = x1 + 6.0 * s;
+            text::draw(
+                &mut p,
+                lx as i32,
+                (y - lh / 2.0) as i32,
+                label,
+                ts,
+                COLORS[1],
+            );
+        }
+    }
+    let x_count = ((width as f64 / (60.0 * s)) as usize).clamp(2, 10);
+    for (v, label) in nice_ticks(0.0, (steps - 1) as f64, x_count) {
+        if v.fract() != 0.0 {
+            continue;
+        }
+        let x = x_of(v);
+        draw::rect(
+            &mut p,
+            x as f32,
+            y1 as f32,
+            x as f32 + 1.0,
+            (y1 + 4.0 * s) as f32,
+            INK,
+        );
+        let lx = x - text::width(&label, ts) as f64 / 2.0;
+        text::draw(&mut p, lx as i32, (y1 + 6.0 * s) as i32, &label, ts, INK);
+    }
+    let caption = "step";
+    let cx = (x0 + x1) / 2.0 - text::width(caption, ts) as f64 / 2.0;
+    text::draw(
+        &mut p,
+        cx as i32,
+        (y1 + 8.0 * s + lh) as i32,
+        caption,
+        ts,
+        INK,
+    );
+    draw::rect(
+        &mut p,
+        x0 as f32,
+        y0 as f32,
+        x0 as f32 + 1.0,
+        y1 as f32 + 1.0,
+        INK,
+    );
+    draw::rect(
+        &mut p,
+        x0 as f32,
+        y1 as f32,
+        x1 as f32 + 1.0,
+        y1 as f32 + 1.0,
+        INK,
+    );
+    if axes.len() > 1 {
+        draw::rect(
+            &mut p,
+            x1 as f32,
+            y0 as f32,
+            x1 as f32 + 1.0,
+            y1 as f32 + 1.0,
+            INK,
+        );
+    }
+
+    for (k, (sr, a)) in series.iter().zip(&axes).enumerate() {
+        let pts: Vec<(f32, f32)> = sr
+            .values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| (x_of(i as f64) as f32, y_of(a, v) as f32))
+            .collect();
+        draw::polyline(&mut p, &pts, false, COLORS[k], 2.0 * s as f32, None);
+        let marker = if k == 0 { Marker::Ring } else { Marker::Square };
+        draw::markers(&mut p, &pts, marker, 3.0 * s as f32, COLORS[k]);
+    }
+    Ok(p)
+}
+
+/// The paper's figure 9: global strain energy (left axis) and the mean displacement of the
+/// nodes since the previous step (right axis, pixels) against the step number.
+pub fn energy_displacement_chart(
+    traj: &Trajectory,
+    width: u32,
+    height: u32,
+) -> Result<Pixmap, RenderError> {
+    traj.validate(ColorMode::EnergyGlobal)?;
+    let energy: Vec<f64> = traj.steps.iter().map(|s| s.energy_global).collect();
+    let displacement = traj.step_displacements();
+    chart(
+        &[
+            Series {
+                label: "global strain energy",
+                unit: traj.energy_unit,
+                values: &energy,
+            },
+            Series {
+                label: "displacement per step",
+                unit: "px",
+                values: &displacement,
+            },
+        ],
+        width,
+        height,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::test_support::circle_to_flower;
+
+    /// Topmost row in column `x` whose colour is close to `c`.
+    fn top_of(p: &Pixmap, x: u32, c: [u8; 4]) -> Option<u32> {
+        (0..p.height()).find(|&y| {
+            let q = p.pixel(x, y).unwrap();
+            q.red().abs_diff(c[0]) < 40
+                && q.green().abs_diff(c[1]) < 40
+                && q.blue().abs_diff(c[2]) < 40
+        })
+    }
+
+    #[test]
+    fn a_rising_series_is_drawn_rising() {
+        let up = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let down = [8.0, 6.0, 4.0, 2.0, 0.0];
+        let p = chart(
+            &[
+                Series {
+                    label: "up",
+                    unit: "",
+                    values: &up,
+                },
+                Series {
+                    label: "down",
+                    unit: "px",
+                    values: &down,
+                },
+            ],
+            400,
+            300,
+        )
+        .unwrap();
+        // Sample near the left and right ends of the plot area (inside the axes).
+        let (l, r) = (90, 330);
+        let (up_l, up_r) = (
+            top_of(&p, l, COLORS[0]).unwrap(),
+            top_of(&p, r, COLORS[0]).unwrap(),
+        );
+        let (dn_l, dn_r) = (
+            top_of(&p, l, COLORS[1]).unwrap(),
+            top_of(&p, r, COLORS[1]).unwrap(),
+        );
+        // y grows downwards: a rising line is higher (smaller y) on the right.
+        assert!(up_r + 50 < up_l, "{up_l} {up_r}");
+        assert!(dn_l + 50 < dn_r, "{dn_l} {dn_r}");
+    }
+
+    #[test]
+    fn figure_9_plots_energy_and_displacement() {
+        let o = circle_to_flower(40, 7);
+        let steps = o.steps();
+        let p = energy_displacement_chart(&o.trajectory(&steps), 480, 320).unwrap();
+        for c in COLORS {
+            let n = p
+                .pixels()
+                .iter()
+                .filter(|q| q.red() == c[0] && q.green() == c[1] && q.blue() == c[2])
+                .count();
+            assert!(n > 200, "{c:?}: {n}");
+        }
+        assert_eq!(
+            chart(&[], 100, 100).unwrap_err(),
+            RenderError::SeriesCount(0)
+        );
+        let bad = [1.0, f64::NAN];
+        assert!(matches!(
+            chart(
+                &[Series {
+                    label: "x",
+                    unit: "",
+                    values: &bad
+                }],
+                100,
+                100
+            ),
+            Err(RenderError::NonFinite { .. })
+        ));
+    }
+}
