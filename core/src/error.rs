@@ -1,6 +1,7 @@
 //! The crate-wide error: every module's error, converted once at the boundary (CLI message,
 //! JavaScript `Error`).
 
+use crate::export::ExportError;
 use crate::geometry::ShapeError;
 use crate::render::RenderError;
 
@@ -14,4 +15,7 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// An export could not be written.
+    #[error(transparent)]
+    Export(#[from] ExportError),
 }

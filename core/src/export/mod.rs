@@ -1,1 +1,83 @@
-//! Exports: PNG frames, animated GIF, SVG (issue #7).
+//! Exports, each a one-liner for the CLI and the page: PNG bytes of a pixmap, an animated GIF
+//! of a frame sequence, an SVG of the contours and nodes, and JSON of any result value.
+
+mod gif;
+mod png;
+mod svg;
+
+pub use self::gif::{gif, GifLoop, GifOptions};
+pub use self::png::{frame_file_name, png};
+pub use self::svg::svg;
+
+use crate::render::RenderError;
+
+/// Why an export could not be written.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ExportError {
+    /// The PNG encoder failed.
+    #[error("could not encode the PNG: {0} (report this as a bug)")]
+    Png(String),
+    /// The GIF encoder failed.
+    #[error("could not encode the GIF: {0} (report this as a bug)")]
+    Gif(String),
+    /// An animation without frames.
+    #[error("no frames to animate (the morph produced no steps)")]
+    NoFrames,
+    /// Frames of different sizes in one animation.
+    #[error("frame {index} is {width}×{height}, frame 0 is {first_width}×{first_height} (draw every frame at the same size)")]
+    FrameSize {
+        /// The offending frame.
+        index: usize,
+        /// Its width.
+        width: u32,
+        /// Its height.
+        height: u32,
+        /// Width of frame 0.
+        first_width: u32,
+        /// Height of frame 0.
+        first_height: u32,
+    },
+    /// A picture larger than the GIF format can describe.
+    #[error("a GIF cannot be {width}×{height} (use at most 65535 pixels a side)")]
+    GifTooLarge {
+        /// Width asked for.
+        width: u32,
+        /// Height asked for.
+        height: u32,
+    },
+    /// Serialisation to JSON failed.
+    #[error("could not write the JSON: {0} (report this as a bug)")]
+    Json(String),
+    /// The data to export could not be drawn.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+}
+
+/// A value (a morph result, a shape, matches...) as pretty-printed JSON ending in a newline,
+/// the form the CLI writes and the page offers for download (shared/cli.md).
+pub fn json<T: serde::Serialize + ?Sized>(value: &T) -> Result<String, ExportError> {
+    let mut s =
+        serde_json::to_string_pretty(value).map_err(|e| ExportError::Json(e.to_string()))?;
+    s.push('\n');
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Point, Shape};
+
+    #[test]
+    fn json_round_trips_a_value() {
+        let s = Shape::new(vec![
+            Point::new(0.0, 0.0),
+            Point::new(0.0, 10.5),
+            Point::new(10.0, 10.0),
+        ])
+        .unwrap();
+        let text = json(&s).unwrap();
+        assert!(text.ends_with("}\n"));
+        let back: Shape = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, s);
+    }
+}

@@ -22,6 +22,8 @@ pub(crate) mod test_support;
 
 pub use chart::{chart, energy_displacement_chart, Series};
 pub use colormap::{lightness, Palette, Scale};
+pub(crate) use draw::mix;
+pub(crate) use frame::{content_bounds, ink_for, TARGET};
 pub use frame::{draw_frame, frame, frame_sequence, Backdrop, FrameStyle, ViewMode};
 pub use heatmap::{heatmap, HeatMap};
 pub use legend::{format_value, nice_ticks, Legend, Tick};
