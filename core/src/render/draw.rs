@@ -3,8 +3,7 @@
 //! view's scale.
 
 use tiny_skia::{
-    Color, FillRule, GradientStop, LineCap, LineJoin, LinearGradient, Paint, PathBuilder, Pixmap,
-    Point as SkPoint, Rect, SpreadMode, Stroke, StrokeDash, Transform,
+    FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform,
 };
 
 /// A pixel position (x right, y down), as tiny-skia takes it.
@@ -60,48 +59,6 @@ pub(crate) fn polyline(
     pixmap.stroke_path(&path, &paint(color), &s, Transform::identity(), None);
 }
 
-/// Strokes a polyline whose colour runs linearly from each node's colour to the next one's
-/// (one gradient per segment; round caps hide the joins).
-pub(crate) fn polyline_per_node(
-    pixmap: &mut Pixmap,
-    points: &[Px],
-    colors: &[[u8; 4]],
-    closed: bool,
-    width: f32,
-) {
-    let m = points.len().min(colors.len());
-    let segments = if closed && m > 2 {
-        m
-    } else {
-        m.saturating_sub(1)
-    };
-    let s = stroke(width);
-    for i in 0..segments {
-        let j = (i + 1) % m;
-        let (a, b) = (points[i], points[j]);
-        let mut pb = PathBuilder::new();
-        pb.move_to(a.0, a.1);
-        pb.line_to(b.0, b.1);
-        let Some(path) = pb.finish() else { continue };
-        let mut p = paint(colors[i]);
-        if colors[i] != colors[j] {
-            let stop = |pos: f32, c: [u8; 4]| {
-                GradientStop::new(pos, Color::from_rgba8(c[0], c[1], c[2], c[3]))
-            };
-            if let Some(shader) = LinearGradient::new(
-                SkPoint::from_xy(a.0, a.1),
-                SkPoint::from_xy(b.0, b.1),
-                vec![stop(0.0, colors[i]), stop(1.0, colors[j])],
-                SpreadMode::Pad,
-                Transform::identity(),
-            ) {
-                p.shader = shader;
-            }
-        }
-        pixmap.stroke_path(&path, &p, &s, Transform::identity(), None);
-    }
-}
-
 /// Straight segments between point pairs, in one colour.
 pub(crate) fn segments(pixmap: &mut Pixmap, pairs: &[(Px, Px)], color: [u8; 4], width: f32) {
     let mut pb = PathBuilder::new();
@@ -131,36 +88,19 @@ pub(crate) enum Marker {
 
 /// Draws `marker` of radius `r` pixels (half side for a square) at every point.
 pub(crate) fn markers(pixmap: &mut Pixmap, points: &[Px], marker: Marker, r: f32, color: [u8; 4]) {
-    let mut pb = PathBuilder::new();
-    for &(x, y) in points {
-        match marker {
-            Marker::Ring => pb.push_circle(x, y, r),
-            Marker::Square => {
+    match marker {
+        Marker::Ring => super::splat::rings(pixmap, points, r, r * 0.6, color),
+        Marker::Square => {
+            let mut pb = PathBuilder::new();
+            for &(x, y) in points {
                 if let Some(rect) = Rect::from_xywh(x - r, y - r, 2.0 * r, 2.0 * r) {
                     pb.push_rect(rect);
                 }
             }
-        }
-    }
-    let Some(path) = pb.finish() else { return };
-    let id = Transform::identity();
-    match marker {
-        Marker::Ring => pixmap.stroke_path(&path, &paint(color), &stroke(r * 0.6), id, None),
-        Marker::Square => pixmap.fill_path(&path, &paint(color), FillRule::Winding, id, None),
-    }
-}
-
-/// Dots of radius `r`, each in its own colour.
-pub(crate) fn dots_per_node(pixmap: &mut Pixmap, points: &[Px], colors: &[[u8; 4]], r: f32) {
-    for (&(x, y), &c) in points.iter().zip(colors) {
-        if let Some(path) = PathBuilder::from_circle(x, y, r) {
-            pixmap.fill_path(
-                &path,
-                &paint(c),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
+            if let Some(path) = pb.finish() {
+                let id = Transform::identity();
+                pixmap.fill_path(&path, &paint(color), FillRule::Winding, id, None);
+            }
         }
     }
 }

@@ -12,7 +12,7 @@ use super::draw::{self, Marker};
 use super::legend::{self, Legend};
 use super::trajectory::{ColorMode, Trajectory};
 use super::view::{Bounds, PixelRect, View};
-use super::{canvas, text, RenderError};
+use super::{canvas, splat, text, RenderError};
 use crate::geometry::Point;
 use serde::{Deserialize, Serialize};
 use tiny_skia::{FilterQuality, Pixmap, PixmapPaint, PixmapRef};
@@ -95,9 +95,7 @@ pub fn frame(
     height: u32,
     backdrop: Option<Backdrop>,
 ) -> Result<Pixmap, RenderError> {
-    let mut pixmap = canvas(width, height, [0, 0, 0, 0])?;
-    draw_frame(&mut pixmap, traj, style, backdrop)?;
-    Ok(pixmap)
+    FrameRenderer::new(traj, style, width, height, backdrop)?.render(style.view)
 }
 
 /// One frame per step (`style.view` replaced by each step in turn), for an animation.
@@ -108,130 +106,217 @@ pub fn frame_sequence(
     height: u32,
     backdrop: Option<Backdrop>,
 ) -> Result<Vec<Pixmap>, RenderError> {
-    (0..traj.steps.len())
-        .map(|k| {
-            let s = FrameStyle {
-                view: ViewMode::Step(k),
-                ..*style
-            };
-            frame(traj, &s, width, height, backdrop)
-        })
-        .collect()
+    let r = FrameRenderer::new(traj, style, width, height, backdrop)?;
+    (0..r.len()).map(|k| r.render(ViewMode::Step(k))).collect()
 }
 
-/// Draws a frame into an existing pixmap, replacing its content (the page redraws into one
-/// pixmap per animation).
+/// Draws a frame into an existing pixmap of any size, replacing its content.
 pub fn draw_frame(
     target: &mut Pixmap,
     traj: &Trajectory,
     style: &FrameStyle,
     backdrop: Option<Backdrop>,
 ) -> Result<(), RenderError> {
-    traj.validate(style.color)?;
-    let count = traj.steps.len();
-    if let ViewMode::Step(k) = style.view {
-        if k >= count {
-            return Err(RenderError::StepOutOfRange { step: k, count });
-        }
-    }
-    let (w, h) = (target.width(), target.height());
-    let ts = text::scale_for(w, h);
-    let s = ts as f32;
-    let bg = style.background.unwrap_or(style.palette.background());
-    let ink = ink_for(bg);
-    let faint = draw::mix(ink, bg, 0.7);
-    target.fill(tiny_skia::Color::from_rgba8(bg[0], bg[1], bg[2], 255));
+    FrameRenderer::new(traj, style, target.width(), target.height(), backdrop)?
+        .draw(target, style.view)
+}
 
-    let top = (text::height(ts) + 8 * ts) as f64;
-    let bottom = if style.legend {
-        (legend::height(ts) + 8 * ts) as f64
-    } else {
-        0.0
-    };
-    let area = PixelRect {
-        x: 0.0,
-        y: top,
-        width: w as f64,
-        height: (h as f64 - top - bottom).max(1.0),
-    };
-    let view = View::fit(content_bounds(traj, backdrop), area, 12.0 * ts as f64);
-    let px =
-        |pts: &[Point]| -> Vec<(f32, f32)> { pts.iter().map(|&p| view.apply_f32(p)).collect() };
+/// A trajectory prepared for drawing many frames of one size, as an animation does: every
+/// layer that does not change from step to step (background, image, match lines, outlines,
+/// markers, legend, key) is drawn once into a base picture, and each frame copies it and
+/// draws the moving shape and its label on top. The colour scale spans every step.
+pub struct FrameRenderer {
+    base: Pixmap,
+    steps: Vec<StepPicture>,
+    closed: bool,
+    ink: [u8; 4],
+    ts: u32,
+    line_width: f32,
+    key_end: f32,
+}
 
-    if let Some(b) = backdrop {
-        let paint = PixmapPaint {
-            opacity: b.opacity.clamp(0.0, 1.0),
-            quality: FilterQuality::Bilinear,
-            ..PixmapPaint::default()
-        };
-        target.draw_pixmap(0, 0, b.image, &paint, view.transform(), None);
-    }
-    let (a_px, b_px) = (px(traj.a), px(traj.b));
-    if style.matches {
-        let lines: Vec<_> = traj
-            .pairs
-            .iter()
-            .map(|&(i, j)| (a_px[i], b_px[j]))
-            .collect();
-        draw::segments(target, &lines, faint, 0.75 * s);
-    }
-    let scale = traj.scale(style.color);
-    let colors_of = |k: usize| -> Vec<[u8; 4]> {
-        let v = traj.values(k, style.color);
-        let c: Vec<[u8; 4]> = v.iter().map(|&x| style.palette.color(scale.t(x))).collect();
-        if style.color.per_node() {
-            c
+/// One step, in pixels and colour levels.
+struct StepPicture {
+    nodes: Vec<(f32, f32)>,
+    colors: Vec<[u8; 4]>,
+    label: String,
+}
+
+impl FrameRenderer {
+    /// Prepares `traj` for `width`×`height` frames drawn as `style` says (its `view` is chosen
+    /// per frame). Errors: invalid trajectory, or a size no pixmap can have.
+    pub fn new(
+        traj: &Trajectory,
+        style: &FrameStyle,
+        width: u32,
+        height: u32,
+        backdrop: Option<Backdrop>,
+    ) -> Result<FrameRenderer, RenderError> {
+        traj.validate(style.color)?;
+        let bg = style.background.unwrap_or(style.palette.background());
+        let mut base = canvas(width, height, [bg[0], bg[1], bg[2], 255])?;
+        let ts = text::scale_for(width, height);
+        let s = ts as f32;
+        let ink = ink_for(bg);
+        let faint = draw::mix(ink, bg, 0.7);
+        let top = (text::height(ts) + 8 * ts) as f64;
+        let bottom = if style.legend {
+            (legend::height(ts) + 8 * ts) as f64
         } else {
-            vec![c[0]; traj.a.len()]
+            0.0
+        };
+        let area = PixelRect {
+            x: 0.0,
+            y: top,
+            width: width as f64,
+            height: (height as f64 - top - bottom).max(1.0),
+        };
+        let view = View::fit(content_bounds(traj, backdrop), area, 12.0 * ts as f64);
+        let px =
+            |pts: &[Point]| -> Vec<(f32, f32)> { pts.iter().map(|&p| view.apply_f32(p)).collect() };
+
+        if let Some(b) = backdrop {
+            let paint = PixmapPaint {
+                opacity: b.opacity.clamp(0.0, 1.0),
+                quality: FilterQuality::Bilinear,
+                ..PixmapPaint::default()
+            };
+            base.draw_pixmap(0, 0, b.image, &paint, view.transform(), None);
         }
-    };
-    let lw = style.line_width.max(0.1) * s;
-    match style.view {
-        ViewMode::Step(k) => {
-            draw::polyline(
-                target,
-                &a_px,
-                traj.closed,
-                faint,
-                0.75 * s,
-                Some((4.0 * s, 3.0 * s)),
-            );
-            draw::polyline(target, &b_px, traj.closed, faint, 0.75 * s, None);
-            let nodes = px(traj.steps[k].nodes);
-            let colors = colors_of(k);
-            draw::polyline_per_node(target, &nodes, &colors, traj.closed, lw);
-            draw::dots_per_node(target, &nodes, &colors, lw * 0.9);
+        let (a_px, b_px) = (px(traj.a), px(traj.b));
+        if style.matches {
+            let lines: Vec<_> = traj
+                .pairs
+                .iter()
+                .map(|&(i, j)| (a_px[i], b_px[j]))
+                .collect();
+            draw::segments(&mut base, &lines, faint, 0.75 * s);
         }
-        ViewMode::OnionSkin => {
-            for k in 0..count {
-                let nodes = px(traj.steps[k].nodes);
-                draw::polyline_per_node(target, &nodes, &colors_of(k), traj.closed, lw * 0.75);
+        let dash = Some((4.0 * s, 3.0 * s));
+        draw::polyline(&mut base, &a_px, traj.closed, faint, 0.75 * s, dash);
+        draw::polyline(&mut base, &b_px, traj.closed, faint, 0.75 * s, None);
+        if style.markers {
+            draw::markers(&mut base, &a_px, Marker::Ring, 3.5 * s, ink);
+            draw::markers(&mut base, &b_px, Marker::Square, 2.5 * s, TARGET);
+        }
+        let key_end = if style.legend && style.markers {
+            draw_key(&mut base, style.matches, ink, faint, ts)
+        } else {
+            0.0
+        };
+        let scale = traj.scale(style.color);
+        if style.legend {
+            let lg = Legend {
+                title: style.color.title(),
+                unit: traj.unit(style.color),
+                scale,
+                palette: style.palette,
+            };
+            let lh = legend::height(ts) as f64;
+            let lw = (width as f64 * 0.6).clamp(1.0, 480.0 * ts as f64);
+            let la = PixelRect {
+                x: 12.0 * ts as f64,
+                y: height as f64 - lh - 6.0 * ts as f64,
+                width: lw.min(width as f64 - 24.0 * ts as f64).max(1.0),
+                height: lh,
+            };
+            legend::draw(&mut base, &lg, la, ink, ts);
+        }
+        let last = traj.steps.len() - 1;
+        let steps = traj
+            .steps
+            .iter()
+            .enumerate()
+            .map(|(k, st)| {
+                let values = traj.values(k, style.color);
+                let color = |v: f64| style.palette.color(scale.t(v));
+                let colors = if style.color.per_node() {
+                    values.iter().map(|&v| color(v)).collect()
+                } else {
+                    vec![color(values[0]); st.nodes.len()]
+                };
+                StepPicture {
+                    nodes: px(st.nodes),
+                    colors,
+                    label: format!(
+                        "step {k} of {last}, mean distance {:.1} px",
+                        st.mean_distance
+                    ),
+                }
+            })
+            .collect();
+        Ok(FrameRenderer {
+            base,
+            steps,
+            closed: traj.closed,
+            ink,
+            ts,
+            line_width: style.line_width.max(0.1) * s,
+            key_end,
+        })
+    }
+
+    /// Number of steps.
+    pub fn len(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// Always false: a renderer is only made from a trajectory with steps.
+    pub fn is_empty(&self) -> bool {
+        self.steps.is_empty()
+    }
+
+    /// Width and height of the frames, in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.base.width(), self.base.height())
+    }
+
+    /// A new pixmap holding the frame of `view`.
+    pub fn render(&self, view: ViewMode) -> Result<Pixmap, RenderError> {
+        let mut p = self.base.clone();
+        self.draw(&mut p, view)?;
+        Ok(p)
+    }
+
+    /// Draws the frame of `view` into `target`, which must have the renderer's size.
+    pub fn draw(&self, target: &mut Pixmap, view: ViewMode) -> Result<(), RenderError> {
+        let (w, h) = self.size();
+        if (target.width(), target.height()) != (w, h) {
+            return Err(RenderError::TargetSize {
+                width: target.width(),
+                height: target.height(),
+                expected_width: w,
+                expected_height: h,
+            });
+        }
+        let count = self.steps.len();
+        target.data_mut().copy_from_slice(self.base.data());
+        let label = match view {
+            ViewMode::Step(k) => {
+                let st = self
+                    .steps
+                    .get(k)
+                    .ok_or(RenderError::StepOutOfRange { step: k, count })?;
+                let lw = self.line_width;
+                splat::polyline(target, &st.nodes, &st.colors, self.closed, lw);
+                splat::discs(target, &st.nodes, &st.colors, lw * 0.9);
+                st.label.clone()
             }
+            ViewMode::OnionSkin => {
+                for st in &self.steps {
+                    let lw = self.line_width * 0.75;
+                    splat::polyline(target, &st.nodes, &st.colors, self.closed, lw);
+                }
+                format!("steps 0 to {}", count - 1)
+            }
+        };
+        let ts = self.ts;
+        let lx = w as i32 - text::width(&label, ts) as i32 - (10 * ts) as i32;
+        if lx as f32 > self.key_end + 20.0 * ts as f32 {
+            text::draw(target, lx, (4 * ts) as i32, &label, ts, self.ink);
         }
+        Ok(())
     }
-    if style.markers {
-        draw::markers(target, &a_px, Marker::Ring, 3.5 * s, ink);
-        draw::markers(target, &b_px, Marker::Square, 2.5 * s, TARGET);
-    }
-    draw_header(target, traj, style, ink, faint, ts);
-    if style.legend {
-        let lg = Legend {
-            title: style.color.title(),
-            unit: traj.unit(style.color),
-            scale,
-            palette: style.palette,
-        };
-        let lh = legend::height(ts) as f64;
-        let lw = (w as f64 * 0.6).clamp(1.0, 480.0 * ts as f64);
-        let la = PixelRect {
-            x: 12.0 * ts as f64,
-            y: h as f64 - lh - 6.0 * ts as f64,
-            width: lw.min(w as f64 - 24.0 * ts as f64).max(1.0),
-            height: lh,
-        };
-        legend::draw(target, &lg, la, ink, ts);
-    }
-    Ok(())
 }
 
 /// Everything a frame of `traj` must show: every step, both shapes and the backdrop image.
@@ -249,44 +334,25 @@ pub(crate) fn content_bounds(traj: &Trajectory, backdrop: Option<Backdrop>) -> B
     }
 }
 
-/// The top line: the marker key on the left, what is shown on the right.
-fn draw_header(
-    target: &mut Pixmap,
-    traj: &Trajectory,
-    style: &FrameStyle,
-    ink: [u8; 4],
-    faint: [u8; 4],
-    ts: u32,
-) {
+/// The marker key at the top left; returns where it ends (x, pixels).
+fn draw_key(target: &mut Pixmap, matches: bool, ink: [u8; 4], faint: [u8; 4], ts: u32) -> f32 {
     let s = ts as f32;
     let y = (4 * ts) as i32;
     let cy = y as f32 + 3.5 * s;
     let mut x = 10.0 * s;
-    if style.legend && style.markers {
-        draw::markers(target, &[(x, cy)], Marker::Ring, 3.5 * s, ink);
-        text::draw(target, (x + 8.0 * s) as i32, y, "initial", ts, ink);
-        x += 8.0 * s + text::width("initial", ts) as f32 + 14.0 * s;
-        draw::markers(target, &[(x, cy)], Marker::Square, 2.5 * s, TARGET);
-        text::draw(target, (x + 8.0 * s) as i32, y, "target", ts, ink);
-        x += 8.0 * s + text::width("target", ts) as f32 + 14.0 * s;
-        if style.matches {
-            draw::segments(target, &[((x - 4.0 * s, cy), (x + 8.0 * s, cy))], faint, s);
-            text::draw(target, (x + 12.0 * s) as i32, y, "match", ts, ink);
-        }
+    draw::markers(target, &[(x, cy)], Marker::Ring, 3.5 * s, ink);
+    text::draw(target, (x + 8.0 * s) as i32, y, "initial", ts, ink);
+    x += 8.0 * s + text::width("initial", ts) as f32 + 14.0 * s;
+    draw::markers(target, &[(x, cy)], Marker::Square, 2.5 * s, TARGET);
+    text::draw(target, (x + 8.0 * s) as i32, y, "target", ts, ink);
+    x += 8.0 * s + text::width("target", ts) as f32;
+    if matches {
+        x += 14.0 * s;
+        draw::segments(target, &[((x - 4.0 * s, cy), (x + 8.0 * s, cy))], faint, s);
+        text::draw(target, (x + 12.0 * s) as i32, y, "match", ts, ink);
+        x += 12.0 * s + text::width("match", ts) as f32;
     }
-    let n = traj.steps.len();
-    let label = match style.view {
-        ViewMode::Step(k) => format!(
-            "step {k} of {}, mean distance {:.1} px",
-            n - 1,
-            traj.steps[k].mean_distance
-        ),
-        ViewMode::OnionSkin => format!("steps 0 to {}", n - 1),
-    };
-    let lx = target.width() as i32 - text::width(&label, ts) as i32 - (10 * ts) as i32;
-    if lx as f32 > x + 60.0 * s || !(style.legend && style.markers) {
-        text::draw(target, lx.max(0), y, &label, ts, ink);
-    }
+    x
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ mod heatmap;
 mod legend;
 mod mode_view;
 mod outline;
+mod splat;
 mod text;
 mod trajectory;
 mod view;
@@ -24,7 +25,7 @@ pub use chart::{chart, energy_displacement_chart, Series};
 pub use colormap::{lightness, Palette, Scale};
 pub(crate) use draw::mix;
 pub(crate) use frame::{content_bounds, ink_for, TARGET};
-pub use frame::{draw_frame, frame, frame_sequence, Backdrop, FrameStyle, ViewMode};
+pub use frame::{draw_frame, frame, frame_sequence, Backdrop, FrameRenderer, FrameStyle, ViewMode};
 pub use heatmap::{heatmap, HeatMap};
 pub use legend::{format_value, nice_ticks, Legend, Tick};
 pub use mode_view::{mode_view, ModeView};
@@ -91,6 +92,18 @@ pub enum RenderError {
     /// A heat map of a matrix without rows or columns.
     #[error("the matrix is empty (give at least one row and one column)")]
     EmptyMatrix,
+    /// A pixmap of another size than the renderer was prepared for.
+    #[error("cannot draw into a {width}×{height} pixmap, the renderer draws {expected_width}×{expected_height} (make the renderer for that size)")]
+    TargetSize {
+        /// The pixmap's width.
+        width: u32,
+        /// The pixmap's height.
+        height: u32,
+        /// The renderer's width.
+        expected_width: u32,
+        /// The renderer's height.
+        expected_height: u32,
+    },
     /// A chart asked for no series or more than its two axes can show.
     #[error("a chart shows 1 or 2 series, got {0} (plot at most two quantities at once)")]
     SeriesCount(usize),

@@ -7,7 +7,7 @@ use super::draw::{self, Marker};
 use super::frame::ink_for;
 use super::legend::{self, Legend};
 use super::view::{Bounds, PixelRect, View};
-use super::{canvas, text, RenderError};
+use super::{canvas, splat, text, RenderError};
 use crate::geometry::Point;
 use tiny_skia::Pixmap;
 
@@ -98,8 +98,8 @@ pub fn mode_view(
     draw::segments(&mut p, &spokes, faint, 0.75 * s);
     let share: Vec<f64> = dirs.iter().map(|d| d.norm() * unit).collect();
     let colors: Vec<[u8; 4]> = share.iter().map(|&t| palette.color(t)).collect();
-    draw::polyline_per_node(&mut p, &moved, &colors, mv.closed, 2.0 * s);
-    draw::dots_per_node(&mut p, &moved, &colors, 2.0 * s);
+    splat::polyline(&mut p, &moved, &colors, mv.closed, 2.0 * s);
+    splat::discs(&mut p, &moved, &colors, 2.0 * s);
     draw::markers(&mut p, &rest, Marker::Ring, 2.0 * s, faint);
     text::draw(&mut p, (10 * ts) as i32, (4 * ts) as i32, mv.label, ts, ink);
     let lg = Legend {
