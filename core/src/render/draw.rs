@@ -3,7 +3,7 @@
 //! view's scale.
 
 use tiny_skia::{
-    FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform,
+    LineCap, LineJoin, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform,
 };
 
 /// A pixel position (x right, y down), as tiny-skia takes it.
@@ -90,18 +90,7 @@ pub(crate) enum Marker {
 pub(crate) fn markers(pixmap: &mut Pixmap, points: &[Px], marker: Marker, r: f32, color: [u8; 4]) {
     match marker {
         Marker::Ring => super::splat::rings(pixmap, points, r, r * 0.6, color),
-        Marker::Square => {
-            let mut pb = PathBuilder::new();
-            for &(x, y) in points {
-                if let Some(rect) = Rect::from_xywh(x - r, y - r, 2.0 * r, 2.0 * r) {
-                    pb.push_rect(rect);
-                }
-            }
-            if let Some(path) = pb.finish() {
-                let id = Transform::identity();
-                pixmap.fill_path(&path, &paint(color), FillRule::Winding, id, None);
-            }
-        }
+        Marker::Square => super::splat::squares(pixmap, points, r, color),
     }
 }
 

@@ -5,7 +5,7 @@
 use super::colormap::{Palette, Scale};
 use super::view::PixelRect;
 use super::{draw, text};
-use tiny_skia::Pixmap;
+use tiny_skia::{Pixmap, PremultipliedColorU8};
 
 /// What a colour bar shows.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,18 +76,22 @@ pub(crate) fn draw(pixmap: &mut Pixmap, legend: &Legend, area: PixelRect, ink: [
     let bar_top = area.y + 12.0 * s;
     let bar_h = 10.0 * s;
     let (x0, x1) = (area.x, area.x + area.width);
-    let columns = area.width.max(1.0).ceil() as usize;
-    for c in 0..columns {
-        let t = c as f64 / (columns - 1).max(1) as f64;
-        let x = (x0 + c as f64) as f32;
-        draw::rect(
-            pixmap,
-            x,
-            bar_top as f32,
-            (x + 1.0).min(x1 as f32),
-            (bar_top + bar_h) as f32,
-            legend.palette.color(t),
-        );
+    // The bar is written pixel by pixel: one column of one colour each.
+    let (w, h) = (pixmap.width() as i64, pixmap.height() as i64);
+    let (cx0, cx1) = ((x0.round() as i64).max(0), (x1.round() as i64).min(w));
+    let (ry0, ry1) = (
+        (bar_top.round() as i64).max(0),
+        ((bar_top + bar_h).round() as i64).min(h),
+    );
+    let span = (cx1 - cx0 - 1).max(1) as f64;
+    let pixels = pixmap.pixels_mut();
+    for x in cx0..cx1 {
+        let [r, g, b, _] = legend.palette.color((x - cx0) as f64 / span);
+        if let Some(c) = PremultipliedColorU8::from_rgba(r, g, b, 255) {
+            for y in ry0..ry1 {
+                pixels[(y * w + x) as usize] = c;
+            }
+        }
     }
     let ticks = legend.ticks(((area.width / (70.0 * s)) as usize).clamp(2, 8));
     let label_y = bar_top + bar_h + 5.0 * s;

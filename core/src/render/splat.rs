@@ -127,6 +127,31 @@ pub(crate) fn rings(pixmap: &mut Pixmap, points: &[Px], r: f32, width: f32, colo
     }
 }
 
+/// A filled axis-aligned square of half side `r` at each point, in one colour: coverage
+/// clamp(r + ½ − max(|dx|, |dy|), 0, 1).
+pub(crate) fn squares(pixmap: &mut Pixmap, points: &[Px], r: f32, color: [u8; 4]) {
+    let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
+    let reach = r + 0.5;
+    let c = rgb(color);
+    let pixels = pixmap.pixels_mut();
+    for &(cx, cy) in points {
+        let x0 = ((cx - reach).floor() as i32).max(0);
+        let x1 = ((cx + reach).ceil() as i32).min(w);
+        let y0 = ((cy - reach).floor() as i32).max(0);
+        let y1 = ((cy + reach).ceil() as i32).min(h);
+        for y in y0..y1 {
+            let dy = (y as f32 + 0.5 - cy).abs();
+            for x in x0..x1 {
+                let dx = (x as f32 + 0.5 - cx).abs();
+                let cov = reach - dx.max(dy);
+                if cov > 0.0 {
+                    blend(&mut pixels[(y * w + x) as usize], c, cov.min(1.0));
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -181,6 +206,19 @@ mod tests {
         assert!((covered - area).abs() < 0.03 * area, "{covered} vs {area}");
         // Clipped at the border without a panic.
         discs(&mut p, &[(-3.0, 39.5)], &[[0, 0, 0, 255]], 6.0);
+    }
+
+    #[test]
+    fn square_covers_its_side_squared() {
+        let mut p = white(20, 20);
+        squares(&mut p, &[(10.3, 9.8)], 2.5, [0, 0, 0, 255]);
+        assert_eq!(p.pixel(10, 9).unwrap().red(), 0);
+        let covered: f64 = p
+            .pixels()
+            .iter()
+            .map(|c| (255 - c.red()) as f64 / 255.0)
+            .sum();
+        assert!((covered - 25.0).abs() < 0.5, "{covered}");
     }
 
     #[test]
