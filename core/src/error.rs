@@ -2,6 +2,7 @@
 //! JavaScript `Error`).
 
 use crate::contour::ContourError;
+use crate::export::ExportError;
 use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::io::image::ImageError;
@@ -42,4 +43,7 @@ pub enum Error {
     /// No similarity transform could be estimated from the matches.
     #[error(transparent)]
     Rigid(#[from] RigidError),
+    /// An export could not be written.
+    #[error(transparent)]
+    Export(#[from] ExportError),
 }
