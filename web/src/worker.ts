@@ -1,0 +1,33 @@
+/// <reference lib="webworker" />
+/**
+ * Module Web Worker that owns the wasm core, so that long computations never block the page.
+ */
+
+import init, * as core from '../pkg/physmorph_wasm.js';
+import { transferables, type Reply } from './protocol';
+import { answer, messageOf, wasmEngine, type Engine } from './service';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+const engine: Promise<Engine> = init().then(() => wasmEngine(core));
+
+async function reply(message: unknown): Promise<Reply> {
+  let ready: Engine;
+  try {
+    ready = await engine;
+  } catch (thrown) {
+    const id = (message as { id?: unknown } | null)?.id;
+    const text = `the physics core could not be loaded: ${messageOf(thrown)} (reload the page)`;
+    if (typeof id !== 'number') throw new Error(text);
+    return { id, kind: 'error', message: text };
+  }
+  return answer(message, ready);
+}
+
+self.addEventListener('message', (event: MessageEvent<unknown>) => {
+  reply(event.data).then(
+    (r) => self.postMessage(r, transferables(r)),
+    // Reaches the page as the worker's `error` event, which fails every pending request.
+    (thrown: unknown) => self.reportError(thrown),
+  );
+});
