@@ -1,0 +1,121 @@
+# physmorph: `make run` serves the page, `make test` checks everything. Both install what is
+# missing first (Rust wasm target, wasm-bindgen-cli, wasm-pack, npm packages, Chromium) and
+# skip what is already there.
+
+SHELL := bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := help
+MAKEFLAGS += --no-builtin-rules
+
+PORT ?= 4173
+CHROMIUM ?= /usr/bin/chromium
+
+# Tools installed by cargo, and wasm-opt (npm's binaryen) for wasm-pack, which looks on PATH.
+CARGO_BIN := $(or $(CARGO_HOME),$(HOME)/.cargo)/bin
+export PATH := $(CURDIR)/web/node_modules/.bin:$(CARGO_BIN):$(PATH)
+export CHROMIUM
+
+# wasm-bindgen-cli must be the very version the wasm crate pins with `=`.
+WASM_BINDGEN_VERSION := $(shell sed -n 's/^wasm-bindgen = "=\([0-9.]*\)"/\1/p' wasm/Cargo.toml)
+WASM_PACK_VERSION := 0.15.1
+NODE_MIN := 20.19.0
+
+SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
+RUST_SOURCES := Cargo.toml Cargo.lock $(wildcard */Cargo.toml) $(shell find core/src wasm/src -name '*.rs')
+WEB_SOURCES := $(shell find web/src web/public web/scripts -type f) \
+	web/index.html web/vite.config.ts web/tsconfig.json
+WASM := web/pkg/physmorph_wasm_bg.wasm
+PAGE := web/dist/index.html
+WEB_DEPS := web/node_modules/.package-lock.json
+E2E_DEPS := tests/e2e/node_modules/.package-lock.json
+
+# The steps of `make test`, in order; tests/steps.sh runs each as `make STEP` and sums up.
+TEST_STEPS := fmt clippy test-rust wasm typecheck test-unit page test-e2e
+
+.PHONY: help run test $(TEST_STEPS) tools rust-tools wasm-tools node chromium clean
+
+help:
+	@echo 'make run    build the page and serve it on http://127.0.0.1:$(PORT)/ (PORT= to change)'
+	@echo 'make test   formatting, lints, Rust tests, wasm build, type check, unit and browser tests'
+	@echo 'make clean  remove the built wasm, page and test artifacts'
+
+run: $(PAGE)
+	@cd web && PORT=$(PORT) exec node scripts/serve.js
+
+test: tools
+	@MAKE='$(MAKE)' bash tests/steps.sh $(TEST_STEPS)
+
+# ---- steps of `make test` ------------------------------------------------------------------
+
+fmt: rust-tools
+	cargo fmt --all --check
+
+clippy: rust-tools
+	cargo clippy --workspace --all-targets -- -D warnings
+
+test-rust:
+	cargo test --workspace
+
+wasm: $(WASM)
+
+typecheck: $(WASM) $(WEB_DEPS) $(E2E_DEPS)
+	cd web && tsc --noEmit
+	tsc -p tests/e2e
+
+test-unit: $(WEB_DEPS)
+	cd web && vitest run
+
+page: $(PAGE)
+
+test-e2e: $(PAGE) $(E2E_DEPS) chromium
+	rm -rf tests/e2e/artifacts
+	cd tests/e2e && node --test --test-reporter=spec
+
+# ---- builds ----------------------------------------------------------------------------------
+
+# Release profile with LTO, then wasm-opt (found on PATH); wasm-pack must not download anything.
+$(WASM): $(RUST_SOURCES) | wasm-tools $(WEB_DEPS)
+	wasm-pack build wasm --target web --profile wasm-release --out-dir ../web/pkg \
+		--mode no-install --no-pack
+	@touch $@
+
+$(PAGE): $(WASM) $(WEB_SOURCES) $(WEB_DEPS)
+	cd web && vite build --logLevel warn
+	@touch $@
+
+# ---- installs, each skipped when already done ------------------------------------------------
+
+tools: rust-tools wasm-tools node $(WEB_DEPS) $(E2E_DEPS) chromium
+
+rust-tools:
+	@command -v cargo >/dev/null || { echo 'error: cargo is missing (install Rust with rustup)'; exit 1; }
+	@cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
+	@cargo clippy --version >/dev/null 2>&1 || rustup component add clippy
+
+wasm-tools: rust-tools
+	@rustup target list --installed | grep -qx wasm32-unknown-unknown \
+		|| rustup target add wasm32-unknown-unknown
+	@[[ "$$(wasm-bindgen --version 2>/dev/null)" == "wasm-bindgen $(WASM_BINDGEN_VERSION)" ]] \
+		|| cargo install wasm-bindgen-cli --version '=$(WASM_BINDGEN_VERSION)' --force
+	@[[ "$$(wasm-pack --version 2>/dev/null)" == "wasm-pack $(WASM_PACK_VERSION)" ]] \
+		|| cargo install wasm-pack --version '=$(WASM_PACK_VERSION)' --force
+
+node:
+	@command -v node >/dev/null || { echo 'error: node is missing (install Node.js $(NODE_MIN) or later)'; exit 1; }
+	@node -e 'const [a,b]=process.versions.node.split(".").map(Number); process.exit(a>20||(a===20&&b>=19)?0:1)' \
+		|| { echo "error: node $$(node --version) is too old (install Node.js $(NODE_MIN) or later)"; exit 1; }
+
+$(WEB_DEPS): web/package.json web/package-lock.json | node
+	cd web && npm ci --no-audit --no-fund
+	@touch $@
+
+$(E2E_DEPS): tests/e2e/package.json tests/e2e/package-lock.json | node
+	cd tests/e2e && npm ci --no-audit --no-fund
+	@touch $@
+
+chromium:
+	@[[ -x '$(CHROMIUM)' ]] || { $(SUDO) apt-get update \
+		&& DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends chromium; }
+
+clean:
+	rm -rf web/pkg web/dist tests/e2e/artifacts
