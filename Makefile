@@ -17,6 +17,7 @@ export CHROMIUM
 
 # wasm-bindgen-cli must be the very version the wasm crate pins with `=`.
 WASM_BINDGEN_VERSION := $(shell sed -n 's/^wasm-bindgen = "=\([0-9.]*\)"/\1/p' wasm/Cargo.toml)
+$(if $(WASM_BINDGEN_VERSION),,$(error wasm/Cargo.toml must pin wasm-bindgen as "=X.Y.Z"))
 WASM_PACK_VERSION := 0.15.1
 NODE_MIN := 20.19.0
 
