@@ -33,11 +33,12 @@ E2E_DEPS := tests/e2e/node_modules/.package-lock.json
 # The steps of `make test`, in order; tests/steps.sh runs each as `make STEP` and sums up.
 TEST_STEPS := fmt clippy test-rust wasm typecheck test-unit page test-e2e
 
-.PHONY: help run test $(TEST_STEPS) tools rust-tools wasm-tools node chromium clean
+.PHONY: help run test $(TEST_STEPS) format tools rust-tools wasm-tools node chromium clean
 
 help:
 	@echo 'make run    build the page and serve it on http://127.0.0.1:$(PORT)/ (PORT= to change)'
 	@echo 'make test   formatting, lints, Rust tests, wasm build, type check, unit and browser tests'
+	@echo 'make format rewrite Rust and TypeScript sources in the checked formatting'
 	@echo 'make clean  remove the built wasm, page and test artifacts'
 
 run: $(PAGE)
@@ -48,8 +49,11 @@ test: tools
 
 # ---- steps of `make test` ------------------------------------------------------------------
 
-fmt: rust-tools
+PRETTIER_FILES := 'web/{src,scripts}/**/*.{ts,js,css}' 'web/*.{ts,html}' 'tests/e2e/*.js'
+
+fmt: rust-tools $(WEB_DEPS)
 	cargo fmt --all --check
+	prettier --check $(PRETTIER_FILES)
 
 clippy: rust-tools
 	cargo clippy --workspace --all-targets -- -D warnings
@@ -117,6 +121,11 @@ $(E2E_DEPS): tests/e2e/package.json tests/e2e/package-lock.json | node
 chromium:
 	@[[ -x '$(CHROMIUM)' ]] || { $(SUDO) apt-get update \
 		&& DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends chromium; }
+
+# Rewrites the sources in the formatting that `make fmt` checks.
+format: rust-tools $(WEB_DEPS)
+	cargo fmt --all
+	prettier --write --log-level warn $(PRETTIER_FILES)
 
 clean:
 	rm -rf web/pkg web/dist tests/e2e/artifacts

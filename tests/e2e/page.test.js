@@ -56,12 +56,15 @@ beforeEach(async () => {
   page = await context.newPage();
   /** @param {import('playwright-core').ConsoleMessage} m */
   const onConsole = (m) => {
-    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
+    if (m.type() === 'error' || m.type() === 'warning')
+      problems.push(`console ${m.type()}: ${m.text()}`);
   };
   page.on('console', onConsole);
   page.on('worker', (w) => w.on('console', onConsole));
   page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('requestfailed', (r) =>
+    problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`),
+  );
 });
 
 afterEach(async () => {
@@ -70,12 +73,17 @@ afterEach(async () => {
   const away = requests.filter((u) => u.protocol !== 'data:' && u.hostname !== '127.0.0.1');
   assert.deepEqual(away.map(String), [], 'requests left 127.0.0.1');
   // The worker's fetch of the wasm module is among the requests seen, so none can hide there.
-  assert.ok(requests.some((u) => u.pathname.endsWith('.wasm')), 'the wasm module was not requested');
+  assert.ok(
+    requests.some((u) => u.pathname.endsWith('.wasm')),
+    'the wasm module was not requested',
+  );
 });
 
 /** Waits until the page says it has drawn, or fails with what it shows instead. */
 async function drawn() {
-  await page.waitForSelector('main[data-state="ready"], main[data-state="error"]', { timeout: 30_000 });
+  await page.waitForSelector('main[data-state="ready"], main[data-state="error"]', {
+    timeout: 30_000,
+  });
   const state = await page.getAttribute('main', 'data-state');
   assert.equal(state, 'ready', `the page shows an error: ${await page.textContent('#status')}`);
 }
@@ -87,12 +95,16 @@ function census() {
     // Read a copy, so that repeated reads do not make the page's own canvas a slow one.
     const copy = document.createElement('canvas');
     [copy.width, copy.height] = [canvas.width, canvas.height];
-    const context = /** @type {CanvasRenderingContext2D} */ (copy.getContext('2d', { willReadFrequently: true }));
+    const context = /** @type {CanvasRenderingContext2D} */ (
+      copy.getContext('2d', { willReadFrequently: true })
+    );
     context.drawImage(canvas, 0, 0);
     const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
     /** @param {string} shape */
     const legend = (shape) => {
-      const swatch = /** @type {HTMLElement} */ (document.querySelector(`.swatch[data-shape="${shape}"]`));
+      const swatch = /** @type {HTMLElement} */ (
+        document.querySelector(`.swatch[data-shape="${shape}"]`)
+      );
       return (getComputedStyle(swatch).backgroundColor.match(/\d+/g) ?? []).slice(0, 3).map(Number);
     };
     const [a, b] = [legend('a'), legend('b')];
@@ -107,7 +119,15 @@ function census() {
       if (r === b[0] && g === b[1] && bl === b[2]) inB++;
       hash = (hash * 31 + (r ?? 0) + (g ?? 0) * 7 + (bl ?? 0) * 13) >>> 0;
     }
-    return { pixels: data.length / 4, ink, inA, inB, hash, width: canvas.width, height: canvas.height };
+    return {
+      pixels: data.length / 4,
+      ink,
+      inA,
+      inB,
+      hash,
+      width: canvas.width,
+      height: canvas.height,
+    };
   });
 }
 
@@ -120,7 +140,10 @@ test('the page draws the default example pair computed by the core', async () =>
   assert.ok(c.ink > 0.005 * c.pixels && c.ink < 0.3 * c.pixels, `ink ${c.ink} of ${c.pixels}`);
   // Each shape is drawn in its legend colour (solid on its node dots).
   assert.ok(c.inA > 100 && c.inB > 100, `A ${c.inA}, B ${c.inB}`);
-  assert.ok((await page.locator('#example option').count()) >= 2, 'the menu lists the example pairs');
+  assert.ok(
+    (await page.locator('#example option').count()) >= 2,
+    'the menu lists the example pairs',
+  );
   assert.notEqual((await page.textContent('#description'))?.trim(), '');
   mkdirSync(ARTIFACTS, { recursive: true });
   await page.screenshot({ path: `${ARTIFACTS}page.png` });
@@ -134,7 +157,9 @@ test('choosing another example redraws the canvas and names it in the URL', asyn
   assert.ok(second);
   await page.selectOption('#example', second);
   await page.waitForFunction(
-    (name) => location.hash === `#example=${name}` && document.querySelector('main')?.dataset['state'] === 'ready',
+    (name) =>
+      location.hash === `#example=${name}` &&
+      document.querySelector('main')?.dataset['state'] === 'ready',
     second,
   );
   const afterChange = await census();

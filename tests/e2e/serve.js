@@ -33,11 +33,14 @@ export function startServer(timeoutMs = 30_000) {
       clearTimeout(timer);
       reject(new Error(`the page server exited with status ${code} before printing its URL`));
     });
-    createInterface({ input: /** @type {import('node:stream').Readable} */ (child.stdout) }).on('line', (line) => {
-      if (URL_LINE.test(line)) {
-        clearTimeout(timer);
-        resolve({ url: line, stop });
-      }
-    });
+    createInterface({ input: /** @type {import('node:stream').Readable} */ (child.stdout) }).on(
+      'line',
+      (line) => {
+        if (URL_LINE.test(line)) {
+          clearTimeout(timer);
+          resolve({ url: line, stop });
+        }
+      },
+    );
   });
 }

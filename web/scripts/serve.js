@@ -6,7 +6,10 @@ import { preview } from 'vite';
 
 const DEFAULT_PORT = 4173;
 
-const port = process.env.PORT === undefined || process.env.PORT === '' ? DEFAULT_PORT : Number(process.env.PORT);
+const port =
+  process.env.PORT === undefined || process.env.PORT === ''
+    ? DEFAULT_PORT
+    : Number(process.env.PORT);
 if (!Number.isInteger(port) || port < 0 || port > 65535) {
   console.error(`error: PORT=${process.env.PORT} is not a port number (use 0 to 65535)`);
   process.exit(2);
@@ -28,6 +31,8 @@ try {
   }
 } catch (thrown) {
   const message = thrown instanceof Error ? thrown.message : String(thrown);
-  console.error(`error: cannot serve the page: ${message} (is another server using port ${port}? set PORT=)`);
+  console.error(
+    `error: cannot serve the page: ${message} (is another server using port ${port}? set PORT=)`,
+  );
   process.exit(1);
 }

@@ -43,8 +43,19 @@ describe('Client', () => {
 
   it('passes the arguments through', () => {
     const port = new FakePort();
-    void new Client(port).call('drawExample', { name: 'a', width: 3, height: 4, colors: [[1, 2, 3, 4]] });
-    expect(port.sent[0]).toMatchObject({ kind: 'drawExample', name: 'a', width: 3, height: 4, colors: [[1, 2, 3, 4]] });
+    void new Client(port).call('drawExample', {
+      name: 'a',
+      width: 3,
+      height: 4,
+      colors: [[1, 2, 3, 4]],
+    });
+    expect(port.sent[0]).toMatchObject({
+      kind: 'drawExample',
+      name: 'a',
+      width: 3,
+      height: 4,
+      colors: [[1, 2, 3, 4]],
+    });
   });
 
   it('rejects with the core message of an error reply', async () => {
@@ -57,7 +68,11 @@ describe('Client', () => {
   it('rejects a reply of the wrong kind', async () => {
     const port = new FakePort();
     const pending = new Client(port).call('examples', {});
-    port.reply({ id: port.sent[0]?.id, kind: 'drawExample', picture: { width: 1, height: 1, rgba: new Uint8ClampedArray(4) } });
+    port.reply({
+      id: port.sent[0]?.id,
+      kind: 'drawExample',
+      picture: { width: 1, height: 1, rgba: new Uint8ClampedArray(4) },
+    });
     await expect(pending).rejects.toThrow(/asked for examples/);
   });
 

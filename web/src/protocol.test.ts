@@ -11,7 +11,14 @@ describe('isRequest', () => {
   it('accepts every kind of well-formed request', () => {
     expect(isRequest({ id: 0, kind: 'examples' })).toBe(true);
     expect(
-      isRequest({ id: 7, kind: 'drawExample', name: 'x', width: 4, height: 3, colors: [[1, 2, 3, 255]] }),
+      isRequest({
+        id: 7,
+        kind: 'drawExample',
+        name: 'x',
+        width: 4,
+        height: 3,
+        colors: [[1, 2, 3, 255]],
+      }),
     ).toBe(true);
   });
 
@@ -54,7 +61,9 @@ describe('isReply', () => {
   it('accepts each kind of reply and refuses malformed ones', () => {
     expect(isReply({ id: 1, kind: 'error', message: 'no' })).toBe(true);
     expect(isReply({ id: 1, kind: 'error' })).toBe(false);
-    expect(isReply({ id: 2, kind: 'examples', examples: [{ name: 'a', description: 'b' }], side: 400 })).toBe(true);
+    expect(
+      isReply({ id: 2, kind: 'examples', examples: [{ name: 'a', description: 'b' }], side: 400 }),
+    ).toBe(true);
     expect(isReply({ id: 2, kind: 'examples', examples: [{ name: 'a' }], side: 400 })).toBe(false);
     expect(isReply({ id: 2, kind: 'examples', examples: [], side: 0 })).toBe(false);
     expect(isReply({ id: 3, kind: 'drawExample', picture: picture(2, 2) })).toBe(true);
@@ -66,7 +75,9 @@ describe('isReply', () => {
 describe('transferables', () => {
   it('hands over the pixel buffer of a picture and nothing else', () => {
     const reply: Reply = { id: 0, kind: 'drawExample', picture: picture(2, 2) };
-    expect(transferables(reply)).toEqual([reply.kind === 'drawExample' && reply.picture.rgba.buffer]);
+    expect(transferables(reply)).toEqual([
+      reply.kind === 'drawExample' && reply.picture.rgba.buffer,
+    ]);
     expect(transferables({ id: 0, kind: 'error', message: 'x' })).toEqual([]);
     expect(transferables({ id: 0, kind: 'examples', examples: [], side: 1 })).toEqual([]);
   });

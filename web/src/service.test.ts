@@ -6,7 +6,8 @@ const fake: Engine = {
   examplePairs: () => [{ name: 'circle', description: 'round' }],
   exampleCanvasSide: () => 400,
   drawExamplePair: (name, width, height) => {
-    if (name !== 'circle') throw new Error(`there is no example pair named "${name}" (choose one of: circle)`);
+    if (name !== 'circle')
+      throw new Error(`there is no example pair named "${name}" (choose one of: circle)`);
     return new Uint8ClampedArray(width * height * 4).fill(255);
   },
 };
@@ -14,19 +15,37 @@ const fake: Engine = {
 describe('answer', () => {
   it('answers each request with a valid reply of the same id and kind', () => {
     const list = answer({ id: 4, kind: 'examples' }, fake);
-    expect(list).toEqual({ id: 4, kind: 'examples', examples: [{ name: 'circle', description: 'round' }], side: 400 });
-    const drawn = answer({ id: 5, kind: 'drawExample', name: 'circle', width: 3, height: 2, colors: [] }, fake);
+    expect(list).toEqual({
+      id: 4,
+      kind: 'examples',
+      examples: [{ name: 'circle', description: 'round' }],
+      side: 400,
+    });
+    const drawn = answer(
+      { id: 5, kind: 'drawExample', name: 'circle', width: 3, height: 2, colors: [] },
+      fake,
+    );
     expect(drawn).toMatchObject({ id: 5, kind: 'drawExample', picture: { width: 3, height: 2 } });
     expect(isReply(list) && isReply(drawn)).toBe(true);
   });
 
   it('turns what the core throws into an error reply carrying its message', () => {
-    const reply = answer({ id: 6, kind: 'drawExample', name: 'square', width: 3, height: 2, colors: [] }, fake);
-    expect(reply).toEqual({ id: 6, kind: 'error', message: 'there is no example pair named "square" (choose one of: circle)' });
+    const reply = answer(
+      { id: 6, kind: 'drawExample', name: 'square', width: 3, height: 2, colors: [] },
+      fake,
+    );
+    expect(reply).toEqual({
+      id: 6,
+      kind: 'error',
+      message: 'there is no example pair named "square" (choose one of: circle)',
+    });
   });
 
   it('answers a malformed request that has an id, and throws for one without', () => {
-    expect(answer({ id: 8, kind: 'drawExample', name: 'circle' }, fake)).toMatchObject({ id: 8, kind: 'error' });
+    expect(answer({ id: 8, kind: 'drawExample', name: 'circle' }, fake)).toMatchObject({
+      id: 8,
+      kind: 'error',
+    });
     expect(() => answer('hello', fake)).toThrow(/without a request id/);
   });
 });
@@ -45,7 +64,10 @@ describe('wasmEngine', () => {
     });
     expect(engine.examplePairs()).toEqual([{ name: 'n', description: 'd' }]);
     expect(freed).toEqual(['n']);
-    const colors: Rgba[] = [[1, 2, 3, 4], [5, 6, 7, 8]];
+    const colors: Rgba[] = [
+      [1, 2, 3, 4],
+      [5, 6, 7, 8],
+    ];
     engine.drawExamplePair('n', 1, 1, colors);
     expect([...(packed ?? [])]).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
   });

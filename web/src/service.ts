@@ -31,7 +31,11 @@ export function answer(message: unknown, engine: Engine): Reply {
   if (!isRequest(message)) {
     const id = (message as { id?: unknown } | null)?.id;
     if (Number.isSafeInteger(id) && (id as number) >= 0) {
-      return { id: id as number, kind: 'error', message: 'the page sent a malformed request (reload the page)' };
+      return {
+        id: id as number,
+        kind: 'error',
+        message: 'the page sent a malformed request (reload the page)',
+      };
     }
     throw new Error('the page sent a message without a request id (reload the page)');
   }
@@ -39,7 +43,12 @@ export function answer(message: unknown, engine: Engine): Reply {
   try {
     switch (message.kind) {
       case 'examples':
-        return { id, kind: 'examples', examples: engine.examplePairs(), side: engine.exampleCanvasSide() };
+        return {
+          id,
+          kind: 'examples',
+          examples: engine.examplePairs(),
+          side: engine.exampleCanvasSide(),
+        };
       case 'drawExample': {
         const { name, width, height, colors } = message;
         const rgba = engine.drawExamplePair(name, width, height, colors);
@@ -55,7 +64,12 @@ export function answer(message: unknown, engine: Engine): Reply {
 export function wasmEngine(core: {
   examplePairs(): { name: string; description: string; free(): void }[];
   exampleCanvasSide(): number;
-  drawExamplePair(name: string, width: number, height: number, colors: Uint8Array): Uint8ClampedArray;
+  drawExamplePair(
+    name: string,
+    width: number,
+    height: number,
+    colors: Uint8Array,
+  ): Uint8ClampedArray;
 }): Engine {
   return {
     examplePairs: () =>
