@@ -56,6 +56,7 @@ async function draw(example: ExampleSummary, side: number): Promise<void> {
   // A later choice may have been made while this one was drawn.
   if (ui.select.value !== example.name) return;
   show(picture);
+  ui.canvas.setAttribute('aria-label', `Example ${example.name}: ${example.description}`);
   ui.status.textContent = '';
   delete ui.status.dataset['error'];
   ui.main.dataset['state'] = 'ready';
