@@ -102,25 +102,27 @@ pub fn label(bin: &Binarized) -> Components {
         }
     }
     let mut stats: Vec<Option<ComponentStats>> = vec![None; count as usize];
-    for (i, label) in labels.iter_mut().enumerate() {
-        if *label == 0 {
-            continue;
+    for (y, row) in labels.chunks_exact_mut(w).enumerate() {
+        for (x, label) in row.iter_mut().enumerate() {
+            if *label == 0 {
+                continue;
+            }
+            let k = id[parent[*label as usize] as usize];
+            *label = k;
+            let (x, y) = (x as u32, y as u32);
+            let s = stats[k as usize - 1].get_or_insert(ComponentStats {
+                pixels: 0,
+                first: y as usize * w + x as usize,
+                min_x: x,
+                min_y: y,
+                max_x: x,
+                max_y: y,
+            });
+            s.pixels += 1;
+            s.min_x = s.min_x.min(x);
+            s.max_x = s.max_x.max(x);
+            s.max_y = y;
         }
-        let k = id[parent[*label as usize] as usize];
-        *label = k;
-        let (x, y) = ((i % w) as u32, (i / w) as u32);
-        let s = stats[k as usize - 1].get_or_insert(ComponentStats {
-            pixels: 0,
-            first: i,
-            min_x: x,
-            min_y: y,
-            max_x: x,
-            max_y: y,
-        });
-        s.pixels += 1;
-        s.min_x = s.min_x.min(x);
-        s.max_x = s.max_x.max(x);
-        s.max_y = y;
     }
     Components {
         labels,

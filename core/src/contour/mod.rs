@@ -334,7 +334,7 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
         Threshold::Level(t) => t,
         // Not uniform, so at least two histogram bins (unless the blur merged them all).
         Threshold::Otsu => threshold::otsu(&field).ok_or(ContourError::UniformImage {
-            level: field.data[0].round() as u8,
+            level: threshold::bin(field.data[0]) as u8,
         })?,
     };
     let inverted = params
@@ -403,12 +403,12 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
 
 /// The single grey level of a field whose values all round to it, if so.
 fn uniform_level(field: &GreyField) -> Option<u8> {
-    let first = field.data.first()?.round();
+    let first = threshold::bin(*field.data.first()?);
     field
         .data
         .iter()
-        .all(|g| g.round() == first)
-        .then_some(first.clamp(0.0, 255.0) as u8)
+        .all(|&g| threshold::bin(g) == first)
+        .then_some(first as u8)
 }
 
 #[cfg(test)]

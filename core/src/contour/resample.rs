@@ -127,35 +127,31 @@ impl Ring {
         s.iter().map(|&t| self.at(t)).collect()
     }
 
-    /// Arc positions of the nodes adjusted so that every node is as far from its predecessor
-    /// as from its successor (node 0 fixed): at the fixed point all N chords are equal.
-    /// Gauss-Seidel sweeps, alternately forwards and backwards, each node found by bisection
-    /// on its arc interval between its neighbours.
+    /// Arc positions of the nodes adjusted towards equal chords (node 0 fixed): Gauss-Seidel
+    /// sweeps, alternately forwards and backwards, each moving node i along the contour by half
+    /// the difference of its two chords, |pᵢ pᵢ₊₁| − |pᵢ₋₁ pᵢ| (moving by δ lengthens one chord
+    /// and shortens the other by about δ each), kept strictly between its neighbours. At the
+    /// fixed point every node is as far from its predecessor as from its successor, so all N
+    /// chords are equal.
     fn relaxed(&self, mut s: Vec<f64>) -> Vec<f64> {
         let n = s.len();
         let end = self.length();
+        let mut p: Vec<Point> = s.iter().map(|&t| self.at(t)).collect();
+        let tolerance = 1e-4 * end / n as f64;
         for sweep in 0..MAX_SWEEPS {
             let mut moved = 0.0f64;
             for k in 1..n {
                 let i = if sweep % 2 == 0 { k } else { n - k };
+                let (prev, next) = (p[i - 1], p[(i + 1) % n]);
                 let (lo, hi) = (s[i - 1], if i + 1 < n { s[i + 1] } else { end });
-                let (a, b) = (self.at(lo), self.at(hi));
-                // g goes from −|ab|² at a to +|ab|² at b, so it has a root in between.
-                let g = |t: f64| (self.at(t) - a).norm2() - (self.at(t) - b).norm2();
-                let (mut l, mut h) = (lo, hi);
-                for _ in 0..40 {
-                    let mid = 0.5 * (l + h);
-                    if g(mid) < 0.0 {
-                        l = mid;
-                    } else {
-                        h = mid;
-                    }
-                }
-                let t = 0.5 * (l + h);
+                let delta = 0.5 * (p[i].distance(next) - p[i].distance(prev));
+                let margin = 0.05 * (hi - lo);
+                let t = (s[i] + delta).clamp(lo + margin, hi - margin);
                 moved = moved.max((t - s[i]).abs());
                 s[i] = t;
+                p[i] = self.at(t);
             }
-            if moved < 1e-6 {
+            if moved < tolerance {
                 break;
             }
         }
@@ -163,10 +159,10 @@ impl Ring {
     }
 }
 
-/// Most relaxation sweeps: the corrections are local (a corner's deficit spreads over a few
+/// Most relaxation sweeps. The corrections are local (a corner's shortfall spreads over a few
 /// neighbours), so the spacing is even long before the sweeps could carry length round the
-/// whole contour.
-const MAX_SWEEPS: usize = 64;
+/// whole contour; smooth contours stop after a sweep or two.
+const MAX_SWEEPS: usize = 200;
 
 /// The rightmost crossing of the closed polygon with the horizontal line through its area
 /// centroid: (index of the segment's first vertex, crossing point).
@@ -245,7 +241,7 @@ mod tests {
     #[test]
     fn triangle_corners_keep_chords_equal() {
         // Equal arcs would make the chord across a 60° corner half the others (sin 30°); the
-        // relaxation brings every chord within a few per cent of the others (observed ≤ 1.04).
+        // relaxation brings every chord within a few per cent of the others (observed ≤ 1.02).
         let tri = [
             Point::new(0.0, 0.0),
             Point::new(100.0, 0.0),
@@ -255,7 +251,7 @@ mod tests {
             let nodes = resample(&tri, n);
             assert_eq!(nodes.len(), n);
             assert!(
-                spacing_ratio(&nodes) < 1.1,
+                spacing_ratio(&nodes) < 1.05,
                 "n = {n}: {}",
                 spacing_ratio(&nodes)
             );
@@ -266,7 +262,7 @@ mod tests {
     #[test]
     fn star_tips_keep_chords_even() {
         // Five-pointed star, 36° tips: equal arcs would shorten a chord to sin 18° = 0.31 of the
-        // others (observed ≤ 1.07 after relaxation; 1.5 is the contract).
+        // others (observed ≤ 1.03 after relaxation; the contract is 1.5).
         let star: Vec<Point> = (0..10)
             .map(|k| {
                 let r = if k % 2 == 0 { 100.0 } else { 38.2 };
@@ -277,7 +273,7 @@ mod tests {
         for n in [20, 60, 200] {
             let nodes = resample(&star, n);
             assert!(
-                spacing_ratio(&nodes) < 1.5,
+                spacing_ratio(&nodes) < 1.1,
                 "n = {n}: {}",
                 spacing_ratio(&nodes)
             );

@@ -22,7 +22,7 @@ use super::grey::GreyField;
 pub fn otsu(field: &GreyField) -> Option<u8> {
     let mut hist = [0u64; 256];
     for &g in &field.data {
-        hist[g.round().clamp(0.0, 255.0) as usize] += 1;
+        hist[bin(g)] += 1;
     }
     let mut t = otsu_of_histogram(&hist)?;
     // Usually one or two steps; 64 bound a cycle between two levels.
@@ -76,6 +76,12 @@ fn median_midpoint(hist: &[u64; 256], t: u8) -> u8 {
         (Some(m0), Some(m1)) => ((m0 + m1) / 2).min(254) as u8,
         _ => t,
     }
+}
+
+/// The histogram bin of a grey value: the nearest level (values are in [0, 255]; the float to
+/// integer cast saturates, so anything else lands in bin 0 or 255).
+pub fn bin(g: f32) -> usize {
+    ((g + 0.5) as usize).min(255)
 }
 
 /// Guess whether the object is dark on a light background: true when most pixels of the image
