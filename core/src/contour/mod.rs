@@ -1029,4 +1029,67 @@ mod tests {
             "largest"
         );
     }
+    /// The radial distance of p to the ellipse (centre c, semi-axes a, b, turned by phi
+    /// clockwise on screen) along the ray from its centre.
+    fn ellipse_radial_error(p: Point, c: Point, a: f64, b: f64, phi: f64) -> f64 {
+        let d = p - c;
+        let (u, v) = (
+            phi.cos() * d.x + phi.sin() * d.y,
+            -phi.sin() * d.x + phi.cos() * d.y,
+        );
+        let rho = u.hypot(v);
+        rho - 1.0 / ((u / rho / a).powi(2) + (v / rho / b).powi(2)).sqrt()
+    }
+
+    #[test]
+    fn committed_fixtures_trace_to_their_documented_shapes() {
+        // tests/fixtures/README.md and examples/make_fixtures.rs give these values.
+        let limits = DecodeLimits::default();
+        let read = |bytes: &[u8]| decode(bytes, &limits).unwrap();
+        let params = with_nodes(60);
+
+        let ellipse = read(include_bytes!("../../../tests/fixtures/ellipse.png"));
+        let t = from_image(&ellipse, &params).unwrap();
+        check_conventions(&t, 60);
+        let (c, phi) = (Point::new(80.5, 60.25), 20f64.to_radians());
+        for p in &t.shape.nodes {
+            assert!(
+                ellipse_radial_error(*p, c, 50.0, 30.0, phi).abs() < 0.5,
+                "{p:?}"
+            );
+        }
+        assert!((t.shape.area() / (PI * 50.0 * 30.0) - 1.0).abs() < 0.01);
+
+        let star = read(include_bytes!("../../../tests/fixtures/star.png"));
+        let t = from_image(&star, &params).unwrap();
+        check_conventions(&t, 60);
+        let outline: Vec<Point> = (0..10)
+            .map(|k| {
+                let r = if k % 2 == 0 { 52.0 } else { 24.0 };
+                let a = PI * f64::from(k) / 5.0;
+                Point::new(80.0 + r * a.sin(), 62.0 - r * a.cos())
+            })
+            .collect();
+        for p in &t.shape.nodes {
+            assert!(distance_to_segments(&outline, *p) < 0.5, "{p:?}");
+        }
+        // Observed 0.3 %: the relaxed spacing puts nodes close to the tips.
+        let area_err = (t.shape.area() / signed_area(&outline).abs() - 1.0).abs();
+        assert!(area_err < 0.01, "star area error {area_err}");
+
+        let blob = read(include_bytes!(
+            "../../../tests/fixtures/dark_blob_noisy.jpg"
+        ));
+        let t = from_image(&blob, &params).unwrap();
+        check_conventions(&t, 60);
+        assert!(t.inverted);
+        let c = Point::new(100.5, 75.5);
+        for p in &t.shape.nodes {
+            assert!(
+                ellipse_radial_error(*p, c, 60.0, 42.0, 0.0).abs() < 0.5,
+                "{p:?}"
+            );
+        }
+        assert!((t.shape.area() / (PI * 60.0 * 42.0) - 1.0).abs() < 0.01);
+    }
 }
