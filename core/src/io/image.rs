@@ -3,10 +3,12 @@
 //! Decoding is delegated to the `image` crate. What this module adds is the policy: the header is
 //! read first and the pixel size checked against [`DecodeLimits`] before any pixel buffer is
 //! allocated, so a 100000×100000 header costs nothing; the decoder's own allocation limit then
-//! bounds memory; and every failure becomes an [`ImageError`] whose message says what to do.
+//! bounds memory; a JPEG cut short is refused; the Exif orientation is applied, as browsers do;
+//! an animated GIF or WebP gives its first frame; and every failure becomes an [`ImageError`]
+//! whose message says what to do.
 
 use ::image::error::{ImageFormatHint, LimitErrorKind};
-use ::image::{DynamicImage, ImageFormat, ImageReader};
+use ::image::{DynamicImage, ImageDecoder, ImageFormat, ImageReader};
 use std::io::Cursor;
 
 /// Largest accepted width and height by default, in pixels.
@@ -101,10 +103,13 @@ pub fn decode(bytes: &[u8], limits: &DecodeLimits) -> Result<DynamicImage, Image
             detail: "the data stops before the end-of-image marker".to_string(),
         });
     }
-    let reader = || ImageReader::with_format(Cursor::new(bytes), format);
-    let (width, height) = reader()
-        .into_dimensions()
-        .map_err(|e| from_image_error(e, &name, limits))?;
+    let corrupt = |e| from_image_error(e, &name, limits);
+    // The header is parsed without size limits so that an oversized image is reported with its
+    // size; only then do the limits go to the decoder.
+    let mut reader = ImageReader::with_format(Cursor::new(bytes), format);
+    reader.no_limits();
+    let mut decoder = reader.into_decoder().map_err(corrupt)?;
+    let (width, height) = decoder.dimensions();
     if width > limits.max_width || height > limits.max_height {
         return Err(ImageError::TooLarge {
             width,
@@ -116,13 +121,22 @@ pub fn decode(bytes: &[u8], limits: &DecodeLimits) -> Result<DynamicImage, Image
     if width == 0 || height == 0 {
         return Err(ImageError::NoPixels { width, height });
     }
+    if decoder.total_bytes() > limits.max_bytes {
+        return Err(ImageError::TooMuchMemory {
+            max_bytes: limits.max_bytes,
+        });
+    }
     let mut decoder_limits = ::image::Limits::default();
     decoder_limits.max_image_width = Some(limits.max_width);
     decoder_limits.max_image_height = Some(limits.max_height);
     decoder_limits.max_alloc = Some(limits.max_bytes);
-    let mut r = reader();
-    r.limits(decoder_limits);
-    r.decode().map_err(|e| from_image_error(e, &name, limits))
+    decoder.set_limits(decoder_limits).map_err(corrupt)?;
+    // Browsers draw photos upright by their Exif orientation; so does the CLI, or a phone
+    // picture would give the page and the command line different contours.
+    let orientation = decoder.orientation().map_err(corrupt)?;
+    let mut img = DynamicImage::from_decoder(decoder).map_err(corrupt)?;
+    img.apply_orientation(orientation);
+    Ok(img)
 }
 
 /// Whether a JPEG's last scan is followed by the end-of-image marker (FF D9). The JPEG decoder,
@@ -344,5 +358,24 @@ mod tests {
             let m = e.to_string();
             assert!(!m.contains('\n') && m.ends_with(')'), "{m}");
         }
+    }
+    #[test]
+    fn exif_orientation_is_applied() {
+        // 40×30, white on its left quarter; Exif orientation 6 says "rotate 90° clockwise to
+        // display", which puts the white part on top of a 30×40 picture.
+        use ::image::ImageEncoder;
+        let img = GrayImage::from_fn(40, 30, |x, _| Luma([if x < 10 { 255 } else { 0 }]));
+        let mut exif = b"MM\0\x2a\0\0\0\x08\0\x01".to_vec();
+        exif.extend_from_slice(&[0x01, 0x12, 0, 3, 0, 0, 0, 1, 0, 6, 0, 0, 0, 0, 0, 0]);
+        let mut bytes = Vec::new();
+        let mut encoder = ::image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 95);
+        encoder.set_exif_metadata(exif).unwrap();
+        encoder
+            .write_image(img.as_raw(), 40, 30, ::image::ExtendedColorType::L8)
+            .unwrap();
+        let shown = decode(&bytes, &DecodeLimits::default()).unwrap().to_luma8();
+        assert_eq!(shown.dimensions(), (30, 40));
+        assert!(shown.get_pixel(15, 3).0[0] > 200);
+        assert!(shown.get_pixel(15, 30).0[0] < 50);
     }
 }
