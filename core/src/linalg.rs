@@ -13,6 +13,7 @@ use faer::linalg::cholesky::llt::factor as llt;
 use faer::linalg::evd;
 use faer::linalg::matmul::matmul;
 use faer::linalg::triangular_solve;
+use faer::reborrow::ReborrowMut;
 use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::DMatrix;
 
@@ -37,20 +38,29 @@ fn view_mut(a: &mut DMatrix<f64>) -> MatMut<'_, f64> {
     MatMut::from_column_major_slice_mut(a.as_mut_slice(), r, c)
 }
 
-/// A lower-triangular Cholesky factor L of a symmetric positive definite matrix, A = L Lᵀ.
+/// A lower-triangular Cholesky factor L of a symmetric positive definite matrix, A = L Lᵀ,
+/// possibly block diagonal: A = diag(B, …, B) with `blocks` copies of one block B = L_B L_Bᵀ,
+/// as the element's mass matrix is (method.md §1). Factoring and applying only L_B does the
+/// same arithmetic as the dense factor restricted to its non-zero blocks.
 #[derive(Clone, Debug)]
 pub struct Cholesky {
     l: DMatrix<f64>,
+    blocks: usize,
 }
 
 impl Cholesky {
     /// Factors the symmetric matrix `a` (only its lower triangle is read); `None` when a
     /// pivot is not positive, i.e. `a` is not numerically positive definite.
     pub fn new(a: &DMatrix<f64>) -> Option<Cholesky> {
-        if !a.is_square() {
+        Cholesky::block_diagonal(a, 1)
+    }
+
+    /// Factors diag(B, …, B) with `blocks` copies of the symmetric block `b`.
+    pub fn block_diagonal(b: &DMatrix<f64>, blocks: usize) -> Option<Cholesky> {
+        if !b.is_square() || blocks == 0 {
             return None;
         }
-        let mut l = a.clone();
+        let mut l = b.clone();
         let n = l.nrows();
         let mut mem = MemBuffer::new(llt::cholesky_in_place_scratch::<f64>(
             n,
@@ -66,21 +76,38 @@ impl Cholesky {
         )
         .ok()?;
         l.fill_upper_triangle(0.0, 1);
-        Some(Cholesky { l })
+        Some(Cholesky { l, blocks })
+    }
+
+    /// Order of the factored matrix.
+    pub fn order(&self) -> usize {
+        self.l.nrows() * self.blocks
     }
 
     /// B ← L⁻¹ B.
     pub fn solve_l_in_place(&self, b: &mut DMatrix<f64>) {
-        triangular_solve::solve_lower_triangular_in_place(view(&self.l), view_mut(b), par());
+        let h = self.l.nrows();
+        let mut all = view_mut(b);
+        for k in 0..self.blocks {
+            triangular_solve::solve_lower_triangular_in_place(
+                view(&self.l),
+                all.rb_mut().subrows_mut(k * h, h),
+                par(),
+            );
+        }
     }
 
     /// B ← L⁻ᵀ B.
     pub fn solve_lt_in_place(&self, b: &mut DMatrix<f64>) {
-        triangular_solve::solve_upper_triangular_in_place(
-            view(&self.l).transpose(),
-            view_mut(b),
-            par(),
-        );
+        let h = self.l.nrows();
+        let mut all = view_mut(b);
+        for k in 0..self.blocks {
+            triangular_solve::solve_upper_triangular_in_place(
+                view(&self.l).transpose(),
+                all.rb_mut().subrows_mut(k * h, h),
+                par(),
+            );
+        }
     }
 
     /// B ← A⁻¹ B = L⁻ᵀ L⁻¹ B.
@@ -91,7 +118,7 @@ impl Cholesky {
 
     /// A⁻¹, symmetrised so that rounding leaves no asymmetry.
     pub fn inverse(&self) -> DMatrix<f64> {
-        let mut inv = DMatrix::identity(self.l.nrows(), self.l.nrows());
+        let mut inv = DMatrix::identity(self.order(), self.order());
         self.solve_in_place(&mut inv);
         symmetrize(&mut inv);
         inv
@@ -204,6 +231,27 @@ mod tests {
         let mut not_pd = a.clone();
         not_pd[(3, 3)] = -1.0;
         assert!(Cholesky::new(&not_pd).is_none());
+    }
+
+    #[test]
+    fn block_diagonal_factor_acts_like_the_dense_one() {
+        let b = spd(15);
+        let mut a = DMatrix::zeros(30, 30);
+        a.view_mut((0, 0), (15, 15)).copy_from(&b);
+        a.view_mut((15, 15), (15, 15)).copy_from(&b);
+        let (dense, block) = (
+            Cholesky::new(&a).unwrap(),
+            Cholesky::block_diagonal(&b, 2).unwrap(),
+        );
+        let rhs = DMatrix::from_fn(30, 7, |i, j| ((i * 7 + j) as f64).cos());
+        for f in [Cholesky::solve_l_in_place, Cholesky::solve_lt_in_place] {
+            let (mut x, mut y) = (rhs.clone(), rhs.clone());
+            f(&dense, &mut x);
+            f(&block, &mut y);
+            // Same arithmetic on the non-zero blocks, up to operation order.
+            assert!((x - y).amax() < 1e-12);
+        }
+        assert!((&a * block.inverse() - DMatrix::identity(30, 30)).amax() < 1e-10);
     }
 
     #[test]

@@ -3,7 +3,8 @@
 //!
 //! With M = L Lᵀ: C = L⁻¹ K L⁻ᵀ is symmetric with the same eigenvalues; C = U Ω Uᵀ with U
 //! orthogonal gives Φ = L⁻ᵀ U, and ΦᵀMΦ = UᵀU = I, ΦᵀKΦ = Ω. This is LAPACK's dsygvd
-//! algorithm (scipy.linalg.eigh(K, M)); the kernels are faer's (see [`crate::linalg`]).
+//! algorithm (scipy.linalg.eigh(K, M)); the kernels are faer's (see [`crate::linalg`]). The
+//! element's M = diag(M_uu, M_uu) is detected and only M_uu is factored.
 
 use super::ModalError;
 use crate::linalg::{self, Cholesky};
@@ -35,7 +36,7 @@ pub fn generalized_eigen(
     if mass.iter().chain(stiffness.iter()).any(|v| !v.is_finite()) {
         return Err(ModalError::NonFinite);
     }
-    let chol = Cholesky::new(mass).ok_or(ModalError::MassNotPositiveDefinite)?;
+    let chol = factor_mass(mass).ok_or(ModalError::MassNotPositiveDefinite)?;
 
     // C = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ, since K is symmetric.
     let mut c = lower_symmetric(stiffness);
@@ -68,6 +69,22 @@ pub fn generalized_eigen(
         }
     }
     Ok((values, phi))
+}
+
+/// Cholesky factor of M, exploiting M = diag(M_uu, M_uu) (method.md §1) when M has that
+/// structure exactly: factoring and applying the m × m block halves the reduction's work.
+fn factor_mass(mass: &DMatrix<f64>) -> Option<Cholesky> {
+    let n = mass.nrows();
+    let h = n / 2;
+    let block_diagonal = n % 2 == 0
+        && h > 0
+        && mass.view((h, 0), (h, h)).iter().all(|&v| v == 0.0)
+        && mass.view((0, 0), (h, h)) == mass.view((h, h), (h, h));
+    if block_diagonal {
+        Cholesky::block_diagonal(&mass.view((0, 0), (h, h)).clone_owned(), 2)
+    } else {
+        Cholesky::new(mass)
+    }
 }
 
 /// The symmetric matrix whose lower triangle is that of `a`.

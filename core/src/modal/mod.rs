@@ -141,6 +141,26 @@ mod tests {
     }
 
     #[test]
+    fn a_mass_without_the_element_s_block_structure_is_solved_too() {
+        // Couple the u and v blocks of M: the solver must take its dense path and still
+        // return M-orthonormal eigenvectors of the pair.
+        let model = model(flower(30));
+        let n = model.dof();
+        let mut mass = model.mass.clone();
+        for i in 0..n / 2 {
+            let c = 0.1 * mass[(i, i)];
+            mass[(i, i + n / 2)] = c;
+            mass[(i + n / 2, i)] = c;
+        }
+        let modes = solve(&mass, &model.stiffness).unwrap();
+        let phi = &modes.vectors;
+        assert!((phi.transpose() * &mass * phi - DMatrix::identity(n, n)).amax() < 1e-9);
+        let omega = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(modes.eigenvalues.clone()));
+        let top = modes.eigenvalues[n - 1];
+        assert!((phi.transpose() * &model.stiffness * phi - omega).amax() < 1e-9 * top);
+    }
+
+    #[test]
     fn translation_is_not_strain_free_on_the_infinite_plane() {
         // method.md §1: the field Σ h_i(X) of a unit translation decays off the contour, so
         // translating costs strain energy. With contour nodes and σ ≈ one spacing that decay
