@@ -1,0 +1,184 @@
+//! Benchmark of the modal solve K Φ = M Φ Ω against `scipy.linalg.eigh(K, M)` (LAPACK dsygvd)
+//! on the same matrices, side by side in one run.
+//!
+//! Builds M and K for a rounded-square contour of m = 200, 500, 1000 nodes (orders 2m = 400,
+//! 1000, 2000; other node counts may be given as arguments), times `modal::solve` (median of
+//! a few runs), writes the matrices to a temporary directory and runs
+//! `scripts/bench_eigen_scipy.py` on them, once with one BLAS thread and once with the BLAS
+//! default, then prints a table with the ratios ours / scipy.
+//!
+//! Run: `cargo run -p physmorph --release --example bench_eigen [-- 200 500 1000]`, and with
+//! `--features parallel` for faer's multi-threaded kernels.
+
+use physmorph::examples;
+use physmorph::fem::{Model, ModelParams};
+use physmorph::geometry::{Point, Shape};
+use physmorph::modal;
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+struct Timing {
+    median: f64,
+    min: f64,
+    max: f64,
+}
+
+fn time<T>(repeats: usize, mut f: impl FnMut() -> T) -> (Timing, T) {
+    let mut times = Vec::with_capacity(repeats);
+    let mut last = None;
+    for _ in 0..repeats {
+        let t0 = Instant::now();
+        last = Some(f());
+        times.push(t0.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    let timing = Timing {
+        median: times[times.len() / 2],
+        min: times[0],
+        max: times[times.len() - 1],
+    };
+    (timing, last.expect("at least one repeat"))
+}
+
+fn write_f64(path: &Path, values: impl Iterator<Item = f64>) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::new(fs::File::create(path)?);
+    for v in values {
+        out.write_all(&v.to_le_bytes())?;
+    }
+    out.flush()
+}
+
+fn repeats_for(order: usize) -> usize {
+    if order >= 2000 {
+        3
+    } else {
+        5
+    }
+}
+
+fn scipy(dir: &Path, threads: usize, orders: &[usize]) -> Result<serde_json::Value, String> {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/bench_eigen_scipy.py");
+    let repeats = repeats_for(*orders.iter().max().unwrap_or(&0));
+    let output = Command::new("python3")
+        .arg(&script)
+        .arg(dir)
+        .arg(repeats.to_string())
+        .arg(threads.to_string())
+        .args(orders.iter().map(|o| o.to_string()))
+        .output()
+        .map_err(|e| format!("cannot run python3: {e}"))?;
+    if !output.status.success() {
+        return Err(String::from_utf8_lossy(&output.stderr).into_owned());
+    }
+    serde_json::from_slice(&output.stdout).map_err(|e| format!("bad output from the script: {e}"))
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut counts: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    if counts.is_empty() {
+        counts = vec![200, 500, 1000];
+    }
+    let dir: PathBuf =
+        std::env::temp_dir().join(format!("physmorph-bench-eigen-{}", std::process::id()));
+    fs::create_dir_all(&dir)?;
+    let parallel = cfg!(feature = "parallel");
+    println!(
+        "physmorph modal::solve (faer, {}) vs scipy.linalg.eigh(K, M)",
+        if parallel {
+            "rayon threads"
+        } else {
+            "one thread"
+        }
+    );
+
+    let mut ours = Vec::new();
+    for &m in &counts {
+        let shape = Shape::new(examples::rounded_square(Point::new(200.0, 200.0), 100.0, m))?;
+        let (build, model) = time(1, || Model::build(&shape, &ModelParams::default()));
+        let model = model?;
+        let order = model.dof();
+        let (solve, modes) = time(repeats_for(order), || {
+            modal::solve(&model.mass, &model.stiffness)
+        });
+        let modes = modes?;
+        write_f64(
+            &dir.join(format!("mass_{order}.f64")),
+            model.mass.iter().copied(),
+        )?;
+        write_f64(
+            &dir.join(format!("stiffness_{order}.f64")),
+            model.stiffness.iter().copied(),
+        )?;
+        write_f64(
+            &dir.join(format!("eigenvalues_{order}.f64")),
+            modes.eigenvalues.iter().copied(),
+        )?;
+        eprintln!(
+            "order {order}: model built in {:.3} s (cond(G) = {:.1e}), solve median {:.3} s",
+            build.median,
+            model.element.condition_number(),
+            solve.median
+        );
+        ours.push((order, solve));
+    }
+
+    let orders: Vec<usize> = ours.iter().map(|(o, _)| *o).collect();
+    let runs = [1usize, 0].map(|threads| scipy(&dir, threads, &orders));
+    fs::remove_dir_all(&dir)?;
+
+    let median_of = |run: &Result<serde_json::Value, String>, order: usize| -> Option<(f64, f64)> {
+        let v = run.as_ref().ok()?;
+        let r = v["runs"].as_array()?.iter().find(|r| r["order"] == order)?;
+        Some((
+            r["median_s"].as_f64()?,
+            r["max_rel_eigenvalue_diff"].as_f64()?,
+        ))
+    };
+    if let Ok(v) = &runs[0] {
+        println!(
+            "scipy {} numpy {} BLAS {}",
+            v["scipy"], v["numpy"], v["blas"]
+        );
+    }
+    println!(
+        "{:>6} {:>11} {:>9} {:>9} {:>14} {:>8} {:>16} {:>8} {:>12}",
+        "order",
+        "ours_med_s",
+        "min_s",
+        "max_s",
+        "scipy_1thr_s",
+        "ratio",
+        "scipy_default_s",
+        "ratio",
+        "max_rel_dλ"
+    );
+    for (order, t) in &ours {
+        let one = median_of(&runs[0], *order);
+        let all = median_of(&runs[1], *order);
+        let cell = |x: Option<(f64, f64)>| match x {
+            Some((s, _)) => (format!("{s:.3}"), format!("{:.2}x", t.median / s)),
+            None => ("n/a".into(), "n/a".into()),
+        };
+        let (s1, r1) = cell(one);
+        let (s0, r0) = cell(all);
+        let diff = one
+            .or(all)
+            .map_or("n/a".into(), |(_, d)| format!("{d:.1e}"));
+        println!(
+            "{order:>6} {:>11.3} {:>9.3} {:>9.3} {s1:>14} {r1:>8} {s0:>16} {r0:>8} {diff:>12}",
+            t.median, t.min, t.max
+        );
+    }
+    for run in &runs {
+        if let Err(e) = run {
+            eprintln!("scipy run failed: {e}");
+        }
+    }
+    Ok(())
+}
