@@ -7,8 +7,8 @@
 //! displacement of any point of the plane is u(X) = Σ_i h_i(X) u_i, likewise v (eq. 4).
 //!
 //! G is never inverted blindly: it is factored by Cholesky, its condition number is computed
-//! from its eigenvalues, and the element is refused when that exceeds [`MAX_CONDITION`]. Past
-//! it A has too few correct digits for M = ρ A Γ A to stay positive definite. method.md §1
+//! from its eigenvalues, and the element is refused when that exceeds [`MAX_CONDITION`]: past
+//! it A has too few correct digits to be an interpolant. method.md §1
 //! allows a ridge as a fallback; we refuse instead, because a ridge silently breaks
 //! h_i(X_j) = δ_ij, and say which parameter to change.
 //!
@@ -25,9 +25,10 @@ use crate::linalg::{self, Cholesky};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
-/// Largest condition number of G accepted. A carries about 16 − log10(cond) correct digits
-/// and M = ρ A Γ A loses about twice that; beyond 1e12 M is no longer reliably positive
-/// definite in f64.
+/// Largest condition number of G accepted. A = G⁻¹ carries about 16 − log10(cond) correct
+/// digits, so past 1e12 fewer than four remain. M = ρ A Γ A loses digits about twice as fast
+/// and may stop being positive definite earlier (from cond ≈ 1e9 in `examples/sigma_survey.rs`),
+/// which [`crate::fem::Model::build`] checks separately.
 pub const MAX_CONDITION: f64 = 1e12;
 
 /// Sclaroff's isoparametric element over a set of nodes in normalised coordinates.
