@@ -1,8 +1,10 @@
 //! The crate-wide error: every module's error, converted once at the boundary (CLI message,
 //! JavaScript `Error`).
 
+use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::matching::MatchError;
+use crate::modal::ModalError;
 use crate::render::RenderError;
 use crate::rigid::RigidError;
 
@@ -13,6 +15,12 @@ pub enum Error {
     /// Invalid nodes.
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    /// The finite-element model could not be built.
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    /// The modal problem could not be solved.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
