@@ -2,7 +2,9 @@
 //! JavaScript `Error`).
 
 use crate::export::ExportError;
+use crate::fem::FemError;
 use crate::geometry::ShapeError;
+use crate::modal::ModalError;
 use crate::render::RenderError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
@@ -12,6 +14,12 @@ pub enum Error {
     /// Invalid nodes.
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    /// The finite-element model could not be built.
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    /// The modal problem could not be solved.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
