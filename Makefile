@@ -97,11 +97,13 @@ rust-tools:
 	@cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
 	@cargo clippy --version >/dev/null 2>&1 || rustup component add clippy
 
+# wasm-bindgen-cli without its default TLS feature: nothing here fetches over HTTPS, and it
+# spares compiling aws-lc (C) on a fresh machine.
 wasm-tools: rust-tools
 	@rustup target list --installed | grep -qx wasm32-unknown-unknown \
 		|| rustup target add wasm32-unknown-unknown
 	@[[ "$$(wasm-bindgen --version 2>/dev/null)" == "wasm-bindgen $(WASM_BINDGEN_VERSION)" ]] \
-		|| cargo install wasm-bindgen-cli --version '=$(WASM_BINDGEN_VERSION)' --force
+		|| cargo install wasm-bindgen-cli --version '=$(WASM_BINDGEN_VERSION)' --no-default-features --force
 	@[[ "$$(wasm-pack --version 2>/dev/null)" == "wasm-pack $(WASM_PACK_VERSION)" ]] \
 		|| cargo install wasm-pack --version '=$(WASM_PACK_VERSION)' --force
 
