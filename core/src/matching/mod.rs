@@ -15,7 +15,7 @@ pub mod signature;
 
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
-use crate::fem::{FemError, Model, ModelParams};
+use crate::fem::{FemError, Model, ModelParams, Sigma};
 use crate::geometry::{Point, Shape};
 use crate::modal::{ModalError, Modes};
 use nalgebra::DMatrix;
@@ -257,16 +257,40 @@ impl<'a> ModalShape<'a> {
 }
 
 /// Modal matching of two shapes (method.md §3): each shape's model is built in its own
-/// normalised frame with `model`, its modes solved, and the modes compared by [`match_modes`].
+/// normalised frame, its modes solved, and the modes compared by [`match_modes`].
+///
+/// Both elements get the same σ relative to their shape's size ([`common_sigma`]): with σ tied
+/// to each shape's own node spacing, a shape with fewer nodes would get wider Gaussians and
+/// smoother modes than its partner, and eq. 9 would compare unlike things.
 pub fn match_shapes(
     a: &Shape,
     b: &Shape,
     model: &ModelParams,
     params: &MatchParams,
 ) -> Result<Matches, MatchError> {
-    let modes_a = Modes::of(&Model::build(a, model)?)?;
-    let modes_b = Modes::of(&Model::build(b, model)?)?;
+    let (pa, pb) = common_sigma(a, b, model);
+    let modes_a = Modes::of(&Model::build(a, &pa)?)?;
+    let modes_b = Modes::of(&Model::build(b, &pb)?)?;
     match_modes(a, &modes_a, b, &modes_b, params)
+}
+
+/// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
+/// method.md §0): the smaller of the two that `model.sigma` gives, so that the shape with the
+/// denser nodes keeps its σ and its G stays as well-conditioned as `model` makes it. Equal
+/// node spacing relative to size leaves `model` unchanged.
+pub fn common_sigma(a: &Shape, b: &Shape, model: &ModelParams) -> (ModelParams, ModelParams) {
+    let relative = |s: &Shape| model.sigma.pixels(s) / s.normalization().scale;
+    let (ra, rb) = (relative(a), relative(b));
+    if !(ra.is_finite() && rb.is_finite()) {
+        // Model::build reports the invalid σ or shape.
+        return (model.clone(), model.clone());
+    }
+    let common = ra.min(rb);
+    let with = |s: &Shape| ModelParams {
+        sigma: Sigma::Absolute(common * s.normalization().scale),
+        ..model.clone()
+    };
+    (with(a), with(b))
 }
 
 /// Modal matching of two shapes whose modes are known (`modes_a` of `a`, `modes_b` of `b`,
@@ -438,12 +462,12 @@ mod tests {
     }
 
     fn solved(spec: &synth::PairSpec, count: usize, seed: u64) -> Vec<(synth::Pair, Modes, Modes)> {
-        let model = ModelParams::default();
         synth::pairs(count, seed, spec)
             .into_iter()
             .map(|p| {
-                let ma = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
-                let mb = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+                let (pa, pb) = common_sigma(&p.a, &p.b, &ModelParams::default());
+                let ma = Modes::of(&Model::build(&p.a, &pa).unwrap()).unwrap();
+                let mb = Modes::of(&Model::build(&p.b, &pb).unwrap()).unwrap();
                 (p, ma, mb)
             })
             .collect()
@@ -480,6 +504,24 @@ mod tests {
             "ordered {:?}",
             figures[2]
         );
+    }
+
+    /// Shapes of different node counts (48 into 60, mild): the band, the per-node scale and
+    /// the common σ make their modes comparable. Measured 96.8 % correct (within one node of
+    /// B) for every criterion; the floor leaves room for one poor pair.
+    #[test]
+    fn recovers_correspondences_between_different_node_counts() {
+        let spec = synth::PairSpec {
+            nodes_a: 48,
+            nodes_b: 60,
+            severity: synth::Severity::Mild,
+        };
+        let figures = measure(&solved(&spec, 20, 2024));
+        println!("48 → 60: {figures:?}");
+        for (c, _, _) in &figures {
+            assert!(*c >= 0.9, "{figures:?}");
+        }
+        assert!(figures[0].1 >= 0.8 && figures[1].1 == 1.0 && figures[2].1 == 1.0);
     }
 
     /// A circle's modes come in exactly degenerate pairs whose basis the eigensolver picks
