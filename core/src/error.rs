@@ -1,6 +1,7 @@
 //! The crate-wide error: every module's error, converted once at the boundary (CLI message,
 //! JavaScript `Error`).
 
+use crate::dynamics::DynamicsError;
 use crate::geometry::ShapeError;
 use crate::render::RenderError;
 
@@ -11,6 +12,9 @@ pub enum Error {
     /// Invalid nodes.
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    /// The morph dynamics cannot run with these parameters or matches.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),

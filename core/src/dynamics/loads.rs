@@ -1,0 +1,335 @@
+//! Applied loads ("charges") pulling the initial shape towards the target (eq. 20-21,
+//! method.md §5).
+//!
+//! Every node of the initial shape gets a *target point*: a matched node its partner (eq. 20);
+//! an unmatched node B, lying between its nearest matched neighbours A and C along the contour
+//! (A ↔ A', C ↔ C'), a point built from the target nodes B' between A' and C' (eq. 21):
+//!
+//! - several candidates B': their weighted mean with weights w_B' ∝ D_tot − D_B', normalised to
+//!   sum to one (the paper's weights (D_tot − D_B')/D_tot do not, and vanish for a single
+//!   candidate), where D_B' = |X₁,B − X₂,B'| and D_tot = Σ D_B';
+//! - a single candidate: that node (weight 1);
+//! - none (A' and C' adjacent): the point of the segment A'C' at B's proportional arc position
+//!   between A and C.
+//!
+//! The weights are read from the initial shape X₁, as eq. 21 writes, so the target point is
+//! fixed; the load on every node is then R_i = k (T_i − X_{j,i}) from the current shape X_j.
+//! For a matched node this is eq. 20; for an unmatched one it replaces eq. 21's X₁,i by the
+//! current position, so that the load vanishes when the node reaches its target (eq. 21 as
+//! printed never vanishes, and no equilibrium could be reached). Being affine in U, this form
+//! also allows the implicit treatment of the attraction (see [`crate::dynamics`]).
+//!
+//! Contours are walked forward (both are stored counter-clockwise, method.md §0). On an open
+//! contour a node before the first (after the last) matched node has one matched neighbour A;
+//! its candidates are the target nodes before (after) A', and with none its target is A'.
+
+use crate::geometry::{Point, Shape};
+use nalgebra::DVector;
+
+/// Why the node pairs cannot drive a morph.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// No pair at all: nothing pulls the shape.
+    #[error("no matched node pairs, and the loads of eq. 20-21 need at least one (match the shapes with another method or give matches)")]
+    NoMatches,
+    /// A pair refers to a node that does not exist.
+    #[error("match ({a}, {b}) refers to a missing node: the shapes have {m} and {n} nodes (give indices below the node counts)")]
+    OutOfRange {
+        /// Node of the initial shape.
+        a: usize,
+        /// Node of the target shape.
+        b: usize,
+        /// Nodes of the initial shape.
+        m: usize,
+        /// Nodes of the target shape.
+        n: usize,
+    },
+    /// A node of the initial shape has two partners.
+    #[error("node {0} of the initial shape is matched more than once (give each node at most one partner)")]
+    MatchedTwice(usize),
+}
+
+/// The point each node of the initial shape is pulled to (method.md §5), in the coordinates
+/// of the shapes it was built from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Targets {
+    /// Target point T_i of each node of the initial shape.
+    pub points: Vec<Point>,
+    /// The partner of node i in the target shape, `None` for an unmatched node (whose target
+    /// comes from eq. 21).
+    pub partner: Vec<Option<usize>>,
+}
+
+impl Targets {
+    /// Targets of the nodes of `initial` towards `target` given the matched pairs
+    /// (i in `initial`, j in `target`): eq. 20 for matched nodes, eq. 21 with normalised
+    /// weights for the others (method.md §5). The construction is invariant under a
+    /// similarity applied to both shapes.
+    pub fn new(
+        initial: &Shape,
+        target: &Shape,
+        pairs: &[(usize, usize)],
+    ) -> Result<Targets, LoadError> {
+        let (m, n) = (initial.len(), target.len());
+        if pairs.is_empty() {
+            return Err(LoadError::NoMatches);
+        }
+        let mut partner = vec![None; m];
+        for &(a, b) in pairs {
+            if a >= m || b >= n {
+                return Err(LoadError::OutOfRange { a, b, m, n });
+            }
+            if partner[a].replace(b).is_some() {
+                return Err(LoadError::MatchedTwice(a));
+            }
+        }
+        // Matched nodes in contour order, with their partners.
+        let matched: Vec<(usize, usize)> =
+            (0..m).filter_map(|i| partner[i].map(|j| (i, j))).collect();
+        let points = (0..m)
+            .map(|i| match partner[i] {
+                Some(j) => target.nodes[j],
+                None => unmatched_target(initial, target, &matched, i),
+            })
+            .collect();
+        Ok(Targets { points, partner })
+    }
+
+    /// Number of matched nodes.
+    pub fn matched_count(&self) -> usize {
+        self.partner.iter().filter(|p| p.is_some()).count()
+    }
+}
+
+/// Target of the unmatched node `b` by the neighbourhood rule (eq. 21, method.md §5);
+/// `matched` lists the (node, partner) pairs in contour order, at least one.
+fn unmatched_target(
+    initial: &Shape,
+    target: &Shape,
+    matched: &[(usize, usize)],
+    b: usize,
+) -> Point {
+    let m = initial.len();
+    let (x1, x2) = (&initial.nodes, &target.nodes);
+    let first = matched[0];
+    let last = matched[matched.len() - 1];
+    // Nearest matched nodes after and before b, in contour order.
+    let next = matched.iter().copied().find(|&(i, _)| i > b);
+    let prev = matched.iter().rev().copied().find(|&(i, _)| i < b);
+    if !initial.closed {
+        // Before the first matched node: candidates are the target nodes before its partner.
+        if prev.is_none() {
+            let (_, cp) = next.unwrap_or(first);
+            return weighted(x1[b], &x2[..cp]).unwrap_or(x2[cp]);
+        }
+        // After the last one: the target nodes after its partner.
+        if next.is_none() {
+            let (_, ap) = prev.unwrap_or(last);
+            return weighted(x1[b], &x2[ap + 1..]).unwrap_or(x2[ap]);
+        }
+    }
+    let (a, ap) = prev.unwrap_or(last);
+    let (c, cp) = next.unwrap_or(first);
+    let candidates: Vec<Point> = between(target, ap, cp, a == c)
+        .into_iter()
+        .map(|j| x2[j])
+        .collect();
+    if let Some(t) = weighted(x1[b], &candidates) {
+        return t;
+    }
+    // No node between A' and C': B's proportional arc position on the segment A'C'.
+    let arc = |from: usize, to: usize| -> f64 {
+        let mut len = 0.0;
+        let mut i = from;
+        while i != to {
+            let k = (i + 1) % m;
+            len += x1[i].distance(x1[k]);
+            i = k;
+        }
+        len
+    };
+    let total = arc(a, c);
+    let s = if total > 0.0 { arc(a, b) / total } else { 0.5 };
+    x2[ap].lerp(x2[cp], s)
+}
+
+/// Target nodes strictly between `from` and `to` walking forward (the whole contour but
+/// `from` when both neighbours are the same matched node, `loop_all`).
+fn between(target: &Shape, from: usize, to: usize, loop_all: bool) -> Vec<usize> {
+    let n = target.len();
+    if target.closed {
+        if from == to && !loop_all {
+            return Vec::new();
+        }
+        let mut out = Vec::new();
+        let mut j = (from + 1) % n;
+        while j != to {
+            out.push(j);
+            j = (j + 1) % n;
+        }
+        out
+    } else {
+        let (lo, hi) = (from.min(to), from.max(to));
+        (lo + 1..hi).collect()
+    }
+}
+
+/// Weighted mean of the candidates with normalised weights w ∝ D_tot − D (method.md §5),
+/// D the distance from `node`; `None` without candidates.
+fn weighted(node: Point, candidates: &[Point]) -> Option<Point> {
+    match candidates {
+        [] => None,
+        [only] => Some(*only),
+        _ => {
+            let d: Vec<f64> = candidates.iter().map(|&p| p.distance(node)).collect();
+            let total: f64 = d.iter().sum();
+            let raw: Vec<f64> = d.iter().map(|&di| total - di).collect();
+            let sum: f64 = raw.iter().sum();
+            let uniform = 1.0 / candidates.len() as f64;
+            let mut t = Point::default();
+            for (p, w) in candidates.iter().zip(&raw) {
+                // sum = (count − 1) D_tot vanishes only if every candidate sits on the node.
+                let w = if sum > 0.0 { w / sum } else { uniform };
+                t += *p * w;
+            }
+            Some(t)
+        }
+    }
+}
+
+/// Loads R = k (T − X) on every node (eq. 20, and eq. 21 as read in the module
+/// documentation), as a vector in the layout [R_x,1..R_x,m, R_y,1..R_y,m] (method.md §0).
+/// `targets` and `current` are stacked the same way.
+pub fn attraction(k: f64, targets: &DVector<f64>, current: &DVector<f64>) -> DVector<f64> {
+    (targets - current) * k
+}
+
+/// Magnitude |R_i| of each node's load from a stacked load vector.
+pub fn magnitudes(loads: &DVector<f64>) -> Vec<f64> {
+    let m = loads.len() / 2;
+    (0..m).map(|i| loads[i].hypot(loads[m + i])).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::examples::polar;
+
+    fn circle(r: f64, m: usize) -> Shape {
+        Shape::new(polar(Point::new(0.0, 0.0), m, |_| r)).unwrap()
+    }
+
+    #[test]
+    fn matched_nodes_target_their_partners() {
+        let a = circle(10.0, 8);
+        let b = circle(20.0, 8);
+        let pairs: Vec<_> = (0..8).map(|i| (i, (i + 1) % 8)).collect();
+        let t = Targets::new(&a, &b, &pairs).unwrap();
+        for (i, p) in t.points.iter().enumerate() {
+            assert_eq!(*p, b.nodes[(i + 1) % 8]);
+        }
+        assert_eq!(t.matched_count(), 8);
+    }
+
+    #[test]
+    fn two_candidates_weigh_the_closer_one_more_and_sum_to_one() {
+        // Nodes 1-3 of A are unmatched between A = 0 and C = 4 (partners 0 and 3 of B):
+        // B' ∈ {1, 2}; for two candidates the normalised weights are D₂/D_tot and D₁/D_tot.
+        let a = circle(10.0, 8);
+        let b = circle(12.0, 6);
+        let pairs = [(0, 0), (4, 3), (6, 4)];
+        let t = Targets::new(&a, &b, &pairs).unwrap();
+        for node in [1, 2, 3] {
+            let (p1, p2) = (b.nodes[1], b.nodes[2]);
+            let (d1, d2) = (a.nodes[node].distance(p1), a.nodes[node].distance(p2));
+            let expect = p1 * (d2 / (d1 + d2)) + p2 * (d1 / (d1 + d2));
+            assert!((t.points[node] - expect).norm() < 1e-12);
+        }
+        // Node 1 is nearer B'1 than B'2, so its target is nearer B'1 too.
+        assert!(t.points[1].distance(b.nodes[1]) < t.points[1].distance(b.nodes[2]));
+        // Node 5 (between 4 ↔ 3 and 6 ↔ 4, adjacent partners) lies on the segment, halfway
+        // by arc length since the circle's nodes are evenly spaced.
+        let mid = b.nodes[3].lerp(b.nodes[4], 0.5);
+        assert!((t.points[5] - mid).norm() < 1e-12);
+        // Node 7 wraps past node 0: between 6 ↔ 4 and 0 ↔ 0, the single candidate B'5.
+        assert_eq!(t.points[7], b.nodes[5]);
+    }
+
+    #[test]
+    fn many_candidates_give_a_convex_combination_of_them() {
+        // One matched node on a closed contour: every other target node is a candidate and
+        // the target of each unmatched node is a convex combination of them.
+        let a = circle(10.0, 6);
+        let b = Shape::new(polar(Point::new(3.0, 1.0), 9, |t| 15.0 + 3.0 * t.cos())).unwrap();
+        let t = Targets::new(&a, &b, &[(2, 5)]).unwrap();
+        for (i, p) in t.points.iter().enumerate() {
+            if i == 2 {
+                assert_eq!(*p, b.nodes[5]);
+                continue;
+            }
+            // A convex combination of the candidates lies inside their bounding box.
+            let others: Vec<Point> = (0..9).filter(|&j| j != 5).map(|j| b.nodes[j]).collect();
+            let (lo_x, hi_x) = others
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(l, h), q| (l.min(q.x), h.max(q.x)));
+            let (lo_y, hi_y) = others
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(l, h), q| (l.min(q.y), h.max(q.y)));
+            assert!(
+                p.x >= lo_x && p.x <= hi_x && p.y >= lo_y && p.y <= hi_y,
+                "{i}: {p:?}"
+            );
+        }
+        // Weights sum to one: translating B translates every target by the same vector.
+        let shift = Point::new(40.0, -7.0);
+        let b2 = Shape::new(b.nodes.iter().map(|&p| p + shift).collect()).unwrap();
+        let a2 = Shape::new(a.nodes.iter().map(|&p| p + shift).collect()).unwrap();
+        let t2 = Targets::new(&a2, &b2, &[(2, 5)]).unwrap();
+        for (p, q) in t.points.iter().zip(&t2.points) {
+            assert!((*q - *p - shift).norm() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn open_contour_ends_follow_their_only_matched_neighbour() {
+        let a = Shape::with_closed(circle(10.0, 8).nodes, false).unwrap();
+        let b = Shape::with_closed(circle(14.0, 8).nodes, false).unwrap();
+        let t = Targets::new(&a, &b, &[(1, 0), (5, 6)]).unwrap();
+        // Node 0 is before the first match, whose partner is B's first node: no candidate.
+        assert_eq!(t.points[0], b.nodes[0]);
+        // Node 7 is after the last match (partner 6): the single candidate is B's node 7.
+        assert_eq!(t.points[7], b.nodes[7]);
+        // Node 6 likewise.
+        assert_eq!(t.points[6], b.nodes[7]);
+    }
+
+    #[test]
+    fn bad_pairs_are_refused() {
+        let a = circle(10.0, 5);
+        let b = circle(10.0, 4);
+        assert_eq!(Targets::new(&a, &b, &[]), Err(LoadError::NoMatches));
+        assert!(matches!(
+            Targets::new(&a, &b, &[(0, 4)]),
+            Err(LoadError::OutOfRange {
+                a: 0,
+                b: 4,
+                m: 5,
+                n: 4
+            })
+        ));
+        assert_eq!(
+            Targets::new(&a, &b, &[(1, 0), (1, 2)]),
+            Err(LoadError::MatchedTwice(1))
+        );
+    }
+
+    #[test]
+    fn loads_are_k_times_the_remaining_way() {
+        let t = DVector::from_vec(vec![1.0, 2.0, 3.0, 4.0]);
+        let x = DVector::from_vec(vec![0.0, 2.0, 0.0, 0.0]);
+        let r = attraction(2.0, &t, &x);
+        assert_eq!(r.as_slice(), &[2.0, 0.0, 6.0, 8.0]);
+        let mags = magnitudes(&r);
+        assert!((mags[0] - 40f64.sqrt()).abs() < 1e-15 && (mags[1] - 8.0).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,240 @@
+//! When the morph stops (§7 of the paper, method.md §6): approach to the target, equilibrium,
+//! step limit, divergence, or cancellation by the caller.
+
+use super::DynamicsError;
+use serde::{Deserialize, Serialize};
+
+/// Which criterion ended the morph (the `"stop"` field of physmorph-result/1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stop {
+    /// The matched nodes came within the approach threshold of their targets.
+    Approach,
+    /// The shape stopped moving: the largest node displacement of a step fell below the
+    /// equilibrium tolerance (the loads balance the elastic forces, maybe short of the target).
+    Equilibrium,
+    /// The step limit was reached first.
+    MaxSteps,
+    /// The motion blew up: non-finite values, or the distance to the target grew for several
+    /// steps beyond where it started (explicit loads with too large a k, method.md §4).
+    Diverged,
+    /// The caller's progress callback asked to stop.
+    Cancelled,
+}
+
+/// The stop criteria and their thresholds (method.md §6). Distances are in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Criteria {
+    /// Approach: stop when the summed distance of the matched nodes to their partners is at
+    /// most this (px; the paper uses 220 px over 59 nodes).
+    pub total_px: Option<f64>,
+    /// Approach: stop when the mean distance of the matched nodes to their partners is at
+    /// most this (px; the paper's 220 px over 59 nodes is 3.7 px).
+    pub mean_px: Option<f64>,
+    /// Equilibrium: stop when no node moved more than this in the last step (px).
+    pub equilibrium_px: f64,
+    /// Stop after this many steps.
+    pub max_steps: usize,
+    /// Divergence: stop when the total distance grew this many steps in a row and exceeds
+    /// its value at t = 0.
+    pub divergence_steps: usize,
+}
+
+/// Distance of the current shape to the target over the matched nodes, in pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Distance {
+    /// Σ over matched nodes of |X_i − X₂,ᵢ'| (px).
+    pub total: f64,
+    /// `total` divided by the number of matched nodes (px).
+    pub mean: f64,
+}
+
+impl Criteria {
+    /// Checks that every threshold is a finite, non-negative number and that the divergence
+    /// test looks at least at one step.
+    pub fn validate(&self) -> Result<(), DynamicsError> {
+        let px = |name: &'static str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(DynamicsError::Parameter {
+                    name,
+                    value: v,
+                    expected: "a finite distance ≥ 0 in pixels",
+                })
+            }
+        };
+        if let Some(v) = self.total_px {
+            px("stop_total", v)?;
+        }
+        if let Some(v) = self.mean_px {
+            px("stop_mean", v)?;
+        }
+        px("equilibrium", self.equilibrium_px)?;
+        if self.divergence_steps == 0 {
+            return Err(DynamicsError::Parameter {
+                name: "divergence_steps",
+                value: 0.0,
+                expected: "at least 1 step",
+            });
+        }
+        Ok(())
+    }
+
+    /// True when the distance is within an approach threshold.
+    pub fn approached(&self, d: Distance) -> bool {
+        self.total_px.is_some_and(|t| d.total <= t) || self.mean_px.is_some_and(|t| d.mean <= t)
+    }
+}
+
+/// Watches the steps of one morph and says when to stop.
+#[derive(Clone, Debug)]
+pub struct Monitor {
+    criteria: Criteria,
+    initial_total: f64,
+    last_total: f64,
+    growing: usize,
+}
+
+impl Monitor {
+    /// A monitor starting from the distance at t = 0.
+    pub fn new(criteria: Criteria, start: Distance) -> Monitor {
+        Monitor {
+            criteria,
+            initial_total: start.total,
+            last_total: start.total,
+            growing: 0,
+        }
+    }
+
+    /// Judges step `step` (1-based): its distance to the target, the largest node movement
+    /// during the step (px), and whether every value it produced is finite. The first
+    /// criterion met, in the order diverged (non-finite), approach, diverged (growth),
+    /// equilibrium, step limit, is returned.
+    pub fn observe(
+        &mut self,
+        step: usize,
+        d: Distance,
+        movement_px: f64,
+        finite: bool,
+    ) -> Option<Stop> {
+        if !finite || !d.total.is_finite() || !movement_px.is_finite() {
+            return Some(Stop::Diverged);
+        }
+        if self.criteria.approached(d) {
+            return Some(Stop::Approach);
+        }
+        self.growing = if d.total > self.last_total {
+            self.growing + 1
+        } else {
+            0
+        };
+        self.last_total = d.total;
+        if self.growing >= self.criteria.divergence_steps && d.total > self.initial_total {
+            return Some(Stop::Diverged);
+        }
+        if movement_px <= self.criteria.equilibrium_px {
+            return Some(Stop::Equilibrium);
+        }
+        if step >= self.criteria.max_steps {
+            return Some(Stop::MaxSteps);
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn criteria() -> Criteria {
+        Criteria {
+            total_px: Some(100.0),
+            mean_px: Some(2.0),
+            equilibrium_px: 0.01,
+            max_steps: 50,
+            divergence_steps: 3,
+        }
+    }
+
+    fn d(total: f64) -> Distance {
+        Distance {
+            total,
+            mean: total / 100.0,
+        }
+    }
+
+    #[test]
+    fn approach_by_total_or_mean() {
+        let c = criteria();
+        assert!(c.approached(d(100.0)));
+        assert!(!c.approached(d(250.0)));
+        let mean_only = Criteria {
+            total_px: None,
+            ..c
+        };
+        assert!(mean_only.approached(d(150.0)));
+        assert!(!mean_only.approached(d(250.0)));
+        let mut m = Monitor::new(c, d(1000.0));
+        assert_eq!(m.observe(1, d(500.0), 5.0, true), None);
+        assert_eq!(m.observe(2, d(90.0), 5.0, true), Some(Stop::Approach));
+    }
+
+    #[test]
+    fn equilibrium_and_step_limit() {
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        assert_eq!(m.observe(1, d(600.0), 0.005, true), Some(Stop::Equilibrium));
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        assert_eq!(m.observe(49, d(600.0), 1.0, true), None);
+        assert_eq!(m.observe(50, d(590.0), 1.0, true), Some(Stop::MaxSteps));
+    }
+
+    #[test]
+    fn divergence_needs_sustained_growth_beyond_the_start() {
+        // An overshoot that grows back towards, but stays below, the initial distance is a
+        // physical oscillation, not a divergence.
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        for (s, t) in [300.0, 400.0, 500.0, 600.0, 700.0].iter().enumerate() {
+            assert_eq!(m.observe(s + 1, d(*t), 1.0, true), None);
+        }
+        // Growth past the initial distance, three steps running: diverged.
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        assert_eq!(m.observe(1, d(900.0), 1.0, true), None);
+        assert_eq!(m.observe(2, d(1100.0), 1.0, true), None);
+        assert_eq!(m.observe(3, d(1500.0), 1.0, true), None);
+        assert_eq!(m.observe(4, d(2500.0), 1.0, true), Some(Stop::Diverged));
+        // Non-finite values: diverged at once.
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        assert_eq!(m.observe(1, d(f64::NAN), 1.0, true), Some(Stop::Diverged));
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        assert_eq!(m.observe(1, d(10.0), 1.0, false), Some(Stop::Diverged));
+    }
+
+    #[test]
+    fn invalid_thresholds_are_refused() {
+        assert!(criteria().validate().is_ok());
+        let bad = Criteria {
+            mean_px: Some(-1.0),
+            ..criteria()
+        };
+        let err = bad.validate().unwrap_err();
+        assert!(err.to_string().contains("stop_mean"), "{err}");
+        let bad = Criteria {
+            divergence_steps: 0,
+            ..criteria()
+        };
+        assert!(bad.validate().is_err());
+    }
+
+    #[test]
+    fn stop_serialises_as_the_result_format_says() {
+        assert_eq!(
+            serde_json::to_string(&Stop::MaxSteps).unwrap(),
+            "\"max_steps\""
+        );
+        assert_eq!(
+            serde_json::to_string(&Stop::Approach).unwrap(),
+            "\"approach\""
+        );
+    }
+}
