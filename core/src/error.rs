@@ -2,6 +2,7 @@
 //! JavaScript `Error`).
 
 use crate::dynamics::DynamicsError;
+use crate::energy::EnergyError;
 use crate::geometry::ShapeError;
 use crate::render::RenderError;
 
@@ -15,6 +16,9 @@ pub enum Error {
     /// The morph dynamics cannot run with these parameters or matches.
     #[error(transparent)]
     Dynamics(#[from] DynamicsError),
+    /// A strain energy could not be computed.
+    #[error(transparent)]
+    Energy(#[from] EnergyError),
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),

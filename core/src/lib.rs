@@ -6,6 +6,7 @@
 
 pub mod contour;
 pub mod dynamics;
+pub mod energy;
 pub mod error;
 pub mod examples;
 pub mod export;
