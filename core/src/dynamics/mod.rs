@@ -29,4 +29,447 @@ pub enum DynamicsError {
         /// What is accepted.
         expected: &'static str,
     },
+    /// The matrices, modes and node lists handed to the integration do not fit together.
+    #[error("the integration got {dofs} degrees of freedom, {modes} modes and {nodes} nodes, which do not fit (give a 2m × 2m mass, 2m × n modes with n ≥ 1, and m nodes)")]
+    Dimension {
+        /// Rows of the mass matrix (2m).
+        dofs: usize,
+        /// Kept modes n.
+        modes: usize,
+        /// Nodes m.
+        nodes: usize,
+    },
+    /// The effective matrix of the implicit option could not be factored.
+    #[error("the implicit system diag(k̂) + k ΦᵀΦ is not positive definite (check that the modes are finite and the time step positive, or use explicit loads)")]
+    NotPositiveDefinite,
+}
+
+use nalgebra::{DMatrix, DVector};
+use newmark::Motion;
+
+/// The model the dynamics integrates, in normalised units (method.md §0-4): mass, the kept
+/// band of mass-normalised modes and their damping.
+#[derive(Clone, Copy, Debug)]
+pub struct System<'a> {
+    /// Mass matrix M (2m × 2m, eq. 14, method.md §1).
+    pub mass: &'a DMatrix<f64>,
+    /// The kept modes Φ (2m × n, columns mass-normalised: Φᵀ M Φ = I, eq. 14), lowest first.
+    pub modes: &'a DMatrix<f64>,
+    /// ω² of each kept mode (eq. 14).
+    pub omega2: &'a [f64],
+    /// Modal damping coefficient α̂ + β̂ ω² of each kept mode (eq. 5, 13, method.md §2).
+    pub damping: &'a [f64],
+}
+
+/// The integration settings (method.md §4-5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Global stiffness constant k of the loads R = k (T − X) (eq. 20-21), ≥ 0.
+    pub k: f64,
+    /// Time step Δt (> 0).
+    pub dt: f64,
+    /// Newmark's α and δ (eq. 15-17).
+    pub newmark: Newmark,
+    /// c_X of the initial displacement U⁰ = c_X (T − X₁) (eq. 18, 22).
+    pub cx: f64,
+    /// c_V of the initial velocity Ẋ⁰ = c_V X⁰ (eq. 19).
+    pub cv: f64,
+    /// Treat the attraction implicitly (beyond the paper, see [`Integration`]).
+    pub implicit_loads: bool,
+}
+
+/// Mode superposition integrated by Newmark (eq. 12-16), stepping the modal coordinates of
+/// the kept modes and giving back the nodal displacement U = Φ X and the loads R.
+///
+/// *Explicit loads* (the paper's eq. 16): each step uses R^t = k (T − X₁ − U^t) from the
+/// current shape, so the modal equations stay decoupled and a step costs two products with
+/// Φ. The attraction then acts as a spring that lags one step behind, which works like a
+/// negative damping ≈ κΔt along each direction where the spring has modal stiffness κ (up to
+/// k / λ_min(M)). Where that exceeds the modal damping the motion grows, slowly for small k
+/// (the approach criterion usually fires first) and within a few steps past a limit: the
+/// divergence the paper reports for large k.
+///
+/// *Implicit loads* (beyond the paper): R^{t+Δt} = k (T − X₁ − U^{t+Δt}) enters the step.
+/// Every node has a target (method.md §5), so the attraction adds k·I to the nodal stiffness;
+/// in modal coordinates k ΦᵀΦ, which is dense and couples the modes. The effective matrix
+/// diag(k̂_j) + k ΦᵀΦ (k̂_j of eq. 16) is symmetric positive definite; it is factored once
+/// (Cholesky, n × n for n kept modes) and reused every step. The scheme is then Newmark on a
+/// linear system with stiffness K + k I, unconditionally stable for any k. With δ = ½ a very
+/// stiff attraction (ωΔt ≫ 1) oscillates about the target without numerical damping; the
+/// choice of eq. 17 with δ > ½ damps it out.
+#[derive(Clone, Debug)]
+pub struct Integration<'a> {
+    system: System<'a>,
+    step: newmark::Step,
+    k: f64,
+    /// T − X₁: the displacement that brings every node onto its target.
+    pull: DVector<f64>,
+    keff: Vec<f64>,
+    implicit: Option<Implicit>,
+    motion: Vec<Motion>,
+    time: f64,
+    dt: f64,
+    displacement: DVector<f64>,
+    loads: DVector<f64>,
+}
+
+/// The factored effective system of the implicit option and its constant load k Φᵀ (T − X₁).
+#[derive(Clone, Debug)]
+struct Implicit {
+    factor: nalgebra::Cholesky<f64, nalgebra::Dyn>,
+    force: DVector<f64>,
+}
+
+impl<'a> Integration<'a> {
+    /// Sets up the integration at t = 0 (eq. 18-19, 22): `initial` are the stacked nodes X₁
+    /// of the initial shape and `targets` the stacked target points T (both in the model's
+    /// normalised frame); `matched[i]` tells whether node i has a partner.
+    pub fn start(
+        system: System<'a>,
+        settings: &Settings,
+        initial: &DVector<f64>,
+        targets: &DVector<f64>,
+        matched: &[bool],
+    ) -> Result<Integration<'a>, DynamicsError> {
+        let dofs = system.mass.nrows();
+        let n = system.modes.ncols();
+        let fits = system.mass.ncols() == dofs
+            && system.modes.nrows() == dofs
+            && system.omega2.len() == n
+            && system.damping.len() == n
+            && initial.len() == dofs
+            && targets.len() == dofs
+            && 2 * matched.len() == dofs;
+        if !fits || n == 0 {
+            return Err(DynamicsError::Dimension {
+                dofs,
+                modes: n,
+                nodes: matched.len(),
+            });
+        }
+        let check = |name: &'static str, v: f64, ok: bool, expected: &'static str| {
+            if ok && v.is_finite() {
+                Ok(())
+            } else {
+                Err(DynamicsError::Parameter {
+                    name,
+                    value: v,
+                    expected,
+                })
+            }
+        };
+        check("k", settings.k, settings.k >= 0.0, "a finite k ≥ 0")?;
+        check("cx", settings.cx, true, "a finite number")?;
+        check("cv", settings.cv, true, "a finite number")?;
+        let step = settings.newmark.step(settings.dt)?;
+        let keff: Vec<f64> = (0..n)
+            .map(|j| step.effective_stiffness(system.damping[j], system.omega2[j]))
+            .collect();
+        let pull = targets - initial;
+        let implicit = if settings.implicit_loads {
+            let phi = system.modes;
+            let mut s = phi.tr_mul(phi) * settings.k;
+            for (j, kj) in keff.iter().enumerate() {
+                s[(j, j)] += kj;
+            }
+            let factor = s.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
+            Some(Implicit {
+                factor,
+                force: phi.tr_mul(&pull) * settings.k,
+            })
+        } else {
+            None
+        };
+
+        let u0 = initial::displacement(settings.cx, settings.k, targets, initial, matched);
+        let (x0, v0) = initial::modal(system.modes, system.mass, &u0, settings.cv);
+        let displacement = system.modes * &x0;
+        let loads = loads::attraction(settings.k, &pull, &displacement);
+        let a0 = initial::acceleration(
+            &system.modes.tr_mul(&loads),
+            system.damping,
+            system.omega2,
+            &x0,
+            &v0,
+        );
+        let motion = (0..n)
+            .map(|j| Motion {
+                x: x0[j],
+                v: v0[j],
+                a: a0[j],
+            })
+            .collect();
+        Ok(Integration {
+            system,
+            step,
+            k: settings.k,
+            pull,
+            keff,
+            implicit,
+            motion,
+            time: 0.0,
+            dt: settings.dt,
+            displacement,
+            loads,
+        })
+    }
+
+    /// Current time t.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Current nodal displacement U^t = Φ X^t (normalised units, layout [u..., v...]).
+    pub fn displacement(&self) -> &DVector<f64> {
+        &self.displacement
+    }
+
+    /// Current loads R^t = k (T − X₁ − U^t) (normalised units, layout [u..., v...]).
+    pub fn loads(&self) -> &DVector<f64> {
+        &self.loads
+    }
+
+    /// Current modal coordinates X^t.
+    pub fn modal_displacement(&self) -> DVector<f64> {
+        DVector::from_iterator(self.motion.len(), self.motion.iter().map(|m| m.x))
+    }
+
+    /// Advances one time step Δt (eq. 16), explicitly or implicitly in the loads.
+    pub fn advance(&mut self) {
+        let System { modes, damping, .. } = self.system;
+        let history: Vec<f64> = (0..self.motion.len())
+            .map(|j| self.step.history(damping[j], self.motion[j]))
+            .collect();
+        let next: DVector<f64> = match &self.implicit {
+            Some(imp) => imp.factor.solve(&(&imp.force + DVector::from_vec(history))),
+            None => {
+                // The paper's R^t: the load of the current shape drives the step to t + Δt.
+                let force = modes.tr_mul(&self.loads);
+                DVector::from_iterator(
+                    history.len(),
+                    (0..history.len()).map(|j| (force[j] + history[j]) / self.keff[j]),
+                )
+            }
+        };
+        for (j, m) in self.motion.iter_mut().enumerate() {
+            *m = self.step.complete(*m, next[j]);
+        }
+        self.time += self.dt;
+        self.displacement = modes * &next;
+        self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 4-node toy model: SPD mass and stiffness with their mass-normalised modes.
+    struct Toy {
+        mass: DMatrix<f64>,
+        stiffness: DMatrix<f64>,
+        modes: DMatrix<f64>,
+        omega2: Vec<f64>,
+        damping: Vec<f64>,
+        rayleigh: (f64, f64),
+    }
+
+    fn toy() -> Toy {
+        let n = 8;
+        let b = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 5) as f64 * 0.3);
+        let mass = &b * b.transpose() + DMatrix::identity(n, n) * 2.0;
+        let c = DMatrix::from_fn(n, n, |i, j| ((i * 5 + j * 11) % 7) as f64 * 0.2 - 0.5);
+        let stiffness = &c * c.transpose() + DMatrix::identity(n, n) * 0.1;
+        let l = mass.clone().cholesky().unwrap().l();
+        let linv = l.try_inverse().unwrap();
+        let eig = (&linv * &stiffness * linv.transpose()).symmetric_eigen();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+        let phi_all = linv.transpose() * &eig.eigenvectors;
+        let modes = DMatrix::from_fn(n, n, |i, j| phi_all[(i, order[j])]);
+        let omega2: Vec<f64> = order.iter().map(|&j| eig.eigenvalues[j]).collect();
+        let rayleigh = (0.05, 0.02);
+        let damping = omega2.iter().map(|w| rayleigh.0 + rayleigh.1 * w).collect();
+        Toy {
+            mass,
+            stiffness,
+            modes,
+            omega2,
+            damping,
+            rayleigh,
+        }
+    }
+
+    impl Toy {
+        fn system(&self) -> System<'_> {
+            System {
+                mass: &self.mass,
+                modes: &self.modes,
+                omega2: &self.omega2,
+                damping: &self.damping,
+            }
+        }
+    }
+
+    fn settings(k: f64, implicit_loads: bool) -> Settings {
+        Settings {
+            k,
+            dt: 1.0,
+            newmark: Newmark::average_acceleration(),
+            cx: 0.2,
+            cv: 0.1,
+            implicit_loads,
+        }
+    }
+
+    fn shapes() -> (DVector<f64>, DVector<f64>, Vec<bool>) {
+        let initial = DVector::from_vec(vec![1.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, -1.0]);
+        let targets = DVector::from_vec(vec![1.5, 0.2, -1.2, 0.1, 0.3, 1.4, -0.2, -0.8]);
+        (initial, targets, vec![true, true, false, true])
+    }
+
+    #[test]
+    fn all_modes_reproduce_newmark_on_the_nodal_system() {
+        // With every mode kept and Rayleigh damping, mode superposition is exact: the same
+        // explicit-load Newmark scheme on M Ü + C U̇ + K U = R^t gives the same U.
+        let toy = toy();
+        let s = settings(0.5, false);
+        let (x1, t, matched) = shapes();
+        let mut sim = Integration::start(toy.system(), &s, &x1, &t, &matched).unwrap();
+        let c = &toy.mass * toy.rayleigh.0 + &toy.stiffness * toy.rayleigh.1;
+        let (al, de, dt) = (0.25, 0.5, 1.0);
+        let a = [
+            1.0 / (al * dt * dt),
+            de / (al * dt),
+            1.0 / (al * dt),
+            1.0 / (2.0 * al) - 1.0,
+            de / al - 1.0,
+            dt / 2.0 * (de / al - 2.0),
+            dt * (1.0 - de),
+            de * dt,
+        ];
+        let kh = &toy.mass * a[0] + &c * a[1] + &toy.stiffness;
+        let kh = kh.lu();
+        let mut u = sim.displacement().clone();
+        let x0 = sim.modal_displacement();
+        let mut v = &toy.modes * (&x0 * s.cv);
+        let pull = &t - &x1;
+        let r0 = (&pull - &u) * s.k;
+        let mut acc = toy
+            .mass
+            .clone()
+            .lu()
+            .solve(&(&r0 - &c * &v - &toy.stiffness * &u))
+            .unwrap();
+        for _ in 0..30 {
+            let r = (&pull - &u) * s.k;
+            let rhs = r
+                + &toy.mass * (&u * a[0] + &v * a[2] + &acc * a[3])
+                + &c * (&u * a[1] + &v * a[4] + &acc * a[5]);
+            let un = kh.solve(&rhs).unwrap();
+            let an = (&un - &u) * a[0] - &v * a[2] - &acc * a[3];
+            v = &v + &acc * a[6] + &an * a[7];
+            u = un;
+            acc = an;
+            sim.advance();
+        }
+        // Two routes through 30 steps of well-conditioned 8 × 8 solves: rounding only.
+        assert!((sim.displacement() - &u).norm() < 1e-9 * u.norm());
+        assert_eq!(sim.time(), 30.0);
+    }
+
+    /// The static equilibrium K U + k U = k (T − X₁) that a damped morph settles into.
+    fn equilibrium(toy: &Toy, k: f64) -> DVector<f64> {
+        let (x1, t, _) = shapes();
+        let n = toy.stiffness.nrows();
+        (&toy.stiffness + DMatrix::identity(n, n) * k)
+            .lu()
+            .solve(&((t - x1) * k))
+            .unwrap()
+    }
+
+    #[test]
+    fn small_k_settles_on_the_static_equilibrium_either_way() {
+        let toy = toy();
+        let (x1, t, matched) = shapes();
+        // The explicit load lags one step: a spring κ evaluated at t acts on the step to
+        // t + Δt like a negative damping ≈ κΔt. Along the mass matrix's softest direction
+        // κ = k / λ_min(M); keeping kΔt / λ_min(M) at a quarter of the smallest modal
+        // damping leaves the explicit scheme stable.
+        let mass_min = toy.mass.symmetric_eigenvalues().min();
+        let c_min = toy.damping.iter().copied().fold(f64::MAX, f64::min);
+        let k = 0.25 * c_min * mass_min;
+        for implicit in [false, true] {
+            let mut sim =
+                Integration::start(toy.system(), &settings(k, implicit), &x1, &t, &matched)
+                    .unwrap();
+            for _ in 0..5000 {
+                sim.advance();
+            }
+            let want = equilibrium(&toy, k);
+            // Every mode is damped by at least c_min/2 − κΔt/2 ≈ 0.019 per step, so after
+            // 5000 steps the transients are far below 1e-8.
+            let err = (sim.displacement() - &want).norm();
+            assert!(err < 1e-8, "implicit {implicit}: {err}");
+            assert!((sim.loads() - (&t - &x1 - &want) * k).norm() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn large_k_diverges_explicitly_and_stays_bounded_implicitly() {
+        let toy = toy();
+        let (x1, t, matched) = shapes();
+        let k = 200.0;
+        let mut explicit =
+            Integration::start(toy.system(), &settings(k, false), &x1, &t, &matched).unwrap();
+        for _ in 0..60 {
+            explicit.advance();
+        }
+        assert!(explicit.displacement().norm() > 1e6);
+
+        let want = equilibrium(&toy, k);
+        // Average acceleration: the stiff attraction (ωΔt ≈ 10) keeps oscillating, hardly
+        // damped, but bounded (the scheme conserves the energy norm; 10 covers the ratio of
+        // the Euclidean to the energy norm for this toy).
+        let mut implicit =
+            Integration::start(toy.system(), &settings(k, true), &x1, &t, &matched).unwrap();
+        let start = (implicit.displacement() - &want).norm();
+        for _ in 0..3000 {
+            implicit.advance();
+            assert!((implicit.displacement() - &want).norm() < 10.0 * start);
+        }
+        // With the dissipative choice of eq. 17 the oscillation dies out (spectral radius
+        // ≈ 0.82 at high ωΔt for δ = 0.6) and the shape settles on the equilibrium.
+        let dissipative = Settings {
+            newmark: Newmark::dissipative(0.6).unwrap(),
+            ..settings(k, true)
+        };
+        let mut implicit =
+            Integration::start(toy.system(), &dissipative, &x1, &t, &matched).unwrap();
+        for _ in 0..3000 {
+            implicit.advance();
+        }
+        assert!((implicit.displacement() - &want).norm() < 1e-8);
+    }
+
+    #[test]
+    fn invalid_settings_are_refused() {
+        let toy = toy();
+        let (x1, t, matched) = shapes();
+        let bad_k = settings(-1.0, false);
+        let err = Integration::start(toy.system(), &bad_k, &x1, &t, &matched).unwrap_err();
+        assert!(err.to_string().starts_with("k = -1 is invalid"), "{err}");
+        let bad_dt = Settings {
+            dt: 0.0,
+            ..settings(1.0, false)
+        };
+        assert!(matches!(
+            Integration::start(toy.system(), &bad_dt, &x1, &t, &matched),
+            Err(DynamicsError::Newmark(NewmarkError::TimeStep(_)))
+        ));
+        assert!(matches!(
+            Integration::start(toy.system(), &settings(1.0, false), &x1, &t, &matched[..3]),
+            Err(DynamicsError::Dimension { .. })
+        ));
+    }
 }
