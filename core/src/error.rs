@@ -4,7 +4,9 @@
 use crate::dynamics::DynamicsError;
 use crate::energy::EnergyError;
 use crate::geometry::ShapeError;
+use crate::matching::MatchError;
 use crate::render::RenderError;
+use crate::rigid::RigidError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
 /// what to do.
@@ -22,4 +24,10 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// Matching failed or matches were refused.
+    #[error(transparent)]
+    Match(#[from] MatchError),
+    /// No similarity transform could be estimated from the matches.
+    #[error(transparent)]
+    Rigid(#[from] RigidError),
 }

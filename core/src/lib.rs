@@ -16,6 +16,8 @@ pub mod io;
 pub mod matching;
 pub mod modal;
 pub mod render;
+pub mod rigid;
+pub mod synth;
 
 pub use error::Error;
 pub use geometry::{Normalization, Point, Shape, ShapeError};
