@@ -3,8 +3,10 @@
 
 use crate::dynamics::DynamicsError;
 use crate::energy::EnergyError;
+use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::matching::MatchError;
+use crate::modal::ModalError;
 use crate::render::RenderError;
 use crate::rigid::RigidError;
 
@@ -21,6 +23,12 @@ pub enum Error {
     /// A strain energy could not be computed.
     #[error(transparent)]
     Energy(#[from] EnergyError),
+    /// The finite-element model could not be built.
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    /// The modal problem could not be solved.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),

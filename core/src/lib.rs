@@ -13,6 +13,7 @@ pub mod export;
 pub mod fem;
 pub mod geometry;
 pub mod io;
+mod linalg;
 pub mod matching;
 pub mod modal;
 pub mod render;
