@@ -39,6 +39,9 @@ pub enum DynamicsError {
         /// Nodes m.
         nodes: usize,
     },
+    /// The state at t = 0 already holds non-finite numbers.
+    #[error("the initial state of the morph is not finite (check the shapes and c_X, c_V, k for huge values)")]
+    NonFiniteStart,
     /// The effective matrix of the implicit option could not be factored.
     #[error("the implicit system diag(k̂) + k ΦᵀΦ is not positive definite (check that the modes are finite and the time step positive, or use explicit loads)")]
     NotPositiveDefinite,
@@ -59,6 +62,9 @@ pub struct System<'a> {
     pub omega2: &'a [f64],
     /// Modal damping coefficient α̂ + β̂ ω² of each kept mode (eq. 5, 13, method.md §2).
     pub damping: &'a [f64],
+    /// β̂ of C = α̂ M + β̂ K (eq. 5). Used by the implicit loads only, which damp the
+    /// attraction k I by the same rule (see [`Integration`]).
+    pub stiffness_damping: f64,
 }
 
 /// The integration settings (method.md §4-5).
@@ -90,13 +96,20 @@ pub struct Settings {
 /// divergence the paper reports for large k.
 ///
 /// *Implicit loads* (beyond the paper): R^{t+Δt} = k (T − X₁ − U^{t+Δt}) enters the step.
-/// Every node has a target (method.md §5), so the attraction adds k·I to the nodal stiffness;
-/// in modal coordinates k ΦᵀΦ, which is dense and couples the modes. The effective matrix
-/// diag(k̂_j) + k ΦᵀΦ (k̂_j of eq. 16) is symmetric positive definite; it is factored once
-/// (Cholesky, n × n for n kept modes) and reused every step. The scheme is then Newmark on a
-/// linear system with stiffness K + k I, unconditionally stable for any k. With δ = ½ a very
-/// stiff attraction (ωΔt ≫ 1) oscillates about the target without numerical damping; the
-/// choice of eq. 17 with δ > ½ damps it out.
+/// Every node has a target (method.md §5), so the attraction adds k I to the nodal stiffness,
+/// and the scheme becomes Newmark on a linear system with stiffness K + k I: unconditionally
+/// stable for any k. Stable is not yet convergent: a strong attraction makes the shape swing
+/// about its target at ω ≈ √(k / mass per node), far above the elastic band the Rayleigh
+/// ratios were fitted to, hence almost undamped, and with δ = ½ Newmark adds no numerical
+/// damping. So the attraction is damped as the structure is, by the stiffness-proportional
+/// Rayleigh term applied to the whole stiffness: C = α̂ M + β̂ (K + k I). Its ratio β̂ω/2
+/// grows with the swing's frequency, and the slowest decay rate tends to 1/β̂ for large k:
+/// the morph settles in a few steps whatever k.
+///
+/// In modal coordinates the attraction is k ΦᵀΦ, dense, coupling the modes. The effective
+/// matrix diag(k̂_j) + k (1 + β̂ δ/(αΔt)) ΦᵀΦ (k̂_j of eq. 16) is symmetric positive definite;
+/// it is factored once (Cholesky, n × n for n kept modes) and reused every step, which then
+/// costs one more n × n product than the explicit step.
 #[derive(Clone, Debug)]
 pub struct Integration<'a> {
     system: System<'a>,
@@ -113,11 +126,13 @@ pub struct Integration<'a> {
     loads: DVector<f64>,
 }
 
-/// The factored effective system of the implicit option and its constant load k Φᵀ (T − X₁).
+/// The implicit option's factored effective system, its constant load k Φᵀ (T − X₁) and
+/// the attraction's damping matrix β̂ k ΦᵀΦ.
 #[derive(Clone, Debug)]
 struct Implicit {
     factor: nalgebra::Cholesky<f64, nalgebra::Dyn>,
     force: DVector<f64>,
+    damping: DMatrix<f64>,
 }
 
 impl<'a> Integration<'a> {
@@ -166,9 +181,12 @@ impl<'a> Integration<'a> {
             .map(|j| step.effective_stiffness(system.damping[j], system.omega2[j]))
             .collect();
         let pull = targets - initial;
+        let beta = system.stiffness_damping;
+        check("stiffness_damping", beta, beta >= 0.0, "a finite β̂ ≥ 0")?;
         let implicit = if settings.implicit_loads {
             let phi = system.modes;
-            let mut s = phi.tr_mul(phi) * settings.k;
+            let coupling = phi.tr_mul(phi) * settings.k;
+            let mut s = &coupling * (1.0 + beta * step.damping_weight());
             for (j, kj) in keff.iter().enumerate() {
                 s[(j, j)] += kj;
             }
@@ -176,6 +194,7 @@ impl<'a> Integration<'a> {
             Some(Implicit {
                 factor,
                 force: phi.tr_mul(&pull) * settings.k,
+                damping: coupling * beta,
             })
         } else {
             None
@@ -185,13 +204,11 @@ impl<'a> Integration<'a> {
         let (x0, v0) = initial::modal(system.modes, system.mass, &u0, settings.cv);
         let displacement = system.modes * &x0;
         let loads = loads::attraction(settings.k, &pull, &displacement);
-        let a0 = initial::acceleration(
-            &system.modes.tr_mul(&loads),
-            system.damping,
-            system.omega2,
-            &x0,
-            &v0,
-        );
+        let mut force = system.modes.tr_mul(&loads);
+        if let Some(imp) = &implicit {
+            force -= &imp.damping * &v0;
+        }
+        let a0 = initial::acceleration(&force, system.damping, system.omega2, &x0, &v0);
         let motion = (0..n)
             .map(|j| Motion {
                 x: x0[j],
@@ -241,7 +258,14 @@ impl<'a> Integration<'a> {
             .map(|j| self.step.history(damping[j], self.motion[j]))
             .collect();
         let next: DVector<f64> = match &self.implicit {
-            Some(imp) => imp.factor.solve(&(&imp.force + DVector::from_vec(history))),
+            Some(imp) => {
+                let coupled = DVector::from_iterator(
+                    history.len(),
+                    self.motion.iter().map(|&m| self.step.damping_history(m)),
+                );
+                let rhs = &imp.force + DVector::from_vec(history) + &imp.damping * coupled;
+                imp.factor.solve(&rhs)
+            }
             None => {
                 // The paper's R^t: the load of the current shape drives the step to t + Δt.
                 let force = modes.tr_mul(&self.loads);
@@ -307,6 +331,7 @@ mod tests {
                 modes: &self.modes,
                 omega2: &self.omega2,
                 damping: &self.damping,
+                stiffness_damping: self.rayleigh.1,
             }
         }
     }
@@ -416,7 +441,7 @@ mod tests {
     }
 
     #[test]
-    fn large_k_diverges_explicitly_and_stays_bounded_implicitly() {
+    fn large_k_diverges_explicitly_and_settles_implicitly() {
         let toy = toy();
         let (x1, t, matched) = shapes();
         let k = 200.0;
@@ -427,29 +452,69 @@ mod tests {
         }
         assert!(explicit.displacement().norm() > 1e6);
 
+        // Implicitly, with the attraction damped like the structure (β̂ k I), the same k
+        // settles on the static equilibrium; the swing at ω ≈ √(k/λ(M)) ≈ 3-10 has
+        // ξ = β̂ω/2 ≥ 0.03, gone to far below 1e-8 within 3000 steps.
         let want = equilibrium(&toy, k);
-        // Average acceleration: the stiff attraction (ωΔt ≈ 10) keeps oscillating, hardly
-        // damped, but bounded (the scheme conserves the energy norm; 10 covers the ratio of
-        // the Euclidean to the energy norm for this toy).
         let mut implicit =
             Integration::start(toy.system(), &settings(k, true), &x1, &t, &matched).unwrap();
-        let start = (implicit.displacement() - &want).norm();
-        for _ in 0..3000 {
-            implicit.advance();
-            assert!((implicit.displacement() - &want).norm() < 10.0 * start);
-        }
-        // With the dissipative choice of eq. 17 the oscillation dies out (spectral radius
-        // ≈ 0.82 at high ωΔt for δ = 0.6) and the shape settles on the equilibrium.
-        let dissipative = Settings {
-            newmark: Newmark::dissipative(0.6).unwrap(),
-            ..settings(k, true)
-        };
-        let mut implicit =
-            Integration::start(toy.system(), &dissipative, &x1, &t, &matched).unwrap();
         for _ in 0..3000 {
             implicit.advance();
         }
-        assert!((implicit.displacement() - &want).norm() < 1e-8);
+        let err = (implicit.displacement() - &want).norm();
+        assert!(err < 1e-8, "{err}");
+    }
+
+    #[test]
+    fn implicit_loads_reproduce_newmark_with_the_attraction_in_k_and_c() {
+        // Implicit loads = Newmark on M Ü + (C + β̂ k I) U̇ + (K + k I) U = k (T − X₁): the
+        // nodal system integrated directly must give the same U.
+        let toy = toy();
+        let k = 3.0;
+        let (x1, t, matched) = shapes();
+        let s = settings(k, true);
+        let mut sim = Integration::start(toy.system(), &s, &x1, &t, &matched).unwrap();
+        let n = toy.mass.nrows();
+        let id = DMatrix::<f64>::identity(n, n);
+        let (ra, rb) = toy.rayleigh;
+        let c = &toy.mass * ra + (&toy.stiffness + &id * k) * rb;
+        let kk = &toy.stiffness + &id * k;
+        let (al, de, dt) = (0.25, 0.5, 1.0);
+        let (a0, a1, a2, a3) = (
+            1.0 / (al * dt * dt),
+            de / (al * dt),
+            1.0 / (al * dt),
+            1.0 / (2.0 * al) - 1.0,
+        );
+        let (a4, a5, a6, a7) = (
+            de / al - 1.0,
+            dt / 2.0 * (de / al - 2.0),
+            dt * (1.0 - de),
+            de * dt,
+        );
+        let kh = (&toy.mass * a0 + &c * a1 + &kk).lu();
+        let f = (&t - &x1) * k;
+        let mut u = sim.displacement().clone();
+        let mut v = &toy.modes * (sim.modal_displacement() * s.cv);
+        let mut acc = toy
+            .mass
+            .clone()
+            .lu()
+            .solve(&(&f - &c * &v - &kk * &u))
+            .unwrap();
+        for _ in 0..25 {
+            let rhs = &f
+                + &toy.mass * (&u * a0 + &v * a2 + &acc * a3)
+                + &c * (&u * a1 + &v * a4 + &acc * a5);
+            let un = kh.solve(&rhs).unwrap();
+            let an = (&un - &u) * a0 - &v * a2 - &acc * a3;
+            v = &v + &acc * a6 + &an * a7;
+            u = un;
+            acc = an;
+            sim.advance();
+        }
+        // Rounding of two routes through 25 well-conditioned 8 × 8 solves.
+        assert!((sim.displacement() - &u).norm() < 1e-9 * u.norm());
     }
 
     #[test]

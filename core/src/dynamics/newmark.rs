@@ -183,12 +183,26 @@ impl Step {
     }
 
     /// History term h of the effective equation k̂ x⁽ᵗ⁺ᐃᵗ⁾ = f + h (right-hand side of eq. 16
-    /// without the load).
+    /// without the load): [`Step::inertia_history`] + c · [`Step::damping_history`].
     pub fn history(&self, c: f64, now: Motion) -> f64 {
-        self.a0 * now.x
-            + self.a2 * now.v
-            + self.a3 * now.a
-            + c * (self.a1 * now.x + self.a4 * now.v + self.a5 * now.a)
+        self.inertia_history(now) + c * self.damping_history(now)
+    }
+
+    /// The part of the history term carried by the unit mass: x/(αΔt²) + ẋ/(αΔt) + (1/(2α) − 1) ẍ.
+    pub fn inertia_history(&self, now: Motion) -> f64 {
+        self.a0 * now.x + self.a2 * now.v + self.a3 * now.a
+    }
+
+    /// The part carried by a unit damping coefficient: δ/(αΔt) x + (δ/α − 1) ẋ +
+    /// Δt/2 (δ/α − 2) ẍ. For coupled equations it multiplies the damping matrix.
+    pub fn damping_history(&self, now: Motion) -> f64 {
+        self.a1 * now.x + self.a4 * now.v + self.a5 * now.a
+    }
+
+    /// δ/(αΔt), the weight of the damping in the effective stiffness (k̂ = 1/(αΔt²) +
+    /// c δ/(αΔt) + ω²).
+    pub fn damping_weight(&self) -> f64 {
+        self.a1
     }
 
     /// The state at t + Δt once its displacement is known: acceleration and velocity from

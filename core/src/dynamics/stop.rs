@@ -15,8 +15,8 @@ pub enum Stop {
     Equilibrium,
     /// The step limit was reached first.
     MaxSteps,
-    /// The motion blew up: non-finite values, or the distance to the target grew for several
-    /// steps beyond where it started (explicit loads with too large a k, method.md §4).
+    /// The motion blew up: non-finite values, or the distance to the target kept growing
+    /// beyond where it started (explicit loads with too large a k, method.md §4).
     Diverged,
     /// The caller's progress callback asked to stop.
     Cancelled,
@@ -35,8 +35,10 @@ pub struct Criteria {
     pub equilibrium_px: f64,
     /// Stop after this many steps.
     pub max_steps: usize,
-    /// Divergence: stop when the total distance grew this many steps in a row and exceeds
-    /// its value at t = 0.
+    /// Divergence: stop when the total distance has climbed to a new high above its value at
+    /// t = 0 this many times. A damped motion towards the target never gets farther than it
+    /// started; an unstable one does, steadily or in growing swings (the count follows the
+    /// envelope, so swings do not reset it).
     pub divergence_steps: usize,
 }
 
@@ -91,9 +93,8 @@ impl Criteria {
 #[derive(Clone, Debug)]
 pub struct Monitor {
     criteria: Criteria,
-    initial_total: f64,
-    last_total: f64,
-    growing: usize,
+    highest: f64,
+    highs: usize,
 }
 
 impl Monitor {
@@ -101,15 +102,14 @@ impl Monitor {
     pub fn new(criteria: Criteria, start: Distance) -> Monitor {
         Monitor {
             criteria,
-            initial_total: start.total,
-            last_total: start.total,
-            growing: 0,
+            highest: start.total,
+            highs: 0,
         }
     }
 
     /// Judges step `step` (1-based): its distance to the target, the largest node movement
     /// during the step (px), and whether every value it produced is finite. The first
-    /// criterion met, in the order diverged (non-finite), approach, diverged (growth),
+    /// criterion met, in the order diverged (non-finite), approach, diverged (new highs),
     /// equilibrium, step limit, is returned.
     pub fn observe(
         &mut self,
@@ -124,14 +124,12 @@ impl Monitor {
         if self.criteria.approached(d) {
             return Some(Stop::Approach);
         }
-        self.growing = if d.total > self.last_total {
-            self.growing + 1
-        } else {
-            0
-        };
-        self.last_total = d.total;
-        if self.growing >= self.criteria.divergence_steps && d.total > self.initial_total {
-            return Some(Stop::Diverged);
+        if d.total > self.highest {
+            self.highest = d.total;
+            self.highs += 1;
+            if self.highs >= self.criteria.divergence_steps {
+                return Some(Stop::Diverged);
+            }
         }
         if movement_px <= self.criteria.equilibrium_px {
             return Some(Stop::Equilibrium);
@@ -190,19 +188,30 @@ mod tests {
     }
 
     #[test]
-    fn divergence_needs_sustained_growth_beyond_the_start() {
+    fn divergence_needs_repeated_growth_beyond_the_start() {
         // An overshoot that grows back towards, but stays below, the initial distance is a
         // physical oscillation, not a divergence.
         let mut m = Monitor::new(criteria(), d(1000.0));
-        for (s, t) in [300.0, 400.0, 500.0, 600.0, 700.0].iter().enumerate() {
+        for (s, t) in [300.0, 400.0, 500.0, 600.0, 700.0, 999.0]
+            .iter()
+            .enumerate()
+        {
             assert_eq!(m.observe(s + 1, d(*t), 1.0, true), None);
         }
-        // Growth past the initial distance, three steps running: diverged.
+        // Growth past the initial distance to a third new high: diverged.
         let mut m = Monitor::new(criteria(), d(1000.0));
         assert_eq!(m.observe(1, d(900.0), 1.0, true), None);
         assert_eq!(m.observe(2, d(1100.0), 1.0, true), None);
         assert_eq!(m.observe(3, d(1500.0), 1.0, true), None);
         assert_eq!(m.observe(4, d(2500.0), 1.0, true), Some(Stop::Diverged));
+        // Growing swings (as explicit loads with a large k give) count their new highs even
+        // though the distance falls in between.
+        let mut m = Monitor::new(criteria(), d(1000.0));
+        let swings = [400.0, 1200.0, 300.0, 1800.0, 250.0];
+        for (s, t) in swings.iter().enumerate() {
+            assert_eq!(m.observe(s + 1, d(*t), 1.0, true), None);
+        }
+        assert_eq!(m.observe(6, d(2600.0), 1.0, true), Some(Stop::Diverged));
         // Non-finite values: diverged at once.
         let mut m = Monitor::new(criteria(), d(1000.0));
         assert_eq!(m.observe(1, d(f64::NAN), 1.0, true), Some(Stop::Diverged));
