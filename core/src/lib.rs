@@ -16,6 +16,7 @@ pub mod io;
 mod linalg;
 pub mod matching;
 pub mod modal;
+pub mod morph;
 pub mod render;
 pub mod rigid;
 pub mod synth;
