@@ -2,6 +2,8 @@
 //! JavaScript `Error`).
 
 use crate::contour::ContourError;
+use crate::dynamics::DynamicsError;
+use crate::energy::EnergyError;
 use crate::export::ExportError;
 use crate::fem::FemError;
 use crate::geometry::ShapeError;
@@ -19,6 +21,12 @@ pub enum Error {
     /// Invalid nodes.
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    /// The morph dynamics cannot run with these parameters or matches.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    /// A strain energy could not be computed.
+    #[error(transparent)]
+    Energy(#[from] EnergyError),
     /// The finite-element model could not be built.
     #[error(transparent)]
     Fem(#[from] FemError),
