@@ -6,6 +6,7 @@ use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::modal::ModalError;
 use crate::render::RenderError;
+use crate::warp::WarpError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
 /// what to do.
@@ -23,6 +24,9 @@ pub enum Error {
     /// A picture could not be drawn.
     #[error(transparent)]
     Render(#[from] RenderError),
+    /// An image could not be warped.
+    #[error(transparent)]
+    Warp(#[from] WarpError),
     /// An export could not be written.
     #[error(transparent)]
     Export(#[from] ExportError),

@@ -16,6 +16,7 @@ mod linalg;
 pub mod matching;
 pub mod modal;
 pub mod render;
+pub mod warp;
 
 pub use error::Error;
 pub use geometry::{Normalization, Point, Shape, ShapeError};

@@ -50,7 +50,7 @@ pub enum RenderError {
     #[error("the trajectory has no steps (run the morph first)")]
     NoSteps,
     /// A per-node list whose length is not the number of nodes.
-    #[error("step {step} has {got} {what} values for {expected} nodes (give one value per node)")]
+    #[error("{what}: {got} values where {expected} are needed (step {step}; give one value per node, or width × height × 4 bytes)")]
     Length {
         /// Which list.
         what: &'static str,
@@ -117,6 +117,24 @@ pub enum RenderError {
         /// The names accepted.
         expected: &'static str,
     },
+}
+
+/// A pixmap from straight (not premultiplied) RGBA bytes, row by row, as decoders and the
+/// browser's `ImageData` give them: the form the image backdrop and the warp take.
+pub fn pixmap_from_rgba(rgba: &[u8], width: u32, height: u32) -> Result<Pixmap, RenderError> {
+    let mut p = canvas(width, height, [0, 0, 0, 0])?;
+    if rgba.len() != p.data().len() {
+        return Err(RenderError::Length {
+            what: "RGBA bytes",
+            step: 0,
+            expected: p.data().len(),
+            got: rgba.len(),
+        });
+    }
+    for (px, c) in p.pixels_mut().iter_mut().zip(rgba.chunks_exact(4)) {
+        *px = tiny_skia::ColorU8::from_rgba(c[0], c[1], c[2], c[3]).premultiply();
+    }
+    Ok(p)
 }
 
 /// Largest side of a pixmap we allocate, in pixels.
