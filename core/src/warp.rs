@@ -525,6 +525,35 @@ fn lerp_pixel(a: u32, b: u32, f: u32) -> u32 {
 /// pixel (0, 0).
 const FIX: f32 = 65536.0;
 
+/// The four 8-bit channels of a pixel spread into the 16-bit lanes of a `u64` (R, B, G, A from
+/// the low end), so one multiply-add interpolates all four without carries between lanes.
+#[inline]
+fn spread(p: u32) -> u64 {
+    let p = p as u64;
+    (p | (p << 24)) & 0x00FF_00FF_00FF_00FF
+}
+
+/// The inverse of [`spread`].
+#[inline]
+fn compact(v: u64) -> u32 {
+    (v | (v >> 24)) as u32
+}
+
+/// [`lerp_pixel`] on spread pixels.
+#[inline]
+fn lerp_spread(a: u64, b: u64, f: u64) -> u64 {
+    ((a * (256 - f) + b * f) >> 8) & 0x00FF_00FF_00FF_00FF
+}
+
+/// Bilinear interpolation of four pixels with 8-bit weights.
+#[inline]
+fn bilinear(p00: u32, p10: u32, p01: u32, p11: u32, fx: u32, fy: u32) -> u32 {
+    let (fx, fy) = (fx as u64, fy as u64);
+    let top = lerp_spread(spread(p00), spread(p10), fx);
+    let bottom = lerp_spread(spread(p01), spread(p11), fx);
+    compact(lerp_spread(top, bottom, fy))
+}
+
 /// A premultiplied RGBA image as one `u32` a pixel (bytes R, G, B, A in memory order), copied
 /// once so that each bilinear tap is one load.
 struct Image {
@@ -577,9 +606,7 @@ impl Image {
                 .copied()
                 .unwrap_or(0)
         };
-        let top = lerp_pixel(at(xa, ya), at(xb, ya), fx);
-        let bottom = lerp_pixel(at(xa, yb), at(xb, yb), fx);
-        lerp_pixel(top, bottom, fy)
+        bilinear(at(xa, ya), at(xb, ya), at(xa, yb), at(xb, yb), fx, fy)
     }
 
     /// True when every offset on the segment from `a` to `b` samples four taps inside the
@@ -597,11 +624,7 @@ impl Image {
         let i = (v >> 16) as usize * w + (u >> 16) as usize;
         let (fx, fy) = (((u >> 8) & 255) as u32, ((v >> 8) & 255) as u32);
         match self.pixels.get(i..i + w + 2) {
-            Some(p) => lerp_pixel(
-                lerp_pixel(p[0], p[1], fx),
-                lerp_pixel(p[w], p[w + 1], fx),
-                fy,
-            ),
+            Some(p) => bilinear(p[0], p[1], p[w], p[w + 1], fx, fy),
             None => 0,
         }
     }
