@@ -13,6 +13,7 @@ use crate::matching::MatchError;
 use crate::modal::ModalError;
 use crate::render::RenderError;
 use crate::rigid::RigidError;
+use crate::warp::WarpError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
 /// what to do.
@@ -51,6 +52,9 @@ pub enum Error {
     /// No similarity transform could be estimated from the matches.
     #[error(transparent)]
     Rigid(#[from] RigidError),
+    /// An image could not be warped.
+    #[error(transparent)]
+    Warp(#[from] WarpError),
     /// An export could not be written.
     #[error(transparent)]
     Export(#[from] ExportError),

@@ -20,6 +20,7 @@ pub mod morph;
 pub mod render;
 pub mod rigid;
 pub mod synth;
+pub mod warp;
 
 pub use error::Error;
 pub use geometry::{Normalization, Point, Shape, ShapeError};
