@@ -2,9 +2,9 @@
 //! (issue #4): the share of reported pairs within one node of the truth, and the share of A's
 //! nodes matched.
 //!
-//! `cargo run -p physmorph --release --example match_quality [pairs] [seed]`
+//! `cargo run -p physmorph --release --example match_quality [pairs] [seed] [sigma-factor]`
 
-use physmorph::fem::{Model, ModelParams};
+use physmorph::fem::{Model, ModelParams, Sigma};
 use physmorph::matching::{self, criteria, MatchParams, Method, ModalShape};
 use physmorph::modal::Modes;
 use physmorph::synth::{self, PairSpec, Severity};
@@ -16,7 +16,17 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let count: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20);
     let seed: u64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(2024);
-    println!("{count} pairs, seed {seed}, default model and band; correct = within one node");
+    let model = match args.next().and_then(|s| s.parse().ok()) {
+        Some(f) => ModelParams {
+            sigma: Sigma::Factor(f),
+            ..ModelParams::default()
+        },
+        None => ModelParams::default(),
+    };
+    println!(
+        "{count} pairs, seed {seed}, sigma {:?}, default band; correct = within one node",
+        model.sigma
+    );
     println!(
         "{:<10} {:>5} {:>5}  {:<8} {:>9} {:>9} {:>9}",
         "severity", "m", "n", "method", "correct", "matched", "worst"
@@ -31,7 +41,7 @@ fn main() {
             let pairs = synth::pairs(count, seed, &spec);
             let mut sums = [(0.0, 0.0, 1.0f64); 3];
             for p in &pairs {
-                let (pa, pb) = matching::common_sigma(&p.a, &p.b, &ModelParams::default());
+                let (pa, pb) = matching::common_sigma(&p.a, &p.b, &model);
                 let solve = |s, m| Modes::of(&Model::build(s, m)?).map_err(Error::from);
                 let result = solve(&p.a, &pa).and_then(|ma| {
                     let mb = solve(&p.b, &pb)?;
