@@ -489,6 +489,32 @@ mod tests {
                 100.0 * w
             );
         }
+        // The rigid part estimated from the ordered matches (method.md §8) is the one the true
+        // correspondence gives, to within what a slip of one node along the contour can turn
+        // it (2π/60 rad; measured up to 0.07) and 3 % in scale.
+        for (p, ma, mb) in &cases {
+            let ordered = MatchParams {
+                method: Method::Ordered,
+                ..Default::default()
+            };
+            let found = match_modes(&p.a, ma, &p.b, mb, &ordered).unwrap();
+            let fit = |pairs: &[(usize, usize)]| {
+                let from: Vec<Point> = pairs.iter().map(|&(i, _)| p.a.nodes[i]).collect();
+                let to: Vec<Point> = pairs.iter().map(|&(_, j)| p.b.nodes[j]).collect();
+                crate::rigid::estimate(&from, &to).unwrap()
+            };
+            let truth: Vec<(usize, usize)> = p.truth.iter().copied().enumerate().collect();
+            let (got, want) = (fit(&found.pairs), fit(&truth));
+            let one_node = std::f64::consts::TAU / p.a.len() as f64;
+            assert!(
+                (got.angle_rad - want.angle_rad).abs() < one_node,
+                "{got:?} {want:?}"
+            );
+            assert!(
+                (got.scale / want.scale - 1.0).abs() < 0.03,
+                "{got:?} {want:?}"
+            );
+        }
         assert!(
             figures[0].0 >= 0.90 && figures[0].1 >= 0.80,
             "mutual {:?}",
