@@ -25,9 +25,9 @@ use nalgebra::{DMatrix, SVD};
 use std::ops::Range;
 
 /// Relative width of a cluster of near-degenerate modes: a mode joins the run of the mode k it
-/// follows while its ω² is within 10 % of ω²_k on both shapes. Measured on the synthetic mild
-/// pairs (issue #4): 5 % to 20 % give the same matching; exact degeneracy alone (0 %) loses a
-/// quarter of the mutual matches.
+/// follows while its ω² is within 10 % of ω²_k on both shapes. In a prototype on the synthetic
+/// mild pairs of issue #4, 5 % to 20 % matched alike, while signs alone (0 %) left 5 % more
+/// nodes without a mutual partner; a circle's pairs, degenerate only to rounding, need > 0.
 pub const CLUSTER_TOLERANCE: f64 = 0.1;
 
 /// A's nodes used in the offset search at most: a subsample evenly spread along A keeps the

@@ -27,8 +27,9 @@ pub const DEFAULT_SKIP_LOW: usize = 3;
 
 /// Default band size as a fraction of min(2m, 2n): a quarter of the spectrum above the rigid
 /// modes. Higher modes are local wiggles dominated by noise and sampling (the paper discards
-/// them for that reason); on the synthetic mild pairs of issue #4 fractions from 0.15 to 0.4
-/// match equally well.
+/// them for that reason). In a prototype on the synthetic mild pairs of issue #4, fractions
+/// from 0.15 to 0.4 matched equally well (0.15 left 1 % of the nodes without a mutual
+/// partner).
 pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 
 /// How pairs are read off the affinity matrix.
