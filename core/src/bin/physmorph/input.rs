@@ -1,0 +1,167 @@
+//! The SHAPE, A and B inputs (shared/cli.md): an image file, whose contour is traced with the
+//! contour flags; a physmorph-shape/1 file; or a built-in example shape,
+//! `example:NAME:a|b`.
+
+use crate::failure::Failure;
+use physmorph::contour::{self, ContourParams};
+use physmorph::examples;
+use physmorph::io::image::DecodeLimits;
+use physmorph::io::shape_json::{self, ShapeFile};
+use physmorph::Shape;
+use std::path::Path;
+
+/// Prefix of a built-in example shape.
+pub const EXAMPLE_PREFIX: &str = "example:";
+
+/// A shape read from an input, with what it came from.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    /// The shape (and the tracer's settings, for an image).
+    pub file: ShapeFile,
+    /// How the input was given, for messages.
+    pub name: String,
+}
+
+impl Loaded {
+    /// The shape.
+    pub fn shape(&self) -> &Shape {
+        &self.file.shape
+    }
+}
+
+/// What kind of file an input is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A physmorph JSON file.
+    Json,
+    /// Anything else: decoded as an image, whose decoder says when it is none.
+    Image,
+}
+
+/// The kind of a file from its extension, or else from its first bytes: JSON starts with `{`
+/// (after white space), image formats with their magic numbers.
+pub fn kind(path: &Path, bytes: &[u8]) -> Kind {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("json") => Kind::Json,
+        Some("png" | "jpg" | "jpeg" | "gif" | "bmp" | "webp") => Kind::Image,
+        _ => match bytes.iter().find(|b| !b.is_ascii_whitespace()) {
+            Some(b'{') => Kind::Json,
+            _ => Kind::Image,
+        },
+    }
+}
+
+/// Reads a whole input file.
+pub fn read(path: &Path) -> Result<Vec<u8>, Failure> {
+    std::fs::read(path).map_err(|e| Failure::read(path, &e))
+}
+
+/// The shape an input names: `example:NAME:a|b`, an image (traced with `params`) or a shape
+/// file.
+pub fn load(input: &str, params: &ContourParams) -> Result<Loaded, Failure> {
+    if let Some(rest) = input.strip_prefix(EXAMPLE_PREFIX) {
+        return example(rest).map(|shape| Loaded {
+            file: ShapeFile::new(shape, None),
+            name: input.to_string(),
+        });
+    }
+    let path = Path::new(input);
+    let bytes = read(path)?;
+    let file = match kind(path, &bytes) {
+        Kind::Json => parse_shape(path, &bytes)?,
+        Kind::Image => trace(path, &bytes, params)?,
+    };
+    Ok(Loaded {
+        file,
+        name: input.to_string(),
+    })
+}
+
+/// A shape file's content.
+fn parse_shape(path: &Path, bytes: &[u8]) -> Result<ShapeFile, Failure> {
+    let text = std::str::from_utf8(bytes).map_err(|_| {
+        Failure::about(
+            path.display(),
+            "the file is not UTF-8 text (give a physmorph-shape/1 JSON file or an image)",
+        )
+    })?;
+    shape_json::parse(text).map_err(|e| Failure::about(path.display(), e))
+}
+
+/// The traced contour of an image file.
+pub fn trace(path: &Path, bytes: &[u8], params: &ContourParams) -> Result<ShapeFile, Failure> {
+    let name = path.file_name().and_then(|n| n.to_str());
+    contour::shape_file(bytes, name, params, &DecodeLimits::default())
+        .map_err(|e| Failure::about(path.display(), e))
+}
+
+/// The example pair called `name`.
+pub fn pair(name: &str) -> Result<examples::ExamplePair, Failure> {
+    examples::pair(name).ok_or_else(|| {
+        Failure::new(format!(
+            "there is no example called '{name}' (choose one of {}; see `physmorph examples`)",
+            example_names()
+        ))
+    })
+}
+
+/// `NAME:a` or `NAME:b` of an `example:` input.
+fn example(rest: &str) -> Result<Shape, Failure> {
+    let (name, side) = rest.rsplit_once(':').ok_or_else(|| {
+        Failure::new(format!(
+            "'{EXAMPLE_PREFIX}{rest}' does not say which shape of the pair (write {EXAMPLE_PREFIX}{rest}:a or {EXAMPLE_PREFIX}{rest}:b)"
+        ))
+    })?;
+    let p = pair(name)?;
+    match side {
+        "a" | "A" => Ok(p.a),
+        "b" | "B" => Ok(p.b),
+        other => Err(Failure::new(format!(
+            "'{other}' is not a side of example '{name}' (write {EXAMPLE_PREFIX}{name}:a or {EXAMPLE_PREFIX}{name}:b)"
+        ))),
+    }
+}
+
+/// The names of the built-in pairs, comma-separated.
+pub fn example_names() -> String {
+    examples::pairs()
+        .iter()
+        .map(|p| p.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kind_by_extension_then_by_content() {
+        assert_eq!(kind(Path::new("a.JSON"), b"\x89PNG"), Kind::Json);
+        assert_eq!(kind(Path::new("a.png"), b"{"), Kind::Image);
+        assert_eq!(kind(Path::new("shape"), b"  \n{\"format\""), Kind::Json);
+        assert_eq!(kind(Path::new("picture"), b"\x89PNG\r\n"), Kind::Image);
+    }
+
+    #[test]
+    fn examples_by_name_and_side() {
+        let p = ContourParams::default();
+        let a = load("example:circle-to-ellipse:a", &p).unwrap();
+        let b = load("example:circle-to-ellipse:b", &p).unwrap();
+        let pair = examples::pair("circle-to-ellipse").unwrap();
+        assert_eq!(a.shape(), &pair.a);
+        assert_eq!(b.shape(), &pair.b);
+        for bad in [
+            "example:circle-to-ellipse",
+            "example:circle-to-ellipse:c",
+            "example:nope:a",
+        ] {
+            let e = load(bad, &p).unwrap_err().to_string();
+            assert!(e.ends_with(')'), "{e}");
+        }
+    }
+}
