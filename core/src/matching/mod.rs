@@ -15,7 +15,9 @@ pub mod signature;
 
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
-use crate::geometry::Point;
+use crate::fem::{FemError, Model, ModelParams, Sigma};
+use crate::geometry::{Point, Shape};
+use crate::modal::{ModalError, Modes};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -221,6 +223,12 @@ pub enum MatchError {
     /// An SVD did not converge.
     #[error("the mode alignment did not converge (try fewer --modes)")]
     NoConvergence,
+    /// A shape's model could not be built.
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    /// A shape's modes could not be computed.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
 }
 
 /// One shape as modal matching sees it: its nodes, whether closed, and its modes.
@@ -236,42 +244,115 @@ pub struct ModalShape<'a> {
     pub vectors: &'a DMatrix<f64>,
 }
 
-/// Modal matching of two shapes given their modes: band, signatures, alignment, Z (kept in
-/// the result as `affinity`) and the criterion of `params`.
+impl<'a> ModalShape<'a> {
+    /// A shape with its modes.
+    pub fn new(shape: &'a Shape, modes: &'a Modes) -> ModalShape<'a> {
+        ModalShape {
+            nodes: &shape.nodes,
+            closed: shape.closed,
+            eigenvalues: &modes.eigenvalues,
+            vectors: &modes.vectors,
+        }
+    }
+}
+
+/// Modal matching of two shapes (method.md §3): each shape's model is built in its own
+/// normalised frame, its modes solved, and the modes compared by [`match_modes`].
+///
+/// Both elements get the same σ relative to their shape's size ([`common_sigma`]): with σ tied
+/// to each shape's own node spacing, a shape with fewer nodes would get wider Gaussians and
+/// smoother modes than its partner, and eq. 9 would compare unlike things.
+pub fn match_shapes(
+    a: &Shape,
+    b: &Shape,
+    model: &ModelParams,
+    params: &MatchParams,
+) -> Result<Matches, MatchError> {
+    let (pa, pb) = common_sigma(a, b, model);
+    let modes_a = Modes::of(&Model::build(a, &pa)?)?;
+    let modes_b = Modes::of(&Model::build(b, &pb)?)?;
+    match_modes(a, &modes_a, b, &modes_b, params)
+}
+
+/// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
+/// method.md §0): the smaller of the two that `model.sigma` gives, so that the shape with the
+/// denser nodes keeps its σ and its G stays as well-conditioned as `model` makes it. Equal
+/// node spacing relative to size leaves `model` unchanged.
+pub fn common_sigma(a: &Shape, b: &Shape, model: &ModelParams) -> (ModelParams, ModelParams) {
+    let relative = |s: &Shape| model.sigma.pixels(s) / s.normalization().scale;
+    let (ra, rb) = (relative(a), relative(b));
+    if !(ra.is_finite() && rb.is_finite()) {
+        // Model::build reports the invalid σ or shape.
+        return (model.clone(), model.clone());
+    }
+    let common = ra.min(rb);
+    let with = |s: &Shape| ModelParams {
+        sigma: Sigma::Absolute(common * s.normalization().scale),
+        ..model.clone()
+    };
+    (with(a), with(b))
+}
+
+/// Modal matching of two shapes whose modes are known (`modes_a` of `a`, `modes_b` of `b`,
+/// each in its own normalised frame). The affinity matrix Z is kept in the result.
+pub fn match_modes(
+    a: &Shape,
+    modes_a: &Modes,
+    b: &Shape,
+    modes_b: &Modes,
+    params: &MatchParams,
+) -> Result<Matches, MatchError> {
+    match_modal(
+        ModalShape::new(a, modes_a),
+        ModalShape::new(b, modes_b),
+        params,
+    )
+}
+
+/// Modal matching from plain node lists and mode matrices: [`modal_affinity`], then the
+/// criterion of `params`; Z is kept in the result as `affinity`.
 pub fn match_modal(
     a: ModalShape<'_>,
     b: ModalShape<'_>,
     params: &MatchParams,
 ) -> Result<Matches, MatchError> {
-    let (m, n) = (a.nodes.len(), b.nodes.len());
-    let available = a.vectors.ncols().min(b.vectors.ncols());
-    let count = params.band(m, n, available)?;
-    let sa = signature::Signatures::new(
-        a.nodes,
-        a.closed,
-        a.eigenvalues,
-        a.vectors,
-        params.skip_low,
-        count,
-    )?;
-    let sb = signature::Signatures::new(
-        b.nodes,
-        b.closed,
-        b.eigenvalues,
-        b.vectors,
-        params.skip_low,
-        count,
-    )?;
-    let aligned = gauge::align(&sa, &sb)?;
-    let z = signature::affinity(&sa.rows, &aligned.rows);
+    let z = modal_affinity(a, b, params)?;
     let mut out = criteria::assign(&z, params.method, a.closed && b.closed)?;
     out.affinity = Some(z.row_iter().map(|r| r.iter().copied().collect()).collect());
     Ok(out)
 }
 
+/// The affinity matrix Z (m × n, eq. 9) of two shapes: the band of `params` on both,
+/// signatures in the contour frame ([`signature`]), B's basis aligned with A's ([`gauge`]).
+/// Any criterion can then read pairs off it ([`criteria::assign`]); `params.method` is not
+/// used here.
+pub fn modal_affinity(
+    a: ModalShape<'_>,
+    b: ModalShape<'_>,
+    params: &MatchParams,
+) -> Result<DMatrix<f64>, MatchError> {
+    let (m, n) = (a.nodes.len(), b.nodes.len());
+    let available = a.vectors.ncols().min(b.vectors.ncols());
+    let count = params.band(m, n, available)?;
+    let signatures = |s: ModalShape<'_>| {
+        signature::Signatures::new(
+            s.nodes,
+            s.closed,
+            s.eigenvalues,
+            s.vectors,
+            params.skip_low,
+            count,
+        )
+    };
+    let (sa, sb) = (signatures(a)?, signatures(b)?);
+    let aligned = gauge::align(&sa, &sb)?;
+    Ok(signature::affinity(&sa.rows, &aligned.rows))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::synth;
     use std::f64::consts::TAU;
 
     /// A closed curve sampled at `m` nodes starting at parameter `start`, with smooth
@@ -351,6 +432,134 @@ mod tests {
         }
         // Counter-clockwise on screen, as every shape is (method.md §0).
         assert!(crate::geometry::signed_area(&na) < 0.0);
+    }
+
+    /// Mean share of reported pairs within one node of the truth, mean share of A's nodes
+    /// matched, and the worst pair's share correct, per criterion (mutual, optimal, ordered),
+    /// over synthetic pairs whose modes are solved.
+    fn measure(cases: &[(synth::Pair, Modes, Modes)]) -> Vec<(f64, f64, f64)> {
+        let methods = [Method::Mutual, Method::Optimal, Method::Ordered];
+        let mut sums = vec![(0.0, 0.0, 1.0f64); 3];
+        for (p, ma, mb) in cases {
+            let z = modal_affinity(
+                ModalShape::new(&p.a, ma),
+                ModalShape::new(&p.b, mb),
+                &MatchParams::default(),
+            )
+            .unwrap();
+            for (k, &method) in methods.iter().enumerate() {
+                let found = criteria::assign(&z, method, true).unwrap();
+                let s = p.score(&found.pairs, 1);
+                sums[k].0 += s.correct;
+                sums[k].1 += s.matched;
+                sums[k].2 = sums[k].2.min(s.correct);
+            }
+        }
+        let k = cases.len() as f64;
+        sums.into_iter()
+            .map(|(c, m, w)| (c / k, m / k, w))
+            .collect()
+    }
+
+    fn solved(spec: &synth::PairSpec, count: usize, seed: u64) -> Vec<(synth::Pair, Modes, Modes)> {
+        synth::pairs(count, seed, spec)
+            .into_iter()
+            .map(|p| {
+                let (pa, pb) = common_sigma(&p.a, &p.b, &ModelParams::default());
+                let ma = Modes::of(&Model::build(&p.a, &pa).unwrap()).unwrap();
+                let mb = Modes::of(&Model::build(&p.b, &pb).unwrap()).unwrap();
+                (p, ma, mb)
+            })
+            .collect()
+    }
+
+    /// Issue #4's measurement: 20 mild synthetic pairs of 60 nodes (`--nocapture` prints the
+    /// table). Goals: mutual best ≥ 90 % correct of ≥ 80 % matched (the paper matched 82-97 %);
+    /// ordered ≥ 95 % correct with every node matched.
+    #[test]
+    fn recovers_known_correspondences_on_mild_synthetic_pairs() {
+        let cases = solved(&synth::PairSpec::default(), 20, 2024);
+        let figures = measure(&cases);
+        println!("criterion  correct(±1 node)  matched  worst pair");
+        for (method, (c, m, w)) in ["mutual", "optimal", "ordered"].iter().zip(&figures) {
+            println!(
+                "{method:<9} {:>8.1} % {:>12.1} % {:>8.1} %",
+                100.0 * c,
+                100.0 * m,
+                100.0 * w
+            );
+        }
+        assert!(
+            figures[0].0 >= 0.90 && figures[0].1 >= 0.80,
+            "mutual {:?}",
+            figures[0]
+        );
+        assert!(
+            figures[1].0 >= 0.90 && figures[1].1 == 1.0,
+            "optimal {:?}",
+            figures[1]
+        );
+        assert!(
+            figures[2].0 >= 0.95 && figures[2].1 == 1.0,
+            "ordered {:?}",
+            figures[2]
+        );
+    }
+
+    /// Shapes of different node counts (48 into 60, mild): the band, the per-node scale and
+    /// the common σ make their modes comparable. Measured 96.8 % correct (within one node of
+    /// B) for every criterion; the floor leaves room for one poor pair.
+    #[test]
+    fn recovers_correspondences_between_different_node_counts() {
+        let spec = synth::PairSpec {
+            nodes_a: 48,
+            nodes_b: 60,
+            severity: synth::Severity::Mild,
+        };
+        let figures = measure(&solved(&spec, 20, 2024));
+        println!("48 → 60: {figures:?}");
+        for (c, _, _) in &figures {
+            assert!(*c >= 0.9, "{figures:?}");
+        }
+        assert!(figures[0].1 >= 0.8 && figures[1].1 == 1.0 && figures[2].1 == 1.0);
+    }
+
+    /// A circle's modes come in exactly degenerate pairs whose basis the eigensolver picks
+    /// arbitrarily; unaligned, they scramble eq. 9. Circle to ellipse: every criterion must
+    /// give one coherent turn of the numbering — by symmetry the identity or the half turn —
+    /// up to the slip that the ellipse's uneven stretch causes (3 nodes of 60).
+    #[test]
+    fn circle_like_shapes_do_not_scramble() {
+        let p = crate::examples::pair("circle-to-ellipse").unwrap();
+        let model = ModelParams::default();
+        let modes_a = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
+        let modes_b = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+        // The circle really is degenerate: its first band modes pair up to rounding.
+        let w = &modes_a.eigenvalues;
+        assert!((w[4] - w[3]).abs() < 1e-9 * w[4] || (w[5] - w[4]).abs() < 1e-9 * w[5]);
+        let z = modal_affinity(
+            ModalShape::new(&p.a, &modes_a),
+            ModalShape::new(&p.b, &modes_b),
+            &MatchParams::default(),
+        )
+        .unwrap();
+        let n = p.b.len();
+        for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
+            let found = criteria::assign(&z, method, true).unwrap();
+            assert!(found.pairs.len() >= n * 4 / 5, "{method:?}");
+            let near = |i: usize, j: usize| {
+                [0, n / 2].iter().any(|&turn| {
+                    let d = (j + 2 * n - i - turn) % n;
+                    d.min(n - d) <= 3
+                })
+            };
+            let coherent = found.pairs.iter().filter(|&&(i, j)| near(i, j)).count();
+            assert!(
+                coherent as f64 >= 0.95 * found.pairs.len() as f64,
+                "{method:?}: {:?}",
+                found.pairs
+            );
+        }
     }
 
     #[test]
