@@ -553,8 +553,9 @@ mod tests {
 
     /// A circle's modes come in exactly degenerate pairs whose basis the eigensolver picks
     /// arbitrarily; unaligned, they scramble eq. 9. Circle to ellipse: every criterion must
-    /// give one coherent turn of the numbering — by symmetry the identity or the half turn —
-    /// up to the slip that the ellipse's uneven stretch causes (3 nodes of 60).
+    /// give one coherent turn of the numbering, up to the slip that the ellipse's uneven
+    /// stretch causes (3 nodes of 60). Which turn is not determined: the circle looks the same
+    /// turned, so any turn is a right answer.
     #[test]
     fn circle_like_shapes_do_not_scramble() {
         let p = crate::examples::pair("circle-to-ellipse").unwrap();
@@ -574,13 +575,17 @@ mod tests {
         for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
             let found = criteria::assign(&z, method, true).unwrap();
             assert!(found.pairs.len() >= n * 4 / 5, "{method:?}");
-            let near = |i: usize, j: usize| {
-                [0, n / 2].iter().any(|&turn| {
-                    let d = (j + 2 * n - i - turn) % n;
-                    d.min(n - d) <= 3
+            // The largest share of pairs that one turn of the numbering explains to ±3 nodes.
+            let coherent = (0..n)
+                .map(|turn| {
+                    let near = |&&(i, j): &&(usize, usize)| {
+                        let d = (j + 2 * n - i - turn) % n;
+                        d.min(n - d) <= 3
+                    };
+                    found.pairs.iter().filter(near).count()
                 })
-            };
-            let coherent = found.pairs.iter().filter(|&&(i, j)| near(i, j)).count();
+                .max()
+                .unwrap_or(0);
             assert!(
                 coherent as f64 >= 0.95 * found.pairs.len() as f64,
                 "{method:?}: {:?}",
