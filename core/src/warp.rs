@@ -983,6 +983,51 @@ mod tests {
     }
 
     #[test]
+    fn dissolving_unmoved_images_averages_them() {
+        let a_img = picture(100, 80, Point::new(40.0, 40.0), 20.0);
+        let b_img = picture(100, 80, Point::new(60.0, 40.0), 15.0);
+        let nodes = ellipse(Point::new(50.0, 40.0), 20.0, 20.0, 0.0, 24);
+        let ip = Interpolator::new(&nodes, spacing(&nodes)).unwrap();
+        let field = ip.field(&nodes, true).unwrap();
+        fn src<'a>(image: &'a Pixmap, field: &'a Field<'a>) -> Source<'a> {
+            Source {
+                image: image.as_ref(),
+                field,
+            }
+        }
+        let options = WarpOptions::default();
+        let p = cross_dissolve(
+            src(&a_img, &field),
+            src(&b_img, &field),
+            0.25,
+            100,
+            80,
+            &options,
+        )
+        .unwrap();
+        // 8-bit weights: (3a + b) / 4 to within a level of rounding.
+        for ((c, a), b) in p.pixels().iter().zip(a_img.pixels()).zip(b_img.pixels()) {
+            let want = (3.0 * a.green() as f64 + b.green() as f64) / 4.0;
+            assert!(
+                (c.green() as f64 - want).abs() <= 1.0,
+                "{} vs {want}",
+                c.green()
+            );
+        }
+        assert!(matches!(
+            cross_dissolve(
+                src(&a_img, &field),
+                src(&b_img, &field),
+                f64::NAN,
+                100,
+                80,
+                &options
+            ),
+            Err(WarpError::NonFinite(_))
+        ));
+    }
+
+    #[test]
     fn refuses_mismatched_and_non_finite_input() {
         let nodes = ellipse(Point::new(0.0, 0.0), 10.0, 10.0, 0.0, 12);
         let ip = Interpolator::new(&nodes, 3.0).unwrap();

@@ -2,7 +2,17 @@
 //!
 //! The renderer only draws what it is given: plain slices of points and values
 //! ([`Trajectory`]), never the dynamics types. Every picture is opaque, so its premultiplied
-//! bytes are also plain RGBA.
+//! bytes are also plain RGBA and the page can show a pixmap's memory as it is.
+//!
+//! - Morph frames: [`frame`], [`frame_sequence`], [`draw_frame`], and [`FrameRenderer`] for
+//!   animations (static layers drawn once), styled by [`FrameStyle`] ([`ViewMode`],
+//!   [`ColorMode`], [`Palette`]).
+//! - Teaching pictures: [`mode_view`] (a vibration mode at an amplitude and phase),
+//!   [`heatmap`] (the affinity matrix), [`chart`] and [`energy_displacement_chart`] (figure 9).
+//! - Shared pieces: [`View`] fits content into a frame; [`Scale`] and [`Palette`] turn values
+//!   into colours; [`Legend`] is a colour bar whose [`Tick`]s and caption are public so that
+//!   the page and the SVG export can set them in real type. In pixmaps, labels use a built-in
+//!   8×8 bitmap font (printable ASCII).
 
 mod chart;
 mod colormap;
@@ -149,4 +159,26 @@ pub(crate) fn canvas(width: u32, height: u32, background: [u8; 4]) -> Result<Pix
     let [r, g, b, a] = background;
     p.fill(Color::from_rgba8(r, g, b, a));
     Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rgba_bytes_become_premultiplied_pixels() {
+        let rgba = [200, 100, 50, 255, 200, 100, 50, 128, 9, 9, 9, 0];
+        let p = pixmap_from_rgba(&rgba, 3, 1).unwrap();
+        let px = p.pixels();
+        assert_eq!((px[0].red(), px[0].alpha()), (200, 255));
+        // Half transparent: colour scaled by 128/255.
+        assert_eq!((px[1].red(), px[1].green(), px[1].alpha()), (100, 50, 128));
+        assert_eq!(px[2].red(), 0);
+        let back = px[1].demultiply();
+        assert!(back.red().abs_diff(200) <= 1);
+        assert!(matches!(
+            pixmap_from_rgba(&rgba[..8], 3, 1),
+            Err(RenderError::Length { .. })
+        ));
+    }
 }
