@@ -62,8 +62,8 @@ pub struct System<'a> {
     pub omega2: &'a [f64],
     /// Modal damping coefficient α̂ + β̂ ω² of each kept mode (eq. 5, 13, method.md §2).
     pub damping: &'a [f64],
-    /// β̂ of C = α̂ M + β̂ K (eq. 5). Used by the implicit loads only, which damp the
-    /// attraction k I by the same rule (see [`Integration`]).
+    /// β̂ of C = α̂ M + β̂ K (eq. 5), which also damps the attraction k I (see
+    /// [`Integration`]).
     pub stiffness_damping: f64,
 }
 
@@ -87,29 +87,42 @@ pub struct Settings {
 /// Mode superposition integrated by Newmark (eq. 12-16), stepping the modal coordinates of
 /// the kept modes and giving back the nodal displacement U = Φ X and the loads R.
 ///
-/// *Explicit loads* (the paper's eq. 16): each step uses R^t = k (T − X₁ − U^t) from the
-/// current shape, so the modal equations stay decoupled and a step costs two products with
-/// Φ. The attraction then acts as a spring that lags one step behind, which works like a
-/// negative damping ≈ κΔt along each direction where the spring has modal stiffness κ (up to
-/// k / λ_min(M)). Where that exceeds the modal damping the motion grows, slowly for small k
-/// (the approach criterion usually fires first) and within a few steps past a limit: the
-/// divergence the paper reports for large k.
+/// Both treatments integrate the same equation,
 ///
-/// *Implicit loads* (beyond the paper): R^{t+Δt} = k (T − X₁ − U^{t+Δt}) enters the step.
-/// Every node has a target (method.md §5), so the attraction adds k I to the nodal stiffness,
-/// and the scheme becomes Newmark on a linear system with stiffness K + k I: unconditionally
-/// stable for any k. Stable is not yet convergent: a strong attraction makes the shape swing
-/// about its target at ω ≈ √(k / mass per node), far above the elastic band the Rayleigh
-/// ratios were fitted to, hence almost undamped, and with δ = ½ Newmark adds no numerical
-/// damping. So the attraction is damped as the structure is, by the stiffness-proportional
-/// Rayleigh term applied to the whole stiffness: C = α̂ M + β̂ (K + k I). Its ratio β̂ω/2
-/// grows with the swing's frequency, and the slowest decay rate tends to 1/β̂ for large k:
-/// the morph settles in a few steps whatever k.
+/// ```text
+/// M Ü + (α̂ M + β̂ (K + k I)) U̇ + K U = R,   R = k (T − X₁ − U)   (eq. 10, 20-21)
+/// ```
 ///
-/// In modal coordinates the attraction is k ΦᵀΦ, dense, coupling the modes. The effective
-/// matrix diag(k̂_j) + k (1 + β̂ δ/(αΔt)) ΦᵀΦ (k̂_j of eq. 16) is symmetric positive definite;
-/// it is factored once (Cholesky, n × n for n kept modes) and reused every step, which then
-/// costs one more n × n product than the explicit step.
+/// Every node has a target (method.md §5), so the attraction is a spring k I on every DOF.
+/// Beyond the paper, it is damped by the same stiffness-proportional Rayleigh term as the
+/// structure (β̂ k I). Without it, the motion of the shape towards its target — the
+/// rigid-like modes on the attraction spring, at ω ≈ √(k / mass per node), below or at the
+/// bottom of the elastic band — has only α̂, which the narrow Gaussian spectrum drives to
+/// about 0 (see `morph`'s damping fit): the shape swings about the target for ever, the
+/// approach is hit only if the first pass lands within the threshold, and the equilibrium the
+/// paper describes (§7, "the method will only stop if the forces equilibrium is achieved")
+/// never comes. With it, the swing has the ratio β̂ω/2 (≈ 4 % at the defaults), in the
+/// paper's range.
+///
+/// *Explicit loads* (the paper's eq. 16): the displacement at t + Δt is solved with the load
+/// of the current state, so the modal equations stay decoupled and a step costs three
+/// products with Φ. The step is then completed, as eq. 13 demands, by the equation of motion
+/// at t + Δt with the load of the new shape (which is also the next step's load) and the
+/// velocity of eq. 15; the attraction's damping uses the velocity predicted from the
+/// acceleration at t. For the undamped attraction this is the velocity-Verlet scheme, stable
+/// while κΔt² < 4 for its modal stiffness κ (up to k / λ_min(M)); the lagged damping narrows
+/// that to about β̂κΔt < 0.8. Past the limit the motion diverges within a few steps: the
+/// divergence the paper reports for large k. (Completing the step by eq. 15's displacement
+/// relation instead, the textbook Newmark update, makes the lagged load act as a negative
+/// damping ≈ κΔt that destabilises even small k within a few oscillations.)
+///
+/// *Implicit loads* (beyond the paper): R^{t+Δt} enters the step, which becomes Newmark on a
+/// linear system with stiffness K + k I and damping α̂ M + β̂ (K + k I): unconditionally
+/// stable, and the swing's ratio β̂ω/2 grows with k, so the slowest decay rate tends to 1/β̂
+/// and the morph settles in a few steps whatever k. In modal coordinates the attraction is
+/// k ΦᵀΦ, dense, coupling the modes. The effective matrix diag(k̂_j) + k (1 + β̂ δ/(αΔt)) ΦᵀΦ
+/// (k̂_j of eq. 16) is symmetric positive definite; it is factored once (Cholesky, n × n for
+/// n kept modes) and reused every step.
 #[derive(Clone, Debug)]
 pub struct Integration<'a> {
     system: System<'a>,
@@ -120,6 +133,8 @@ pub struct Integration<'a> {
     keff: Vec<f64>,
     implicit: Option<Implicit>,
     motion: Vec<Motion>,
+    /// The modal load felt at t: Φᵀ (R^t − β̂ k U̇^t).
+    force: DVector<f64>,
     time: f64,
     dt: f64,
     displacement: DVector<f64>,
@@ -204,10 +219,14 @@ impl<'a> Integration<'a> {
         let (x0, v0) = initial::modal(system.modes, system.mass, &u0, settings.cv);
         let displacement = system.modes * &x0;
         let loads = loads::attraction(settings.k, &pull, &displacement);
-        let mut force = system.modes.tr_mul(&loads);
-        if let Some(imp) = &implicit {
-            force -= &imp.damping * &v0;
-        }
+        // The modal load felt at t = 0: the attraction and its damping β̂ k U̇⁰.
+        let force = match &implicit {
+            Some(imp) => system.modes.tr_mul(&loads) - &imp.damping * &v0,
+            None => {
+                let dashpot = system.modes * &v0 * (beta * settings.k);
+                system.modes.tr_mul(&(&loads - dashpot))
+            }
+        };
         let a0 = initial::acceleration(&force, system.damping, system.omega2, &x0, &v0);
         let motion = (0..n)
             .map(|j| Motion {
@@ -224,6 +243,7 @@ impl<'a> Integration<'a> {
             keff,
             implicit,
             motion,
+            force,
             time: 0.0,
             dt: settings.dt,
             displacement,
@@ -241,7 +261,8 @@ impl<'a> Integration<'a> {
         &self.displacement
     }
 
-    /// Current loads R^t = k (T − X₁ − U^t) (normalised units, layout [u..., v...]).
+    /// Current loads R^t = k (T − X₁ − U^t), the attraction's spring part (the "charges" of
+    /// eq. 20-21; normalised units, layout [u..., v...]).
     pub fn loads(&self) -> &DVector<f64> {
         &self.loads
     }
@@ -253,34 +274,57 @@ impl<'a> Integration<'a> {
 
     /// Advances one time step Δt (eq. 16), explicitly or implicitly in the loads.
     pub fn advance(&mut self) {
-        let System { modes, damping, .. } = self.system;
+        let System {
+            modes,
+            damping,
+            omega2,
+            ..
+        } = self.system;
+        let step = self.step;
         let history: Vec<f64> = (0..self.motion.len())
-            .map(|j| self.step.history(damping[j], self.motion[j]))
+            .map(|j| step.history(damping[j], self.motion[j]))
             .collect();
-        let next: DVector<f64> = match &self.implicit {
+        match &self.implicit {
             Some(imp) => {
                 let coupled = DVector::from_iterator(
                     history.len(),
-                    self.motion.iter().map(|&m| self.step.damping_history(m)),
+                    self.motion.iter().map(|&m| step.damping_history(m)),
                 );
                 let rhs = &imp.force + DVector::from_vec(history) + &imp.damping * coupled;
-                imp.factor.solve(&rhs)
+                let next = imp.factor.solve(&rhs);
+                for (j, m) in self.motion.iter_mut().enumerate() {
+                    *m = step.complete(*m, next[j]);
+                }
+                self.displacement = modes * &next;
+                self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
             }
             None => {
-                // The paper's R^t: the load of the current shape drives the step to t + Δt.
-                let force = modes.tr_mul(&self.loads);
-                DVector::from_iterator(
+                let next: DVector<f64> = DVector::from_iterator(
                     history.len(),
-                    (0..history.len()).map(|j| (force[j] + history[j]) / self.keff[j]),
-                )
+                    (0..history.len()).map(|j| (self.force[j] + history[j]) / self.keff[j]),
+                );
+                self.displacement = modes * &next;
+                self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
+                // The attraction's damping −β̂ k U̇ at t + Δt, from the velocity predicted
+                // with the acceleration at t (the new acceleration is not known yet).
+                let predicted = DVector::from_iterator(
+                    self.motion.len(),
+                    self.motion.iter().map(|m| m.v + self.dt * m.a),
+                );
+                let dashpot = modes * predicted * (self.system.stiffness_damping * self.k);
+                self.force = modes.tr_mul(&(&self.loads - dashpot));
+                for (j, m) in self.motion.iter_mut().enumerate() {
+                    *m = step.complete_in_equilibrium(
+                        damping[j],
+                        omega2[j],
+                        *m,
+                        next[j],
+                        self.force[j],
+                    );
+                }
             }
-        };
-        for (j, m) in self.motion.iter_mut().enumerate() {
-            *m = self.step.complete(*m, next[j]);
         }
         self.time += self.dt;
-        self.displacement = modes * &next;
-        self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
     }
 }
 
@@ -356,7 +400,8 @@ mod tests {
     #[test]
     fn all_modes_reproduce_newmark_on_the_nodal_system() {
         // With every mode kept and Rayleigh damping, mode superposition is exact: the same
-        // explicit-load Newmark scheme on M Ü + C U̇ + K U = R^t gives the same U.
+        // explicit-load scheme on M Ü + (C + β̂ k I) U̇ + K U = R (displacement from the load
+        // at t, completion in equilibrium with the load at t + Δt) gives the same U.
         let toy = toy();
         let s = settings(0.5, false);
         let (x1, t, matched) = shapes();
@@ -379,21 +424,28 @@ mod tests {
         let x0 = sim.modal_displacement();
         let mut v = &toy.modes * (&x0 * s.cv);
         let pull = &t - &x1;
-        let r0 = (&pull - &u) * s.k;
+        let dashpot = toy.rayleigh.1 * s.k;
+        let mut felt = (&pull - &u) * s.k - &v * dashpot;
         let mut acc = toy
             .mass
             .clone()
             .lu()
-            .solve(&(&r0 - &c * &v - &toy.stiffness * &u))
+            .solve(&(&felt - &c * &v - &toy.stiffness * &u))
             .unwrap();
+        // Completion in equilibrium: (M + δΔt C) Ü' = R' − C (U̇ + (1 − δ)Δt Ü) − K U'.
+        let completion = (&toy.mass + &c * a[7]).lu();
         for _ in 0..30 {
-            let r = (&pull - &u) * s.k;
-            let rhs = r
+            let rhs = &felt
                 + &toy.mass * (&u * a[0] + &v * a[2] + &acc * a[3])
                 + &c * (&u * a[1] + &v * a[4] + &acc * a[5]);
             let un = kh.solve(&rhs).unwrap();
-            let an = (&un - &u) * a[0] - &v * a[2] - &acc * a[3];
-            v = &v + &acc * a[6] + &an * a[7];
+            // The attraction's damping from the velocity predicted with the old acceleration.
+            felt = (&pull - &un) * s.k - (&v + &acc * dt) * dashpot;
+            let v_known = &v + &acc * a[6];
+            let an = completion
+                .solve(&(&felt - &c * &v_known - &toy.stiffness * &un))
+                .unwrap();
+            v = v_known + &an * a[7];
             u = un;
             acc = an;
             sim.advance();
@@ -417,13 +469,9 @@ mod tests {
     fn small_k_settles_on_the_static_equilibrium_either_way() {
         let toy = toy();
         let (x1, t, matched) = shapes();
-        // The explicit load lags one step: a spring κ evaluated at t acts on the step to
-        // t + Δt like a negative damping ≈ κΔt. Along the mass matrix's softest direction
-        // κ = k / λ_min(M); keeping kΔt / λ_min(M) at a quarter of the smallest modal
-        // damping leaves the explicit scheme stable.
-        let mass_min = toy.mass.symmetric_eigenvalues().min();
-        let c_min = toy.damping.iter().copied().fold(f64::MAX, f64::min);
-        let k = 0.25 * c_min * mass_min;
+        // Explicit loads are stable while κΔt² < 4 for the stiffest attraction direction,
+        // κ = k / λ_min(M); k = λ_min(M) keeps κΔt² = 1.
+        let k = toy.mass.symmetric_eigenvalues().min();
         for implicit in [false, true] {
             let mut sim =
                 Integration::start(toy.system(), &settings(k, implicit), &x1, &t, &matched)
@@ -432,8 +480,8 @@ mod tests {
                 sim.advance();
             }
             let want = equilibrium(&toy, k);
-            // Every mode is damped by at least c_min/2 − κΔt/2 ≈ 0.019 per step, so after
-            // 5000 steps the transients are far below 1e-8.
+            // Every direction is damped by Rayleigh damping of at least 0.05 (e^{-0.025 t}),
+            // so after 5000 steps the transients are far below 1e-8.
             let err = (sim.displacement() - &want).norm();
             assert!(err < 1e-8, "implicit {implicit}: {err}");
             assert!((sim.loads() - (&t - &x1 - &want) * k).norm() < 1e-8);

@@ -213,8 +213,30 @@ impl Step {
         Motion { x: x_next, v, a }
     }
 
-    /// One step of ẍ + c ẋ + ω² x = f with the load f applied at t + Δt (pass the load at t
-    /// for the paper's explicit coupling, eq. 16).
+    /// The state at t + Δt once its displacement and the load there, `f_next`, are known:
+    /// the acceleration from the equation of motion ẍ + c ẋ + ω² x = f at t + Δt (eq. 13),
+    /// with the velocity of eq. 15. When the displacement was found from the same load (an
+    /// implicit step) this equals [`Step::complete`]; when it was predicted from the load at
+    /// t (explicit loads) it keeps the equation of motion satisfied with the load actually
+    /// felt at the new position.
+    pub fn complete_in_equilibrium(
+        &self,
+        c: f64,
+        omega2: f64,
+        now: Motion,
+        x_next: f64,
+        f_next: f64,
+    ) -> Motion {
+        let v_known = now.v + self.a6 * now.a;
+        let a = (f_next - c * v_known - omega2 * x_next) / (1.0 + c * self.a7);
+        Motion {
+            x: x_next,
+            v: v_known + self.a7 * a,
+            a,
+        }
+    }
+
+    /// One step of ẍ + c ẋ + ω² x = f with the load f applied at t + Δt.
     pub fn advance(&self, c: f64, omega2: f64, now: Motion, f: f64) -> Motion {
         let x = (f + self.history(c, now)) / self.effective_stiffness(c, omega2);
         self.complete(now, x)
@@ -295,6 +317,48 @@ mod tests {
         };
         assert!(decay(Newmark::average_acceleration()) > 0.9);
         assert!(decay(nm) < 0.2);
+    }
+
+    #[test]
+    fn completion_in_equilibrium_agrees_with_newmark_for_the_same_load() {
+        // An implicit step satisfies the equation of motion at t + Δt, so completing it from
+        // that equation or from eq. 15 gives the same state (to rounding).
+        let step = Newmark::average_acceleration().step(0.5).unwrap();
+        let (c, w2, f) = (0.3, 2.0, 0.7);
+        let now = Motion {
+            x: 0.4,
+            v: -0.2,
+            a: f - c * -0.2 - w2 * 0.4,
+        };
+        let next = step.advance(c, w2, now, f);
+        let other = step.complete_in_equilibrium(c, w2, now, next.x, f);
+        assert!((next.a - other.a).abs() < 1e-12 && (next.v - other.v).abs() < 1e-12);
+    }
+
+    #[test]
+    fn lagged_load_completed_in_equilibrium_is_velocity_verlet() {
+        // ẍ = −κx with the load predicted from x at t and the state completed in
+        // equilibrium: velocity Verlet, stable below κΔt² = 4 and unstable above.
+        let run = |kappa: f64| {
+            let step = Newmark::average_acceleration().step(1.0).unwrap();
+            let mut m = Motion {
+                x: 1.0,
+                v: 0.0,
+                a: -kappa,
+            };
+            let mut peak: f64 = 0.0;
+            for _ in 0..2000 {
+                let x = step.advance(0.0, 0.0, m, -kappa * m.x).x;
+                m = step.complete_in_equilibrium(0.0, 0.0, m, x, -kappa * x);
+                peak = peak.max(m.x.abs());
+            }
+            peak
+        };
+        // From rest, Verlet gives x_n = cos(nθ) with cos θ = 1 − κΔt²/2: below the limit the
+        // amplitude stays exactly 1 (up to rounding over 2000 steps).
+        assert!(run(0.01) <= 1.0 + 1e-9);
+        assert!(run(3.6) <= 1.0 + 1e-9);
+        assert!(run(4.4) > 1e6);
     }
 
     #[test]
