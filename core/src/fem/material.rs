@@ -103,8 +103,25 @@ const PRESETS: [Preset; 4] = [
 ///    loads, and materials differ only by part 1. Physically the two factors are a choice of
 ///    plate thickness and of time unit per model; the shape of the spectrum is untouched.
 ///
-/// The prototype of method.md §4 found that a mean mass diagonal of ~100 per node converges
-/// in ~14 steps with k = 1, Δt = 1. `stiffness_per_node` puts K on the scale of k. Measured
+/// `mass_per_node` sets the pace: the shape reaches its target near the first quarter swing
+/// of the attraction, at ω ≈ √(k / mass per node), so the steps scale as √(mass / k).
+/// Measured with `examples/morph_survey.rs` (default `MorphConfig`: polyethylene, k = 1,
+/// Δt = 1, damping 0.5-3 %, explicit loads, approach at 3.7 px a node; synthetic mild pairs
+/// of 60 nodes, true matches; modal matches give the same figures):
+///
+/// | mass_per_node | pairs reaching the approach | median steps (min-max) | explicit k diverging from |
+/// |---|---|---|---|
+/// | 100 | 21/21 | 15 (13-15) | 100 |
+/// | 60 | 60/60 (seed 7), 21/21 (seed 1) | 12 (10-12) | 60 (2/21), 100 |
+/// | 50 | 59/60 | 11 (10-11) | – |
+/// | 40 | 57/60 | 9 (9-10) | 60 |
+///
+/// Below ~60 the first pass more often lands between two steps just outside the threshold
+/// and the lightly damped swing then needs many more steps, so 60 is the fastest pace that
+/// still reaches the target on every mild pair; the paper's 7-10 steps would need ~30-40.
+/// With 60: k = 0.5, 2, 4 take 16, 8, 6 steps; rubber 12, aluminium 15, steel 19 steps;
+/// the prototype of method.md §4 had 100 (14 steps). `stiffness_per_node` puts K on the
+/// scale of k. Measured
 /// with `examples/material_survey.rs` (static equilibrium (K + kI) U = k D under all-matched
 /// loads, k = 1, built-in pairs at 60-240 nodes): polyethylene gets within 0.8-2 px per node
 /// of the target (95-99 % of the way, inside the paper's 3.7 px approach threshold), rubber
@@ -137,7 +154,7 @@ pub const RULE: NormalizationRule = NormalizationRule {
     reference_poisson: 0.46,
     reference_density: 959.0,
     exponent: 0.5,
-    mass_per_node: 100.0,
+    mass_per_node: 60.0,
     stiffness_per_node: 0.2,
 };
 
