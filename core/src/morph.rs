@@ -565,3 +565,437 @@ mod shape_file {
         Shape::with_closed(f.nodes, f.closed).map_err(D::Error::custom)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::synth::{self, Pair, PairSpec};
+
+    /// The true correspondence of a synthetic pair as matches, keeping the first node of A
+    /// for each node of B (the truth may send two neighbours to one node).
+    fn truth(p: &Pair) -> Matches {
+        let mut used = vec![false; p.b.len()];
+        let pairs = p
+            .truth
+            .iter()
+            .enumerate()
+            .filter(|&(_, &j)| !std::mem::replace(&mut used[j], true))
+            .map(|(i, &j)| (i, j))
+            .collect();
+        Matches::given(pairs, p.a.len(), p.b.len()).unwrap()
+    }
+
+    fn mild(count: usize, seed: u64) -> Vec<Pair> {
+        synth::pairs(count, seed, &PairSpec::default())
+    }
+
+    fn steps(r: &MorphResult) -> usize {
+        r.steps.len() - 1
+    }
+
+    fn median(mut v: Vec<usize>) -> usize {
+        v.sort_unstable();
+        v[v.len() / 2]
+    }
+
+    fn run(p: &Pair, config: &MorphConfig) -> MorphResult {
+        morph(&p.a, &p.b, Some(&truth(p)), config).unwrap()
+    }
+
+    #[test]
+    fn defaults_reach_the_target_on_mild_pairs_in_a_handful_of_steps() {
+        // The whole default pipeline, modal matching included.
+        let config = MorphConfig::default();
+        let results: Vec<MorphResult> = mild(20, 11)
+            .iter()
+            .map(|p| morph(&p.a, &p.b, None, &config).unwrap())
+            .collect();
+        let reached: Vec<usize> = results
+            .iter()
+            .filter(|r| r.stop == Stop::Approach)
+            .map(steps)
+            .collect();
+        assert!(reached.len() >= 18, "{} of 20 reached", reached.len());
+        let m = median(reached);
+        assert!(m <= 30, "median {m} steps");
+        for r in &results {
+            let last = r.steps.last().unwrap();
+            if r.stop == Stop::Approach {
+                assert!(last.mean_distance <= 3.7);
+            }
+        }
+    }
+
+    #[test]
+    fn a_larger_k_needs_fewer_steps_inside_the_stable_range() {
+        // Medians on 30 pairs (examples/morph_survey): k = 0.5, 1, 3, 4 take 16, 12, 7, 6
+        // steps. Around k = 1.5-2 a few pairs' first pass misses the threshold by a fraction
+        // of a pixel and the lightly damped swing takes ~150 more steps, so the test uses
+        // k = 0.5, 1, 3.
+        let pairs = mild(6, 3);
+        let median_steps = |k: f64| {
+            let config = MorphConfig {
+                k,
+                ..MorphConfig::default()
+            };
+            let runs: Vec<MorphResult> = pairs.iter().map(|p| run(p, &config)).collect();
+            assert!(runs.iter().all(|r| r.stop == Stop::Approach), "k = {k}");
+            median(runs.iter().map(steps).collect())
+        };
+        let (half, one, three) = (median_steps(0.5), median_steps(1.0), median_steps(3.0));
+        assert!(
+            half > one && one > three,
+            "k 0.5/1/3: {half}/{one}/{three} steps"
+        );
+    }
+
+    #[test]
+    fn explicit_loads_past_the_limit_diverge_with_finite_output_and_implicit_ones_converge() {
+        let p = &mild(1, 5)[0];
+        let explicit = MorphConfig {
+            k: 200.0,
+            ..MorphConfig::default()
+        };
+        let r = run(p, &explicit);
+        assert_eq!(r.stop, Stop::Diverged);
+        assert!(steps(&r) < 20, "caught within {} steps", steps(&r));
+        assert!(r.steps.iter().all(Step::is_finite));
+        // The steps hold numbers only (serde_json would write NaN or ∞ as null).
+        assert!(!serde_json::to_string(&r.steps).unwrap().contains("null"));
+
+        let implicit = MorphConfig {
+            implicit_loads: true,
+            ..explicit
+        };
+        let r = run(p, &implicit);
+        assert_eq!(r.stop, Stop::Approach);
+        assert!(steps(&r) <= 10);
+    }
+
+    #[test]
+    fn two_thirds_of_the_modes_need_at_least_as_many_steps_as_all() {
+        let fraction = MorphConfig {
+            modes_fraction: 2.0 / 3.0,
+            ..MorphConfig::default()
+        };
+        for p in mild(5, 17) {
+            let all = run(&p, &MorphConfig::default());
+            let part = run(&p, &fraction);
+            assert_eq!(all.stop, Stop::Approach);
+            assert!(
+                steps(&part) >= steps(&all),
+                "{} < {}",
+                steps(&part),
+                steps(&all)
+            );
+        }
+    }
+
+    #[test]
+    fn larger_initial_displacement_and_velocity_need_fewer_steps() {
+        let pushed = MorphConfig {
+            cx: 0.3,
+            cv: 0.1,
+            ..MorphConfig::default()
+        };
+        let pairs = mild(6, 23);
+        let plain = median(
+            pairs
+                .iter()
+                .map(|p| steps(&run(p, &MorphConfig::default())))
+                .collect(),
+        );
+        let faster = median(pairs.iter().map(|p| steps(&run(p, &pushed))).collect());
+        assert!(faster < plain, "{faster} vs {plain}");
+        // c_X alone starts part of the way there.
+        let r = run(
+            &pairs[0],
+            &MorphConfig {
+                cx: 0.3,
+                ..MorphConfig::default()
+            },
+        );
+        let start = run(&pairs[0], &MorphConfig::default());
+        let d = |r: &MorphResult| r.steps[0].mean_distance;
+        assert!((d(&r) - 0.7 * d(&start)).abs() < 0.05 * d(&start));
+    }
+
+    /// The pair turned by a further `degrees` about B's centroid (truth unchanged).
+    fn turned(p: &Pair, degrees: f64) -> Pair {
+        let c = p.b.centroid();
+        let turn = Similarity {
+            angle_rad: degrees.to_radians(),
+            scale: 1.0,
+            translation: Point::default(),
+        };
+        let nodes = p.b.nodes.iter().map(|&q| turn.apply(q - c) + c).collect();
+        Pair {
+            b: Shape::new(nodes).unwrap(),
+            ..p.clone()
+        }
+    }
+
+    /// Mean over the steps of the mean node movement in a step, pixels (0 without steps).
+    fn mean_movement(r: &MorphResult) -> f64 {
+        let per_step: Vec<f64> = r
+            .steps
+            .windows(2)
+            .map(|w| {
+                let total: f64 = w[0]
+                    .nodes
+                    .iter()
+                    .zip(&w[1].nodes)
+                    .map(|(a, b)| a.distance(*b))
+                    .sum();
+                total / w[0].nodes.len() as f64
+            })
+            .collect();
+        per_step.iter().sum::<f64>() / per_step.len().max(1) as f64
+    }
+
+    #[test]
+    fn removing_the_rigid_part_needs_fewer_steps_and_smaller_displacements_on_rotated_pairs() {
+        let remove = MorphConfig {
+            rigid: RigidMode::Remove,
+            ..MorphConfig::default()
+        };
+        // A further 40° in the sense of the pair's own turn (up to 30°).
+        let rotated = mild(4, 29)
+            .iter()
+            .map(|p| turned(p, 40f64.copysign(p.similarity.angle_rad)))
+            .collect::<Vec<_>>();
+        for p in rotated {
+            let whole = run(&p, &MorphConfig::default());
+            let nonrigid = run(&p, &remove);
+            assert_eq!(nonrigid.stop, Stop::Approach);
+            assert!(
+                steps(&nonrigid) < steps(&whole),
+                "{} vs {}",
+                steps(&nonrigid),
+                steps(&whole)
+            );
+            assert!(
+                mean_movement(&nonrigid) < mean_movement(&whole),
+                "{} {} {} {}",
+                mean_movement(&nonrigid),
+                mean_movement(&whole),
+                steps(&nonrigid),
+                steps(&whole)
+            );
+            let s = nonrigid.rigid.unwrap();
+            assert!(
+                s.angle_rad.to_degrees().abs() > 30.0,
+                "{}",
+                s.angle_rad.to_degrees()
+            );
+        }
+    }
+
+    #[test]
+    fn a_stiffer_material_resists_the_non_rigid_part() {
+        // Steel's K is 14 times polyethylene's (rule of fem/material.rs): the non-rigid part
+        // of the change costs more strain energy, so the shape lags behind the attraction and
+        // needs more steps, and its intermediate shapes differ by pixels.
+        let steel = MorphConfig {
+            material: Material::preset("steel").unwrap(),
+            ..MorphConfig::default()
+        };
+        for p in mild(3, 31) {
+            let pe = run(&p, &MorphConfig::default());
+            let st = run(&p, &steel);
+            assert!(steps(&st) > steps(&pe), "{} vs {}", steps(&st), steps(&pe));
+            let n = steps(&pe) / 2;
+            let apart: f64 = pe.steps[n]
+                .nodes
+                .iter()
+                .zip(&st.steps[n].nodes)
+                .map(|(a, b)| a.distance(*b))
+                .sum::<f64>()
+                / p.a.len() as f64;
+            assert!(
+                apart > 1.0,
+                "shapes at step {n} differ by {apart} px a node"
+            );
+        }
+    }
+
+    #[test]
+    fn scaling_both_shapes_by_two_scales_the_trajectory() {
+        let p = &mild(1, 37)[0];
+        let double = |s: &Shape| Shape::new(s.nodes.iter().map(|&q| q * 2.0).collect()).unwrap();
+        let config = MorphConfig::default();
+        let config2 = MorphConfig {
+            stop_mean: config.stop_mean.map(|t| 2.0 * t),
+            equilibrium: 2.0 * config.equilibrium,
+            ..config.clone()
+        };
+        let r1 = morph(&p.a, &p.b, None, &config).unwrap();
+        let r2 = morph(&double(&p.a), &double(&p.b), None, &config2).unwrap();
+        assert_eq!(r1.matches.pairs, r2.matches.pairs);
+        assert_eq!((r1.stop, r1.steps.len()), (r2.stop, r2.steps.len()));
+        let mut worst: f64 = 0.0;
+        for (s1, s2) in r1.steps.iter().zip(&r2.steps) {
+            for (a, b) in s1.nodes.iter().zip(&s2.nodes) {
+                worst = worst.max((*b - *a * 2.0).norm() / (2.0 * a.norm()));
+            }
+            assert!(
+                (s2.energy_global - s1.energy_global).abs()
+                    <= 1e-6 * s1.energy_global.abs().max(1e-12)
+            );
+        }
+        assert!(worst <= 1e-6, "relative deviation {worst:e}");
+    }
+
+    #[test]
+    fn steps_record_energy_loads_and_distances() {
+        let p = &mild(1, 41)[0];
+        let m = truth(p);
+        let r = morph(&p.a, &p.b, Some(&m), &MorphConfig::default()).unwrap();
+        // Step 0 is A itself (c_X = 0), at rest, unstrained.
+        assert_eq!(r.steps[0].t, 0.0);
+        for (q, a) in r.steps[0].nodes.iter().zip(&p.a.nodes) {
+            assert!((*q - *a).norm() < 1e-9);
+        }
+        assert_eq!(r.steps[0].energy_global, 0.0);
+        for (n, s) in r.steps.iter().enumerate() {
+            assert_eq!(s.t, n as f64);
+            let sum: f64 = s.energy_local.iter().sum();
+            assert!((sum - s.energy_global).abs() <= 1e-9 * s.energy_global.abs().max(1e-12));
+            let total: f64 = m
+                .pairs
+                .iter()
+                .map(|&(i, j)| s.nodes[i].distance(p.b.nodes[j]))
+                .sum();
+            assert!((total - s.total_distance).abs() < 1e-9);
+            assert!((s.mean_distance - total / m.pairs.len() as f64).abs() < 1e-9);
+            assert_eq!(s.charges.len(), p.a.len());
+        }
+        assert!(r.steps.last().unwrap().energy_global > 0.0);
+    }
+
+    #[test]
+    fn progress_is_reported_and_cancellation_keeps_the_steps_so_far() {
+        let p = &mild(1, 43)[0];
+        let mut seen = Vec::new();
+        let r = morph_with_progress(
+            &p.a,
+            &p.b,
+            Some(&truth(p)),
+            &MorphConfig::default(),
+            &mut |n, d| {
+                seen.push((n, d));
+                n < 3
+            },
+        )
+        .unwrap();
+        assert_eq!(r.stop, Stop::Cancelled);
+        assert_eq!(r.steps.len(), 4);
+        assert_eq!(
+            seen.iter().map(|s| s.0).collect::<Vec<_>>(),
+            vec![0, 1, 2, 3]
+        );
+        assert_eq!(seen[3].1, r.steps[3].mean_distance);
+    }
+
+    #[test]
+    fn result_serialises_to_the_physmorph_result_format() {
+        let p = &mild(1, 47)[0];
+        let r = run(p, &MorphConfig::default());
+        let v = serde_json::to_value(&r).unwrap();
+        assert_eq!(v["format"], "physmorph-result/1");
+        assert_eq!(v["a"]["format"], "physmorph-shape/1");
+        assert_eq!(v["b"]["nodes"].as_array().unwrap().len(), p.b.len());
+        assert_eq!(v["matches"]["format"], "physmorph-matches/1");
+        assert!(v["rigid"].is_null());
+        assert_eq!(v["stop"], "approach");
+        assert_eq!(v["parameters"]["k"], 1.0);
+        assert_eq!(v["parameters"]["stop_mean"], 3.7);
+        assert_eq!(v["parameters"]["newmark"]["alpha"], 0.25);
+        assert_eq!(v["parameters"]["material"]["name"], "polyethylene");
+        let step = &v["steps"][1];
+        for key in [
+            "t",
+            "nodes",
+            "energy_global",
+            "energy_local",
+            "charges",
+            "total_distance",
+            "mean_distance",
+        ] {
+            assert!(!step[key].is_null(), "{key}");
+        }
+        assert_eq!(v["energy_unit"], energy::UNIT);
+        let back: MorphResult = serde_json::from_value(v).unwrap();
+        assert_eq!(back, r);
+        // A configuration file may give only what differs from the defaults.
+        let c: MorphConfig = serde_json::from_str(r#"{"k": 2, "rigid": "remove"}"#).unwrap();
+        assert_eq!((c.k, c.rigid, c.dt), (2.0, RigidMode::Remove, 1.0));
+        assert!(serde_json::from_str::<MorphConfig>(r#"{"kk": 2}"#).is_err());
+    }
+
+    #[test]
+    fn animated_rigid_part_starts_at_a_and_lands_on_the_target() {
+        let p = turned(&mild(1, 53)[0], 35.0);
+        let config = MorphConfig {
+            rigid: RigidMode::Animate,
+            ..MorphConfig::default()
+        };
+        let r = run(&p, &config);
+        assert_eq!(r.stop, Stop::Approach);
+        for (q, a) in r.steps[0].nodes.iter().zip(&p.a.nodes) {
+            assert!((*q - *a).norm() < 1e-9);
+        }
+        // The last step is the dynamics' own (the full similarity applied), within the
+        // threshold like the non-animated run.
+        let removed = run(
+            &p,
+            &MorphConfig {
+                rigid: RigidMode::Remove,
+                ..config.clone()
+            },
+        );
+        assert_eq!(r.steps.len(), removed.steps.len());
+        let (last, want) = (r.steps.last().unwrap(), removed.steps.last().unwrap());
+        for (q, w) in last.nodes.iter().zip(&want.nodes) {
+            assert!((*q - *w).norm() < 1e-9);
+        }
+        assert!(last.mean_distance <= 3.7);
+        // In between, the angle turns monotonically: the shape's orientation relative to A
+        // follows the progress, never going back.
+        let angle = |nodes: &[Point]| rigid::estimate(&p.a.nodes, nodes).unwrap().angle_rad;
+        let angles: Vec<f64> = r.steps.iter().map(|s| angle(&s.nodes)).collect();
+        assert!(angles
+            .windows(2)
+            .all(|w| (w[1] - w[0]) * angles[angles.len() - 1].signum() >= -1e-3));
+    }
+
+    #[test]
+    fn invalid_configurations_are_refused() {
+        let p = &mild(1, 59)[0];
+        let m = truth(p);
+        let bad = |c: MorphConfig| morph(&p.a, &p.b, Some(&m), &c).unwrap_err().to_string();
+        let e = bad(MorphConfig {
+            modes_fraction: 0.0,
+            ..MorphConfig::default()
+        });
+        assert!(e.contains("modes_fraction"), "{e}");
+        let e = bad(MorphConfig {
+            k: -1.0,
+            ..MorphConfig::default()
+        });
+        assert!(e.contains("k = -1"), "{e}");
+        let e = bad(MorphConfig {
+            dt: f64::NAN,
+            ..MorphConfig::default()
+        });
+        assert!(e.contains("time step"), "{e}");
+        let e = bad(MorphConfig {
+            stop_mean: Some(-1.0),
+            ..MorphConfig::default()
+        });
+        assert!(e.contains("stop_mean"), "{e}");
+        // Matches for other shapes.
+        let other = Matches::given(vec![(0, 0), (200, 1)], 300, 300).unwrap();
+        assert!(morph(&p.a, &p.b, Some(&other), &MorphConfig::default()).is_err());
+    }
+}
