@@ -15,7 +15,9 @@ pub mod signature;
 
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
-use crate::geometry::Point;
+use crate::fem::{FemError, Model, ModelParams, Sigma};
+use crate::geometry::{Point, Shape};
+use crate::modal::{ModalError, Modes};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -25,8 +27,9 @@ pub const DEFAULT_SKIP_LOW: usize = 3;
 
 /// Default band size as a fraction of min(2m, 2n): a quarter of the spectrum above the rigid
 /// modes. Higher modes are local wiggles dominated by noise and sampling (the paper discards
-/// them for that reason); on the synthetic mild pairs of issue #4 fractions from 0.15 to 0.4
-/// match equally well.
+/// them for that reason). In a prototype on the synthetic mild pairs of issue #4, fractions
+/// from 0.15 to 0.4 matched equally well (0.15 left 1 % of the nodes without a mutual
+/// partner).
 pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 
 /// How pairs are read off the affinity matrix.
@@ -221,6 +224,12 @@ pub enum MatchError {
     /// An SVD did not converge.
     #[error("the mode alignment did not converge (try fewer --modes)")]
     NoConvergence,
+    /// A shape's model could not be built.
+    #[error(transparent)]
+    Fem(#[from] FemError),
+    /// A shape's modes could not be computed.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
 }
 
 /// One shape as modal matching sees it: its nodes, whether closed, and its modes.
@@ -236,42 +245,354 @@ pub struct ModalShape<'a> {
     pub vectors: &'a DMatrix<f64>,
 }
 
-/// Modal matching of two shapes given their modes: band, signatures, alignment, Z (kept in
-/// the result as `affinity`) and the criterion of `params`.
+impl<'a> ModalShape<'a> {
+    /// A shape with its modes.
+    pub fn new(shape: &'a Shape, modes: &'a Modes) -> ModalShape<'a> {
+        ModalShape {
+            nodes: &shape.nodes,
+            closed: shape.closed,
+            eigenvalues: &modes.eigenvalues,
+            vectors: &modes.vectors,
+        }
+    }
+}
+
+/// Modal matching of two shapes (method.md §3): each shape's model is built in its own
+/// normalised frame, its modes solved, and the modes compared by [`match_modes`].
+///
+/// Both elements get the same σ relative to their shape's size ([`common_sigma`]): with σ tied
+/// to each shape's own node spacing, a shape with fewer nodes would get wider Gaussians and
+/// smoother modes than its partner, and eq. 9 would compare unlike things.
+pub fn match_shapes(
+    a: &Shape,
+    b: &Shape,
+    model: &ModelParams,
+    params: &MatchParams,
+) -> Result<Matches, MatchError> {
+    let (pa, pb) = common_sigma(a, b, model);
+    let modes_a = Modes::of(&Model::build(a, &pa)?)?;
+    let modes_b = Modes::of(&Model::build(b, &pb)?)?;
+    match_modes(a, &modes_a, b, &modes_b, params)
+}
+
+/// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
+/// method.md §0): the smaller of the two that `model.sigma` gives, so that the shape with the
+/// denser nodes keeps its σ and its G stays as well-conditioned as `model` makes it. Equal
+/// node spacing relative to size leaves `model` unchanged.
+pub fn common_sigma(a: &Shape, b: &Shape, model: &ModelParams) -> (ModelParams, ModelParams) {
+    let relative = |s: &Shape| model.sigma.pixels(s) / s.normalization().scale;
+    let (ra, rb) = (relative(a), relative(b));
+    if !(ra.is_finite() && rb.is_finite()) {
+        // Model::build reports the invalid σ or shape.
+        return (model.clone(), model.clone());
+    }
+    let common = ra.min(rb);
+    let with = |s: &Shape| ModelParams {
+        sigma: Sigma::Absolute(common * s.normalization().scale),
+        ..model.clone()
+    };
+    (with(a), with(b))
+}
+
+/// Modal matching of two shapes whose modes are known (`modes_a` of `a`, `modes_b` of `b`,
+/// each in its own normalised frame). The affinity matrix Z is kept in the result.
+pub fn match_modes(
+    a: &Shape,
+    modes_a: &Modes,
+    b: &Shape,
+    modes_b: &Modes,
+    params: &MatchParams,
+) -> Result<Matches, MatchError> {
+    match_modal(
+        ModalShape::new(a, modes_a),
+        ModalShape::new(b, modes_b),
+        params,
+    )
+}
+
+/// Modal matching from plain node lists and mode matrices: [`modal_affinity`], then the
+/// criterion of `params`; Z is kept in the result as `affinity`.
 pub fn match_modal(
     a: ModalShape<'_>,
     b: ModalShape<'_>,
     params: &MatchParams,
 ) -> Result<Matches, MatchError> {
-    let (m, n) = (a.nodes.len(), b.nodes.len());
-    let available = a.vectors.ncols().min(b.vectors.ncols());
-    let count = params.band(m, n, available)?;
-    let sa = signature::Signatures::new(
-        a.nodes,
-        a.closed,
-        a.eigenvalues,
-        a.vectors,
-        params.skip_low,
-        count,
-    )?;
-    let sb = signature::Signatures::new(
-        b.nodes,
-        b.closed,
-        b.eigenvalues,
-        b.vectors,
-        params.skip_low,
-        count,
-    )?;
-    let aligned = gauge::align(&sa, &sb)?;
-    let z = signature::affinity(&sa.rows, &aligned.rows);
+    let z = modal_affinity(a, b, params)?;
     let mut out = criteria::assign(&z, params.method, a.closed && b.closed)?;
     out.affinity = Some(z.row_iter().map(|r| r.iter().copied().collect()).collect());
     Ok(out)
 }
 
+/// The affinity matrix Z (m × n, eq. 9) of two shapes: the band of `params` on both,
+/// signatures in the contour frame ([`signature`]), B's basis aligned with A's ([`gauge`]).
+/// Any criterion can then read pairs off it ([`criteria::assign`]); `params.method` is not
+/// used here.
+pub fn modal_affinity(
+    a: ModalShape<'_>,
+    b: ModalShape<'_>,
+    params: &MatchParams,
+) -> Result<DMatrix<f64>, MatchError> {
+    let (m, n) = (a.nodes.len(), b.nodes.len());
+    let available = a.vectors.ncols().min(b.vectors.ncols());
+    let count = params.band(m, n, available)?;
+    let signatures = |s: ModalShape<'_>| {
+        signature::Signatures::new(
+            s.nodes,
+            s.closed,
+            s.eigenvalues,
+            s.vectors,
+            params.skip_low,
+            count,
+        )
+    };
+    let (sa, sb) = (signatures(a)?, signatures(b)?);
+    let aligned = gauge::align(&sa, &sb)?;
+    Ok(signature::affinity(&sa.rows, &aligned.rows))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::synth;
+    use std::f64::consts::TAU;
+
+    /// A closed curve sampled at `m` nodes starting at parameter `start`, with smooth
+    /// displacement fields of the curve parameter standing in for modes (distinct
+    /// eigenvalues, so only signs are ambiguous).
+    fn sampled(m: usize, start: f64, flip: &[usize]) -> (Vec<Point>, Vec<f64>, DMatrix<f64>) {
+        let curve = |t: f64| 1.0 + 0.25 * (2.0 * t).cos() + 0.12 * (3.0 * t + 0.5).sin();
+        let nodes: Vec<Point> = (0..m)
+            .map(|i| {
+                let t = start + TAU * i as f64 / m as f64;
+                let r = curve(t);
+                Point::new(100.0 * r * t.cos(), -100.0 * r * t.sin())
+            })
+            .collect();
+        let modes = 8;
+        let w: Vec<f64> = (0..modes).map(|k| 1.0 + k as f64).collect();
+        let phi = DMatrix::from_fn(2 * m, modes, |r, k| {
+            let t = start + TAU * (r % m) as f64 / m as f64;
+            let f = 1.0 + k as f64;
+            let sign = if flip.contains(&k) { -1.0 } else { 1.0 };
+            sign * if r < m {
+                (f * t + 0.7 * k as f64).cos() + 0.3 * (t - 1.0).sin()
+            } else {
+                (f * t).sin() * (1.2 + 0.5 * (2.0 * t).cos())
+            }
+        });
+        (nodes, w, phi)
+    }
+
+    #[test]
+    fn matches_differently_sampled_shapes_through_the_whole_pipeline() {
+        let (m, n) = (40, 50);
+        let (na, wa, pa) = sampled(m, 0.0, &[]);
+        // B starts 17 of its nodes later along the curve and has modes 1 and 5 flipped.
+        let (nb, wb, pb) = sampled(n, TAU * 17.0 / n as f64, &[1, 5]);
+        let a = ModalShape {
+            nodes: &na,
+            closed: true,
+            eigenvalues: &wa,
+            vectors: &pa,
+        };
+        let b = ModalShape {
+            nodes: &nb,
+            closed: true,
+            eigenvalues: &wb,
+            vectors: &pb,
+        };
+        // Node i of A sits at parameter fraction i/m; B's node j at j/n + 17/n.
+        let truth = |i: usize| {
+            ((i as f64 * n as f64 / m as f64 - 17.0).rem_euclid(n as f64)).round() as usize % n
+        };
+        for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
+            let params = MatchParams {
+                method,
+                skip_low: 0,
+                count: Some(8),
+            };
+            let found = match_modal(a, b, &params).unwrap();
+            let z = found.affinity.as_ref().unwrap();
+            assert_eq!((z.len(), z[0].len()), (m, n));
+            let near = found.pairs.iter().filter(|&&(i, j)| {
+                let d = (j + n - truth(i)) % n;
+                d.min(n - d) <= 1
+            });
+            assert_eq!(
+                near.count(),
+                found.pairs.len(),
+                "{method:?}: {:?}",
+                found.pairs
+            );
+            if method == Method::Mutual {
+                assert!(found.pairs.len() >= m * 4 / 5, "{}", found.pairs.len());
+            } else {
+                assert_eq!(found.pairs.len(), m);
+                assert_eq!(found.unmatched_b.len(), n - m);
+            }
+        }
+        // Counter-clockwise on screen, as every shape is (method.md §0).
+        assert!(crate::geometry::signed_area(&na) < 0.0);
+    }
+
+    /// Mean share of reported pairs within one node of the truth, mean share of A's nodes
+    /// matched, and the worst pair's share correct, per criterion (mutual, optimal, ordered),
+    /// over synthetic pairs whose modes are solved.
+    fn measure(cases: &[(synth::Pair, Modes, Modes)]) -> Vec<(f64, f64, f64)> {
+        let methods = [Method::Mutual, Method::Optimal, Method::Ordered];
+        let mut sums = vec![(0.0, 0.0, 1.0f64); 3];
+        for (p, ma, mb) in cases {
+            let z = modal_affinity(
+                ModalShape::new(&p.a, ma),
+                ModalShape::new(&p.b, mb),
+                &MatchParams::default(),
+            )
+            .unwrap();
+            for (k, &method) in methods.iter().enumerate() {
+                let found = criteria::assign(&z, method, true).unwrap();
+                let s = p.score(&found.pairs, 1);
+                sums[k].0 += s.correct;
+                sums[k].1 += s.matched;
+                sums[k].2 = sums[k].2.min(s.correct);
+            }
+        }
+        let k = cases.len() as f64;
+        sums.into_iter()
+            .map(|(c, m, w)| (c / k, m / k, w))
+            .collect()
+    }
+
+    fn solved(spec: &synth::PairSpec, count: usize, seed: u64) -> Vec<(synth::Pair, Modes, Modes)> {
+        synth::pairs(count, seed, spec)
+            .into_iter()
+            .map(|p| {
+                let (pa, pb) = common_sigma(&p.a, &p.b, &ModelParams::default());
+                let ma = Modes::of(&Model::build(&p.a, &pa).unwrap()).unwrap();
+                let mb = Modes::of(&Model::build(&p.b, &pb).unwrap()).unwrap();
+                (p, ma, mb)
+            })
+            .collect()
+    }
+
+    /// Issue #4's measurement: 20 mild synthetic pairs of 60 nodes (`--nocapture` prints the
+    /// table). Goals: mutual best ≥ 90 % correct of ≥ 80 % matched (the paper matched 82-97 %);
+    /// ordered ≥ 95 % correct with every node matched.
+    #[test]
+    fn recovers_known_correspondences_on_mild_synthetic_pairs() {
+        let cases = solved(&synth::PairSpec::default(), 20, 2024);
+        let figures = measure(&cases);
+        println!("criterion  correct(±1 node)  matched  worst pair");
+        for (method, (c, m, w)) in ["mutual", "optimal", "ordered"].iter().zip(&figures) {
+            println!(
+                "{method:<9} {:>8.1} % {:>12.1} % {:>8.1} %",
+                100.0 * c,
+                100.0 * m,
+                100.0 * w
+            );
+        }
+        // The rigid part estimated from the ordered matches (method.md §8) is the one the true
+        // correspondence gives, to within what a slip of one node along the contour can turn
+        // it (2π/60 rad; measured up to 0.07) and 3 % in scale.
+        for (p, ma, mb) in &cases {
+            let ordered = MatchParams {
+                method: Method::Ordered,
+                ..Default::default()
+            };
+            let found = match_modes(&p.a, ma, &p.b, mb, &ordered).unwrap();
+            let fit = |pairs: &[(usize, usize)]| {
+                let from: Vec<Point> = pairs.iter().map(|&(i, _)| p.a.nodes[i]).collect();
+                let to: Vec<Point> = pairs.iter().map(|&(_, j)| p.b.nodes[j]).collect();
+                crate::rigid::estimate(&from, &to).unwrap()
+            };
+            let truth: Vec<(usize, usize)> = p.truth.iter().copied().enumerate().collect();
+            let (got, want) = (fit(&found.pairs), fit(&truth));
+            let one_node = std::f64::consts::TAU / p.a.len() as f64;
+            assert!(
+                (got.angle_rad - want.angle_rad).abs() < one_node,
+                "{got:?} {want:?}"
+            );
+            assert!(
+                (got.scale / want.scale - 1.0).abs() < 0.03,
+                "{got:?} {want:?}"
+            );
+        }
+        assert!(
+            figures[0].0 >= 0.90 && figures[0].1 >= 0.80,
+            "mutual {:?}",
+            figures[0]
+        );
+        assert!(
+            figures[1].0 >= 0.90 && figures[1].1 == 1.0,
+            "optimal {:?}",
+            figures[1]
+        );
+        assert!(
+            figures[2].0 >= 0.95 && figures[2].1 == 1.0,
+            "ordered {:?}",
+            figures[2]
+        );
+    }
+
+    /// Shapes of different node counts (48 into 60, mild): the band, the per-node scale and
+    /// the common σ make their modes comparable. Measured 96.8 % correct (within one node of
+    /// B) for every criterion; the floor leaves room for one poor pair.
+    #[test]
+    fn recovers_correspondences_between_different_node_counts() {
+        let spec = synth::PairSpec {
+            nodes_a: 48,
+            nodes_b: 60,
+            severity: synth::Severity::Mild,
+        };
+        let figures = measure(&solved(&spec, 20, 2024));
+        println!("48 → 60: {figures:?}");
+        for (c, _, _) in &figures {
+            assert!(*c >= 0.9, "{figures:?}");
+        }
+        assert!(figures[0].1 >= 0.8 && figures[1].1 == 1.0 && figures[2].1 == 1.0);
+    }
+
+    /// A circle's modes come in exactly degenerate pairs whose basis the eigensolver picks
+    /// arbitrarily; unaligned, they scramble eq. 9. Circle to ellipse: every criterion must
+    /// give one coherent turn of the numbering, up to the slip that the ellipse's uneven
+    /// stretch causes (3 nodes of 60). Which turn is not determined: the circle looks the same
+    /// turned, so any turn is a right answer.
+    #[test]
+    fn circle_like_shapes_do_not_scramble() {
+        let p = crate::examples::pair("circle-to-ellipse").unwrap();
+        let model = ModelParams::default();
+        let modes_a = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
+        let modes_b = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+        // The circle really is degenerate: its first band modes pair up to rounding.
+        let w = &modes_a.eigenvalues;
+        assert!((w[4] - w[3]).abs() < 1e-9 * w[4] || (w[5] - w[4]).abs() < 1e-9 * w[5]);
+        let z = modal_affinity(
+            ModalShape::new(&p.a, &modes_a),
+            ModalShape::new(&p.b, &modes_b),
+            &MatchParams::default(),
+        )
+        .unwrap();
+        let n = p.b.len();
+        for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
+            let found = criteria::assign(&z, method, true).unwrap();
+            assert!(found.pairs.len() >= n * 4 / 5, "{method:?}");
+            // The largest share of pairs that one turn of the numbering explains to ±3 nodes.
+            let coherent = (0..n)
+                .map(|turn| {
+                    let near = |&&(i, j): &&(usize, usize)| {
+                        let d = (j + 2 * n - i - turn) % n;
+                        d.min(n - d) <= 3
+                    };
+                    found.pairs.iter().filter(near).count()
+                })
+                .max()
+                .unwrap_or(0);
+            assert!(
+                coherent as f64 >= 0.95 * found.pairs.len() as f64,
+                "{method:?}: {:?}",
+                found.pairs
+            );
+        }
+    }
 
     #[test]
     fn band_defaults_and_limits() {
