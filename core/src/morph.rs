@@ -4,7 +4,7 @@
 //!
 //! The stages, each a value the next one takes:
 //!
-//! 1. matches: given, or modal matching of A and B ([`crate::matching::match_shapes`]);
+//! 1. matches: given, or modal matching of A and B (as [`crate::matching::match_shapes`]);
 //! 2. rigid part (method.md §8, paper §6.2): with [`RigidMode::Remove`] or
 //!    [`RigidMode::Animate`] the similarity best mapping the matched nodes of A onto B
 //!    ([`crate::rigid::estimate`]) is applied to A first;
@@ -27,7 +27,7 @@ use crate::dynamics::{
 use crate::energy::{self, strain_energy};
 use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
 use crate::geometry::{Normalization, Point, Shape};
-use crate::matching::{match_modal, MatchParams, Matches, ModalShape};
+use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::rigid::{self, Similarity};
 use crate::Error;
@@ -252,19 +252,20 @@ pub fn morph_with_progress(
     criteria.validate()?;
     let settings = config.settings();
     let params = config.model();
-    // A's model and modes, kept when the matching builds them and the dynamics can reuse them.
+    // A's model and modes, kept when the matching builds them with the σ the dynamics uses.
     let mut model_a = None;
     let matches = match matches {
         Some(m) => m.clone(),
         None => {
-            let (ma, modes_a) = model_and_modes(a, &params)?;
-            let (_, modes_b) = model_and_modes(b, &params)?;
-            let found = match_modal(
-                modal_shape(a, &modes_a),
-                modal_shape(b, &modes_b),
-                &config.matching,
-            )?;
-            model_a = Some((ma, modes_a));
+            // As match_shapes: one σ relative to each shape's size on both.
+            let (pa, pb) = common_sigma(a, b, &params);
+            let (ma, modes_a) = model_and_modes(a, &pa)?;
+            let (_, modes_b) = model_and_modes(b, &pb)?;
+            let found = match_modes(a, &modes_a, b, &modes_b, &config.matching)?;
+            let own = params.sigma.pixels(a) / ma.frame.scale;
+            if (ma.sigma - own).abs() <= 1e-12 * own {
+                model_a = Some((ma, modes_a));
+            }
             found
         }
     };
@@ -409,16 +410,6 @@ fn model_and_modes(shape: &Shape, params: &ModelParams) -> Result<(Model, Modes)
     let model = Model::build(shape, params)?;
     let modes = Modes::of(&model)?;
     Ok((model, modes))
-}
-
-/// A shape and its modes as modal matching takes them.
-fn modal_shape<'a>(shape: &'a Shape, modes: &'a Modes) -> ModalShape<'a> {
-    ModalShape {
-        nodes: &shape.nodes,
-        closed: shape.closed,
-        eigenvalues: &modes.eigenvalues,
-        vectors: &modes.vectors,
-    }
 }
 
 /// Turns the states of the morph into recorded steps in pixels.

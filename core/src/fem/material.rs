@@ -112,17 +112,19 @@ const PRESETS: [Preset; 4] = [
 /// | mass_per_node | pairs reaching the approach | median steps (min-max) | explicit k diverging from |
 /// |---|---|---|---|
 /// | 100 | 21/21 | 15 (13-15) | 100 |
-/// | 60 | 60/60 (seed 7), 21/21 (seed 1) | 12 (10-12) | 60 (2/21), 100 |
+/// | 60 | 60/60 (seed 7), 30/30 (seed 3), 21/21 (seed 1) | 12 (10-12) | 60 (2/21) |
+/// | 55 | 60/60, 29/30, 21/21; modal matches 58/60 | 11 (10-11) | 60 (7/21) |
 /// | 50 | 59/60 | 11 (10-11) | – |
 /// | 40 | 57/60 | 9 (9-10) | 60 |
 ///
-/// Below ~60 the first pass more often lands between two steps just outside the threshold
-/// and the lightly damped swing then needs many more steps, so 60 is the fastest pace that
-/// still reaches the target on every mild pair; the paper's 7-10 steps would need ~30-40.
-/// With 60: k = 0.5, 2, 4 take 16, 8, 6 steps; rubber 12, aluminium 15, steel 19 steps;
-/// the prototype of method.md §4 had 100 (14 steps). `stiffness_per_node` puts K on the
-/// scale of k. Measured
-/// with `examples/material_survey.rs` (static equilibrium (K + kI) U = k D under all-matched
+/// Lighter models are faster, but their first pass more often lands between two steps just
+/// outside the threshold, and the lightly damped swing then needs many more steps; 55 keeps
+/// ≥ 97 % of mild pairs reaching the target in 11 steps (the paper's 7-10 would need ~35).
+/// With 55: k = 0.5, 3, 4 take 15, 7, 6 steps (a few pairs miss their first pass at k ≈ 2-4
+/// and need ~100); rubber 11, aluminium 14, steel 19 steps; the prototype of method.md §4 had
+/// 100 (14 steps).
+///
+/// `stiffness_per_node` puts K on the scale of k. Measured with `examples/material_survey.rs` (static equilibrium (K + kI) U = k D under all-matched
 /// loads, k = 1, built-in pairs at 60-240 nodes): polyethylene gets within 0.8-2 px per node
 /// of the target (95-99 % of the way, inside the paper's 3.7 px approach threshold), rubber
 /// within 0.5 px, aluminium 4-12 px and steel 6-19 px (61-86 %), and the figures barely move
@@ -154,7 +156,7 @@ pub const RULE: NormalizationRule = NormalizationRule {
     reference_poisson: 0.46,
     reference_density: 959.0,
     exponent: 0.5,
-    mass_per_node: 60.0,
+    mass_per_node: 55.0,
     stiffness_per_node: 0.2,
 };
 
