@@ -4,6 +4,7 @@
 //! contour's node m-1 is adjacent to node 0; contours are stored counter-clockwise *as the image
 //! shows them*, which with y down means a negative shoelace sum in raw coordinates.
 
+use crate::contour::MAX_NODES;
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
@@ -124,6 +125,15 @@ pub enum ShapeError {
     /// Fewer nodes than an element needs.
     #[error("a shape needs at least 3 nodes, got {0} (sample the contour with more nodes)")]
     TooFewNodes(usize),
+    /// More nodes than [`crate::contour::MAX_NODES`]: the model's dense 2m × 2m matrices
+    /// (method.md §1) would not fit in memory.
+    #[error("the shape has {nodes} nodes, more than the {max} a shape may have (resample the contour with fewer nodes)")]
+    TooManyNodes {
+        /// Nodes given.
+        nodes: usize,
+        /// [`crate::contour::MAX_NODES`].
+        max: usize,
+    },
     /// A coordinate is NaN or infinite.
     #[error("node {index} has a non-finite coordinate ({x}, {y}) (every coordinate must be a finite number)")]
     NonFinite {
@@ -147,7 +157,36 @@ pub enum ShapeError {
     /// All nodes on one line: the shape has no extent in one direction.
     #[error("all nodes lie on one line (a shape needs extent in two directions)")]
     Collinear,
+    /// A coordinate beyond [`MAX_COORDINATE`]: squared distances would overflow f64.
+    #[error("node {index} at ({x:e}, {y:e}) is too far from the origin (give pixel coordinates within ±1e9)")]
+    TooFar {
+        /// Index of the offending node.
+        index: usize,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// The nodes are distinct but spread over less than f64 can resolve at their position.
+    #[error("the shape is only {size:.3e} px across at coordinates up to {reach:.3e} px, too small to model (give a shape at least {min:.3e} px across)")]
+    TooSmall {
+        /// RMS distance of the nodes to their centroid, in pixels.
+        size: f64,
+        /// Largest |coordinate|, in pixels.
+        reach: f64,
+        /// The smallest size accepted there: [`MIN_RELATIVE_SIZE`] × max(1, reach).
+        min: f64,
+    },
 }
+
+/// Largest |coordinate| of a node, in pixels: far beyond any image ([`crate::io::image`] allows
+/// 8192 px a side), and far enough from f64's range that sums of squared distances stay finite.
+pub const MAX_COORDINATE: f64 = 1e9;
+
+/// Smallest size of a shape (RMS distance to its centroid) relative to its largest coordinate
+/// (or 1 px): below it the normalised nodes (method.md §0) keep fewer than ~6 significant
+/// digits, and their second moments may underflow.
+pub const MIN_RELATIVE_SIZE: f64 = 1e-9;
 
 /// An ordered list of nodes in pixels: the object's contour (method.md §0).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -257,6 +296,12 @@ fn validate(nodes: &[Point]) -> Result<(), ShapeError> {
     if nodes.len() < 3 {
         return Err(ShapeError::TooFewNodes(nodes.len()));
     }
+    if nodes.len() > MAX_NODES {
+        return Err(ShapeError::TooManyNodes {
+            nodes: nodes.len(),
+            max: MAX_NODES,
+        });
+    }
     for (index, p) in nodes.iter().enumerate() {
         if !p.is_finite() {
             return Err(ShapeError::NonFinite {
@@ -266,11 +311,33 @@ fn validate(nodes: &[Point]) -> Result<(), ShapeError> {
             });
         }
     }
+    if let Some(index) = nodes
+        .iter()
+        .position(|p| p.x.abs() > MAX_COORDINATE || p.y.abs() > MAX_COORDINATE)
+    {
+        let p = nodes[index];
+        return Err(ShapeError::TooFar {
+            index,
+            x: p.x,
+            y: p.y,
+        });
+    }
     let frame = Normalization::of(nodes);
-    if frame.scale <= f64::EPSILON * (1.0 + frame.centroid.norm()) {
-        return Err(ShapeError::Duplicate {
-            first: 0,
-            second: 1,
+    let reach = nodes
+        .iter()
+        .fold(1.0f64, |r, p| r.max(p.x.abs()).max(p.y.abs()));
+    let min = MIN_RELATIVE_SIZE * reach;
+    if frame.scale < min {
+        if nodes.iter().all(|&p| p == nodes[0]) {
+            return Err(ShapeError::Duplicate {
+                first: 0,
+                second: 1,
+            });
+        }
+        return Err(ShapeError::TooSmall {
+            size: frame.scale,
+            reach,
+            min,
         });
     }
     // Two nodes closer than 1e-9 of the shape's size make G exactly singular in f64.
@@ -455,6 +522,46 @@ mod tests {
             .map(|i| Point::new(i as f64, 2.0 * i as f64))
             .collect();
         assert_eq!(Shape::new(line), Err(ShapeError::Collinear));
+    }
+
+    #[test]
+    fn rejects_coordinates_out_of_range() {
+        // Found by the junk-node property test: at 1e300 the squared distances overflow and
+        // every pair looked coincident; at 1e-160 the second moments underflow and the shape
+        // looked collinear.
+        let huge = square().into_iter().map(|p| p * 1e300).collect();
+        assert!(matches!(
+            Shape::new(huge),
+            Err(ShapeError::TooFar { index: 1, .. })
+        ));
+        let tiny = square().into_iter().map(|p| p * 1e-160).collect();
+        assert!(matches!(Shape::new(tiny), Err(ShapeError::TooSmall { .. })));
+        // Far out but of a reasonable size, and small but near the origin, are fine.
+        let far = square()
+            .into_iter()
+            .map(|p| p + Point::new(9e8, -9e8))
+            .collect();
+        assert!(Shape::new(far).is_ok());
+        let small = square().into_iter().map(|p| p * 1e-6).collect();
+        assert!(Shape::new(small).is_ok());
+    }
+
+    #[test]
+    fn rejects_more_nodes_than_a_model_can_hold() {
+        // Without the limit a shape file of 10⁵ nodes on two vertical lines made the duplicate
+        // search quadratic, and the model then asked for 2 × 2m × 2m × 8 bytes = 640 GB.
+        let nodes: Vec<Point> = (0..100_000)
+            .map(|i| Point::new(f64::from(i % 2), f64::from(i / 2)))
+            .collect();
+        assert_eq!(
+            Shape::new(nodes),
+            Err(ShapeError::TooManyNodes {
+                nodes: 100_000,
+                max: MAX_NODES
+            })
+        );
+        let ring = crate::examples::ellipse(Point::new(0.0, 0.0), 1e4, 1e4, 0.0, MAX_NODES);
+        assert!(Shape::new(ring).is_ok());
     }
 
     #[test]
