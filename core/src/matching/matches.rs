@@ -2,6 +2,7 @@
 //! (shared/cli.md): computed by a criterion on the affinity matrix or given by the user.
 
 use super::MatchError;
+use crate::contour::MAX_NODES;
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of a matches file.
@@ -213,11 +214,14 @@ impl TryFrom<MatchesFile> for Matches {
     type Error = MatchError;
 
     /// Without the node counts only what the file itself states can be checked: the node
-    /// counts are taken as large enough for every index it mentions. Use
-    /// [`Matches::from_json`] when the shapes are known.
+    /// counts are taken as large enough for every index it mentions, up to the
+    /// [`MAX_NODES`] a shape may have. Use [`Matches::from_json`] when the shapes are known.
     fn try_from(file: MatchesFile) -> Result<Matches, MatchError> {
         file.check_format()?;
-        let largest = |side: &mut dyn Iterator<Item = usize>| side.max().map_or(0, |x| x + 1);
+        // Capped: an index near usize::MAX overflowed `x + 1` and sized the bookkeeping by it.
+        let largest = |side: &mut dyn Iterator<Item = usize>| {
+            side.max().map_or(0, |x| x.saturating_add(1).min(MAX_NODES))
+        };
         let m = largest(
             &mut file
                 .pairs
@@ -337,5 +341,22 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("pears"));
+    }
+
+    #[test]
+    fn deserialising_huge_indices_is_an_error() {
+        // Found by the bad-input catalogue: an index of u64::MAX overflowed when the node count
+        // was taken as the largest index + 1, and one of 10^12 would have sized a 16 TB table.
+        for index in [u64::MAX, 1_000_000_000_000] {
+            let text =
+                format!(r#"{{"format": "physmorph-matches/1", "pairs": [[0, 0], [{index}, 1]]}}"#);
+            let e = serde_json::from_str::<Matches>(&text).unwrap_err();
+            assert!(e.to_string().contains(&format!("node {index} of A")), "{e}");
+        }
+        let fine = r#"{"format": "physmorph-matches/1", "pairs": [[0, 0], [4999, 1]]}"#;
+        assert_eq!(
+            serde_json::from_str::<Matches>(fine).unwrap().pairs[1],
+            (4999, 1)
+        );
     }
 }
