@@ -129,3 +129,21 @@ format: rust-tools $(WEB_DEPS)
 
 clean:
 	rm -rf web/pkg web/dist tests/e2e/artifacts
+
+# ---- fuzzing (issue #9; see docs/limits.md) ------------------------------------------------
+
+# Seconds per fuzz target; the targets run one after another (the machine has 2 cores).
+FUZZ_SECONDS ?= 600
+FUZZ_TARGETS := image_contour json_parse pipeline
+
+.PHONY: fuzz
+
+fuzz: rust-tools
+	@rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
+	@command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
+	cd fuzz && for t in $(FUZZ_TARGETS); do \
+		mkdir -p corpus/$$t && \
+		seeds=$$([[ $$t == image_contour ]] && echo ../tests/fixtures || true) && \
+		cargo +nightly fuzz run -O $$t corpus/$$t $$seeds -- \
+			-max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=20 || exit 1; \
+	done
