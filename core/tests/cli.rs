@@ -283,3 +283,32 @@ fn blank_png() -> Vec<u8> {
     .expect("PNG encoding");
     bytes
 }
+
+#[test]
+fn bench_writes_physmorph_bench_json() {
+    let text = ok(&["bench", "--json", "--nodes", "12,16", "--repeats", "1"]);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["format"], "physmorph-bench/1");
+    assert!(v["machine"]["cpus"].as_u64().unwrap() >= 1);
+    let runs = v["runs"].as_array().unwrap();
+    for stage in ["contour", "element", "modal_solve", "matching"] {
+        for m in [12u64, 16] {
+            let r = runs
+                .iter()
+                .find(|r| r["stage"] == stage && r["nodes"] == m)
+                .unwrap_or_else(|| panic!("no {stage} at {m} nodes"));
+            assert_eq!(r["dof"].as_u64(), Some(2 * m));
+            let (lo, mid, hi) = (
+                r["min_s"].as_f64().unwrap(),
+                r["median_s"].as_f64().unwrap(),
+                r["max_s"].as_f64().unwrap(),
+            );
+            assert!(0.0 < lo && lo <= mid && mid <= hi, "{r}");
+        }
+    }
+    let table = ok(&["bench", "--nodes", "12", "--repeats", "1"]);
+    assert!(
+        table.contains("modal_solve") && table.contains("m = 12"),
+        "{table}"
+    );
+}

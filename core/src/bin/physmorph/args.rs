@@ -49,6 +49,8 @@ pub enum Command {
     Match(MatchCommand),
     /// List the built-in example pairs, or write one of their shapes.
     Examples(ExamplesCommand),
+    /// Time every stage of the pipeline at growing node counts (physmorph-bench/1 with --json).
+    Bench(BenchCommand),
 }
 
 /// How an image becomes a shape (method.md §0, issue #6). Applies to every image input.
@@ -246,6 +248,27 @@ pub struct ExamplesCommand {
 
     /// Write the shape here (default: standard output).
     #[arg(short, long, value_name = "FILE", requires = "name")]
+    pub output: Option<PathBuf>,
+}
+
+/// `physmorph bench`.
+#[derive(Debug, Args)]
+pub struct BenchCommand {
+    /// Write physmorph-bench/1 JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+
+    /// Node counts m to time each stage at, comma-separated.
+    #[arg(long, value_name = "M,...", value_delimiter = ',', default_value = "60,200,500,1000",
+          value_parser = clap::value_parser!(u32).range(3..=MAX_NODES as i64).map(|n| n as usize))]
+    pub nodes: Vec<usize>,
+
+    /// Timed runs of each stage [default: 7 up to 250 nodes, 5 up to 600, then 3].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
+    pub repeats: Option<usize>,
+
+    /// Write the figures here (default: standard output).
+    #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
 }
 

@@ -36,6 +36,7 @@ fn run(cli: &Cli) -> Result<(), Failure> {
         Command::Modes(c) => commands::modes::run(c, cli.quiet),
         Command::Match(c) => commands::matching::run(c, cli.quiet),
         Command::Examples(c) => commands::examples::run(c),
+        Command::Bench(c) => commands::bench::run(c, cli.quiet),
     }
 }
 

@@ -1,7 +1,7 @@
 //! The progress bar on standard error (indicatif): shown only when standard error is a
 //! terminal and `--quiet` was not given, so pipes, files and CI logs stay clean.
 
-use indicatif::ProgressBar;
+use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::time::Duration;
 
@@ -16,6 +16,21 @@ impl Progress {
         !quiet && std::io::stderr().is_terminal()
     }
 
+    /// A bar counting `len` units of work (`unit`: "steps", "pairs", ...).
+    pub fn bar(len: u64, unit: &str, quiet: bool) -> Progress {
+        let bar = Progress::visible(quiet).then(|| {
+            let style = ProgressStyle::with_template(&format!(
+                "{{spinner}} {{msg}} [{{bar:30}}] {{pos}}/{{len}} {unit} ({{elapsed}})"
+            ))
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> ");
+            let b = ProgressBar::new(len).with_style(style);
+            b.enable_steady_tick(Duration::from_millis(120));
+            b
+        });
+        Progress { bar }
+    }
+
     /// A spinner for work of unknown length, saying what is being done.
     pub fn spinner(message: &str, quiet: bool) -> Progress {
         let bar = Progress::visible(quiet).then(|| {
@@ -24,6 +39,20 @@ impl Progress {
             b
         });
         Progress { bar }
+    }
+
+    /// Says what is being done now.
+    pub fn message(&self, message: impl Into<String>) {
+        if let Some(b) = &self.bar {
+            b.set_message(message.into());
+        }
+    }
+
+    /// One more unit done.
+    pub fn inc(&self) {
+        if let Some(b) = &self.bar {
+            b.inc(1);
+        }
     }
 }
 

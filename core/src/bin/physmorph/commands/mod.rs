@@ -1,5 +1,6 @@
 //! One module per subcommand; each takes its parsed arguments and returns what went wrong.
 
+pub mod bench;
 pub mod contour;
 pub mod examples;
 pub mod matching;
