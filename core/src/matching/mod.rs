@@ -27,8 +27,9 @@ pub const DEFAULT_SKIP_LOW: usize = 3;
 
 /// Default band size as a fraction of min(2m, 2n): a quarter of the spectrum above the rigid
 /// modes. Higher modes are local wiggles dominated by noise and sampling (the paper discards
-/// them for that reason); on the synthetic mild pairs of issue #4 fractions from 0.15 to 0.4
-/// match equally well.
+/// them for that reason). In a prototype on the synthetic mild pairs of issue #4, fractions
+/// from 0.15 to 0.4 matched equally well (0.15 left 1 % of the nodes without a mutual
+/// partner).
 pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 
 /// How pairs are read off the affinity matrix.
@@ -487,6 +488,32 @@ mod tests {
                 100.0 * c,
                 100.0 * m,
                 100.0 * w
+            );
+        }
+        // The rigid part estimated from the ordered matches (method.md §8) is the one the true
+        // correspondence gives, to within what a slip of one node along the contour can turn
+        // it (2π/60 rad; measured up to 0.07) and 3 % in scale.
+        for (p, ma, mb) in &cases {
+            let ordered = MatchParams {
+                method: Method::Ordered,
+                ..Default::default()
+            };
+            let found = match_modes(&p.a, ma, &p.b, mb, &ordered).unwrap();
+            let fit = |pairs: &[(usize, usize)]| {
+                let from: Vec<Point> = pairs.iter().map(|&(i, _)| p.a.nodes[i]).collect();
+                let to: Vec<Point> = pairs.iter().map(|&(_, j)| p.b.nodes[j]).collect();
+                crate::rigid::estimate(&from, &to).unwrap()
+            };
+            let truth: Vec<(usize, usize)> = p.truth.iter().copied().enumerate().collect();
+            let (got, want) = (fit(&found.pairs), fit(&truth));
+            let one_node = std::f64::consts::TAU / p.a.len() as f64;
+            assert!(
+                (got.angle_rad - want.angle_rad).abs() < one_node,
+                "{got:?} {want:?}"
+            );
+            assert!(
+                (got.scale / want.scale - 1.0).abs() < 0.03,
+                "{got:?} {want:?}"
             );
         }
         assert!(
