@@ -312,3 +312,427 @@ fn bench_writes_physmorph_bench_json() {
         "{table}"
     );
 }
+
+/// Contours of the ellipse and star fixtures with few nodes, so that morphs are quick.
+fn small_pair(dir: &Scratch) -> (String, String) {
+    let (a, b) = (dir.path("ellipse.json"), dir.path("star.json"));
+    ok(&[
+        "contour",
+        &fixture("ellipse.png"),
+        "--nodes",
+        "30",
+        "-o",
+        &a,
+    ]);
+    ok(&["contour", &fixture("star.png"), "--nodes", "30", "-o", &b]);
+    (a, b)
+}
+
+/// The keys of physmorph-result/1 and of its steps (shared/cli.md).
+fn assert_result_format(v: &serde_json::Value) {
+    assert_eq!(v["format"], "physmorph-result/1");
+    for key in [
+        "parameters",
+        "a",
+        "b",
+        "matches",
+        "rigid",
+        "stop",
+        "steps",
+        "energy_unit",
+    ] {
+        assert!(v.get(key).is_some(), "no {key}");
+    }
+    assert_eq!(v["a"]["format"], "physmorph-shape/1");
+    assert_eq!(v["b"]["format"], "physmorph-shape/1");
+    assert_eq!(v["matches"]["format"], "physmorph-matches/1");
+    let stop = v["stop"].as_str().unwrap();
+    assert!(
+        ["approach", "equilibrium", "max_steps", "diverged"].contains(&stop),
+        "{stop}"
+    );
+    let m = v["a"]["nodes"].as_array().unwrap().len();
+    let steps = v["steps"].as_array().unwrap();
+    // Step 0 is the initial shape, to the rounding of the normalised frame and back.
+    let initial = steps[0]["nodes"].as_array().unwrap();
+    for (p, q) in initial.iter().zip(v["a"]["nodes"].as_array().unwrap()) {
+        for c in 0..2 {
+            let d = p[c].as_f64().unwrap() - q[c].as_f64().unwrap();
+            assert!(
+                d.abs() < 1e-9,
+                "step 0 is not the initial shape: {p} vs {q}"
+            );
+        }
+    }
+    for s in steps {
+        for key in ["t", "energy_global", "total_distance", "mean_distance"] {
+            assert!(s[key].as_f64().unwrap().is_finite(), "{key}");
+        }
+        for key in ["nodes", "energy_local", "charges"] {
+            assert_eq!(s[key].as_array().unwrap().len(), m, "{key}");
+        }
+    }
+    // Every parameter is written, defaults included.
+    let defaults = serde_json::to_value(physmorph::morph::MorphConfig::default()).unwrap();
+    for key in defaults.as_object().unwrap().keys() {
+        assert!(
+            v["parameters"].get(key).is_some(),
+            "parameter {key} missing"
+        );
+    }
+}
+
+#[test]
+fn morph_result_and_pictures_read_back() {
+    let dir = Scratch::new("morph");
+    let (a, b) = small_pair(&dir);
+    let (result, gif, svg, frames) = (
+        dir.path("result.json"),
+        dir.path("morph.gif"),
+        dir.path("morph.svg"),
+        dir.path("frames"),
+    );
+    let args = [
+        "morph",
+        &a,
+        &b,
+        "--max-steps",
+        "25",
+        "--k",
+        "0.8",
+        "-o",
+        &result,
+        "--gif",
+        &gif,
+        "--svg",
+        &svg,
+        "--frames",
+        &frames,
+        "--color",
+        "charges",
+        "--size",
+        "200x150",
+        "-q",
+    ];
+    let out = physmorph(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        out.stdout.is_empty() && out.stderr.is_empty(),
+        "-o and -q keep both quiet"
+    );
+
+    let text = std::fs::read_to_string(&result).unwrap();
+    let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_result_format(&value);
+    let parsed: physmorph::morph::MorphResult = serde_json::from_str(&text).unwrap();
+    assert_eq!(parsed.parameters.max_steps, 25);
+    assert_eq!(parsed.parameters.k, 0.8);
+    let count = parsed.steps.len();
+    assert!((2..=26).contains(&count), "{count} steps");
+
+    let gif_bytes = std::fs::read(&gif).unwrap();
+    assert_eq!(&gif_bytes[..6], b"GIF89a");
+    let names: Vec<String> = std::fs::read_dir(&frames)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), count, "one PNG per step");
+    assert!(names.contains(&"frame_000.png".to_string()), "{names:?}");
+    let first = image::open(Path::new(&frames).join("frame_000.png")).unwrap();
+    assert_eq!((first.width(), first.height()), (200, 150));
+    roxmltree::Document::parse(&std::fs::read_to_string(&svg).unwrap()).expect("well-formed SVG");
+
+    // The CLI reads its own result back and draws the very same animation.
+    let again = dir.path("again.gif");
+    let args = [
+        "render", &result, "--gif", &again, "--color", "charges", "--size", "200x150",
+    ];
+    ok(&args);
+    assert_eq!(std::fs::read(&again).unwrap(), gif_bytes);
+}
+
+#[test]
+fn matches_written_by_match_drive_morph() {
+    let dir = Scratch::new("morph-matches");
+    let (a, b) = small_pair(&dir);
+    let matches = dir.path("matches.json");
+    ok(&["match", &a, &b, "--method", "ordered", "-o", &matches]);
+    let text = ok(&[
+        "morph",
+        &a,
+        &b,
+        "--match",
+        &matches,
+        "--max-steps",
+        "3",
+        "-q",
+    ]);
+    let result: physmorph::morph::MorphResult = serde_json::from_str(&text).unwrap();
+    let given = Matches::from_json(&std::fs::read_to_string(&matches).unwrap(), 30, 30).unwrap();
+    assert_eq!(result.matches.pairs, given.pairs);
+    assert_eq!(result.matches.method, "ordered");
+
+    let bad = dir.path("bad-matches.json");
+    std::fs::write(
+        &bad,
+        r#"{"format": "physmorph-matches/1", "pairs": [[0, 0], [99, 1]]}"#,
+    )
+    .unwrap();
+    assert!(fails(&["morph", &a, &b, "--match", &bad], 1).contains("bad-matches.json"));
+}
+
+#[test]
+fn morph_help_shows_the_library_defaults() {
+    // Wrapped lines joined, so that a default split over two lines reads as one.
+    let help = ok(&["morph", "--help"])
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    let default_of = |flag: &str| -> String {
+        let at = help
+            .find(&format!("--{flag} "))
+            .unwrap_or_else(|| panic!("--{flag} is not in the help"));
+        let rest = &help[at..];
+        let d = rest.find("[default: ").expect("a default") + 10;
+        rest[d..d + rest[d..].find(']').unwrap()].to_string()
+    };
+    let c = physmorph::morph::MorphConfig::default();
+    let num = |flag: &str| default_of(flag).parse::<f64>().unwrap();
+    assert_eq!(num("k"), c.k);
+    assert_eq!(num("dt"), c.dt);
+    assert_eq!(
+        default_of("damping"),
+        format!("{},{}", c.damping[0], c.damping[1])
+    );
+    assert_eq!(num("newmark-alpha"), c.newmark.alpha());
+    assert_eq!(num("newmark-delta"), c.newmark.delta());
+    assert_eq!(num("modes-fraction"), c.modes_fraction);
+    assert_eq!(num("cx"), c.cx);
+    assert_eq!(num("cv"), c.cv);
+    let limit = |flag: &str| match default_of(flag).as_str() {
+        "none" => None,
+        v => Some(v.parse::<f64>().unwrap()),
+    };
+    assert_eq!(limit("stop-total"), c.stop_total);
+    assert_eq!(limit("stop-mean"), c.stop_mean);
+    assert_eq!(num("equilibrium"), c.equilibrium);
+    assert_eq!(num("max-steps") as usize, c.max_steps);
+    assert_eq!(num("divergence-steps") as usize, c.divergence_steps);
+    // The switches turn on what the defaults leave off.
+    assert!(!c.implicit_loads);
+    assert_eq!(c.rigid, physmorph::morph::RigidMode::None);
+    assert_eq!(default_of("match"), c.matching.method.name());
+    assert_eq!(num("skip-low") as usize, c.matching.skip_low);
+    assert_eq!(default_of("material"), c.material.name);
+    let physmorph::fem::Sigma::Factor(f) = c.sigma else {
+        panic!("the default sigma is a factor of the node spacing");
+    };
+    assert_eq!(num("sigma-factor"), f);
+    // Every parameter names its equation or section.
+    for flag in [
+        "k",
+        "dt",
+        "damping",
+        "newmark-alpha",
+        "modes-fraction",
+        "cx",
+        "cv",
+        "sigma-factor",
+    ] {
+        let at = help.find(&format!("--{flag} ")).unwrap();
+        let entry = &help[at..at + help[at..].find("[default").unwrap()];
+        assert!(
+            entry.contains("eq. "),
+            "--{flag} does not cite its equation: {entry}"
+        );
+    }
+}
+
+#[test]
+fn morph_examples_to_standard_output_and_warp_of_images() {
+    let text = ok(&[
+        "morph",
+        "--example",
+        "circle-to-ellipse",
+        "--max-steps",
+        "2",
+        "-q",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_result_format(&v);
+    let pair = examples::pair("circle-to-ellipse").unwrap();
+    assert_eq!(v["a"]["nodes"].as_array().unwrap().len(), pair.a.len());
+
+    let dir = Scratch::new("warp");
+    let (frames, warp_gif) = (dir.path("frames"), dir.path("warp.gif"));
+    let args = [
+        "morph",
+        &fixture("ellipse.png"),
+        &fixture("star.png"),
+        "--nodes",
+        "30",
+        "--max-steps",
+        "3",
+        "-o",
+        &dir.path("r.json"),
+        "--frames",
+        &frames,
+        "--warp",
+        "--warp-gif",
+        &warp_gif,
+        "-q",
+    ];
+    ok(&args);
+    let r: physmorph::morph::MorphResult =
+        serde_json::from_str(&std::fs::read_to_string(dir.path("r.json")).unwrap()).unwrap();
+    let warped = image::open(Path::new(&frames).join("warp_000.png")).unwrap();
+    assert_eq!(
+        (warped.width(), warped.height()),
+        (160, 120),
+        "the images' size"
+    );
+    let count = std::fs::read_dir(&frames).unwrap().count();
+    assert_eq!(
+        count,
+        2 * r.steps.len(),
+        "a shape frame and a warped frame per step"
+    );
+    assert_eq!(&std::fs::read(&warp_gif).unwrap()[..6], b"GIF89a");
+
+    let line = fails(
+        &[
+            "morph",
+            "--example",
+            "circle-to-ellipse",
+            "--warp-gif",
+            &warp_gif,
+        ],
+        2,
+    );
+    assert!(line.contains("images"), "{line}");
+}
+
+#[test]
+fn morph_and_render_refuse_bad_usage_and_input() {
+    let dir = Scratch::new("morph-bad");
+    let (a, b) = small_pair(&dir);
+    fails(&["morph", &a], 2);
+    fails(&["morph", &a, &b, "--example", "circle-to-ellipse"], 2);
+    fails(&["morph", &a, &b, "--newmark-alpha", "0.1"], 2);
+    fails(&["morph", &a, &b, "--modes-fraction", "1.5"], 2);
+    fails(&["morph", &a, &b, "--damping", "0.01"], 2);
+    fails(&["morph", &a, &b, "--rigid", "--rigid-animate"], 2);
+    fails(&["morph", &a, &b, "--warp"], 2);
+    fails(&["morph", &a, &b, "--stop-mean", "-3"], 2);
+    let line = fails(
+        &["morph", &a, &b, "--gif", &dir.path("no/such/dir/m.gif")],
+        1,
+    );
+    assert!(line.contains("no/such/dir/m.gif"), "{line}");
+    fails(&["render", &a], 2);
+    let line = fails(&["render", &a, "--gif", &dir.path("x.gif")], 1);
+    assert!(line.contains("physmorph-shape/1"), "{line}");
+}
+
+#[test]
+fn batch_reports_each_pair_and_survives_a_bad_one() {
+    let dir = Scratch::new("batch");
+    let (a, b) = small_pair(&dir);
+    let list = dir.path("pairs.txt");
+    std::fs::write(
+        &list,
+        format!(
+            "# two good pairs and a missing file\n{a} {b} first\n\n{b} {a} second\nmissing.png {b} third\n"
+        ),
+    )
+    .unwrap();
+    let out_dir = dir.path("out");
+    let args = [
+        "batch",
+        &list,
+        "--out",
+        &out_dir,
+        "--max-steps",
+        "4",
+        "--gif",
+        "--jobs",
+        "2",
+    ];
+    let out = physmorph(&args);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let report = stdout(&out);
+    let status: Vec<&str> = report.lines().collect();
+    assert_eq!(status.len(), 3, "{report}");
+    assert_eq!(
+        status.iter().filter(|l| l.starts_with("ok ")).count(),
+        2,
+        "{report}"
+    );
+    let failed: Vec<&&str> = status.iter().filter(|l| l.starts_with("failed ")).collect();
+    assert_eq!(failed.len(), 1, "{report}");
+    assert!(failed[0].contains("third") && failed[0].contains("missing.png"));
+    let err = stderr(&out);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("error: 1 of 3 pairs failed"), "{err}");
+
+    for name in ["first", "second"] {
+        let text =
+            std::fs::read_to_string(Path::new(&out_dir).join(format!("{name}.json"))).unwrap();
+        assert_result_format(&serde_json::from_str(&text).unwrap());
+        assert!(Path::new(&out_dir).join(format!("{name}.gif")).is_file());
+    }
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(Path::new(&out_dir).join("batch.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(summary["format"], "physmorph-batch/1");
+    let pairs = summary["pairs"].as_array().unwrap();
+    let by_name = |n: &str| pairs.iter().find(|p| p["name"] == n).unwrap();
+    assert_eq!(by_name("first")["status"], "ok");
+    assert_eq!(by_name("second")["status"], "ok");
+    assert_eq!(by_name("third")["status"], "failed");
+    assert!(by_name("third")["error"]
+        .as_str()
+        .unwrap()
+        .contains("missing.png"));
+}
+
+#[test]
+fn batch_pairs_two_folders_by_name() {
+    let dir = Scratch::new("batch-dirs");
+    let (a_dir, b_dir, out_dir) = (dir.path("from"), dir.path("to"), dir.path("out"));
+    std::fs::create_dir_all(&a_dir).unwrap();
+    std::fs::create_dir_all(&b_dir).unwrap();
+    std::fs::copy(fixture("ellipse.png"), Path::new(&a_dir).join("blob.png")).unwrap();
+    std::fs::copy(fixture("star.png"), Path::new(&b_dir).join("blob.png")).unwrap();
+    std::fs::copy(fixture("star.png"), Path::new(&a_dir).join("lonely.png")).unwrap();
+    let args = [
+        "batch",
+        "--dirs",
+        &a_dir,
+        &b_dir,
+        "--out",
+        &out_dir,
+        "--nodes",
+        "30",
+        "--max-steps",
+        "3",
+        "-q",
+    ];
+    let out = physmorph(&args);
+    assert_eq!(out.status.code(), Some(1));
+    let report = stdout(&out);
+    assert!(
+        report.lines().any(|l| l.starts_with("ok      blob:")),
+        "{report}"
+    );
+    assert!(
+        report
+            .lines()
+            .any(|l| l.starts_with("failed  lonely:") && l.contains("no file named")),
+        "{report}"
+    );
+    assert!(Path::new(&out_dir).join("blob.json").is_file());
+    fails(&["batch", "--out", &out_dir], 2);
+    fails(&["batch", &dir.path("nope.txt"), "--out", &out_dir], 1);
+}

@@ -2,12 +2,17 @@
 //! shared/cli.md, each documented with its meaning and, for the method's parameters, the
 //! paper's equation (method.md).
 
+use crate::failure::Failure;
 use clap::builder::TypedValueParser;
 use clap::{Args, Parser, Subcommand};
 use physmorph::contour::{ContourParams, ObjectPick, Threshold, DEFAULT_NODES, MAX_NODES};
+use physmorph::dynamics::Newmark;
 use physmorph::fem::{Material, ModelParams, Sigma, DEFAULT_SIGMA_FACTOR};
 use physmorph::matching::{MatchParams, Method, DEFAULT_SKIP_LOW};
+use physmorph::morph::{MorphConfig, RigidMode};
+use physmorph::render::ColorMode;
 use physmorph::Point;
+use std::fmt;
 use std::path::PathBuf;
 
 /// Physics-based morphing of image-represented objects.
@@ -47,6 +52,12 @@ pub enum Command {
     Modes(ModesCommand),
     /// Match the nodes of two shapes by modal analysis (physmorph-matches/1).
     Match(MatchCommand),
+    /// Morph A into B: match, then integrate the dynamics (physmorph-result/1), and export.
+    Morph(MorphCommand),
+    /// Morph many pairs in parallel, from a list file or two folders matched by name.
+    Batch(BatchCommand),
+    /// Draw a result file again: GIF, PNG frames or SVG.
+    Render(RenderCommand),
     /// List the built-in example pairs, or write one of their shapes.
     Examples(ExamplesCommand),
     /// Time every stage of the pipeline at growing node counts (physmorph-bench/1 with --json).
@@ -235,6 +246,309 @@ pub struct MatchCommand {
     pub contour: ContourArgs,
 }
 
+/// The parameters of the dynamics (method.md §2-8). The defaults are
+/// `MorphConfig::default()`: the paper's settings where it gives them.
+#[derive(Debug, Clone, Args)]
+#[command(next_help_heading = "Dynamics")]
+pub struct DynamicsArgs {
+    /// Stiffness constant k of the loads R_i = k (X₂,ᵢ' − Xᵢ) pulling each node to its target
+    /// (eq. 20-21), ≥ 0. Large k with explicit loads diverges, as the paper reports.
+    #[arg(long, value_name = "K", default_value_t = MorphConfig::default().k, value_parser = non_negative)]
+    pub k: f64,
+
+    /// Time step Δt of the Newmark integration (eq. 15-16), in the model's time unit.
+    #[arg(long, value_name = "DT", default_value_t = MorphConfig::default().dt, value_parser = positive)]
+    pub dt: f64,
+
+    /// Critical damping ratios ξ₁,ξ₂ at the lowest non-rigid and the highest kept mode, giving
+    /// Rayleigh damping C = α̂ M + β̂ K (eq. 5); the paper uses 0.5 % to 3 %.
+    #[arg(long, value_name = "XI1,XI2", default_value_t = Damping(MorphConfig::default().damping),
+          value_parser = parse_damping)]
+    pub damping: Damping,
+
+    /// Newmark's α (eq. 15-16); unconditionally stable for 2α ≥ δ ≥ ½, and eq. 17's
+    /// α = (δ + ½)²/4 damps the highest frequencies most.
+    #[arg(long, value_name = "ALPHA", default_value_t = MorphConfig::default().newmark.alpha(),
+          value_parser = number)]
+    pub newmark_alpha: f64,
+
+    /// Newmark's δ (eq. 15-16); ½ with α = ¼ is the average-acceleration rule, without
+    /// numerical damping.
+    #[arg(long, value_name = "DELTA", default_value_t = MorphConfig::default().newmark.delta(),
+          value_parser = number)]
+    pub newmark_delta: f64,
+
+    /// Fraction of the 2m modes kept in the superposition U = Φ X (eq. 12), lowest first:
+    /// 1 = all, 0.667 = two thirds.
+    #[arg(long, value_name = "F", default_value_t = MorphConfig::default().modes_fraction,
+          value_parser = fraction)]
+    pub modes_fraction: f64,
+
+    /// c_X of the initial displacement U⁰ = c_X (X₂ − X₁) (eq. 18, and eq. 22 for unmatched
+    /// nodes); 0 starts from A itself.
+    #[arg(long, value_name = "CX", default_value_t = MorphConfig::default().cx, value_parser = number)]
+    pub cx: f64,
+
+    /// c_V of the initial modal velocity Ẋ⁰ = c_V X⁰ (eq. 19); acts only with c_X ≠ 0.
+    #[arg(long, value_name = "CV", default_value_t = MorphConfig::default().cv, value_parser = number)]
+    pub cv: f64,
+
+    /// Remove the rigid part first: align A on B by the least-squares similarity of the
+    /// matched nodes and morph only the rest (paper §6.2, method.md §8).
+    #[arg(long, conflicts_with = "rigid_animate")]
+    pub rigid: bool,
+
+    /// Split the rigid part off as --rigid does, and animate it as a turn and a scaling while
+    /// the dynamics carries the rest.
+    #[arg(long)]
+    pub rigid_animate: bool,
+
+    /// Treat the attraction implicitly (beyond the paper): stable for any k.
+    #[arg(long)]
+    pub implicit_loads: bool,
+}
+
+/// When the morph stops (§7 of the paper, method.md §6).
+#[derive(Debug, Clone, Args)]
+#[command(next_help_heading = "Stop criteria")]
+pub struct StopArgs {
+    /// Approach: stop when the summed distance of the matched nodes to their targets is at
+    /// most PX pixels (the paper: 220 px over 59 nodes), or `none`.
+    #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_total),
+          value_parser = parse_limit)]
+    pub stop_total: Limit,
+
+    /// Approach: stop when the mean distance of the matched nodes to their targets is at
+    /// most PX pixels, or `none`.
+    #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_mean),
+          value_parser = parse_limit)]
+    pub stop_mean: Limit,
+
+    /// Equilibrium: stop when no node moves more than PX pixels in a step.
+    #[arg(long, value_name = "PX", default_value_t = MorphConfig::default().equilibrium,
+          value_parser = non_negative)]
+    pub equilibrium: f64,
+
+    /// Stop after N steps.
+    #[arg(long, value_name = "N", default_value_t = MorphConfig::default().max_steps)]
+    pub max_steps: usize,
+
+    /// Divergence: stop when the summed distance to the targets grew N steps running beyond
+    /// its value at the start (method.md §4).
+    #[arg(long, value_name = "N", default_value_t = MorphConfig::default().divergence_steps,
+          value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
+    pub divergence_steps: usize,
+}
+
+/// How the nodes of A and B are paired for the morph.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MatchSource {
+    /// Modal matching with this criterion.
+    Modal(Method),
+    /// A physmorph-matches/1 file.
+    File(PathBuf),
+}
+
+/// The morph's parameters, all of `MorphConfig` and the matches.
+#[derive(Debug, Clone, Args)]
+pub struct MorphArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+
+    #[command(flatten)]
+    pub dynamics: DynamicsArgs,
+
+    #[command(flatten)]
+    pub stop: StopArgs,
+
+    /// Node pairs: modal matching by `mutual` (the paper's), `optimal` or `ordered` (see
+    /// `physmorph match --help`), or a physmorph-matches/1 FILE.
+    #[arg(long = "match", value_name = "METHOD|FILE", default_value = "mutual",
+          value_parser = parse_match_source, help_heading = "Matching")]
+    pub matches: MatchSource,
+
+    #[command(flatten)]
+    pub matching: MatchArgs,
+}
+
+impl MorphArgs {
+    /// The configuration of the morph; bad usage when the Newmark pair is outside its range.
+    pub fn config(&self) -> Result<MorphConfig, Failure> {
+        let d = &self.dynamics;
+        let newmark = Newmark::new(d.newmark_alpha, d.newmark_delta).map_err(|e| {
+            Failure::usage(format!(
+                "--newmark-alpha {} --newmark-delta {}: {e}",
+                d.newmark_alpha, d.newmark_delta
+            ))
+        })?;
+        let method = match self.matches {
+            MatchSource::Modal(m) => m,
+            MatchSource::File(_) => Method::default(),
+        };
+        let model = self.model.params();
+        Ok(MorphConfig {
+            sigma: model.sigma,
+            material: model.material,
+            k: d.k,
+            dt: d.dt,
+            damping: d.damping.0,
+            newmark,
+            modes_fraction: d.modes_fraction,
+            cx: d.cx,
+            cv: d.cv,
+            rigid: if d.rigid {
+                RigidMode::Remove
+            } else if d.rigid_animate {
+                RigidMode::Animate
+            } else {
+                RigidMode::None
+            },
+            matching: self.matching.params(method),
+            stop_total: self.stop.stop_total.0,
+            stop_mean: self.stop.stop_mean.0,
+            equilibrium: self.stop.equilibrium,
+            max_steps: self.stop.max_steps,
+            divergence_steps: self.stop.divergence_steps,
+            implicit_loads: d.implicit_loads,
+        })
+    }
+}
+
+/// Pictures of a morph (the renderer's settings).
+#[derive(Debug, Clone, Args)]
+#[command(next_help_heading = "Pictures")]
+pub struct PictureArgs {
+    /// What colours the intermediate shapes: `energy-local` (each node's strain energy,
+    /// eq. 26), `energy-global` (the shape's, eq. 23-25) or `charges` (each node's load).
+    #[arg(long, value_name = "MODE", default_value = "energy-local", value_parser = parse_color)]
+    pub color: ColorMode,
+
+    /// Size of the GIF and PNG frames, pixels.
+    #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = parse_size)]
+    pub size: (u32, u32),
+
+    /// Time each GIF frame shows, milliseconds (the last one shows 1 s).
+    #[arg(long, value_name = "MS", default_value_t = 200)]
+    pub delay: u32,
+}
+
+/// Where a morph's pictures go.
+#[derive(Debug, Clone, Args)]
+#[command(next_help_heading = "Pictures")]
+pub struct ExportArgs {
+    /// Write an animated GIF of the steps.
+    #[arg(long, value_name = "FILE")]
+    pub gif: Option<PathBuf>,
+
+    /// Write one PNG per step into DIR (frame_000.png, ...).
+    #[arg(long, value_name = "DIR")]
+    pub frames: Option<PathBuf>,
+
+    /// Write an SVG of every step over both shapes (vector, for papers and slides).
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub picture: PictureArgs,
+}
+
+/// `physmorph morph`.
+#[derive(Debug, Args)]
+pub struct MorphCommand {
+    /// The initial shape: image, shape JSON or example:NAME:a|b.
+    #[arg(value_name = "A", required_unless_present = "example")]
+    pub a: Option<String>,
+
+    /// The target shape.
+    #[arg(value_name = "B", required_unless_present = "example")]
+    pub b: Option<String>,
+
+    /// Morph a built-in example pair instead of A and B (see `physmorph examples`).
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["a", "b"])]
+    pub example: Option<String>,
+
+    /// Write the result here (default: standard output).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub morph: MorphArgs,
+
+    #[command(flatten)]
+    pub export: ExportArgs,
+
+    /// With A and B images: also write the warped, cross-dissolved images, one PNG per step,
+    /// into the --frames DIR (warp_000.png, ...); see also --warp-gif.
+    #[arg(long, requires = "frames", help_heading = "Pictures")]
+    pub warp: bool,
+
+    /// With A and B images: write an animated GIF of the warped, cross-dissolved images.
+    #[arg(long, value_name = "FILE", help_heading = "Pictures")]
+    pub warp_gif: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub contour: ContourArgs,
+}
+
+/// `physmorph batch`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "A list file has one pair a line, `A B [NAME]`, separated by tabs (or spaces \
+when no path holds one); blank lines and lines starting with # are skipped. With --dirs, each \
+file of A_DIR is paired with the file of B_DIR of the same name up to the extension. Each pair \
+writes OUT/NAME.json (and NAME.gif, NAME.svg on request); OUT/batch.json lists every pair's \
+status. A failed pair does not stop the others; the exit status is 1 when any failed."
+)]
+pub struct BatchCommand {
+    /// The list file of pairs.
+    #[arg(
+        value_name = "LIST",
+        required_unless_present = "dirs",
+        conflicts_with = "dirs"
+    )]
+    pub list: Option<PathBuf>,
+
+    /// Pair the files of two folders by name instead of a list.
+    #[arg(long, num_args = 2, value_names = ["A_DIR", "B_DIR"])]
+    pub dirs: Option<Vec<PathBuf>>,
+
+    /// Folder for the results (created if missing).
+    #[arg(long = "out", value_name = "OUT")]
+    pub out: PathBuf,
+
+    /// Pairs morphed at once [default: every core].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
+    pub jobs: Option<usize>,
+
+    /// Also write OUT/NAME.gif for each pair.
+    #[arg(long, help_heading = "Pictures")]
+    pub gif: bool,
+
+    /// Also write OUT/NAME.svg for each pair.
+    #[arg(long, help_heading = "Pictures")]
+    pub svg: bool,
+
+    #[command(flatten)]
+    pub picture: PictureArgs,
+
+    #[command(flatten)]
+    pub morph: MorphArgs,
+
+    #[command(flatten)]
+    pub contour: ContourArgs,
+}
+
+/// `physmorph render`.
+#[derive(Debug, Args)]
+pub struct RenderCommand {
+    /// A physmorph-result/1 file written by `physmorph morph` or the page.
+    #[arg(value_name = "RESULT")]
+    pub result: PathBuf,
+
+    #[command(flatten)]
+    pub export: ExportArgs,
+}
+
 /// `physmorph examples`.
 #[derive(Debug, Args)]
 pub struct ExamplesCommand {
@@ -270,6 +584,90 @@ pub struct BenchCommand {
     /// Write the figures here (default: standard output).
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
+}
+
+/// An optional threshold: a number, or `none`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limit(pub Option<f64>);
+
+impl fmt::Display for Limit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            Some(v) => write!(f, "{v}"),
+            None => f.write_str("none"),
+        }
+    }
+}
+
+/// Two critical damping ratios ξ₁,ξ₂.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Damping(pub [f64; 2]);
+
+impl fmt::Display for Damping {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{},{}", self.0[0], self.0[1])
+    }
+}
+
+fn parse_limit(s: &str) -> Result<Limit, String> {
+    if s.trim().eq_ignore_ascii_case("none") {
+        Ok(Limit(None))
+    } else {
+        non_negative(s).map(|v| Limit(Some(v)))
+    }
+}
+
+fn parse_damping(s: &str) -> Result<Damping, String> {
+    let (a, b) = s
+        .split_once(',')
+        .ok_or("give two ratios XI1,XI2, e.g. 0.005,0.03")?;
+    Ok(Damping([non_negative(a)?, non_negative(b)?]))
+}
+
+fn parse_match_source(s: &str) -> Result<MatchSource, String> {
+    Ok(match Method::parse(s) {
+        Ok(m) => MatchSource::Modal(m),
+        Err(_) => MatchSource::File(PathBuf::from(s)),
+    })
+}
+
+fn parse_color(s: &str) -> Result<ColorMode, String> {
+    s.parse::<ColorMode>().map_err(|e| e.to_string())
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("'{s}' is not a size WxH of 16 to 4096 pixels a side, e.g. 640x480");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let side = |t: &str| {
+        t.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|v| (16..=4096).contains(v))
+            .ok_or_else(bad)
+    };
+    Ok((side(w)?, side(h)?))
+}
+
+/// A fraction in (0, 1].
+fn fraction(s: &str) -> Result<f64, String> {
+    let v = positive(s)?;
+    if v <= 1.0 {
+        Ok(v)
+    } else {
+        Err(format!(
+            "{v} is not in (0, 1] (1 keeps all modes, 0.667 two thirds)"
+        ))
+    }
+}
+
+/// A finite number ≥ 0.
+pub fn non_negative(s: &str) -> Result<f64, String> {
+    let v = number(s)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{v} is negative (give a number >= 0)"))
+    }
 }
 
 /// A finite number > 0.
@@ -343,6 +741,111 @@ mod tests {
     }
 
     #[test]
+    fn morph_defaults_are_morph_config_default() {
+        let cli = Cli::try_parse_from(["physmorph", "morph", "a.json", "b.json"]).unwrap();
+        let Command::Morph(m) = cli.command else {
+            panic!("parsed as another command");
+        };
+        assert_eq!(m.morph.config().unwrap(), MorphConfig::default());
+        assert_eq!(m.morph.matches, MatchSource::Modal(Method::default()));
+        let cli = Cli::try_parse_from(["physmorph", "batch", "l.txt", "--out", "o"]).unwrap();
+        let Command::Batch(b) = cli.command else {
+            panic!("parsed as another command");
+        };
+        assert_eq!(b.morph.config().unwrap(), MorphConfig::default());
+    }
+
+    #[test]
+    fn every_morph_flag_reaches_the_config() {
+        let cli = Cli::try_parse_from([
+            "physmorph",
+            "morph",
+            "a.json",
+            "b.json",
+            "--sigma-factor",
+            "1.5",
+            "--material",
+            "steel",
+            "--k",
+            "2",
+            "--dt",
+            "0.5",
+            "--damping",
+            "0.01,0.02",
+            "--newmark-alpha",
+            "0.3",
+            "--newmark-delta",
+            "0.55",
+            "--modes-fraction",
+            "0.667",
+            "--cx",
+            "0.1",
+            "--cv",
+            "0.2",
+            "--rigid-animate",
+            "--match",
+            "ordered",
+            "--skip-low",
+            "4",
+            "--modes",
+            "20",
+            "--stop-total",
+            "100",
+            "--stop-mean",
+            "none",
+            "--equilibrium",
+            "0.5",
+            "--max-steps",
+            "30",
+            "--divergence-steps",
+            "7",
+            "--implicit-loads",
+        ])
+        .unwrap();
+        let Command::Morph(m) = cli.command else {
+            panic!("parsed as another command");
+        };
+        let c = m.morph.config().unwrap();
+        let expected = MorphConfig {
+            sigma: Sigma::Factor(1.5),
+            material: Material::preset("steel").unwrap(),
+            k: 2.0,
+            dt: 0.5,
+            damping: [0.01, 0.02],
+            newmark: Newmark::new(0.3, 0.55).unwrap(),
+            modes_fraction: 0.667,
+            cx: 0.1,
+            cv: 0.2,
+            rigid: RigidMode::Animate,
+            matching: MatchParams {
+                method: Method::Ordered,
+                skip_low: 4,
+                count: Some(20),
+            },
+            stop_total: Some(100.0),
+            stop_mean: None,
+            equilibrium: 0.5,
+            max_steps: 30,
+            divergence_steps: 7,
+            implicit_loads: true,
+        };
+        assert_eq!(c, expected);
+        let bad = Cli::try_parse_from([
+            "physmorph",
+            "morph",
+            "a.json",
+            "b.json",
+            "--newmark-alpha",
+            "0.1",
+        ])
+        .unwrap();
+        let Command::Morph(m) = bad.command else {
+            panic!("parsed as another command");
+        };
+        assert_eq!(m.morph.config().unwrap_err().code(), 2);
+    }
+
+    #[test]
     fn values_are_parsed_and_checked() {
         assert_eq!(
             parse_object("12.5, 40").unwrap(),
@@ -356,6 +859,16 @@ mod tests {
         assert_eq!(parse_material("steel").unwrap().name, "steel");
         assert_eq!(parse_material("1e9,0.3,1000").unwrap().name, "custom");
         assert!(parse_material("unobtainium").is_err());
+        assert_eq!(parse_size("320x200").unwrap(), (320, 200));
+        assert!(parse_size("8x8").is_err());
+        assert_eq!(parse_limit("none").unwrap(), Limit(None));
+        assert_eq!(parse_damping("0.005,0.03").unwrap(), Damping([0.005, 0.03]));
+        assert!(parse_damping("0.005").is_err());
+        assert!(fraction("1.5").is_err());
+        assert_eq!(
+            parse_match_source("m.json").unwrap(),
+            MatchSource::File(PathBuf::from("m.json"))
+        );
         for bad in [
             vec!["physmorph", "contour", "x.png", "--nodes", "2"],
             vec![

@@ -1,17 +1,42 @@
 //! The one error type of the binary: a line of text, `<what was wrong> (<what to do>)`, that
-//! `main` prints after `error: ` before exiting with status 1 (shared/cli.md).
+//! `main` prints after `error: ` before exiting with status 1, or 2 for bad usage that clap
+//! cannot see (a combination of values out of range) (shared/cli.md).
 
 use std::fmt;
 use std::path::Path;
 
-/// Why a command failed: bad input or a failed computation (exit status 1).
+/// Why a command failed: bad input or a failed computation (exit status 1), or bad usage
+/// (status 2).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Failure(String);
+pub struct Failure {
+    message: String,
+    usage: bool,
+}
 
 impl Failure {
     /// A failure described by one line, which should end with what to do in parentheses.
     pub fn new(message: impl Into<String>) -> Failure {
-        Failure(message.into().replace('\n', " "))
+        Failure {
+            message: message.into().replace('\n', " "),
+            usage: false,
+        }
+    }
+
+    /// Bad usage: parameters that parse one by one but not together.
+    pub fn usage(message: impl Into<String>) -> Failure {
+        Failure {
+            usage: true,
+            ..Failure::new(message)
+        }
+    }
+
+    /// The exit status: 2 for bad usage, 1 otherwise.
+    pub fn code(&self) -> u8 {
+        if self.usage {
+            2
+        } else {
+            1
+        }
     }
 
     /// A failure about one input or output, its name first: `a.png: <message>`.
@@ -50,7 +75,7 @@ fn io_reason(err: &std::io::Error) -> String {
 
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        f.write_str(&self.message)
     }
 }
 
@@ -73,5 +98,6 @@ mod tests {
         assert!(!text.contains("os error"), "{text}");
         assert!(text.ends_with("writable)"), "{text}");
         assert_eq!(Failure::new("a\nb").to_string(), "a b");
+        assert_eq!((f.code(), Failure::usage("x").code()), (1, 2));
     }
 }

@@ -8,7 +8,7 @@ use physmorph::examples;
 use physmorph::io::image::DecodeLimits;
 use physmorph::io::shape_json::{self, ShapeFile};
 use physmorph::Shape;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Prefix of a built-in example shape.
 pub const EXAMPLE_PREFIX: &str = "example:";
@@ -20,9 +20,20 @@ pub struct Loaded {
     pub file: ShapeFile,
     /// How the input was given, for messages.
     pub name: String,
+    /// The image file it was traced from, if any.
+    pub image: Option<PathBuf>,
 }
 
 impl Loaded {
+    /// A built-in example shape, named `name`.
+    pub fn example(shape: Shape, name: &str) -> Loaded {
+        Loaded {
+            file: ShapeFile::new(shape, None),
+            name: name.to_string(),
+            image: None,
+        }
+    }
+
     /// The shape.
     pub fn shape(&self) -> &Shape {
         &self.file.shape
@@ -64,20 +75,18 @@ pub fn read(path: &Path) -> Result<Vec<u8>, Failure> {
 /// file.
 pub fn load(input: &str, params: &ContourParams) -> Result<Loaded, Failure> {
     if let Some(rest) = input.strip_prefix(EXAMPLE_PREFIX) {
-        return example(rest).map(|shape| Loaded {
-            file: ShapeFile::new(shape, None),
-            name: input.to_string(),
-        });
+        return example(rest).map(|shape| Loaded::example(shape, input));
     }
     let path = Path::new(input);
     let bytes = read(path)?;
-    let file = match kind(path, &bytes) {
-        Kind::Json => parse_shape(path, &bytes)?,
-        Kind::Image => trace(path, &bytes, params)?,
+    let (file, image) = match kind(path, &bytes) {
+        Kind::Json => (parse_shape(path, &bytes)?, None),
+        Kind::Image => (trace(path, &bytes, params)?, Some(path.to_path_buf())),
     };
     Ok(Loaded {
         file,
         name: input.to_string(),
+        image,
     })
 }
 
@@ -96,6 +105,13 @@ fn parse_shape(path: &Path, bytes: &[u8]) -> Result<ShapeFile, Failure> {
 pub fn trace(path: &Path, bytes: &[u8], params: &ContourParams) -> Result<ShapeFile, Failure> {
     let name = path.file_name().and_then(|n| n.to_str());
     contour::shape_file(bytes, name, params, &DecodeLimits::default())
+        .map_err(|e| Failure::about(path.display(), e))
+}
+
+/// An image file decoded (for the warp).
+pub fn decode_image(path: &Path) -> Result<image::DynamicImage, Failure> {
+    let bytes = read(path)?;
+    physmorph::io::image::decode(&bytes, &DecodeLimits::default())
         .map_err(|e| Failure::about(path.display(), e))
 }
 

@@ -8,6 +8,7 @@ mod commands;
 mod failure;
 mod input;
 mod output;
+mod pictures;
 mod progress;
 
 use args::{Cli, Command};
@@ -25,7 +26,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             eprintln!("error: {f}");
-            ExitCode::from(1)
+            ExitCode::from(f.code())
         }
     }
 }
@@ -35,6 +36,9 @@ fn run(cli: &Cli) -> Result<(), Failure> {
         Command::Contour(c) => commands::contour::run(c),
         Command::Modes(c) => commands::modes::run(c, cli.quiet),
         Command::Match(c) => commands::matching::run(c, cli.quiet),
+        Command::Morph(c) => commands::morph::run(c, cli.quiet),
+        Command::Batch(c) => commands::batch::run(c, cli.quiet),
+        Command::Render(c) => commands::render::run(c),
         Command::Examples(c) => commands::examples::run(c),
         Command::Bench(c) => commands::bench::run(c, cli.quiet),
     }

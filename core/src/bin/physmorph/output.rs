@@ -27,3 +27,8 @@ pub fn write(path: Option<&Path>, bytes: &[u8]) -> Result<(), Failure> {
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
     std::fs::write(path, bytes).map_err(|e| Failure::write(path, &e))
 }
+
+/// Creates a folder (and its parents) for frames or batch results.
+pub fn create_dir(path: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(path).map_err(|e| Failure::write(path, &e))
+}

@@ -2,7 +2,7 @@
 //! terminal and `--quiet` was not given, so pipes, files and CI logs stay clean.
 
 use indicatif::{ProgressBar, ProgressStyle};
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::time::Duration;
 
 /// A progress bar, or nothing when it must stay silent.
@@ -31,6 +31,11 @@ impl Progress {
         Progress { bar }
     }
 
+    /// No bar at all.
+    pub fn hidden() -> Progress {
+        Progress { bar: None }
+    }
+
     /// A spinner for work of unknown length, saying what is being done.
     pub fn spinner(message: &str, quiet: bool) -> Progress {
         let bar = Progress::visible(quiet).then(|| {
@@ -48,10 +53,29 @@ impl Progress {
         }
     }
 
+    /// Moves to `pos` units done.
+    pub fn set(&self, pos: u64) {
+        if let Some(b) = &self.bar {
+            b.set_position(pos);
+        }
+    }
+
     /// One more unit done.
     pub fn inc(&self) {
         if let Some(b) = &self.bar {
             b.inc(1);
+        }
+    }
+
+    /// Prints a line on standard output, the bar cleared meanwhile so they do not mix. A
+    /// closed standard output is ignored: the work goes on and its files are written.
+    pub fn println(&self, line: &str) {
+        let print = || {
+            let _ = writeln!(std::io::stdout().lock(), "{line}");
+        };
+        match &self.bar {
+            Some(b) => b.suspend(print),
+            None => print(),
         }
     }
 }

@@ -1,0 +1,156 @@
+//! A morph result drawn: the animated GIF, PNG frames and SVG of `morph`, `batch` and
+//! `render`, and the warped image frames of `morph --warp`.
+
+use crate::args::{ExportArgs, PictureArgs};
+use crate::failure::Failure;
+use crate::output;
+use physmorph::export::{self, GifOptions};
+use physmorph::morph::MorphResult;
+use physmorph::render::{
+    self, pixmap_from_rgba, FrameRenderer, FrameStyle, StepData, Trajectory, ViewMode,
+};
+use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
+use std::path::Path;
+use tiny_skia::Pixmap;
+
+/// Unit printed in the legends. The result file states the energy's definition in full
+/// (`energy_unit`); a colour bar has room for a word.
+const UNIT: &str = "normalised";
+
+/// The steps of a result as the renderer takes them.
+pub fn steps(result: &MorphResult) -> Vec<StepData<'_>> {
+    result
+        .steps
+        .iter()
+        .map(|s| StepData {
+            nodes: &s.nodes,
+            energy_local: &s.energy_local,
+            energy_global: s.energy_global,
+            charges: &s.charges,
+            mean_distance: s.mean_distance,
+        })
+        .collect()
+}
+
+/// The whole morph as the renderer takes it.
+pub fn trajectory<'a>(result: &'a MorphResult, steps: &'a [StepData<'a>]) -> Trajectory<'a> {
+    Trajectory {
+        a: &result.a.nodes,
+        b: &result.b.nodes,
+        pairs: &result.matches.pairs,
+        steps,
+        closed: result.a.closed,
+        energy_unit: UNIT,
+        load_unit: UNIT,
+    }
+}
+
+fn style(picture: &PictureArgs, view: ViewMode) -> FrameStyle {
+    FrameStyle {
+        view,
+        color: picture.color,
+        ..FrameStyle::default()
+    }
+}
+
+fn gif_options(picture: &PictureArgs) -> GifOptions {
+    GifOptions {
+        delay_ms: picture.delay,
+        ..GifOptions::default()
+    }
+}
+
+/// One frame per step.
+pub fn frames(result: &MorphResult, picture: &PictureArgs) -> Result<Vec<Pixmap>, Failure> {
+    let steps = steps(result);
+    let traj = trajectory(result, &steps);
+    let (w, h) = picture.size;
+    let renderer = FrameRenderer::new(&traj, &style(picture, ViewMode::OnionSkin), w, h, None)
+        .map_err(|e| Failure::new(e.to_string()))?;
+    (0..renderer.len())
+        .map(|k| {
+            renderer
+                .render(ViewMode::Step(k))
+                .map_err(|e| Failure::new(e.to_string()))
+        })
+        .collect()
+}
+
+/// The animated GIF of frames.
+pub fn gif(frames: &[Pixmap], picture: &PictureArgs) -> Result<Vec<u8>, Failure> {
+    export::gif(frames, &gif_options(picture)).map_err(|e| Failure::new(e.to_string()))
+}
+
+/// The SVG of every step at once over both shapes.
+pub fn svg(result: &MorphResult, picture: &PictureArgs) -> Result<String, Failure> {
+    let steps = steps(result);
+    let traj = trajectory(result, &steps);
+    export::svg(&traj, &style(picture, ViewMode::OnionSkin))
+        .map_err(|e| Failure::new(e.to_string()))
+}
+
+/// Writes each frame as `DIR/<prefix>_NNN.png`.
+pub fn write_frames(dir: &Path, prefix: &str, frames: &[Pixmap]) -> Result<(), Failure> {
+    output::create_dir(dir)?;
+    for (k, f) in frames.iter().enumerate() {
+        let name = export::frame_file_name(k, frames.len());
+        let name = match name.strip_prefix("frame") {
+            Some(rest) => format!("{prefix}{rest}"),
+            None => name,
+        };
+        let png = export::png(f).map_err(|e| Failure::new(e.to_string()))?;
+        output::write_file(&dir.join(name), &png)?;
+    }
+    Ok(())
+}
+
+/// Writes what `export` asks for: the GIF, the PNG frames and the SVG.
+pub fn write_exports(result: &MorphResult, export: &ExportArgs) -> Result<(), Failure> {
+    if export.gif.is_some() || export.frames.is_some() {
+        let frames = frames(result, &export.picture)?;
+        if let Some(path) = &export.gif {
+            output::write_file(path, &gif(&frames, &export.picture)?)?;
+        }
+        if let Some(dir) = &export.frames {
+            write_frames(dir, "frame", &frames)?;
+        }
+    }
+    if let Some(path) = &export.svg {
+        output::write_file(path, svg(result, &export.picture)?.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// The warped, cross-dissolved image frames of a morph (method.md §9): image A warped to
+/// each intermediate shape, image B warped back from the final shape, blended by the step's
+/// share of the morph.
+pub fn warped_frames(
+    result: &MorphResult,
+    a: &image::DynamicImage,
+    b: &image::DynamicImage,
+) -> Result<Vec<Pixmap>, Failure> {
+    let pixmap = |img: &image::DynamicImage| {
+        let rgba = img.to_rgba8();
+        pixmap_from_rgba(rgba.as_raw(), rgba.width(), rgba.height())
+            .map_err(|e| Failure::new(e.to_string()))
+    };
+    let (pa, pb) = (pixmap(a)?, pixmap(b)?);
+    let last = result
+        .steps
+        .last()
+        .ok_or_else(|| Failure::new(render::RenderError::NoSteps.to_string()))?;
+    let images = MorphImages {
+        a: pa.as_ref(),
+        a_nodes: &result.a.nodes,
+        b: pb.as_ref(),
+        b_nodes: &last.nodes,
+    };
+    // The morph model's σ in pixels, on the shape the warp's reference nodes are.
+    let sigma = result.parameters.sigma.pixels(&result.a);
+    let morph = ImageMorph::new(images, sigma, WarpOptions::default())
+        .map_err(|e| Failure::new(e.to_string()))?;
+    let steps = steps(result);
+    morph
+        .frames(&trajectory(result, &steps))
+        .map_err(|e| Failure::new(e.to_string()))
+}
