@@ -286,13 +286,48 @@ fn blank_png() -> Vec<u8> {
 
 #[test]
 fn bench_writes_physmorph_bench_json() {
-    let text = ok(&["bench", "--json", "--nodes", "12,16", "--repeats", "1"]);
+    // Every stage at 60 nodes, where the default morph takes about 15 steps; the cheap
+    // stages at a second node count.
+    let text = ok(&["bench", "--json", "--nodes", "60", "--repeats", "1", "-q"]);
+    let more = ok(&[
+        "bench",
+        "--json",
+        "--nodes",
+        "12",
+        "--repeats",
+        "1",
+        "--stages",
+        "contour,element,modal_solve,matching",
+    ]);
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert_eq!(v["format"], "physmorph-bench/1");
     assert!(v["machine"]["cpus"].as_u64().unwrap() >= 1);
-    let runs = v["runs"].as_array().unwrap();
-    for stage in ["contour", "element", "modal_solve", "matching"] {
-        for m in [12u64, 16] {
+    let more: serde_json::Value = serde_json::from_str(&more).unwrap();
+    let runs: Vec<&serde_json::Value> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .chain(more["runs"].as_array().unwrap())
+        .collect();
+    assert_eq!(
+        more["runs"].as_array().unwrap().len(),
+        4,
+        "only the stages asked for"
+    );
+    for stage in [
+        "contour",
+        "element",
+        "modal_solve",
+        "matching",
+        "integration",
+        "render",
+        "warp",
+        "pipeline",
+    ] {
+        for m in [60u64, 12] {
+            if m == 12 && !["contour", "element", "modal_solve", "matching"].contains(&stage) {
+                continue;
+            }
             let r = runs
                 .iter()
                 .find(|r| r["stage"] == stage && r["nodes"] == m)

@@ -577,6 +577,12 @@ pub struct BenchCommand {
           value_parser = clap::value_parser!(u32).range(3..=MAX_NODES as i64).map(|n| n as usize))]
     pub nodes: Vec<usize>,
 
+    /// Stages to time, comma-separated (the others run untimed when a later stage needs them).
+    #[arg(long, value_name = "STAGE,...", value_delimiter = ',',
+          default_values_t = crate::commands::bench::STAGES.map(String::from),
+          value_parser = clap::builder::PossibleValuesParser::new(crate::commands::bench::STAGES))]
+    pub stages: Vec<String>,
+
     /// Timed runs of each stage [default: 7 up to 250 nodes, 5 up to 600, then 3].
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
     pub repeats: Option<usize>,

@@ -1,22 +1,38 @@
 //! `physmorph bench`: the time each stage of the pipeline takes at growing node counts, as a
 //! table or as physmorph-bench/1 JSON (shared/cli.md).
 //!
-//! Every stage runs on the same inputs at each node count m: a 512×512 PNG of a five-petal
-//! flower (contour), the rounded square and the flower of the `square-to-flower` example
-//! resampled to m nodes (element, modal solve, matching). Each stage is timed alone, its
-//! inputs prepared beforehand, and repeated; the median, least and greatest time are
-//! reported. Speed figures come from here, never from timed tests (GUIDE.md).
+//! At each node count m, each stage is timed alone on inputs prepared beforehand, and
+//! repeated; the median, least and greatest time are reported. Speed figures come from here,
+//! never from timed tests (GUIDE.md). The stages:
+//!
+//! - `contour`: decode a 512×512 PNG of a five-petal flower and trace it to m nodes;
+//! - `element`: the model of the m-node circle of the `circle-to-ellipse` example (G, its
+//!   factor, M and K, method.md §1);
+//! - `modal_solve`: its 2m modes (K Φ = M Φ Ω);
+//! - `matching`: modal matching against the example's ellipse at m nodes, modes known
+//!   (eq. 6-9);
+//! - `integration`: the Newmark steps of the morph of the circle into the ellipse
+//!   (as many as the morph takes with the default parameters), each with its strain energy;
+//! - `render`: that morph's frames at 640×480 and their GIF;
+//! - `warp`: the warped, cross-dissolved 400×400 images of every step (method.md §9);
+//! - `pipeline`: what `physmorph morph A.png B.png --gif F` computes from the two 400×400
+//!   images: contours, models, modes, matching, morph and GIF.
 
-use crate::args::BenchCommand;
+use crate::args::{BenchCommand, PictureArgs};
 use crate::failure::Failure;
-use crate::output;
 use crate::progress::Progress;
+use crate::{output, pictures};
+use nalgebra::DVector;
 use physmorph::contour::{self, ContourParams};
+use physmorph::dynamics::{DynamicsError, Integration, System, Targets};
+use physmorph::energy::strain_energy;
 use physmorph::examples;
 use physmorph::fem::{Model, ModelParams};
 use physmorph::io::image::DecodeLimits;
-use physmorph::matching::{self, MatchParams};
+use physmorph::matching::{self, Matches};
 use physmorph::modal::Modes;
+use physmorph::morph::{self, MorphConfig};
+use physmorph::render::ColorMode;
 use physmorph::{Point, Shape};
 use serde::Serialize;
 use std::time::Instant;
@@ -25,7 +41,16 @@ use std::time::Instant;
 pub const FORMAT: &str = "physmorph-bench/1";
 
 /// The stages timed, in pipeline order.
-pub const STAGES: [&str; 4] = ["contour", "element", "modal_solve", "matching"];
+pub const STAGES: [&str; 8] = [
+    "contour",
+    "element",
+    "modal_solve",
+    "matching",
+    "integration",
+    "render",
+    "warp",
+    "pipeline",
+];
 
 /// Side of the square test image, pixels: its flower's contour is ~1900 px long, room for
 /// the largest node count at the tracer's 0.5 px minimum spacing.
@@ -48,6 +73,9 @@ pub struct Run {
     pub max_s: f64,
     /// Number of timed runs.
     pub repeats: usize,
+    /// Steps of the morph drawn or integrated (integration, render, warp).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps: Option<usize>,
 }
 
 /// What the figures were measured on.
@@ -80,13 +108,19 @@ pub struct Report {
 
 /// Times every stage at every node count and writes the table or the JSON.
 pub fn run(cmd: &BenchCommand, quiet: bool) -> Result<(), Failure> {
-    let progress = Progress::bar((STAGES.len() * cmd.nodes.len()) as u64, "stages", quiet);
+    let selected: Vec<String> = STAGES
+        .iter()
+        .filter(|s| cmd.stages.iter().any(|c| c == *s))
+        .map(|s| s.to_string())
+        .collect();
+    let units = (selected.len() * cmd.nodes.len()) as u64;
+    let progress = Progress::bar(units, "stages", quiet);
     let image = flower_png()?;
     let mut runs = Vec::new();
     for &m in &cmd.nodes {
         let repeats = cmd.repeats.unwrap_or_else(|| default_repeats(m));
         progress.message(format!("{m} nodes"));
-        runs.extend(stages(m, repeats, &image, &progress)?);
+        runs.extend(stages(m, repeats, &selected, &image, &progress)?);
     }
     drop(progress);
     let report = Report {
@@ -111,59 +145,245 @@ fn default_repeats(m: usize) -> usize {
     }
 }
 
-/// The runs of every stage at `m` nodes.
+/// Times the selected stages at one node count; the others run once, untimed, when a later
+/// stage needs what they make.
+struct Timer<'a> {
+    m: usize,
+    repeats: usize,
+    selected: &'a [String],
+    progress: &'a Progress,
+    runs: Vec<Run>,
+}
+
+impl Timer<'_> {
+    /// The value of stage `stage`, timed when it is selected.
+    fn stage<T, E: std::fmt::Display>(
+        &mut self,
+        stage: &'static str,
+        steps: Option<usize>,
+        f: impl FnMut() -> Result<T, E>,
+    ) -> Result<T, Failure> {
+        let value = if self.selected.iter().any(|s| s == stage) {
+            let (times, value) = time(self.repeats, f);
+            self.runs.push(Run {
+                steps,
+                ..summary(stage, self.m, times)
+            });
+            self.progress.inc();
+            value
+        } else {
+            let mut f = f;
+            f()
+        };
+        value.map_err(|e| Failure::new(format!("bench at {} nodes, {stage}: {e}", self.m)))
+    }
+
+    /// Whether any of `stages` is selected.
+    fn any(&self, stages: &[&str]) -> bool {
+        self.selected.iter().any(|s| stages.contains(&s.as_str()))
+    }
+}
+
+/// The runs of the selected stages at `m` nodes.
 fn stages(
     m: usize,
     repeats: usize,
+    selected: &[String],
     image: &[u8],
     progress: &Progress,
 ) -> Result<Vec<Run>, Failure> {
-    let fail = |stage: &str, e: &dyn std::fmt::Display| {
-        Failure::new(format!("bench at {m} nodes, {stage}: {e}"))
+    let mut timer = Timer {
+        m,
+        repeats,
+        selected,
+        progress,
+        runs: Vec::new(),
     };
     let params = ModelParams::default();
-    let mut runs = Vec::new();
-    let mut record = |stage: &'static str, times: Vec<f64>| {
-        runs.push(summary(stage, m, times));
-        progress.inc();
-    };
-
+    let config = MorphConfig::default();
     let contour = ContourParams {
         nodes: m,
         ..ContourParams::default()
     };
-    let (times, traced) = time(repeats, || {
-        contour::shape_file(image, None, &contour, &DecodeLimits::default())
-    });
-    traced.map_err(|e| fail("contour", &e))?;
-    record("contour", times);
-
-    let (a, b) = pair(m).map_err(|e| fail("shapes", &e))?;
-    let (times, model) = time(repeats, || Model::build(&a, &params));
-    let model = model.map_err(|e| fail("element", &e))?;
-    record("element", times);
-
-    let (times, modes) = time(repeats, || Modes::of(&model));
-    let modes_a = modes.map_err(|e| fail("modal_solve", &e))?;
-    record("modal_solve", times);
-
+    if timer.any(&["contour"]) {
+        timer.stage("contour", None, || {
+            contour::shape_file(image, None, &contour, &DecodeLimits::default())
+        })?;
+    }
+    if !timer.any(&STAGES[1..]) {
+        return Ok(timer.runs);
+    }
+    let (a, b) = pair(m).map_err(|e| Failure::new(format!("bench at {m} nodes: {e}")))?;
+    let model = timer.stage("element", None, || Model::build(&a, &params))?;
+    let modes_a = timer.stage("modal_solve", None, || Modes::of(&model))?;
     let modes_b = Model::build(&b, &params)
-        .map_err(|e| fail("element", &e))
-        .and_then(|model| Modes::of(&model).map_err(|e| fail("modal_solve", &e)))?;
-    let (times, matches) = time(repeats, || {
-        matching::match_modes(&a, &modes_a, &b, &modes_b, &MatchParams::default())
-    });
-    matches.map_err(|e| fail("matching", &e))?;
-    record("matching", times);
-    Ok(runs)
+        .map_err(physmorph::Error::from)
+        .and_then(|model| Modes::of(&model).map_err(physmorph::Error::from))
+        .map_err(|e| Failure::new(format!("bench at {m} nodes: {e}")))?;
+    let matches = timer.stage("matching", None, || {
+        matching::match_modes(&a, &modes_a, &b, &modes_b, &config.matching)
+    })?;
+    if !timer.any(&STAGES[4..]) {
+        return Ok(timer.runs);
+    }
+
+    // The morph itself, once, for its number of steps and its trajectory.
+    let result = morph::morph(&a, &b, Some(&matches), &config)
+        .map_err(|e| Failure::new(format!("bench at {m} nodes, morph: {e}")))?;
+    let steps = Some(result.steps.len() - 1);
+    timer.stage("integration", steps, || {
+        integrate(
+            &a,
+            &b,
+            &matches,
+            &model,
+            &modes_a,
+            &config,
+            result.steps.len() - 1,
+        )
+    })?;
+    let picture = PictureArgs {
+        color: ColorMode::EnergyLocal,
+        size: (640, 480),
+        delay: 200,
+    };
+    timer.stage("render", steps, || {
+        pictures::frames(&result, &picture).and_then(|f| pictures::gif(&f, &picture))
+    })?;
+    let (ia, ib) = (
+        shape_image(&a, [40, 90, 200]),
+        shape_image(&b, [200, 60, 40]),
+    );
+    timer.stage("warp", steps, || pictures::warped_frames(&result, &ia, &ib))?;
+    let (pa, pb) = (png(&ia)?, png(&ib)?);
+    timer.stage("pipeline", None, || {
+        pipeline(&pa, &pb, m, &config, &picture)
+    })?;
+    Ok(timer.runs)
 }
 
-/// The rounded square and the five-petal flower of `square-to-flower` at `m` nodes each.
+/// The Newmark stepping of a morph alone (method.md §4-5), as [`morph::morph`] does it on the
+/// model and modes of A already built: the kept band, the targets of eq. 20-21 in the model's
+/// frame, then `steps` steps each followed by the strain energy of the new state (eq. 23-26).
+/// The damping is stiffness-proportional: its values do not change what a step costs.
+fn integrate(
+    a: &Shape,
+    b: &Shape,
+    matches: &Matches,
+    model: &Model,
+    modes: &Modes,
+    config: &MorphConfig,
+    steps: usize,
+) -> Result<f64, physmorph::Error> {
+    let kept = modes.band(0, modes.len());
+    let damping: Vec<f64> = kept.eigenvalues.iter().map(|&w2| 1e-3 * w2).collect();
+    let targets = Targets::new(a, b, &matches.pairs).map_err(DynamicsError::from)?;
+    let stack = |points: &[Point]| {
+        let m = points.len();
+        DVector::from_fn(
+            2 * m,
+            |r, _| if r < m { points[r].x } else { points[r - m].y },
+        )
+    };
+    let normalized: Vec<Point> = targets
+        .points
+        .iter()
+        .map(|&p| model.frame.to_normalized(p))
+        .collect();
+    let matched: Vec<bool> = targets.partner.iter().map(Option::is_some).collect();
+    let system = System {
+        mass: &model.mass,
+        modes: &kept.vectors,
+        omega2: &kept.eigenvalues,
+        damping: &damping,
+        stiffness_damping: 1e-3,
+    };
+    let mut sim = Integration::start(
+        system,
+        &config.settings(),
+        &stack(&model.nodes),
+        &stack(&normalized),
+        &matched,
+    )?;
+    let mut energy = 0.0;
+    for _ in 0..steps {
+        sim.advance();
+        energy = strain_energy(&model.stiffness, sim.displacement())?.global;
+    }
+    Ok(energy)
+}
+
+/// What `physmorph morph A.png B.png --gif F` computes: both contours, the matching, the
+/// morph and the animation.
+fn pipeline(
+    a: &[u8],
+    b: &[u8],
+    m: usize,
+    config: &MorphConfig,
+    picture: &PictureArgs,
+) -> Result<Vec<u8>, Failure> {
+    let params = ContourParams {
+        nodes: m,
+        ..ContourParams::default()
+    };
+    let trace = |bytes: &[u8]| {
+        contour::shape_file(bytes, None, &params, &DecodeLimits::default())
+            .map(|f| f.shape)
+            .map_err(|e| Failure::new(e.to_string()))
+    };
+    let (sa, sb) = (trace(a)?, trace(b)?);
+    let result = morph::morph(&sa, &sb, None, config).map_err(|e| Failure::new(e.to_string()))?;
+    pictures::gif(&pictures::frames(&result, picture)?, picture)
+}
+
+/// A 400×400 picture of a shape: the shape filled in `color` on a light grey gradient.
+fn shape_image(shape: &Shape, color: [u8; 3]) -> image::DynamicImage {
+    let side = examples::CANVAS as u32;
+    let inside = |x: f64, y: f64| {
+        // Even-odd rule on the polygon of the nodes.
+        let p = &shape.nodes;
+        let mut c = false;
+        for i in 0..p.len() {
+            let (u, v) = (p[i], p[(i + 1) % p.len()]);
+            if (u.y > y) != (v.y > y) && x < u.x + (y - u.y) * (v.x - u.x) / (v.y - u.y) {
+                c = !c;
+            }
+        }
+        c
+    };
+    image::DynamicImage::ImageRgba8(image::RgbaImage::from_fn(side, side, |i, j| {
+        let (x, y) = (i as f64 + 0.5, j as f64 + 0.5);
+        if inside(x, y) {
+            image::Rgba([color[0], color[1], color[2], 255])
+        } else {
+            let g = (200.0 + 40.0 * x / side as f64) as u8;
+            image::Rgba([g, g, g, 255])
+        }
+    }))
+}
+
+/// An image as PNG bytes.
+fn png(img: &image::DynamicImage) -> Result<Vec<u8>, Failure> {
+    let mut bytes = Vec::new();
+    img.write_to(
+        &mut std::io::Cursor::new(&mut bytes),
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| {
+        Failure::new(format!(
+            "cannot encode a test image: {e} (report this as a bug)"
+        ))
+    })?;
+    Ok(bytes)
+}
+
+/// The two shapes of the built-in `circle-to-ellipse` pair at `m` nodes each: a pair the
+/// default parameters morph to the approach threshold in 15 or so steps.
 fn pair(m: usize) -> Result<(Shape, Shape), physmorph::ShapeError> {
     let c = Point::new(examples::CANVAS / 2.0, examples::CANVAS / 2.0);
     Ok((
-        Shape::new(examples::rounded_square(c, 100.0, m))?,
-        Shape::new(examples::flower(c, 110.0, 5, 0.25, m))?,
+        Shape::new(examples::ellipse(c, 110.0, 110.0, 0.0, m))?,
+        Shape::new(examples::ellipse(c, 150.0, 80.0, 0.0, m))?,
     ))
 }
 
@@ -177,17 +397,7 @@ fn flower_png() -> Result<Vec<u8>, Failure> {
         let inside = (edge - x.hypot(y) + 0.5).clamp(0.0, 1.0);
         image::Luma([(255.0 * inside).round() as u8])
     });
-    let mut bytes = Vec::new();
-    img.write_to(
-        &mut std::io::Cursor::new(&mut bytes),
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| {
-        Failure::new(format!(
-            "cannot encode the test image: {e} (report this as a bug)"
-        ))
-    })?;
-    Ok(bytes)
+    png(&image::DynamicImage::ImageLuma8(img))
 }
 
 /// Runs `f` once untimed (warming caches and the allocator), then `repeats` times timed;
@@ -221,6 +431,7 @@ fn summary(stage: &'static str, m: usize, mut times: Vec<f64>) -> Run {
         min_s: times[0],
         max_s: times[n - 1],
         repeats: n,
+        steps: None,
     }
 }
 
@@ -268,6 +479,9 @@ fn table(report: &Report, nodes: &[usize]) -> String {
     }
     s.push('\n');
     for stage in STAGES {
+        if !report.runs.iter().any(|r| r.stage == stage) {
+            continue;
+        }
         s.push_str(&format!("{stage:<12}"));
         for &n in nodes {
             let text = report
@@ -278,6 +492,22 @@ fn table(report: &Report, nodes: &[usize]) -> String {
             s.push_str(&format!("{text:>28}"));
         }
         s.push('\n');
+    }
+    let steps: Vec<String> = nodes
+        .iter()
+        .filter_map(|&n| {
+            let r = report
+                .runs
+                .iter()
+                .find(|r| r.nodes == n && r.steps.is_some())?;
+            Some(format!("{} at m = {n}", r.steps.unwrap_or_default()))
+        })
+        .collect();
+    if !steps.is_empty() {
+        s.push_str(&format!(
+            "\nsteps of the morph integrated, drawn and warped: {}\n",
+            steps.join(", ")
+        ));
     }
     if report.machine.profile == "debug" {
         s.push_str("\nThis is a debug build: build with --release for meaningful figures.\n");
