@@ -131,7 +131,8 @@ pub struct ModelArgs {
     pub sigma: Option<f64>,
 
     /// Virtual material: polyethylene (the paper's), rubber, aluminium, steel, or `E,nu,rho`
-    /// in SI units (Pa, -, kg/m³). Enters K through E and ν (eq. 14) and M through ρ.
+    /// in SI units (Pa, -, kg/m³). E and ν make the stiffness K, ρ the mass M of the element
+    /// (method.md §1), whose modes are K Φ = M Φ Ω (eq. 6).
     #[arg(long, value_name = "NAME", default_value = "polyethylene", value_parser = parse_material)]
     pub material: Material,
 }
@@ -174,7 +175,7 @@ pub struct ModesCommand {
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
 
-    /// Also write the mass and stiffness matrices M and K (eq. 14), 2m rows each.
+    /// Also write the mass and stiffness matrices M and K (method.md §1), 2m rows each.
     #[arg(long)]
     pub dump_matrices: bool,
 
