@@ -2,6 +2,8 @@
 //! JavaScript `Error`).
 
 use crate::contour::ContourError;
+use crate::dynamics::DynamicsError;
+use crate::energy::EnergyError;
 use crate::export::ExportError;
 use crate::fem::FemError;
 use crate::geometry::ShapeError;
@@ -11,6 +13,7 @@ use crate::matching::MatchError;
 use crate::modal::ModalError;
 use crate::render::RenderError;
 use crate::rigid::RigidError;
+use crate::warp::WarpError;
 
 /// Any error physmorph reports. Its `Display` is one line: what was wrong, then in parentheses
 /// what to do.
@@ -19,6 +22,12 @@ pub enum Error {
     /// Invalid nodes.
     #[error(transparent)]
     Shape(#[from] ShapeError),
+    /// The morph dynamics cannot run with these parameters or matches.
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    /// A strain energy could not be computed.
+    #[error(transparent)]
+    Energy(#[from] EnergyError),
     /// The finite-element model could not be built.
     #[error(transparent)]
     Fem(#[from] FemError),
@@ -43,6 +52,9 @@ pub enum Error {
     /// No similarity transform could be estimated from the matches.
     #[error(transparent)]
     Rigid(#[from] RigidError),
+    /// An image could not be warped.
+    #[error(transparent)]
+    Warp(#[from] WarpError),
     /// An export could not be written.
     #[error(transparent)]
     Export(#[from] ExportError),

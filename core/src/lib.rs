@@ -6,6 +6,7 @@
 
 pub mod contour;
 pub mod dynamics;
+pub mod energy;
 pub mod error;
 pub mod examples;
 pub mod export;
@@ -15,9 +16,11 @@ pub mod io;
 mod linalg;
 pub mod matching;
 pub mod modal;
+pub mod morph;
 pub mod render;
 pub mod rigid;
 pub mod synth;
+pub mod warp;
 
 pub use error::Error;
 pub use geometry::{Normalization, Point, Shape, ShapeError};
