@@ -38,6 +38,9 @@ pub enum BindingError {
     /// Matches without the affinity matrix.
     #[error("these matches carry no affinity matrix (match the shapes by modal matching first)")]
     NoAffinity,
+    /// Image warping asked for before the images were given.
+    #[error("the morph has no images to warp (give both images first)")]
+    NoImages,
     /// The core refused the request.
     #[error(transparent)]
     Core(#[from] physmorph::Error),

@@ -7,10 +7,12 @@
 
 mod analysis;
 mod error;
+mod morph;
 mod shapes;
 
 pub use analysis::{affinity_heatmap, match_shapes, ModalShape};
 pub use error::BindingError;
+pub use morph::{run as run_morph, Morph};
 pub use shapes::{
     contour_image, contour_rgba, defaults, draw_example_pair, example_canvas_side, example_pair,
     example_pairs, ExampleInfo,

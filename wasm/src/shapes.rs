@@ -7,6 +7,7 @@ use physmorph::examples;
 use physmorph::fem::Material;
 use physmorph::io::image::DecodeLimits;
 use physmorph::io::shape_json::ShapeFile;
+use physmorph::morph::MorphConfig;
 use physmorph::render;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -163,17 +164,19 @@ pub fn contour_rgba(
 }
 
 /// The core's defaults, so that the page never repeats them: `{"contour": ContourParams,
-/// "materials": [Material, ...], "max_nodes": N}`.
+/// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N}`.
 #[wasm_bindgen]
 pub fn defaults() -> String {
     #[derive(Serialize)]
     struct Defaults {
         contour: ContourParams,
+        morph: MorphConfig,
         materials: Vec<Material>,
         max_nodes: usize,
     }
     let d = Defaults {
         contour: ContourParams::default(),
+        morph: MorphConfig::default(),
         materials: Material::presets(),
         max_nodes: contour::MAX_NODES,
     };
@@ -291,6 +294,8 @@ mod tests {
         let d: serde_json::Value = serde_json::from_str(&defaults()).unwrap();
         let contour: ContourParams = serde_json::from_value(d["contour"].clone()).unwrap();
         assert_eq!(contour, ContourParams::default());
+        let morph: MorphConfig = serde_json::from_value(d["morph"].clone()).unwrap();
+        assert_eq!(morph, MorphConfig::default());
         assert_eq!(
             d["materials"].as_array().unwrap().len(),
             Material::presets().len()

@@ -1,0 +1,457 @@
+//! The morph (method.md §0-8) and everything drawn or exported from its result: frames into
+//! a pixmap that JavaScript views in place, the energy chart, GIF, PNG, SVG and JSON.
+
+use crate::analysis::shape;
+use crate::error::{js, BindingError};
+use crate::straight_rgba;
+use physmorph::dynamics::Stop;
+use physmorph::export::{self, GifOptions};
+use physmorph::io::image::{decode, DecodeLimits};
+use physmorph::matching::Matches;
+use physmorph::morph::{self, MorphConfig, MorphResult};
+use physmorph::render::{
+    self, FrameRenderer, FrameStyle, RenderError, StepData, Trajectory, ViewMode,
+};
+use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
+use serde::Serialize;
+use tiny_skia::{ColorU8, IntSize, Pixmap};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::Clamped;
+
+/// Unit of the load magnitudes the legend prints (eq. 20-21 in normalised units).
+const LOAD_UNIT: &str = "normalised force";
+
+/// A finished morph, kept in wasm memory: the page asks for frames, charts and exports of it
+/// without the (large) result ever crossing the boundary unless exported.
+#[wasm_bindgen]
+pub struct Morph {
+    result: MorphResult,
+    renderer: Option<(String, u32, u32, FrameRenderer)>,
+    pixmap: Option<Pixmap>,
+    images: Option<ImageMorph>,
+}
+
+/// What the page needs to play a morph: step count, why it stopped, per-step curves.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Summary<'a> {
+    steps: usize,
+    stop: &'a Stop,
+    mean_distance: Vec<f64>,
+    energy_global: Vec<f64>,
+    energy_unit: &'a str,
+    pairs: &'a [(usize, usize)],
+}
+
+fn config(json: &str) -> Result<MorphConfig, BindingError> {
+    serde_json::from_str(json).map_err(|e| BindingError::json("morph parameters", e))
+}
+
+fn frame_style(json: &str) -> Result<FrameStyle, BindingError> {
+    serde_json::from_str(json).map_err(|e| BindingError::json("frame style", e))
+}
+
+/// Morphs the physmorph-shape/1 shape `a` into `b`. `matches` is physmorph-matches/1 JSON or
+/// empty for modal matching; `config` the JSON of `MorphConfig` (missing fields take the
+/// paper's defaults). `progress(step, meanDistance)` is called after every step; returning
+/// `false` stops the morph, keeping the steps so far.
+#[wasm_bindgen(js_name = morph)]
+pub fn morph_js(
+    a: &str,
+    b: &str,
+    matches: &str,
+    config: &str,
+    progress: &js_sys::Function,
+) -> Result<Morph, JsError> {
+    run(a, b, matches, config, &mut |step, mean| {
+        progress
+            .call2(
+                &JsValue::NULL,
+                &JsValue::from(step as f64),
+                &JsValue::from(mean),
+            )
+            .map(|r| r.as_bool() != Some(false))
+            // A callback that throws cannot be told apart from a wish to stop.
+            .unwrap_or(false)
+    })
+    .map_err(js)
+}
+
+/// [`morph_js`] with a Rust progress callback.
+pub fn run(
+    a: &str,
+    b: &str,
+    matches: &str,
+    config_json: &str,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<Morph, BindingError> {
+    let (a, b) = (shape(a)?, shape(b)?);
+    let config = config(config_json)?;
+    let matches = if matches.trim().is_empty() {
+        None
+    } else {
+        Some(Matches::from_json(matches, a.len(), b.len())?)
+    };
+    let result = morph::morph_with_progress(&a, &b, matches.as_ref(), &config, progress)?;
+    Ok(Morph {
+        result,
+        renderer: None,
+        pixmap: None,
+        images: None,
+    })
+}
+
+#[wasm_bindgen]
+impl Morph {
+    /// Number of recorded steps (step 0 is the initial shape).
+    #[wasm_bindgen(getter)]
+    pub fn steps(&self) -> usize {
+        self.result.steps.len()
+    }
+
+    /// The summary the page plays from, as JSON.
+    pub fn summary(&self) -> String {
+        let r = &self.result;
+        let s = Summary {
+            steps: r.steps.len(),
+            stop: &r.stop,
+            mean_distance: r.steps.iter().map(|s| s.mean_distance).collect(),
+            energy_global: r.steps.iter().map(|s| s.energy_global).collect(),
+            energy_unit: &r.energy_unit,
+            pairs: &r.matches.pairs,
+        };
+        serde_json::to_string(&s).unwrap_or_default()
+    }
+
+    /// The whole physmorph-result/1 JSON.
+    #[wasm_bindgen(js_name = toJson)]
+    pub fn to_json(&self) -> Result<String, JsError> {
+        export::json(&self.result).map_err(|e| js(e.into()))
+    }
+
+    /// Draws step `step` with `style` (JSON of `FrameStyle`) into this morph's `width` ×
+    /// `height` pixmap, which [`Morph::pixels`] then shows.
+    pub fn frame(
+        &mut self,
+        step: usize,
+        style: &str,
+        width: u32,
+        height: u32,
+    ) -> Result<(), JsError> {
+        self.draw(step, style, width, height).map_err(js)
+    }
+
+    /// The pixmap last drawn by [`Morph::frame`], straight RGBA (frames are opaque), as a view
+    /// into wasm memory: valid until the next call into the module, so copy it before
+    /// anything else runs.
+    pub fn pixels(&self) -> js_sys::Uint8ClampedArray {
+        let data: &[u8] = self.pixmap.as_ref().map_or(&[], |p| p.data());
+        // SAFETY: the view is read by the caller at once, before any allocation in this
+        // module could grow (and so move) wasm memory; the docs above say so.
+        unsafe { js_sys::Uint8ClampedArray::view(data) }
+    }
+
+    /// The energy and displacement chart (the paper's figure 9), straight RGBA.
+    pub fn chart(&self, width: u32, height: u32) -> Result<Clamped<Vec<u8>>, JsError> {
+        let steps = step_data(&self.result);
+        let traj = trajectory(&self.result, &steps);
+        render::energy_displacement_chart(&traj, width, height)
+            .map(|p| Clamped(straight_rgba(&p)))
+            .map_err(|e| js(e.into()))
+    }
+
+    /// An animated GIF of every step, `delay_ms` between frames.
+    pub fn gif(
+        &self,
+        style: &str,
+        width: u32,
+        height: u32,
+        delay_ms: u32,
+    ) -> Result<Vec<u8>, JsError> {
+        self.gif_bytes(style, width, height, delay_ms).map_err(js)
+    }
+
+    /// A PNG of step `step`.
+    pub fn png(
+        &mut self,
+        step: usize,
+        style: &str,
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<u8>, JsError> {
+        self.draw(step, style, width, height).map_err(js)?;
+        let pixmap = self
+            .pixmap
+            .as_ref()
+            .ok_or_else(|| JsError::new("no frame was drawn"))?;
+        export::png(pixmap).map_err(|e| js(e.into()))
+    }
+
+    /// Takes the encoded images the two shapes were traced on, for [`Morph::warp`].
+    #[wasm_bindgen(js_name = setImages)]
+    pub fn set_images(&mut self, a: &[u8], b: &[u8]) -> Result<(), JsError> {
+        self.prepare_images(a, b).map_err(js)
+    }
+
+    /// Image A warped to step `step`'s shape, cross-dissolved with image B warped back from
+    /// the final shape (method.md §9); straight RGBA of the larger image's size, given by
+    /// [`Morph::warp_size`].
+    pub fn warp(&self, step: usize) -> Result<Clamped<Vec<u8>>, JsError> {
+        self.warp_frame(step).map(Clamped).map_err(js)
+    }
+
+    /// Width and height of the warped frames, `[0, 0]` before [`Morph::set_images`].
+    #[wasm_bindgen(js_name = warpSize)]
+    pub fn warp_size(&self) -> Vec<u32> {
+        let (w, h) = self.images.as_ref().map_or((0, 0), |m| m.size());
+        vec![w, h]
+    }
+
+    /// An SVG of the morph drawn with `style`.
+    pub fn svg(&self, style: &str) -> Result<String, JsError> {
+        let style = frame_style(style).map_err(js)?;
+        let steps = step_data(&self.result);
+        export::svg(&trajectory(&self.result, &steps), &style).map_err(|e| js(e.into()))
+    }
+}
+
+/// A decoded image as a premultiplied pixmap, as tiny-skia stores pixels.
+fn pixmap_of(bytes: &[u8]) -> Result<Pixmap, BindingError> {
+    let rgba = decode(bytes, &DecodeLimits::default())
+        .map_err(physmorph::Error::from)?
+        .to_rgba8();
+    let (w, h) = rgba.dimensions();
+    let size = IntSize::from_wh(w, h).ok_or(RenderError::BadSize {
+        width: w,
+        height: h,
+    })?;
+    let data = rgba
+        .pixels()
+        .flat_map(|p| {
+            let c = ColorU8::from_rgba(p[0], p[1], p[2], p[3]).premultiply();
+            [c.red(), c.green(), c.blue(), c.alpha()]
+        })
+        .collect();
+    Pixmap::from_vec(data, size).ok_or(BindingError::Core(
+        RenderError::BadSize {
+            width: w,
+            height: h,
+        }
+        .into(),
+    ))
+}
+
+fn step_data(r: &MorphResult) -> Vec<StepData<'_>> {
+    r.steps
+        .iter()
+        .map(|s| StepData {
+            nodes: &s.nodes,
+            energy_local: &s.energy_local,
+            energy_global: s.energy_global,
+            charges: &s.charges,
+            mean_distance: s.mean_distance,
+        })
+        .collect()
+}
+
+fn trajectory<'a>(r: &'a MorphResult, steps: &'a [StepData<'a>]) -> Trajectory<'a> {
+    Trajectory {
+        a: &r.a.nodes,
+        b: &r.b.nodes,
+        pairs: &r.matches.pairs,
+        steps,
+        closed: r.a.closed,
+        energy_unit: &r.energy_unit,
+        load_unit: LOAD_UNIT,
+    }
+}
+
+impl Morph {
+    /// The result.
+    pub fn result(&self) -> &MorphResult {
+        &self.result
+    }
+
+    /// Draws into the pixmap, preparing a renderer when the style or size changed.
+    pub fn draw(
+        &mut self,
+        step: usize,
+        style_json: &str,
+        width: u32,
+        height: u32,
+    ) -> Result<(), BindingError> {
+        let fresh = !matches!(&self.renderer, Some((s, w, h, _)) if s == style_json && *w == width && *h == height);
+        if fresh {
+            let style = frame_style(style_json)?;
+            let steps = step_data(&self.result);
+            let r = FrameRenderer::new(
+                &trajectory(&self.result, &steps),
+                &style,
+                width,
+                height,
+                None,
+            )?;
+            self.renderer = Some((style_json.to_owned(), width, height, r));
+        }
+        let Some((_, _, _, renderer)) = &self.renderer else {
+            return Ok(());
+        };
+        let mut pixmap = match self.pixmap.take() {
+            Some(p) if (p.width(), p.height()) == (width, height) => p,
+            _ => Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height })?,
+        };
+        renderer.draw(&mut pixmap, ViewMode::Step(step))?;
+        self.pixmap = Some(pixmap);
+        Ok(())
+    }
+
+    /// [`Morph::set_images`] with the binding's error.
+    pub fn prepare_images(&mut self, a: &[u8], b: &[u8]) -> Result<(), BindingError> {
+        let (pa, pb) = (pixmap_of(a)?, pixmap_of(b)?);
+        let r = &self.result;
+        let last = r.steps.last().ok_or(RenderError::NoSteps)?;
+        let images = MorphImages {
+            a: pa.as_ref(),
+            a_nodes: &r.a.nodes,
+            b: pb.as_ref(),
+            b_nodes: &last.nodes,
+        };
+        let sigma = r.parameters.sigma.pixels(&r.a);
+        self.images = Some(
+            ImageMorph::new(images, sigma, WarpOptions::default())
+                .map_err(physmorph::Error::from)?,
+        );
+        Ok(())
+    }
+
+    /// The pixels of [`Morph::warp`].
+    pub fn warp_frame(&self, step: usize) -> Result<Vec<u8>, BindingError> {
+        let images = self.images.as_ref().ok_or(BindingError::NoImages)?;
+        let count = self.result.steps.len();
+        let s = self
+            .result
+            .steps
+            .get(step)
+            .ok_or(RenderError::StepOutOfRange { step, count })?;
+        let t = step as f64 / (count - 1).max(1) as f64;
+        let frame = images.frame(&s.nodes, t).map_err(physmorph::Error::from)?;
+        Ok(straight_rgba(&frame))
+    }
+
+    /// The bytes of [`Morph::gif`].
+    pub fn gif_bytes(
+        &self,
+        style_json: &str,
+        width: u32,
+        height: u32,
+        delay_ms: u32,
+    ) -> Result<Vec<u8>, BindingError> {
+        let style = frame_style(style_json)?;
+        let steps = step_data(&self.result);
+        let frames = render::frame_sequence(
+            &trajectory(&self.result, &steps),
+            &style,
+            width,
+            height,
+            None,
+        )?;
+        let options = GifOptions {
+            delay_ms,
+            ..GifOptions::default()
+        };
+        Ok(export::gif(&frames, &options)?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes::example_pair;
+
+    fn pair() -> (String, String) {
+        let v: serde_json::Value =
+            serde_json::from_str(&example_pair("circle-to-ellipse").unwrap()).unwrap();
+        (v["a"].to_string(), v["b"].to_string())
+    }
+
+    #[test]
+    fn morphs_an_example_reporting_every_step() {
+        let (a, b) = pair();
+        let mut seen = Vec::new();
+        let m = run(&a, &b, "", r#"{"max_steps": 40}"#, &mut |k, d| {
+            seen.push((k, d));
+            true
+        })
+        .unwrap();
+        assert_eq!(seen.len(), m.steps());
+        assert!(seen.windows(2).all(|w| w[1].0 == w[0].0 + 1));
+        let summary: serde_json::Value = serde_json::from_str(&m.summary()).unwrap();
+        assert_eq!(summary["steps"], m.steps());
+        assert_eq!(summary["meanDistance"].as_array().unwrap().len(), m.steps());
+        // The matched nodes approach their partners: the last mean distance is below the first.
+        let d = summary["meanDistance"].as_array().unwrap();
+        assert!(d.last().unwrap().as_f64() < d[0].as_f64());
+    }
+
+    #[test]
+    fn a_false_progress_cancels_keeping_the_steps_so_far() {
+        let (a, b) = pair();
+        let m = run(&a, &b, "", "{}", &mut |k, _| k < 3).unwrap();
+        assert_eq!(m.result().stop, Stop::Cancelled);
+        assert_eq!(m.steps(), 4);
+    }
+
+    #[test]
+    fn frames_exports_and_errors() {
+        let (a, b) = pair();
+        let mut m = run(&a, &b, "", r#"{"max_steps": 12}"#, &mut |_, _| true).unwrap();
+        m.draw(0, "{}", 120, 100).unwrap();
+        let first = m.pixmap.as_ref().unwrap().data().to_vec();
+        m.draw(m.steps() - 1, "{}", 120, 100).unwrap();
+        assert_eq!(first.len(), 120 * 100 * 4);
+        assert_ne!(first, m.pixmap.as_ref().unwrap().data());
+        let gif = m.gif_bytes(r#"{"color": "charges"}"#, 80, 60, 50).unwrap();
+        assert_eq!(&gif[..6], b"GIF89a");
+        let bad = m.draw(m.steps(), "{}", 120, 100).unwrap_err();
+        assert!(bad.to_string().contains("does not exist"), "{bad}");
+        let style = m.draw(0, r#"{"color": "rainbow"}"#, 120, 100).unwrap_err();
+        assert!(style.to_string().starts_with("the frame style"), "{style}");
+        let k = run(&a, &b, "", r#"{"k": "stiff"}"#, &mut |_, _| true)
+            .err()
+            .unwrap();
+        assert!(k.to_string().starts_with("the morph parameters"), "{k}");
+    }
+
+    #[test]
+    fn warps_the_fixture_images_along_the_morph() {
+        let read = |n: &str| {
+            std::fs::read(format!(
+                "{}/../tests/fixtures/{n}",
+                env!("CARGO_MANIFEST_DIR")
+            ))
+            .unwrap()
+        };
+        let (ea, sb) = (read("ellipse.png"), read("star.png"));
+        let a = crate::shapes::contour_image(&ea, "ellipse.png", r#"{"nodes": 30}"#).unwrap();
+        let b = crate::shapes::contour_image(&sb, "star.png", r#"{"nodes": 30}"#).unwrap();
+        let mut m = run(&a, &b, "", r#"{"max_steps": 6}"#, &mut |_, _| true).unwrap();
+        assert!(matches!(m.warp_frame(0), Err(BindingError::NoImages)));
+        m.prepare_images(&ea, &sb).unwrap();
+        assert_eq!(m.warp_size(), vec![160, 120]);
+        let first = m.warp_frame(0).unwrap();
+        let last = m.warp_frame(m.steps() - 1).unwrap();
+        assert_eq!(first.len(), 160 * 120 * 4);
+        assert_ne!(first, last);
+        assert!(m.prepare_images(b"not an image", &sb).is_err());
+    }
+
+    #[test]
+    fn given_matches_drive_the_morph() {
+        let (a, b) = pair();
+        let n = shape(&a).unwrap().len();
+        let pairs: Vec<u32> = (0..n as u32).step_by(5).flat_map(|i| [i, i]).collect();
+        let matches = crate::analysis::given_matches(&pairs, n, shape(&b).unwrap().len()).unwrap();
+        let m = run(&a, &b, &matches, r#"{"max_steps": 5}"#, &mut |_, _| true).unwrap();
+        assert_eq!(m.result().matches.pairs.len(), pairs.len() / 2);
+    }
+}
