@@ -24,7 +24,7 @@ NODE_MIN := 20.19.0
 SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
 RUST_SOURCES := Cargo.toml Cargo.lock $(wildcard */Cargo.toml) $(shell find core/src wasm/src -name '*.rs')
 WEB_SOURCES := $(shell find web/src web/public web/scripts -type f) \
-	web/index.html web/vite.config.ts web/tsconfig.json
+	$(wildcard web/*.html) web/vite.config.ts web/tsconfig.json
 WASM := web/pkg/physmorph_wasm_bg.wasm
 PAGE := web/dist/index.html
 WEB_DEPS := web/node_modules/.package-lock.json
@@ -85,7 +85,7 @@ $(WASM): $(RUST_SOURCES) | wasm-tools $(WEB_DEPS)
 	@touch $@
 
 $(PAGE): $(WASM) $(WEB_SOURCES) $(WEB_DEPS)
-	cd web && vite build --logLevel warn
+	cd web && vite build --logLevel warn && vite build --mode singlefile --logLevel warn
 	@touch $@
 
 # ---- installs, each skipped when already done ------------------------------------------------
@@ -130,4 +130,4 @@ format: rust-tools $(WEB_DEPS)
 	prettier --write --log-level warn $(PRETTIER_FILES)
 
 clean:
-	rm -rf web/pkg web/dist tests/e2e/artifacts
+	rm -rf web/pkg web/dist web/dist-single tests/e2e/artifacts

@@ -4,7 +4,7 @@
 // without a request leaving 127.0.0.1.
 
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { after, afterEach, before, beforeEach, test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -12,6 +12,7 @@ import { startServer } from './serve.js';
 
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const ARTIFACTS = fileURLToPath(new URL('./artifacts/', import.meta.url));
+const FIXTURES = fileURLToPath(new URL('../fixtures/', import.meta.url));
 // Playwright gives each launch a fresh, temporary profile (--user-data-dir) of its own.
 const ARGS = [
   '--headless',
@@ -51,7 +52,10 @@ after(async () => {
 beforeEach(async () => {
   problems = [];
   requests = [];
-  context = await browser.newContext({ viewport: { width: 900, height: 620 } });
+  context = await browser.newContext({
+    viewport: { width: 1280, height: 900 },
+    acceptDownloads: true,
+  });
   context.on('request', (r) => requests.push(new URL(r.url())));
   page = await context.newPage();
   /** @param {import('playwright-core').ConsoleMessage} m */
@@ -79,20 +83,27 @@ afterEach(async () => {
   );
 });
 
-/** Waits until the page says it has drawn, or fails with what it shows instead. */
-async function drawn() {
+/** Waits until the page says it is ready, or fails with what it shows instead. */
+async function ready() {
   await page.waitForSelector('main[data-state="ready"], main[data-state="error"]', {
-    timeout: 30_000,
+    timeout: 60_000,
   });
   const state = await page.getAttribute('main', 'data-state');
   assert.equal(state, 'ready', `the page shows an error: ${await page.textContent('#status')}`);
 }
 
-/** Counts the canvas' pixels: those not white, and those exactly of each legend colour. */
-function census() {
-  return page.evaluate(() => {
-    const canvas = /** @type {HTMLCanvasElement} */ (document.querySelector('#view'));
-    // Read a copy, so that repeated reads do not make the page's own canvas a slow one.
+/** Saves a screenshot of the page as a test artifact. */
+/** @param {string} name */
+async function shot(name) {
+  mkdirSync(ARTIFACTS, { recursive: true });
+  await page.screenshot({ path: `${ARTIFACTS}${name}.png`, fullPage: true });
+}
+
+/** A hash and the count of non-white pixels of a canvas. */
+/** @param {string} selector */
+function census(selector) {
+  return page.evaluate((sel) => {
+    const canvas = /** @type {HTMLCanvasElement} */ (document.querySelector(sel));
     const copy = document.createElement('canvas');
     [copy.width, copy.height] = [canvas.width, canvas.height];
     const context = /** @type {CanvasRenderingContext2D} */ (
@@ -100,80 +111,294 @@ function census() {
     );
     context.drawImage(canvas, 0, 0);
     const { data } = context.getImageData(0, 0, canvas.width, canvas.height);
-    /** @param {string} shape */
-    const legend = (shape) => {
-      const swatch = /** @type {HTMLElement} */ (
-        document.querySelector(`.swatch[data-shape="${shape}"]`)
-      );
-      return (getComputedStyle(swatch).backgroundColor.match(/\d+/g) ?? []).slice(0, 3).map(Number);
-    };
-    const [a, b] = [legend('a'), legend('b')];
     let ink = 0;
-    let inA = 0;
-    let inB = 0;
     let hash = 0;
     for (let i = 0; i < data.length; i += 4) {
-      const [r, g, bl] = [data[i], data[i + 1], data[i + 2]];
-      if (r !== 255 || g !== 255 || bl !== 255) ink++;
-      if (r === a[0] && g === a[1] && bl === a[2]) inA++;
-      if (r === b[0] && g === b[1] && bl === b[2]) inB++;
-      hash = (hash * 31 + (r ?? 0) + (g ?? 0) * 7 + (bl ?? 0) * 13) >>> 0;
+      const [r, g, b] = [data[i] ?? 0, data[i + 1] ?? 0, data[i + 2] ?? 0];
+      if (r < 250 || g < 250 || b < 250) ink++;
+      hash = (hash * 31 + r + g * 7 + b * 13) >>> 0;
     }
-    return {
-      pixels: data.length / 4,
-      ink,
-      inA,
-      inB,
-      hash,
-      width: canvas.width,
-      height: canvas.height,
-    };
-  });
+    return { pixels: data.length / 4, ink, hash };
+  }, selector);
 }
 
-test('the page draws the default example pair computed by the core', async () => {
+/** The node count the pane reports. */
+/** @param {string} side */
+async function nodesOf(side) {
+  const text = (await page.textContent(`#info-${side}`)) ?? '';
+  return Number(text.split(' ')[0]);
+}
+
+test('the page loads both example shapes, their matches and the teaching views', async () => {
   await page.goto(server.url);
-  await drawn();
-  const c = await census();
-  // Two outlines with node dots cover a few percent of the canvas: far from blank, far from
-  // a filled or garbled picture.
-  assert.ok(c.ink > 0.005 * c.pixels && c.ink < 0.3 * c.pixels, `ink ${c.ink} of ${c.pixels}`);
-  // Each shape is drawn in its legend colour (solid on its node dots).
-  assert.ok(c.inA > 100 && c.inB > 100, `A ${c.inA}, B ${c.inB}`);
-  assert.ok(
-    (await page.locator('#example option').count()) >= 2,
-    'the menu lists the example pairs',
+  await ready();
+  assert.ok((await nodesOf('a')) > 10 && (await nodesOf('b')) > 10);
+  await page.waitForFunction(() =>
+    /\d+ pairs/.test(document.querySelector('#match-info')?.textContent ?? ''),
   );
-  assert.notEqual((await page.textContent('#description'))?.trim(), '');
-  mkdirSync(ARTIFACTS, { recursive: true });
-  await page.screenshot({ path: `${ARTIFACTS}page.png` });
+  for (const canvas of ['#preview-a', '#preview-b', '#matches', '#mode', '#heatmap']) {
+    const c = await census(canvas);
+    assert.ok(c.ink > 0.005 * c.pixels, `${canvas} is blank`);
+  }
+  assert.ok((await page.locator('#pair option').count()) >= 2, 'the menu lists the example pairs');
+  // The mode view is animated: its picture changes by itself.
+  const before = await census('#mode');
+  await page.waitForTimeout(400);
+  assert.notEqual((await census('#mode')).hash, before.hash, 'the mode does not move');
+  await shot('01-loaded');
 });
 
-test('choosing another example redraws the canvas and names it in the URL', async () => {
+test('an image file in each pane is traced with the node count asked for', async () => {
   await page.goto(server.url);
-  await drawn();
-  const before = await census();
-  const second = await page.locator('#example option').nth(1).getAttribute('value');
-  assert.ok(second);
-  await page.selectOption('#example', second);
+  await ready();
+  const exampleValue = (/** @type {string} */ side) => page.inputValue(`#example-${side}`);
+  await page.setInputFiles('#file-a', `${FIXTURES}ellipse.png`);
+  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  await page.waitForFunction(() =>
+    ['a', 'b'].every(
+      (s) =>
+        /** @type {HTMLSelectElement} */ (document.querySelector(`#example-${s}`)).value === '',
+    ),
+  );
+  assert.equal(await exampleValue('a'), '');
+  // A new node count traces the image again.
+  await page.fill('#nodes-a', '40');
+  await page.dispatchEvent('#nodes-a', 'change');
   await page.waitForFunction(
-    (name) =>
-      location.hash === `#example=${name}` &&
-      document.querySelector('main')?.dataset['state'] === 'ready',
-    second,
+    () => document.querySelector('#info-a')?.textContent?.startsWith('40 nodes') ?? false,
   );
-  const afterChange = await census();
-  assert.notEqual(afterChange.hash, before.hash, 'the picture did not change');
-  assert.ok(afterChange.inA > 100 && afterChange.inB > 100);
+  await page.waitForFunction(() =>
+    /\d+ pairs/.test(document.querySelector('#match-info')?.textContent ?? ''),
+  );
+  await shot('02-images');
+  // A node count out of range is refused beside its control, the shape stays.
+  await page.fill('#nodes-a', '1');
+  await page.dispatchEvent('#nodes-a', 'change');
+  await page.waitForSelector('#error-a:not([hidden])');
+  assert.match((await page.textContent('#error-a')) ?? '', /from 3 to/);
+  assert.equal(await nodesOf('a'), 40);
+  assert.equal(await page.inputValue('#nodes-a'), '40');
 });
 
-test('a link to an example opens on it', async () => {
+test('a corrupt file shows the core’s error and the previous shape stays', async () => {
   await page.goto(server.url);
-  await drawn();
-  const last = await page.locator('#example option').last().getAttribute('value');
-  assert.ok(last);
-  await page.goto(`${server.url}#example=${encodeURIComponent(last)}`);
+  await ready();
+  const before = await census('#preview-a');
+  const nodes = await nodesOf('a');
+  await page.setInputFiles('#file-a', {
+    name: 'broken.png',
+    mimeType: 'image/png',
+    buffer: Buffer.concat([
+      readFileSync(`${FIXTURES}star.png`).subarray(0, 60),
+      Buffer.from('garbage'),
+    ]),
+  });
+  await page.waitForSelector('#error-a:not([hidden])');
+  const message = (await page.textContent('#error-a')) ?? '';
+  assert.match(message, /\(.+\)/, `not a "what (what to do)" message: ${message}`);
+  assert.equal(await nodesOf('a'), nodes);
+  assert.equal((await census('#preview-a')).hash, before.hash, 'the preview changed');
+  assert.notEqual(await page.inputValue('#example-a'), '', 'the example choice was lost');
+  await shot('03-corrupt-file');
+});
+
+test('a parameter out of range is refused beside its field', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.fill('#param-dt', '-3');
+  await page.dispatchEvent('#param-dt', 'change');
+  await page.waitForSelector('#param-dt-error:not([hidden])');
+  assert.match((await page.textContent('#param-dt-error')) ?? '', /Δt/);
+  // The tooltip names the equation.
+  assert.match((await page.getAttribute('#param-dt', 'title')) ?? '', /eq\. 15/);
+  // Every field shows the core's default.
+  for (const field of await page.locator('#param-form input[type="text"]').all()) {
+    const id = await field.getAttribute('id');
+    if (id === 'param-matching-count' || id === 'param-stop_total') continue;
+    assert.notEqual(await field.inputValue(), '', `${id} is empty`);
+  }
+  await shot('04-bad-parameter');
+});
+
+test('inputs and parameters survive a reload', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.fill('#param-k', '2.5');
+  await page.dispatchEvent('#param-k', 'change');
+  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-b')).value === '',
+  );
+  const nodes = await nodesOf('b');
   await page.reload();
-  await drawn();
-  assert.equal(await page.inputValue('#example'), last);
+  await ready();
+  assert.equal(await page.inputValue('#param-k'), '2.5');
+  assert.equal(await page.inputValue('#example-b'), '');
+  await page.waitForFunction(
+    (n) => document.querySelector('#info-b')?.textContent?.startsWith(`${n} nodes`) ?? false,
+    nodes,
+  );
+});
+
+/** Runs the morph and waits for its first frame. */
+async function morph() {
+  await page.click('#run');
+  await page.waitForSelector('#view[data-step]', { timeout: 120_000 });
+  await page.waitForFunction(() =>
+    /steps, stopped by/.test(document.querySelector('#run-info')?.textContent ?? ''),
+  );
+}
+
+test('running the default example draws the morph; scrub, step and colour change it', async () => {
+  await page.goto(server.url);
+  await ready();
+  const blank = await census('#view');
+  await morph();
+  await page.click('#play'); // pause the autoplay
+  const steps = Number(await page.getAttribute('#scrub', 'max'));
+  assert.ok(steps >= 2, `only ${steps} steps`);
+  await page.fill('#scrub', '0');
+  await page.dispatchEvent('#scrub', 'input');
+  await page.waitForFunction(
+    () => document.querySelector('#view')?.getAttribute('data-step') === '0',
+  );
+  const first = await census('#view');
+  assert.notEqual(first.hash, blank.hash, 'the canvas did not change');
+  assert.ok(first.ink > 0.01 * first.pixels);
+  await page.fill('#scrub', String(steps));
+  await page.dispatchEvent('#scrub', 'input');
+  await page.waitForFunction(
+    (s) => document.querySelector('#view')?.getAttribute('data-step') === String(s),
+    steps,
+  );
+  const last = await census('#view');
+  assert.notEqual(last.hash, first.hash, 'scrubbing did not change the frame');
+  await page.click('#back');
+  await page.waitForFunction(
+    (s) => document.querySelector('#view')?.getAttribute('data-step') === String(s - 1),
+    steps,
+  );
+  const charted = await census('#chart');
+  assert.ok(charted.ink > 0.01 * charted.pixels, 'the chart is blank');
+  await page.selectOption('#color', 'charges');
+  await page.waitForTimeout(300);
+  const charges = await census('#view');
+  await page.selectOption('#color', 'energy-global');
+  await page.waitForTimeout(300);
+  const global = await census('#view');
+  assert.notEqual(charges.hash, global.hash, 'the colour mode did not change the frame');
+  await shot('06-morph');
+});
+
+test('two image files morph, with the image-morph view', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.setInputFiles('#file-a', `${FIXTURES}ellipse.png`);
+  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  await page.waitForFunction(() =>
+    ['a', 'b'].every(
+      (s) =>
+        /** @type {HTMLSelectElement} */ (document.querySelector(`#example-${s}`)).value === '',
+    ),
+  );
+  await page.waitForFunction(() =>
+    /\d+ pairs/.test(document.querySelector('#match-info')?.textContent ?? ''),
+  );
+  await morph();
+  await page.waitForSelector('#warp:not([hidden])');
+  await page.waitForTimeout(300);
+  const warp = await census('#warp');
+  assert.ok(warp.ink > 0.05 * warp.pixels, 'the warped image is blank');
+  await shot('07-images-morph');
+});
+
+test('a GIF export decodes as an image, a JSON export is a result', async () => {
+  await page.goto(server.url);
+  await ready();
+  await morph();
+  const [gif] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="gif"]'),
+  ]);
+  const bytes = readFileSync(/** @type {string} */ (await gif.path()));
+  assert.equal(bytes.subarray(0, 6).toString('latin1'), 'GIF89a');
+  // Decoded by the browser's own GIF decoder.
+  const size = await page.evaluate(
+    async (data) => {
+      const bitmap = await createImageBitmap(
+        new Blob([new Uint8Array(data)], { type: 'image/gif' }),
+      );
+      return [bitmap.width, bitmap.height];
+    },
+    [...bytes],
+  );
+  assert.deepEqual(size, [560, 480]);
+  const [json] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="json"]'),
+  ]);
+  const result = JSON.parse(readFileSync(/** @type {string} */ (await json.path()), 'utf8'));
+  assert.equal(result.format, 'physmorph-result/1');
+  assert.ok(result.steps.length >= 2);
+});
+
+test('a saved session opened again restores the inputs and parameters', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.fill('#param-k', '1.5');
+  await page.dispatchEvent('#param-k', 'change');
+  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-b')).value === '',
+  );
+  const [saved] = await Promise.all([page.waitForEvent('download'), page.click('#save-session')]);
+  const session = readFileSync(/** @type {string} */ (await saved.path()), 'utf8');
+  await page.evaluate(() => localStorage.clear());
+  await page.reload();
+  await ready();
+  assert.equal(await page.inputValue('#param-k'), '1');
+  await page.setInputFiles('#open-session', {
+    name: 'session.json',
+    mimeType: 'application/json',
+    buffer: Buffer.from(session),
+  });
+  await page.waitForFunction(
+    () => /** @type {HTMLInputElement} */ (document.querySelector('#param-k')).value === '1.5',
+  );
+  assert.equal(await page.inputValue('#example-b'), '');
+});
+
+test('the embed page plays the example its URL names', async () => {
+  await page.goto(`${server.url}embed.html?example=square-to-flower&controls=1&color=charges`);
+  await ready();
+  await page.waitForSelector('#view[data-step]');
+  const c = await census('#view');
+  assert.ok(c.ink > 0.01 * c.pixels);
+  assert.equal(await page.isVisible('#controls'), true);
+  await shot('08-embed');
+});
+
+test('the demo page shows the iframe and the custom element', async () => {
+  await page.goto(`${server.url}demo.html`);
+  for (const selector of ['#embed-frame', '#viewer']) {
+    const frame =
+      selector === '#viewer' ? page.frameLocator('#viewer >> iframe') : page.frameLocator(selector);
+    await frame.locator('main[data-state="ready"]').waitFor({ timeout: 120_000 });
+    await frame.locator('#view[data-step]').waitFor();
+  }
+  await shot('09-demo');
+});
+
+test('the benchmark page prints the wasm timings', async () => {
+  await page.goto(`${server.url}bench.html?nodes=30`);
+  await page.waitForSelector('main[data-state="ready"], main[data-state="error"]', {
+    timeout: 120_000,
+  });
+  const text = (await page.textContent('#out')) ?? '';
+  assert.equal(await page.getAttribute('main', 'data-state'), 'ready', text);
+  for (const line of ['whole morph', 'one frame', 'one warped frame'])
+    assert.match(text, new RegExp(line));
+  const json = JSON.parse((await page.getAttribute('#out', 'data-json')) ?? '{}');
+  assert.equal(json.runs.length, 3);
+  assert.ok(json.runs.every((/** @type {{ ms: number }} */ r) => r.ms > 0));
 });

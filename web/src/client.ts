@@ -3,7 +3,15 @@
  * same id.
  */
 
-import { isReply, type Calls, type Kind, type Reply, type Request, type Result } from './protocol';
+import {
+  isReply,
+  type Calls,
+  type Kind,
+  type ProgressReply,
+  type Reply,
+  type Request,
+  type Result,
+} from './protocol';
 
 /** What the client needs of a worker (a `Worker`, or a fake in tests). */
 export interface Port {
@@ -21,7 +29,11 @@ export class WorkerError extends Error {
 interface Pending {
   resolve(reply: Reply): void;
   reject(error: Error): void;
+  progress?: ((p: ProgressReply) => void) | undefined;
 }
+
+/** Reports of a long request's progress. */
+export type OnProgress = (p: ProgressReply) => void;
 
 export class Client {
   private nextId = 0;
@@ -39,7 +51,7 @@ export class Client {
   }
 
   /** Sends a request of kind `kind` and resolves with its result. */
-  call<K extends Kind>(kind: K, args: Calls[K]['args']): Promise<Result<K>> {
+  call<K extends Kind>(kind: K, args: Calls[K]['args'], progress?: OnProgress): Promise<Result<K>> {
     if (this.broken) return Promise.reject(this.broken);
     const id = this.nextId++;
     const request = { id, kind, ...args } as Request<K>;
@@ -51,6 +63,7 @@ export class Client {
           else reject(new WorkerError(`asked for ${kind} but the worker answered ${reply.kind}`));
         },
         reject,
+        progress,
       });
       this.port.postMessage(request);
     });
@@ -71,8 +84,17 @@ export class Client {
       this.fail(new WorkerError(`the worker answered request ${data.id}, which was not waiting`));
       return;
     }
+    if (data.kind === 'progress') {
+      waiting.progress?.(data);
+      return;
+    }
     this.pending.delete(data.id);
     waiting.resolve(data);
+  }
+
+  /** Rejects every pending request with `error`, as when the worker is stopped on purpose. */
+  abandon(error: WorkerError): void {
+    this.fail(error);
   }
 
   /** Rejects every pending request and every later one: the worker cannot be trusted anymore. */

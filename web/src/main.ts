@@ -1,84 +1,324 @@
 /**
- * The page: asks the worker for the example pairs, lets the reader pick one and shows it as the
- * core draws it.
+ * The page: two input panes, the matches, the parameters, the morph and its player, the
+ * teaching views and the exports, all computed by the wasm core in a worker.
  */
 
-import { Client } from './client';
-import { SHAPE_A, SHAPE_B, css } from './palette';
-import type { ExampleSummary, Picture } from './protocol';
-import { exampleFromHash, hashFor } from './selection';
+import { CancelledError, Core } from './core';
+import type { MatchesJson, ModelParams, MorphConfig, ShapeJson } from './formats';
+import { spawnWorker } from './spawn';
 import { messageOf } from './service';
-
-function element<T extends HTMLElement>(selector: string, type: new () => T): T {
-  const found = document.querySelector(selector);
-  if (!(found instanceof type)) throw new Error(`the page lacks ${selector}`);
-  return found;
-}
+import {
+  initialState,
+  readSession,
+  STORAGE_KEY,
+  writeSession,
+  type SessionState,
+  type Side,
+} from './state';
+import { element, paint, say } from './ui/dom';
+import { MatchesView } from './ui/matches';
+import { ParamsForm } from './ui/params';
+import { Pane } from './ui/pane';
+import { Player } from './ui/player';
 
 const ui = {
   main: element('main', HTMLElement),
-  canvas: element('#view', HTMLCanvasElement),
-  select: element('#example', HTMLSelectElement),
-  description: element('#description', HTMLParagraphElement),
   status: element('#status', HTMLParagraphElement),
+  pair: element('#pair', HTMLSelectElement),
+  description: element('#description', HTMLParagraphElement),
+  matches: element('#matches', HTMLCanvasElement),
+  autoMatch: element('#auto-match', HTMLButtonElement),
+  matchInfo: element('#match-info', HTMLSpanElement),
+  matchError: element('#match-error', HTMLParagraphElement),
+  heatmap: element('#heatmap', HTMLCanvasElement),
+  mode: element('#mode', HTMLCanvasElement),
+  modeIndex: element('#mode-index', HTMLInputElement),
+  modePlay: element('#mode-play', HTMLButtonElement),
+  modeError: element('#mode-error', HTMLSpanElement),
+  form: element('#param-form', HTMLFormElement),
+  preset: element('#preset', HTMLSelectElement),
+  resetParams: element('#reset-params', HTMLButtonElement),
+  paramError: element('#param-error', HTMLParagraphElement),
 };
 
-element('.swatch[data-shape="a"]', HTMLSpanElement).style.background = css(SHAPE_A);
-element('.swatch[data-shape="b"]', HTMLSpanElement).style.background = css(SHAPE_B);
-
-const client = new Client(new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' }));
-
-function show(picture: Picture): void {
-  const context = ui.canvas.getContext('2d');
-  if (!context) throw new Error('this browser cannot draw on a canvas');
-  ui.canvas.width = picture.width;
-  ui.canvas.height = picture.height;
-  context.putImageData(new ImageData(picture.rgba, picture.width, picture.height), 0, 0);
-}
+const core = new Core(spawnWorker);
 
 function report(thrown: unknown): void {
-  const text = messageOf(thrown);
-  ui.status.textContent = text;
+  if (thrown instanceof CancelledError) return;
+  ui.status.textContent = messageOf(thrown);
   ui.status.dataset['error'] = '';
   ui.main.dataset['state'] = 'error';
   console.error(thrown);
 }
 
-async function draw(example: ExampleSummary, side: number): Promise<void> {
-  ui.main.dataset['state'] = 'drawing';
-  ui.description.textContent = example.description;
-  const { picture } = await client.call('drawExample', {
-    name: example.name,
-    width: side,
-    height: side,
-    colors: [SHAPE_A, SHAPE_B],
+async function start(): Promise<void> {
+  const [{ examples }, { defaults }] = await Promise.all([
+    core.call('examples', {}),
+    core.call('defaults', {}),
+  ]);
+  const names = examples.map((e) => e.name);
+  const first = names[0];
+  if (first === undefined) throw new Error('the core offers no example pair');
+  const fresh = initialState(first, defaults.contour, defaults.morph);
+  let stored: unknown = null;
+  try {
+    stored = JSON.parse(localStorage.getItem(STORAGE_KEY) ?? 'null');
+  } catch {
+    stored = null;
+  }
+  let state: SessionState = readSession(stored, fresh, names) ?? fresh;
+
+  const pairCache = new Map<string, Promise<{ a: ShapeJson; b: ShapeJson }>>();
+  const examplePair = (name: string) => {
+    let p = pairCache.get(name);
+    if (!p) {
+      p = core.call('examplePair', { name }).then(({ a, b }) => ({ a, b }));
+      pairCache.set(name, p);
+      p.catch(() => pairCache.delete(name));
+    }
+    return p;
+  };
+
+  let modal: MatchesJson | null = null;
+  const save = () => {
+    try {
+      localStorage.setItem(STORAGE_KEY, JSON.stringify(writeSession(state)));
+    } catch {
+      // Storage full or disabled: the page works on, only without memory across reloads.
+    }
+  };
+  const update = (next: Partial<SessionState>) => {
+    state = { ...state, ...next };
+    save();
+  };
+
+  const matchesView = new MatchesView(ui.matches, (pairs) => {
+    void useGivenPairs(pairs);
   });
-  // A later choice may have been made while this one was drawn.
-  if (ui.select.value !== example.name) return;
-  show(picture);
-  ui.canvas.setAttribute('aria-label', `Example ${example.name}: ${example.description}`);
+  const player = new Player(
+    core,
+    () => state,
+    (color) => update({ color }),
+  );
+
+  const shapes = (): [ShapeJson, ShapeJson] | null => {
+    const [a, b] = [panes.a.shape, panes.b.shape];
+    return a && b ? [a, b] : null;
+  };
+  const shownPairs = () => state.pairs ?? modal?.pairs ?? [];
+  const redrawMatches = () => {
+    const s = shapes();
+    matchesView.show(s?.[0] ?? null, s?.[1] ?? null, shownPairs());
+    const n = shownPairs().length;
+    ui.matchInfo.textContent = s
+      ? `${n} pairs, ${state.pairs ? 'edited by hand' : `modal matching (${state.config.matching.method})`}`
+      : '';
+  };
+
+  async function useGivenPairs(pairs: [number, number][]): Promise<void> {
+    const s = shapes();
+    if (!s) return;
+    try {
+      await core.call('givenMatches', { pairs, m: s[0].nodes.length, n: s[1].nodes.length });
+      say(ui.matchError, '');
+      update({ pairs });
+    } catch (thrown) {
+      // Fewer than two pairs: kept on screen, the morph uses them once valid.
+      say(ui.matchError, messageOf(thrown));
+      update({ pairs });
+    }
+    redrawMatches();
+    player.invalidate();
+  }
+
+  let matchRun = 0;
+  async function rematch(): Promise<void> {
+    const s = shapes();
+    if (!s) return;
+    const run = ++matchRun;
+    const model = { sigma: state.config.sigma, material: state.config.material };
+    try {
+      const { matches } = await core.call('match', {
+        a: s[0],
+        b: s[1],
+        model,
+        params: state.config.matching,
+      });
+      if (run !== matchRun) return;
+      modal = matches;
+      say(ui.matchError, '');
+      const { picture } = await core.call('heatmap', {
+        matches,
+        width: ui.heatmap.width,
+        height: ui.heatmap.height,
+      });
+      if (run === matchRun) paint(ui.heatmap, picture);
+    } catch (thrown) {
+      if (run !== matchRun || thrown instanceof CancelledError) return;
+      modal = null;
+      say(ui.matchError, messageOf(thrown));
+    }
+    redrawMatches();
+  }
+
+  const modeView = new ModeAnimation(
+    () => panes.a.shape,
+    () => ({ sigma: state.config.sigma, material: state.config.material }),
+  );
+  const host = {
+    core,
+    examples: names,
+    maxNodes: defaults.max_nodes,
+    examplePair,
+    changed: (side: Side, pane: SessionState['a']) => {
+      // New shapes: matches by hand no longer name the same nodes.
+      update({ [side]: pane, pairs: null } as Partial<SessionState>);
+      modal = null;
+      player.invalidate();
+      redrawMatches();
+      void rematch();
+      modeView.restart();
+    },
+  };
+  const panes = {
+    a: new Pane('a', element('.pane[data-side="a"]', HTMLElement), host, state.a),
+    b: new Pane('b', element('.pane[data-side="b"]', HTMLElement), host, state.b),
+  };
+  const savedPairs = state.pairs;
+  await Promise.all([panes.a.load(state.a), panes.b.load(state.b)]);
+  if (savedPairs) await useGivenPairs(savedPairs.map(([i, j]) => [i, j]));
+
+  const params = new ParamsForm(
+    ui.form,
+    ui.preset,
+    defaults.materials,
+    ui.paramError,
+    state.config,
+    (config: MorphConfig) => {
+      update({ config });
+      player.invalidate();
+      void rematch();
+      modeView.restart();
+    },
+  );
+  ui.resetParams.addEventListener('click', () => {
+    params.reset(fresh.config);
+    update({ config: fresh.config });
+    player.invalidate();
+    void rematch();
+  });
+  ui.autoMatch.addEventListener('click', () => {
+    update({ pairs: null });
+    say(ui.matchError, '');
+    redrawMatches();
+    player.invalidate();
+  });
+
+  for (const e of examples) ui.pair.add(new Option(e.name, e.name));
+  const samePair =
+    state.a.input.kind === 'example' &&
+    state.b.input.kind === 'example' &&
+    state.a.input.name === state.b.input.name;
+  ui.pair.value = samePair && state.a.input.kind === 'example' ? state.a.input.name : '';
+  const describe = () => {
+    ui.description.textContent = examples.find((e) => e.name === ui.pair.value)?.description ?? '';
+  };
+  describe();
+  ui.pair.disabled = false;
+  ui.pair.addEventListener('change', () => {
+    const name = ui.pair.value;
+    describe();
+    void panes.a.load({ ...panes.a.state, input: { kind: 'example', name, side: 'a' } });
+    void panes.b.load({ ...panes.b.state, input: { kind: 'example', name, side: 'b' } });
+  });
+
+  player.attach({
+    shapes,
+    pairs: () => state.pairs,
+    config: () => params.value,
+    images: () => {
+      const [a, b] = [panes.a.imageBytes(), panes.b.imageBytes()];
+      return a && b ? { a, b } : null;
+    },
+    session: () => writeSession(state),
+    restore: async (x: unknown) => {
+      const read = readSession(x, fresh, names);
+      if (!read)
+        throw new Error(
+          'this file is not a physmorph-session/1 file (open a session saved by this page)',
+        );
+      const [okA, okB] = await Promise.all([panes.a.load(read.a), panes.b.load(read.b)]);
+      if (!okA || !okB)
+        throw new Error('the session’s shapes could not be restored (see the panes)');
+      params.reset(read.config);
+      update({ config: read.config, color: read.color });
+      if (read.pairs) await useGivenPairs(read.pairs.map(([i, j]) => [i, j]));
+      player.showColor(read.color);
+    },
+  });
+  player.showColor(state.color);
   ui.status.textContent = '';
-  delete ui.status.dataset['error'];
   ui.main.dataset['state'] = 'ready';
 }
 
-async function start(): Promise<void> {
-  const { examples, side } = await client.call('examples', {});
-  const byName = new Map(examples.map((e) => [e.name, e]));
-  for (const e of examples) ui.select.add(new Option(e.name, e.name));
-  const chosen = () => byName.get(ui.select.value);
-  const first = exampleFromHash(location.hash, [...byName.keys()]);
-  if (first === undefined) throw new Error('the core offers no example pair');
-  ui.select.value = first;
-  ui.select.disabled = false;
-  ui.select.addEventListener('change', () => {
-    const example = chosen();
-    if (!example) return;
-    history.replaceState(null, '', hashFor(example.name));
-    draw(example, side).catch(report);
-  });
-  const example = chosen();
-  if (example) await draw(example, side);
+/** The animated vibration mode of shape A (method.md §9). */
+class ModeAnimation {
+  private phase = 0;
+  private playing = true;
+  private busy = false;
+  private timer = 0;
+
+  constructor(
+    private readonly shape: () => ShapeJson | null,
+    private readonly model: () => ModelParams,
+  ) {
+    ui.modePlay.addEventListener('click', () => {
+      this.playing = !this.playing;
+      ui.modePlay.textContent = this.playing ? 'Pause' : 'Play';
+      ui.modePlay.setAttribute('aria-pressed', String(this.playing));
+      this.restart();
+    });
+    ui.modeIndex.addEventListener('change', () => this.restart());
+  }
+
+  restart(): void {
+    clearTimeout(this.timer);
+    void this.frame();
+  }
+
+  private async frame(): Promise<void> {
+    const shape = this.shape();
+    const index = Number(ui.modeIndex.value);
+    if (!shape || this.busy) return;
+    if (!Number.isInteger(index) || index < 0) {
+      say(
+        ui.modeError,
+        `the mode number must be a whole number from 0 to ${2 * shape.nodes.length - 1}`,
+      );
+      return;
+    }
+    this.busy = true;
+    try {
+      const { picture, count } = await core.call('modeView', {
+        shape,
+        model: this.model(),
+        index,
+        phase: this.phase,
+        amplitude: 20,
+        width: ui.mode.width,
+        height: ui.mode.height,
+      });
+      ui.modeIndex.max = String(count - 1);
+      paint(ui.mode, picture);
+      say(ui.modeError, '');
+      this.phase = (this.phase + Math.PI / 12) % (2 * Math.PI);
+      if (this.playing) this.timer = window.setTimeout(() => void this.frame(), 60);
+    } catch (thrown) {
+      if (!(thrown instanceof CancelledError)) say(ui.modeError, messageOf(thrown));
+    } finally {
+      this.busy = false;
+    }
+  }
 }
 
 start().catch(report);

@@ -23,7 +23,7 @@ describe('isRequest', () => {
   });
 
   it('refuses unknown kinds, bad ids and bad arguments', () => {
-    expect(isRequest({ id: 0, kind: 'morph' })).toBe(false);
+    expect(isRequest({ id: 0, kind: 'nope' })).toBe(false);
     expect(isRequest({ kind: 'examples' })).toBe(false);
     expect(isRequest({ id: -1, kind: 'examples' })).toBe(false);
     expect(isRequest({ id: 0.5, kind: 'examples' })).toBe(false);
@@ -69,6 +69,10 @@ describe('isReply', () => {
     expect(isReply({ id: 3, kind: 'drawExample', picture: picture(2, 2) })).toBe(true);
     expect(isReply({ id: 3, kind: 'drawExample', picture: picture(2, 2, 15) })).toBe(false);
     expect(isReply({ kind: 'error', message: 'no' })).toBe(false);
+    expect(isReply({ id: 4, kind: 'progress', step: 3, meanDistance: 2, maxSteps: 9 })).toBe(true);
+    expect(isReply({ id: 4, kind: 'progress', step: '3' })).toBe(false);
+    expect(isReply({ id: 5, kind: 'heatmap', picture: picture(2, 2) })).toBe(true);
+    expect(isReply({ id: 5, kind: 'contour', shape: null })).toBe(false);
   });
 });
 

@@ -1,10 +1,20 @@
 /**
  * Messages between the page (main thread) and the worker that runs the wasm core.
  *
- * Every request carries an `id`; the worker answers each with exactly one reply of the same
- * `id`: the result for that request's kind, or an error with the core's one-line message.
- * Messages cross a structured-clone boundary, so both sides check what they receive.
+ * Each request carries an id; the worker answers it with one reply of the same id: a result of
+ * the same kind, or an error with the core's one-line message. A long request (the morph) may
+ * be preceded by progress messages of its id. Messages cross a structured-clone boundary, so
+ * both sides check what they receive; the core checks the content itself.
  */
+
+import type {
+  ContourParams,
+  MatchesJson,
+  Material,
+  ModelParams,
+  MorphConfig,
+  ShapeJson,
+} from './formats';
 
 /** An RGBA colour, each channel 0–255. */
 export type Rgba = readonly [number, number, number, number];
@@ -25,11 +35,52 @@ export interface Picture {
   readonly rgba: Uint8ClampedArray<ArrayBuffer>;
 }
 
+/** What a contour is traced from: encoded image bytes, or a canvas's pixels. */
+export type ImageInput =
+  | { readonly bytes: Uint8Array<ArrayBuffer> }
+  | {
+      readonly rgba: Uint8ClampedArray<ArrayBuffer>;
+      readonly width: number;
+      readonly height: number;
+    };
+
+/** How a morph frame is drawn (the core's `FrameStyle`, fields optional). */
+export interface FrameStyle {
+  readonly color?: 'energy-local' | 'energy-global' | 'charges';
+  readonly markers?: boolean;
+  readonly matches?: boolean;
+  readonly legend?: boolean;
+}
+
+/** What the page needs to play a morph without holding its (large) result. */
+export interface MorphSummary {
+  readonly steps: number;
+  readonly stop: string;
+  readonly meanDistance: readonly number[];
+  readonly energyGlobal: readonly number[];
+  readonly energyUnit: string;
+  readonly pairs: readonly (readonly [number, number])[];
+}
+
+export type ExportKind = 'gif' | 'png' | 'svg' | 'json';
+
+/** The core's defaults, read from the wasm so that the page never repeats them. */
+export interface Defaults {
+  readonly contour: ContourParams;
+  readonly morph: MorphConfig;
+  readonly materials: readonly Material[];
+  readonly max_nodes: number;
+}
+
 /** What the page can ask, keyed by kind, with the reply payload each gets. */
 export interface Calls {
   examples: {
     readonly args: Record<never, never>;
     readonly result: { readonly examples: readonly ExampleSummary[]; readonly side: number };
+  };
+  defaults: {
+    readonly args: Record<never, never>;
+    readonly result: { readonly defaults: Defaults };
   };
   drawExample: {
     readonly args: {
@@ -40,9 +91,116 @@ export interface Calls {
     };
     readonly result: { readonly picture: Picture };
   };
+  examplePair: {
+    readonly args: { readonly name: string };
+    readonly result: { readonly a: ShapeJson; readonly b: ShapeJson };
+  };
+  contour: {
+    readonly args: {
+      readonly image: ImageInput;
+      readonly name: string;
+      readonly params: ContourParams;
+    };
+    readonly result: { readonly shape: ShapeJson };
+  };
+  match: {
+    readonly args: {
+      readonly a: ShapeJson;
+      readonly b: ShapeJson;
+      readonly model: ModelParams;
+      readonly params: MorphConfig['matching'];
+    };
+    readonly result: { readonly matches: MatchesJson };
+  };
+  givenMatches: {
+    readonly args: {
+      readonly pairs: readonly (readonly [number, number])[];
+      readonly m: number;
+      readonly n: number;
+    };
+    readonly result: { readonly matches: MatchesJson };
+  };
+  heatmap: {
+    readonly args: {
+      readonly matches: MatchesJson;
+      readonly width: number;
+      readonly height: number;
+    };
+    readonly result: { readonly picture: Picture };
+  };
+  modeView: {
+    readonly args: {
+      readonly shape: ShapeJson;
+      readonly model: ModelParams;
+      readonly index: number;
+      readonly phase: number;
+      readonly amplitude: number;
+      readonly width: number;
+      readonly height: number;
+    };
+    readonly result: { readonly picture: Picture; readonly count: number };
+  };
+  morph: {
+    readonly args: {
+      readonly a: ShapeJson;
+      readonly b: ShapeJson;
+      readonly matches: MatchesJson | null;
+      readonly config: MorphConfig;
+      /** The encoded images the shapes were traced on, for the image morph. */
+      readonly images: {
+        readonly a: Uint8Array<ArrayBuffer>;
+        readonly b: Uint8Array<ArrayBuffer>;
+      } | null;
+    };
+    readonly result: { readonly summary: MorphSummary };
+  };
+  frame: {
+    readonly args: {
+      readonly step: number;
+      readonly style: FrameStyle;
+      readonly width: number;
+      readonly height: number;
+    };
+    readonly result: { readonly picture: Picture };
+  };
+  chart: {
+    readonly args: { readonly width: number; readonly height: number };
+    readonly result: { readonly picture: Picture };
+  };
+  warp: {
+    readonly args: { readonly step: number };
+    readonly result: { readonly picture: Picture };
+  };
+  export: {
+    readonly args: {
+      readonly what: ExportKind;
+      readonly step: number;
+      readonly style: FrameStyle;
+      readonly width: number;
+      readonly height: number;
+    };
+    readonly result: { readonly bytes: Uint8Array<ArrayBuffer>; readonly mime: string };
+  };
 }
 
 export type Kind = keyof Calls;
+
+export const KINDS: readonly Kind[] = [
+  'examples',
+  'defaults',
+  'drawExample',
+  'examplePair',
+  'contour',
+  'match',
+  'givenMatches',
+  'heatmap',
+  'modeView',
+  'morph',
+  'frame',
+  'chart',
+  'warp',
+  'export',
+];
 
 export type Request<K extends Kind = Kind> = K extends Kind
   ? { readonly id: number; readonly kind: K } & Calls[K]['args']
@@ -58,7 +216,16 @@ export interface ErrorReply {
   readonly message: string;
 }
 
-export type Reply = Result | ErrorReply;
+/** Sent during a morph, after each recorded step. */
+export interface ProgressReply {
+  readonly id: number;
+  readonly kind: 'progress';
+  readonly step: number;
+  readonly meanDistance: number;
+  readonly maxSteps: number;
+}
+
+export type Reply = Result | ErrorReply | ProgressReply;
 
 type Loose = Record<string, unknown>;
 
@@ -98,12 +265,14 @@ export function isPicture(x: unknown): x is Picture {
   );
 }
 
-/** Checks a message received by the worker. */
+function isKind(x: unknown): x is Kind {
+  return typeof x === 'string' && (KINDS as readonly string[]).includes(x);
+}
+
+/** Checks the frame of a message received by the worker: the core checks the arguments. */
 export function isRequest(x: unknown): x is Request {
-  if (!isObject(x) || !isId(x['id'])) return false;
+  if (!isObject(x) || !isId(x['id']) || !isKind(x['kind'])) return false;
   switch (x['kind']) {
-    case 'examples':
-      return true;
     case 'drawExample':
       return (
         typeof x['name'] === 'string' &&
@@ -112,8 +281,14 @@ export function isRequest(x: unknown): x is Request {
         Array.isArray(x['colors']) &&
         x['colors'].every(isRgba)
       );
+    case 'frame':
+    case 'chart':
+    case 'heatmap':
+    case 'modeView':
+    case 'export':
+      return isSide(x['width']) && isSide(x['height']);
     default:
-      return false;
+      return true;
   }
 }
 
@@ -123,12 +298,32 @@ export function isReply(x: unknown): x is Reply {
   switch (x['kind']) {
     case 'error':
       return typeof x['message'] === 'string';
+    case 'progress':
+      return typeof x['step'] === 'number' && typeof x['meanDistance'] === 'number';
     case 'examples':
       return (
         Array.isArray(x['examples']) && x['examples'].every(isExampleSummary) && isSide(x['side'])
       );
     case 'drawExample':
+    case 'heatmap':
+    case 'modeView':
+    case 'frame':
+    case 'chart':
+    case 'warp':
       return isPicture(x['picture']);
+    case 'defaults':
+      return isObject(x['defaults']);
+    case 'examplePair':
+      return isObject(x['a']) && isObject(x['b']);
+    case 'contour':
+      return isObject(x['shape']);
+    case 'match':
+    case 'givenMatches':
+      return isObject(x['matches']);
+    case 'morph':
+      return isObject(x['summary']);
+    case 'export':
+      return x['bytes'] instanceof Uint8Array && typeof x['mime'] === 'string';
     default:
       return false;
   }
@@ -136,5 +331,7 @@ export function isReply(x: unknown): x is Reply {
 
 /** The buffers a reply can hand over without copying. */
 export function transferables(reply: Reply): Transferable[] {
-  return reply.kind === 'drawExample' ? [reply.picture.rgba.buffer] : [];
+  if ('picture' in reply) return [reply.picture.rgba.buffer];
+  if (reply.kind === 'export') return [reply.bytes.buffer];
+  return [];
 }

@@ -1,52 +1,213 @@
 import { describe, expect, it } from 'vitest';
-import { isReply, type Rgba } from './protocol';
-import { answer, wasmEngine, type Engine } from './service';
+import { isReply } from './protocol';
+import { answer, Session, wasmEngine, type Engine, type WasmCore } from './service';
 
-const fake: Engine = {
-  examplePairs: () => [{ name: 'circle', description: 'round' }],
-  exampleCanvasSide: () => 400,
-  drawExamplePair: (name, width, height) => {
-    if (name !== 'circle')
-      throw new Error(`there is no example pair named "${name}" (choose one of: circle)`);
-    return new Uint8ClampedArray(width * height * 4).fill(255);
-  },
+const shape = {
+  format: 'physmorph-shape/1',
+  nodes: [
+    [0, 0],
+    [1, 0],
+    [0, 1],
+  ],
+  closed: true,
 };
+const refuse = (what: string) => () => {
+  throw new Error(`${what} refused (fix it)`);
+};
+
+function fake(overrides: Partial<Engine> = {}): Engine {
+  return {
+    examplePairs: () => [{ name: 'circle', description: 'round' }],
+    exampleCanvasSide: () => 400,
+    defaults: () => JSON.stringify({ contour: { nodes: 60 }, materials: [], max_nodes: 5000 }),
+    drawExamplePair: (name, width, height) => {
+      if (name !== 'circle')
+        throw new Error(`there is no example pair named "${name}" (choose one of: circle)`);
+      return new Uint8ClampedArray(width * height * 4).fill(255);
+    },
+    examplePair: () => JSON.stringify({ a: shape, b: shape }),
+    contourImage: () => JSON.stringify(shape),
+    contourRgba: refuse('rgba'),
+    matchShapes: refuse('match'),
+    givenMatches: (pairs) =>
+      JSON.stringify({ format: 'physmorph-matches/1', pairs: [[pairs[0], pairs[1]]] }),
+    affinityHeatmap: (_m, w, h) => new Uint8ClampedArray(w * h * 4),
+    modalShape: () => ({
+      count: 6,
+      view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
+      free: () => {},
+    }),
+    morph: (_a, _b, _m, _c, progress) => {
+      for (let k = 0; k < 3 && progress(k, 10 - k); k++);
+      let pixmap = new Uint8ClampedArray(0);
+      return {
+        steps: 3,
+        summary: () => JSON.stringify({ steps: 3, stop: 'approach', meanDistance: [10, 9, 8] }),
+        toJson: () => '{"format": "physmorph-result/1"}',
+        frame: (step, _s, w, h) => {
+          if (step >= 3) throw new Error('step 3 does not exist (pick another)');
+          pixmap = new Uint8ClampedArray(w * h * 4).fill(step);
+        },
+        pixels: () => pixmap,
+        chart: (w, h) => new Uint8ClampedArray(w * h * 4),
+        gif: () => new Uint8Array([71, 73, 70]),
+        png: () => new Uint8Array([137, 80]),
+        svg: () => '<svg/>',
+        setImages: () => {},
+        warp: () => new Uint8ClampedArray(16),
+        warpSize: () => Uint32Array.of(2, 2),
+        free: () => {},
+      };
+    },
+    ...overrides,
+  };
+}
 
 describe('answer', () => {
   it('answers each request with a valid reply of the same id and kind', () => {
-    const list = answer({ id: 4, kind: 'examples' }, fake);
-    expect(list).toEqual({
-      id: 4,
-      kind: 'examples',
-      examples: [{ name: 'circle', description: 'round' }],
-      side: 400,
+    const session = new Session(fake());
+    const replies = [
+      answer({ id: 4, kind: 'examples' }, session),
+      answer(
+        { id: 5, kind: 'drawExample', name: 'circle', width: 3, height: 2, colors: [] },
+        session,
+      ),
+      answer({ id: 6, kind: 'examplePair', name: 'circle' }, session),
+      answer(
+        { id: 7, kind: 'contour', image: { bytes: new Uint8Array(3) }, name: 'x', params: {} },
+        session,
+      ),
+      answer({ id: 8, kind: 'givenMatches', pairs: [[1, 2]], m: 3, n: 3 }, session),
+      answer(
+        {
+          id: 9,
+          kind: 'modeView',
+          shape,
+          model: {},
+          index: 0,
+          phase: 0,
+          amplitude: 1,
+          width: 2,
+          height: 2,
+        },
+        session,
+      ),
+      answer({ id: 10, kind: 'defaults' }, session),
+    ];
+    replies.forEach((r, i) => {
+      expect(isReply(r), JSON.stringify(r)).toBe(true);
+      expect(r.id).toBe(i + 4);
+      expect(r.kind).not.toBe('error');
     });
-    const drawn = answer(
-      { id: 5, kind: 'drawExample', name: 'circle', width: 3, height: 2, colors: [] },
-      fake,
-    );
-    expect(drawn).toMatchObject({ id: 5, kind: 'drawExample', picture: { width: 3, height: 2 } });
-    expect(isReply(list) && isReply(drawn)).toBe(true);
+    expect(replies[4]).toMatchObject({ matches: { pairs: [[1, 2]] } });
   });
 
   it('turns what the core throws into an error reply carrying its message', () => {
     const reply = answer(
-      { id: 6, kind: 'drawExample', name: 'square', width: 3, height: 2, colors: [] },
-      fake,
+      {
+        id: 6,
+        kind: 'contour',
+        image: { rgba: new Uint8ClampedArray(4), width: 1, height: 1 },
+        name: 'x',
+        params: {},
+      },
+      new Session(fake()),
     );
-    expect(reply).toEqual({
-      id: 6,
-      kind: 'error',
-      message: 'there is no example pair named "square" (choose one of: circle)',
-    });
+    expect(reply).toEqual({ id: 6, kind: 'error', message: 'rgba refused (fix it)' });
   });
 
   it('answers a malformed request that has an id, and throws for one without', () => {
-    expect(answer({ id: 8, kind: 'drawExample', name: 'circle' }, fake)).toMatchObject({
+    const session = new Session(fake());
+    expect(answer({ id: 8, kind: 'drawExample', name: 'circle' }, session)).toMatchObject({
       id: 8,
       kind: 'error',
     });
-    expect(() => answer('hello', fake)).toThrow(/without a request id/);
+    expect(() => answer('hello', session)).toThrow(/without a request id/);
+  });
+
+  it('solves the modes of a shape once for many frames of its animation', () => {
+    let built = 0;
+    let freed = 0;
+    const session = new Session(
+      fake({
+        modalShape: () => {
+          built++;
+          return {
+            count: 6,
+            view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
+            free: () => freed++,
+          };
+        },
+      }),
+    );
+    const ask = (s: object) =>
+      answer(
+        {
+          id: 1,
+          kind: 'modeView',
+          shape: s,
+          model: {},
+          index: 0,
+          phase: 0,
+          amplitude: 1,
+          width: 1,
+          height: 1,
+        },
+        session,
+      );
+    ask(shape);
+    ask(shape);
+    expect(built).toBe(1);
+    ask({ ...shape, closed: false });
+    expect([built, freed]).toEqual([2, 1]);
+  });
+});
+
+describe('the morph', () => {
+  it('reports progress, then draws frames and exports from the morph it keeps', () => {
+    const session = new Session(fake());
+    const progress: number[] = [];
+    const config = { max_steps: 3 } as never;
+    const run = answer(
+      { id: 1, kind: 'morph', a: shape, b: shape, matches: null, config, images: null },
+      session,
+      (p) => progress.push(p.step),
+    );
+    expect(run).toMatchObject({ kind: 'morph', summary: { steps: 3 } });
+    expect(progress).toEqual([0, 1, 2]);
+    const frame = answer(
+      { id: 2, kind: 'frame', step: 2, style: {}, width: 2, height: 1 },
+      session,
+    );
+    expect(frame).toMatchObject({ kind: 'frame', picture: { width: 2, height: 1 } });
+    expect(frame.kind === 'frame' && [...frame.picture.rgba]).toEqual([2, 2, 2, 2, 2, 2, 2, 2]);
+    expect(
+      answer({ id: 3, kind: 'frame', step: 3, style: {}, width: 2, height: 1 }, session),
+    ).toMatchObject({
+      kind: 'error',
+      message: 'step 3 does not exist (pick another)',
+    });
+    const gif = answer(
+      { id: 4, kind: 'export', what: 'gif', step: 0, style: {}, width: 2, height: 2 },
+      session,
+    );
+    expect(gif).toMatchObject({ kind: 'export', mime: 'image/gif' });
+    const svg = answer(
+      { id: 5, kind: 'export', what: 'svg', step: 0, style: {}, width: 2, height: 2 },
+      session,
+    );
+    expect(svg.kind === 'export' && new TextDecoder().decode(svg.bytes)).toBe('<svg/>');
+    expect(answer({ id: 6, kind: 'warp', step: 1 }, session)).toMatchObject({
+      picture: { width: 2, height: 2 },
+    });
+  });
+
+  it('says to run the morph before asking for frames', () => {
+    const reply = answer({ id: 1, kind: 'chart', width: 2, height: 2 }, new Session(fake()));
+    expect(reply).toMatchObject({
+      kind: 'error',
+      message: 'there is no morph yet (run the morph first)',
+    });
   });
 });
 
@@ -54,21 +215,20 @@ describe('wasmEngine', () => {
   it('copies and frees the wasm objects, and packs colours as bytes', () => {
     const freed: string[] = [];
     let packed: Uint8Array | undefined;
-    const engine = wasmEngine({
+    const core = {
       examplePairs: () => [{ name: 'n', description: 'd', free: () => freed.push('n') }],
-      exampleCanvasSide: () => 400,
-      drawExamplePair: (_name, _w, _h, colors) => {
+      drawExamplePair: (_name: string, _w: number, _h: number, colors: Uint8Array) => {
         packed = colors;
         return new Uint8ClampedArray(4);
       },
-    });
+    } as unknown as WasmCore;
+    const engine = wasmEngine(core);
     expect(engine.examplePairs()).toEqual([{ name: 'n', description: 'd' }]);
     expect(freed).toEqual(['n']);
-    const colors: Rgba[] = [
+    engine.drawExamplePair('n', 1, 1, [
       [1, 2, 3, 4],
       [5, 6, 7, 8],
-    ];
-    engine.drawExamplePair('n', 1, 1, colors);
+    ]);
     expect([...(packed ?? [])]).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
   });
 });

@@ -3,19 +3,73 @@
  * Kept apart from `worker.ts` so that it runs in tests against a fake core.
  */
 
+import type { MatchesJson, ShapeJson } from './formats';
+import type { MorphSummary } from './protocol';
 import { pack } from './palette';
-import { isRequest, type ExampleSummary, type Reply, type Rgba } from './protocol';
+import {
+  isRequest,
+  type Defaults,
+  type ExportKind,
+  type ProgressReply,
+  type Reply,
+  type Rgba,
+  type ExampleSummary,
+} from './protocol';
 
-/** The operations of the wasm core the worker offers. */
+/** A picture's pixels as the core returns them. */
+type Pixels = Uint8ClampedArray<ArrayBuffer>;
+
+/** A shape whose modes were solved once, drawn mode by mode. */
+export interface ModalShape {
+  readonly count: number;
+  view(index: number, phase: number, amplitude: number, width: number, height: number): Pixels;
+  free(): void;
+}
+
+/** A finished morph held by the core (the wasm `Morph`). */
+export interface MorphHandle {
+  readonly steps: number;
+  summary(): string;
+  toJson(): string;
+  frame(step: number, style: string, width: number, height: number): void;
+  /** A view of wasm memory, valid until the next call into the core. */
+  pixels(): Uint8ClampedArray;
+  chart(width: number, height: number): Uint8ClampedArray;
+  gif(style: string, width: number, height: number, delayMs: number): Uint8Array;
+  png(step: number, style: string, width: number, height: number): Uint8Array;
+  svg(style: string): string;
+  setImages(a: Uint8Array, b: Uint8Array): void;
+  warp(step: number): Uint8ClampedArray;
+  warpSize(): Uint32Array;
+  free(): void;
+}
+
+/** The operations of the wasm core the worker offers, JSON in and out. */
 export interface Engine {
   examplePairs(): ExampleSummary[];
   exampleCanvasSide(): number;
-  drawExamplePair(
-    name: string,
+  defaults(): string;
+  drawExamplePair(name: string, width: number, height: number, colors: readonly Rgba[]): Pixels;
+  examplePair(name: string): string;
+  contourImage(bytes: Uint8Array, name: string, params: string): string;
+  contourRgba(
+    rgba: Uint8ClampedArray,
     width: number,
     height: number,
-    colors: readonly Rgba[],
-  ): Uint8ClampedArray<ArrayBuffer>;
+    name: string,
+    params: string,
+  ): string;
+  matchShapes(a: string, b: string, model: string, params: string): string;
+  givenMatches(pairs: Uint32Array, m: number, n: number): string;
+  affinityHeatmap(matches: string, width: number, height: number): Pixels;
+  modalShape(shape: string, model: string): ModalShape;
+  morph(
+    a: string,
+    b: string,
+    matches: string,
+    config: string,
+    progress: (step: number, meanDistance: number) => boolean,
+  ): MorphHandle;
 }
 
 /** The message of anything thrown: the core throws `Error`s with its one-line message. */
@@ -23,11 +77,36 @@ export function messageOf(thrown: unknown): string {
   return thrown instanceof Error ? thrown.message : String(thrown);
 }
 
+/** State kept between requests: the last shape's modes, solved once for the animation, and
+ * the last morph, which frames and exports are drawn from. */
+export class Session {
+  private modal: { key: string; shape: ModalShape } | null = null;
+  morph: MorphHandle | null = null;
+
+  constructor(readonly engine: Engine) {}
+
+  modalShape(shape: ShapeJson, model: object): ModalShape {
+    const key = JSON.stringify([shape, model]);
+    if (this.modal?.key !== key) {
+      const fresh = this.engine.modalShape(JSON.stringify(shape), JSON.stringify(model));
+      this.modal?.shape.free();
+      this.modal = { key, shape: fresh };
+    }
+    return this.modal.shape;
+  }
+}
+
+const parse = <T>(json: string): T => JSON.parse(json) as T;
+
 /**
  * Answers a message. A message that is not a request but has an id gets an error reply; one
  * without an id cannot be answered, so this throws and the worker reports an error event.
  */
-export function answer(message: unknown, engine: Engine): Reply {
+export function answer(
+  message: unknown,
+  session: Session,
+  progress: (p: ProgressReply) => void = () => {},
+): Reply {
   if (!isRequest(message)) {
     const id = (message as { id?: unknown } | null)?.id;
     if (Number.isSafeInteger(id) && (id as number) >= 0) {
@@ -40,6 +119,7 @@ export function answer(message: unknown, engine: Engine): Reply {
     throw new Error('the page sent a message without a request id (reload the page)');
   }
   const { id } = message;
+  const engine = session.engine;
   try {
     switch (message.kind) {
       case 'examples':
@@ -49,10 +129,92 @@ export function answer(message: unknown, engine: Engine): Reply {
           examples: engine.examplePairs(),
           side: engine.exampleCanvasSide(),
         };
+      case 'defaults':
+        return { id, kind: 'defaults', defaults: parse<Defaults>(engine.defaults()) };
       case 'drawExample': {
         const { name, width, height, colors } = message;
         const rgba = engine.drawExamplePair(name, width, height, colors);
         return { id, kind: 'drawExample', picture: { width, height, rgba } };
+      }
+      case 'examplePair': {
+        const pair = parse<{ a: ShapeJson; b: ShapeJson }>(engine.examplePair(message.name));
+        return { id, kind: 'examplePair', a: pair.a, b: pair.b };
+      }
+      case 'contour': {
+        const { image, name } = message;
+        const params = JSON.stringify(message.params);
+        const json =
+          'bytes' in image
+            ? engine.contourImage(image.bytes, name, params)
+            : engine.contourRgba(image.rgba, image.width, image.height, name, params);
+        return { id, kind: 'contour', shape: parse<ShapeJson>(json) };
+      }
+      case 'match': {
+        const { a, b, model, params } = message;
+        const json = engine.matchShapes(
+          JSON.stringify(a),
+          JSON.stringify(b),
+          JSON.stringify(model),
+          JSON.stringify(params),
+        );
+        return { id, kind: 'match', matches: parse<MatchesJson>(json) };
+      }
+      case 'givenMatches': {
+        const flat = Uint32Array.from(message.pairs.flat());
+        const json = engine.givenMatches(flat, message.m, message.n);
+        return { id, kind: 'givenMatches', matches: parse<MatchesJson>(json) };
+      }
+      case 'heatmap': {
+        const { matches, width, height } = message;
+        const rgba = engine.affinityHeatmap(JSON.stringify(matches), width, height);
+        return { id, kind: 'heatmap', picture: { width, height, rgba } };
+      }
+      case 'modeView': {
+        const { shape, model, index, phase, amplitude, width, height } = message;
+        const modal = session.modalShape(shape, model);
+        const rgba = modal.view(index, phase, amplitude, width, height);
+        return { id, kind: 'modeView', picture: { width, height, rgba }, count: modal.count };
+      }
+      case 'morph': {
+        const { a, b, matches, config, images } = message;
+        session.morph?.free();
+        session.morph = null;
+        const run = engine.morph(
+          JSON.stringify(a),
+          JSON.stringify(b),
+          matches ? JSON.stringify(matches) : '',
+          JSON.stringify(config),
+          (step, meanDistance) => {
+            progress({ id, kind: 'progress', step, meanDistance, maxSteps: config.max_steps });
+            return true;
+          },
+        );
+        session.morph = run;
+        if (images) run.setImages(images.a, images.b);
+        return { id, kind: 'morph', summary: parse<MorphSummary>(run.summary()) };
+      }
+      case 'frame': {
+        const { step, style, width, height } = message;
+        const run = ready(session);
+        run.frame(step, JSON.stringify(style), width, height);
+        // Copied at once: the view into wasm memory dies with the next allocation.
+        const rgba = new Uint8ClampedArray(run.pixels());
+        return { id, kind: 'frame', picture: { width, height, rgba } };
+      }
+      case 'chart': {
+        const { width, height } = message;
+        const rgba = owned(ready(session).chart(width, height));
+        return { id, kind: 'chart', picture: { width, height, rgba } };
+      }
+      case 'warp': {
+        const run = ready(session);
+        const [width = 0, height = 0] = run.warpSize();
+        const rgba = owned(run.warp(message.step));
+        return { id, kind: 'warp', picture: { width, height, rgba } };
+      }
+      case 'export': {
+        const { bytes, mime } = exported(ready(session), message.what, message);
+        return { id, kind: 'export', bytes, mime };
       }
     }
   } catch (thrown) {
@@ -60,17 +222,84 @@ export function answer(message: unknown, engine: Engine): Reply {
   }
 }
 
-/** Adapts the wasm-bindgen exports to an [`Engine`]. */
-export function wasmEngine(core: {
+function ready(session: Session): MorphHandle {
+  if (!session.morph) throw new Error('there is no morph yet (run the morph first)');
+  return session.morph;
+}
+
+const MIME: Record<ExportKind, string> = {
+  gif: 'image/gif',
+  png: 'image/png',
+  svg: 'image/svg+xml',
+  json: 'application/json',
+};
+
+function exported(
+  run: MorphHandle,
+  what: ExportKind,
+  at: { step: number; style: object; width: number; height: number },
+): { bytes: Uint8Array<ArrayBuffer>; mime: string } {
+  const style = JSON.stringify(at.style);
+  const text = (s: string) => new TextEncoder().encode(s);
+  const bytes =
+    what === 'gif'
+      ? run.gif(style, at.width, at.height, 70)
+      : what === 'png'
+        ? run.png(at.step, style, at.width, at.height)
+        : what === 'svg'
+          ? text(run.svg(style))
+          : text(run.toJson());
+  return { bytes: new Uint8Array(bytes), mime: MIME[what] };
+}
+
+/** The wasm-bindgen exports the worker uses (`pkg/physmorph_wasm.js`). */
+export interface WasmCore {
   examplePairs(): { name: string; description: string; free(): void }[];
   exampleCanvasSide(): number;
+  defaults(): string;
   drawExamplePair(
     name: string,
     width: number,
     height: number,
     colors: Uint8Array,
   ): Uint8ClampedArray;
-}): Engine {
+  examplePair(name: string): string;
+  contourImage(bytes: Uint8Array, name: string, params: string): string;
+  contourRgba(
+    rgba: Uint8Array,
+    width: number,
+    height: number,
+    name: string,
+    params: string,
+  ): string;
+  matchShapes(a: string, b: string, model: string, params: string): string;
+  givenMatches(pairs: Uint32Array, m: number, n: number): string;
+  affinityHeatmap(matches: string, width: number, height: number): Uint8ClampedArray;
+  ModalShape: new (
+    shape: string,
+    params: string,
+  ) => {
+    readonly count: number;
+    view(
+      index: number,
+      phase: number,
+      amplitude: number,
+      width: number,
+      height: number,
+    ): Uint8ClampedArray;
+    free(): void;
+  };
+  morph(
+    a: string,
+    b: string,
+    matches: string,
+    config: string,
+    progress: (step: number, mean: number) => boolean,
+  ): MorphHandle;
+}
+
+/** Adapts the wasm-bindgen exports to an [`Engine`]. */
+export function wasmEngine(core: WasmCore): Engine {
   return {
     examplePairs: () =>
       core.examplePairs().map((info) => {
@@ -79,14 +308,39 @@ export function wasmEngine(core: {
         return summary;
       }),
     exampleCanvasSide: () => core.exampleCanvasSide(),
+    defaults: () => core.defaults(),
     drawExamplePair: (name, width, height, colors) =>
       owned(core.drawExamplePair(name, width, height, pack(colors))),
+    examplePair: (name) => core.examplePair(name),
+    contourImage: (bytes, name, params) => core.contourImage(bytes, name, params),
+    contourRgba: (rgba, width, height, name, params) =>
+      core.contourRgba(
+        new Uint8Array(rgba.buffer, rgba.byteOffset, rgba.length),
+        width,
+        height,
+        name,
+        params,
+      ),
+    matchShapes: (a, b, model, params) => core.matchShapes(a, b, model, params),
+    givenMatches: (pairs, m, n) => core.givenMatches(pairs, m, n),
+    affinityHeatmap: (matches, width, height) =>
+      owned(core.affinityHeatmap(matches, width, height)),
+    modalShape: (shape, model) => {
+      const modal = new core.ModalShape(shape, model);
+      return {
+        get count() {
+          return modal.count;
+        },
+        view: (index, phase, amplitude, width, height) =>
+          owned(modal.view(index, phase, amplitude, width, height)),
+        free: () => modal.free(),
+      };
+    },
+    morph: (a, b, matches, config, progress) => core.morph(a, b, matches, config, progress),
   };
 }
 
 /** The pixels in a buffer of their own: wasm-bindgen copies them out of wasm memory into one. */
-function owned(pixels: Uint8ClampedArray): Uint8ClampedArray<ArrayBuffer> {
-  return pixels.buffer instanceof ArrayBuffer
-    ? (pixels as Uint8ClampedArray<ArrayBuffer>)
-    : new Uint8ClampedArray(pixels);
+export function owned(pixels: Uint8ClampedArray): Pixels {
+  return pixels.buffer instanceof ArrayBuffer ? (pixels as Pixels) : new Uint8ClampedArray(pixels);
 }

@@ -4,24 +4,28 @@
  */
 
 import init, * as core from '../pkg/physmorph_wasm.js';
+// An explicit URL: in the single-file build it is a data URL, the worker having no file of its own.
+import wasmUrl from '../pkg/physmorph_wasm_bg.wasm?url';
 import { transferables, type Reply } from './protocol';
-import { answer, messageOf, wasmEngine, type Engine } from './service';
+import { answer, messageOf, Session, wasmEngine } from './service';
 
 declare const self: DedicatedWorkerGlobalScope;
 
-const engine: Promise<Engine> = init().then(() => wasmEngine(core));
+const session: Promise<Session> = init({ module_or_path: wasmUrl }).then(
+  () => new Session(wasmEngine(core)),
+);
 
 async function reply(message: unknown): Promise<Reply> {
-  let ready: Engine;
+  let ready: Session;
   try {
-    ready = await engine;
+    ready = await session;
   } catch (thrown) {
     const id = (message as { id?: unknown } | null)?.id;
     const text = `the physics core could not be loaded: ${messageOf(thrown)} (reload the page)`;
     if (typeof id !== 'number') throw new Error(text);
     return { id, kind: 'error', message: text };
   }
-  return answer(message, ready);
+  return answer(message, ready, (p) => self.postMessage(p));
 }
 
 self.addEventListener('message', (event: MessageEvent<unknown>) => {

@@ -1,0 +1,31 @@
+// Prints the shipped size of the built page (dist/): every file raw and gzipped, and the
+// total of what the main page loads (HTML, JS, CSS, wasm), against the 400 kB goal.
+
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+
+const DIST = fileURLToPath(new URL('../dist/', import.meta.url));
+const GOAL = 400 * 1000;
+
+/** @param {string} dir @returns {string[]} */
+function files(dir) {
+  return readdirSync(dir).flatMap((f) => {
+    const p = join(dir, f);
+    return statSync(p).isDirectory() ? files(p) : [p];
+  });
+}
+
+let total = 0;
+for (const file of files(DIST).sort()) {
+  const bytes = readFileSync(file);
+  const gz = gzipSync(bytes, { level: 9 }).length;
+  const name = file.slice(DIST.length);
+  if (/^(index\.html|assets\/(index|worker|physmorph).*\.(js|css|wasm))$/.test(name)) total += gz;
+  console.log(
+    `${name.padEnd(48)} ${String(bytes.length).padStart(9)} B  ${String(gz).padStart(9)} B gzipped`,
+  );
+}
+console.log(`main page, gzipped: ${(total / 1000).toFixed(1)} kB (goal ≤ ${GOAL / 1000} kB)`);
+process.exitCode = total <= GOAL ? 0 : 1;

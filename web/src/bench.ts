@@ -1,0 +1,90 @@
+/**
+ * The benchmark page: times the wasm core on this thread (the page freezes while it runs,
+ * which only a benchmark may do) and prints one line per measurement, then the whole table
+ * as JSON in `#out[data-json]`.
+ */
+
+import init, * as core from '../pkg/physmorph_wasm.js';
+import wasmUrl from '../pkg/physmorph_wasm_bg.wasm?url';
+
+const out = document.querySelector('#out') as HTMLPreElement;
+const main = document.querySelector('main') as HTMLElement;
+const lines: string[] = [];
+const rows: { what: string; nodes: number; ms: number }[] = [];
+
+function print(what: string, nodes: number, ms: number): void {
+  rows.push({ what, nodes, ms });
+  lines.push(
+    `${what.padEnd(22)} ${String(nodes).padStart(5)} nodes  ${ms.toFixed(1).padStart(9)} ms`,
+  );
+  out.textContent = lines.join('\n');
+}
+
+/** An ellipse or a five-petal flower drawn filled on a canvas: its RGBA and its PNG. */
+async function picture(
+  kind: 'ellipse' | 'flower',
+  side: number,
+): Promise<{ rgba: Uint8Array; png: Uint8Array }> {
+  const canvas = new OffscreenCanvas(side, side);
+  const c = canvas.getContext('2d') as OffscreenCanvasRenderingContext2D;
+  c.fillStyle = '#fff';
+  c.fillRect(0, 0, side, side);
+  c.fillStyle = '#000';
+  c.beginPath();
+  for (let i = 0; i <= 720; i++) {
+    const t = (i / 720) * 2 * Math.PI;
+    const r = kind === 'ellipse' ? 1 : 1 + 0.25 * Math.cos(5 * t);
+    const [x, y] =
+      kind === 'ellipse'
+        ? [0.4 * Math.cos(t), 0.25 * Math.sin(t)]
+        : [0.3 * r * Math.cos(t), 0.3 * r * Math.sin(t)];
+    c.lineTo(side * (0.5 + x), side * (0.5 + y));
+  }
+  c.fill();
+  const data = c.getImageData(0, 0, side, side).data;
+  const png = new Uint8Array(
+    await (await canvas.convertToBlob({ type: 'image/png' })).arrayBuffer(),
+  );
+  return { rgba: new Uint8Array(data.buffer, data.byteOffset, data.length), png };
+}
+
+function time<T>(f: () => T): [T, number] {
+  const t0 = performance.now();
+  const r = f();
+  return [r, performance.now() - t0];
+}
+
+async function run(): Promise<void> {
+  await init({ module_or_path: wasmUrl });
+  const asked = new URLSearchParams(location.search).get('nodes');
+  const counts = (asked ?? '60,200,1000')
+    .split(',')
+    .map(Number)
+    .filter((n) => Number.isInteger(n) && n >= 3);
+  // Big enough that 1000 nodes are spaced by more than the contour's minimum 0.5 px.
+  const side = 800;
+  const [ea, fb] = await Promise.all([picture('ellipse', side), picture('flower', side)]);
+  for (const nodes of counts) {
+    const params = JSON.stringify({ nodes });
+    const [morph, ms] = time(() => {
+      const a = core.contourRgba(ea.rgba, side, side, 'ellipse', params);
+      const b = core.contourRgba(fb.rgba, side, side, 'flower', params);
+      return core.morph(a, b, '', '{}', () => true);
+    });
+    print('whole morph', nodes, ms);
+    const last = morph.steps - 1;
+    morph.frame(0, '{}', 640, 480);
+    print('one frame (640×480)', nodes, time(() => morph.frame(last, '{}', 640, 480))[1]);
+    morph.setImages(ea.png, fb.png);
+    morph.warp(0);
+    print(`one warped frame (${side}²)`, nodes, time(() => morph.warp(last))[1]);
+    morph.free();
+  }
+  out.dataset['json'] = JSON.stringify({ format: 'physmorph-bench-web/1', runs: rows });
+  main.dataset['state'] = 'ready';
+}
+
+run().catch((thrown: unknown) => {
+  out.textContent = `error: ${thrown instanceof Error ? thrown.message : String(thrown)}`;
+  main.dataset['state'] = 'error';
+});

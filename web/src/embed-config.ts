@@ -1,0 +1,51 @@
+/**
+ * What the embed page shows, read from its URL: `example=NAME` or `data=URL` (a same-origin
+ * physmorph-session/1 file), `color`, `autoplay=1`, `controls=0|1`, and any numeric morph
+ * parameter by its `MorphConfig` name (`k=2`, `max_steps=80`, `damping.0=0.01`).
+ */
+
+import type { MorphConfig } from './formats';
+import { PARAMS, parseNumber, set } from './params';
+import { COLOR_MODES, type ColorMode } from './state';
+
+export interface EmbedConfig {
+  readonly example: string | null;
+  readonly data: string | null;
+  readonly color: ColorMode;
+  readonly autoplay: boolean;
+  readonly controls: boolean;
+  readonly config: MorphConfig;
+  /** Parameters that were refused, with why. */
+  readonly problems: readonly string[];
+}
+
+export function readEmbed(search: string, defaults: MorphConfig): EmbedConfig {
+  const q = new URLSearchParams(search);
+  const color = q.get('color');
+  let config = defaults;
+  const problems: string[] = [];
+  for (const p of PARAMS) {
+    const text = q.get(p.path);
+    if (text === null) continue;
+    if (p.kind === 'number') {
+      const read = parseNumber(p, text);
+      if ('error' in read) problems.push(read.error);
+      else config = set(config, p.path, read.value);
+    } else if (p.kind === 'flag') {
+      config = set(config, p.path, text === '1' || text === 'true');
+    } else if (p.options.some(([v]) => v === text)) {
+      config = set(config, p.path, text);
+    } else {
+      problems.push(`${p.label} cannot be “${text}” (use ${p.options.map(([v]) => v).join(', ')})`);
+    }
+  }
+  return {
+    example: q.get('example'),
+    data: q.get('data'),
+    color: COLOR_MODES.includes(color as ColorMode) ? (color as ColorMode) : 'energy-local',
+    autoplay: q.get('autoplay') !== '0',
+    controls: q.get('controls') !== '0',
+    config,
+    problems,
+  };
+}

@@ -1,0 +1,482 @@
+/**
+ * One input pane (source A or target B): an example shape, an image (file picker, drag and
+ * drop, paste), a shape file or a drawing, with the contour settings and a live preview of
+ * the traced nodes. A click on an image picks the object. Whatever fails is said next to the
+ * control and leaves the pane as it was.
+ */
+
+import type { Core } from '../core';
+import { css, SHAPE_A, SHAPE_B } from '../palette';
+import { isShapeJson, type ContourParams, type Point, type ShapeJson } from '../formats';
+import type { ImageInput } from '../protocol';
+import { messageOf } from '../service';
+import { MAX_STORED_IMAGE, type PaneInput, type PaneState, type Side } from '../state';
+import { bytesOfDataUrl, element, h, say } from './dom';
+
+/** What a pane needs from the page. */
+export interface PaneHost {
+  readonly core: Core;
+  readonly examples: readonly string[];
+  readonly maxNodes: number;
+  examplePair(name: string): Promise<{ a: ShapeJson; b: ShapeJson }>;
+  /** A new state and shape were taken. */
+  changed(side: Side, state: PaneState, shape: ShapeJson): void;
+}
+
+const SIDE_NAME = { a: 'Source A', b: 'Target B' } as const;
+const PREVIEW = { width: 320, height: 240 } as const;
+
+/** The traced pixels behind a pane's shape, kept to trace again when a setting changes. */
+type Traceable = { image: ImageInput; name: string; bitmap: ImageBitmap | null };
+
+export class Pane {
+  state: PaneState;
+  shape: ShapeJson | null = null;
+  private traceable: Traceable | null = null;
+  private drawing: Point[] | null = null;
+  private drawMode = false;
+  private readonly ui;
+
+  constructor(
+    readonly side: Side,
+    root: HTMLElement,
+    private readonly host: PaneHost,
+    initial: PaneState,
+  ) {
+    this.state = initial;
+    const id = (name: string) => `${name}-${side}`;
+    const options = host.examples.flatMap((e) => [
+      h('option', { value: `${e}:a` }, `${e} — shape A`),
+      h('option', { value: `${e}:b` }, `${e} — shape B`),
+    ]);
+    root.append(
+      h('h2', { id: id('title') }, SIDE_NAME[side]),
+      h(
+        'div',
+        { class: 'row' },
+        h('label', { for: id('example') }, 'Example'),
+        h(
+          'select',
+          { id: id('example') },
+          h('option', { value: '' }, '— image or drawing —'),
+          ...options,
+        ),
+      ),
+      h(
+        'div',
+        { class: 'row' },
+        h('label', { class: 'file-button', for: id('file') }, 'Image or shape file…'),
+        h('input', {
+          id: id('file'),
+          type: 'file',
+          accept: 'image/png,image/jpeg,image/gif,image/bmp,image/webp,.json',
+          class: 'visually-hidden',
+        }),
+        h('button', { id: id('draw'), type: 'button', 'aria-pressed': 'false' }, 'Draw'),
+      ),
+      h('canvas', {
+        id: id('preview'),
+        class: 'preview',
+        width: String(PREVIEW.width),
+        height: String(PREVIEW.height),
+        tabindex: '0',
+        role: 'img',
+        'aria-label': `${SIDE_NAME[side]}: drop or paste an image here; click the object to pick it`,
+      }),
+      h(
+        'p',
+        { class: 'hint' },
+        'Drop or paste an image on the preview; click an object to pick it.',
+      ),
+      h(
+        'div',
+        { class: 'row' },
+        h(
+          'label',
+          {
+            for: id('nodes'),
+            title: 'Number of contour nodes N: the element is 2N × 2N (method.md §1)',
+          },
+          'Nodes',
+        ),
+        h('input', {
+          id: id('nodes'),
+          type: 'number',
+          min: '3',
+          max: String(host.maxNodes),
+          step: '1',
+          inputmode: 'numeric',
+        }),
+        h(
+          'label',
+          {
+            for: id('threshold'),
+            title: 'Grey level separating object and background; Otsu picks it from the histogram',
+          },
+          'Threshold',
+        ),
+        h(
+          'select',
+          { id: id('threshold-mode') },
+          h('option', { value: 'otsu' }, 'Otsu'),
+          h('option', { value: 'level' }, 'level'),
+        ),
+        h('input', {
+          id: id('threshold'),
+          type: 'range',
+          min: '0',
+          max: '255',
+          value: '128',
+          'aria-label': `${SIDE_NAME[side]} threshold level`,
+        }),
+        h('label', { for: id('invert') }, 'Object'),
+        h(
+          'select',
+          { id: id('invert') },
+          h('option', { value: 'auto' }, 'guess'),
+          h('option', { value: 'light' }, 'light on dark'),
+          h('option', { value: 'dark' }, 'dark on light'),
+        ),
+      ),
+      h('p', { class: 'error', id: id('error'), role: 'alert', hidden: '' }),
+      h('p', { class: 'pane-info', id: id('info'), 'aria-live': 'polite' }),
+    );
+    this.ui = {
+      example: element(`#${id('example')}`, HTMLSelectElement, root),
+      file: element(`#${id('file')}`, HTMLInputElement, root),
+      draw: element(`#${id('draw')}`, HTMLButtonElement, root),
+      preview: element(`#${id('preview')}`, HTMLCanvasElement, root),
+      nodes: element(`#${id('nodes')}`, HTMLInputElement, root),
+      thresholdMode: element(`#${id('threshold-mode')}`, HTMLSelectElement, root),
+      threshold: element(`#${id('threshold')}`, HTMLInputElement, root),
+      invert: element(`#${id('invert')}`, HTMLSelectElement, root),
+      error: element(`#${id('error')}`, HTMLParagraphElement, root),
+      info: element(`#${id('info')}`, HTMLParagraphElement, root),
+    };
+    this.listen();
+    this.showControls();
+  }
+
+  /** The encoded image behind the shape, when it is an image file (for the image morph). */
+  imageBytes(): Uint8Array<ArrayBuffer> | null {
+    const image = this.traceable?.image;
+    return image && 'bytes' in image ? image.bytes : null;
+  }
+
+  /** Loads the pane's state (at start, or from a session); on failure keeps the old one. */
+  async load(state: PaneState): Promise<boolean> {
+    const input = state.input;
+    try {
+      if (input.kind === 'example') {
+        const pair = await this.host.examplePair(input.name);
+        this.traceable = null;
+        this.commit(state, pair[input.side]);
+      } else if (input.kind === 'shape') {
+        this.traceable = null;
+        this.commit(state, input.shape);
+      } else if (input.dataUrl) {
+        const bytes = bytesOfDataUrl(input.dataUrl);
+        await this.trace(
+          { image: { bytes }, name: input.name, bitmap: await bitmapOf(bytes) },
+          state,
+        );
+      } else {
+        this.fail(
+          `the image “${input.name}” was too large to keep across a reload (open it again)`,
+        );
+        return false;
+      }
+      return true;
+    } catch (thrown) {
+      this.fail(messageOf(thrown));
+      return false;
+    }
+  }
+
+  /** Takes an image or shape file. */
+  async open(file: Blob, name: string): Promise<void> {
+    const bytes = new Uint8Array(await file.arrayBuffer());
+    if (name.toLowerCase().endsWith('.json') || file.type === 'application/json') {
+      let shape: unknown;
+      try {
+        shape = JSON.parse(new TextDecoder().decode(bytes));
+      } catch {
+        this.fail(`${name} is not JSON (open a physmorph-shape/1 file or an image)`);
+        return;
+      }
+      if (!isShapeJson(shape)) {
+        this.fail(`${name} is not a physmorph-shape/1 file (open a shape file or an image)`);
+        return;
+      }
+      this.traceable = null;
+      this.commit({ ...this.state, input: { kind: 'shape', name, shape } }, shape);
+      return;
+    }
+    const dataUrl = bytes.length * 1.4 < MAX_STORED_IMAGE ? await dataUrlOf(file) : null;
+    await this.trace(
+      { image: { bytes }, name, bitmap: await bitmapOf(bytes) },
+      { ...this.state, input: { kind: 'image', name, dataUrl } },
+    );
+  }
+
+  private async trace(source: Traceable, state: PaneState): Promise<boolean> {
+    try {
+      const { shape } = await this.host.core.call('contour', {
+        image: source.image,
+        name: source.name,
+        params: state.contour,
+      });
+      this.traceable = source;
+      // A drawing is saved as its traced shape, which follows the settings.
+      const input = state.input.kind === 'shape' ? { ...state.input, shape } : state.input;
+      this.commit({ ...state, input }, shape);
+      return true;
+    } catch (thrown) {
+      this.fail(messageOf(thrown));
+      return false;
+    }
+  }
+
+  private commit(state: PaneState, shape: ShapeJson): void {
+    this.state = state;
+    this.shape = shape;
+    say(this.ui.error, '');
+    this.showControls();
+    this.preview();
+    this.host.changed(this.side, state, shape);
+  }
+
+  private fail(message: string): void {
+    say(this.ui.error, message);
+    this.showControls();
+  }
+
+  /** Sets the controls to the state, which undoes a change that failed. */
+  private showControls(): void {
+    const { input, contour } = this.state;
+    this.ui.example.value = input.kind === 'example' ? `${input.name}:${input.side}` : '';
+    this.ui.nodes.value = String(contour.nodes);
+    const level = typeof contour.threshold === 'object';
+    this.ui.thresholdMode.value = level ? 'level' : 'otsu';
+    this.ui.threshold.disabled = !level;
+    if (typeof contour.threshold === 'object')
+      this.ui.threshold.value = String(contour.threshold.level);
+    this.ui.invert.value = contour.invert === null ? 'auto' : contour.invert ? 'dark' : 'light';
+    const tunable = this.traceable !== null;
+    for (const c of [this.ui.nodes, this.ui.thresholdMode, this.ui.invert]) c.disabled = !tunable;
+    if (!tunable) this.ui.threshold.disabled = true;
+    const n = this.shape?.nodes.length;
+    this.ui.info.textContent =
+      n === undefined
+        ? ''
+        : `${n} nodes${input.kind === 'example' ? ' (example shapes have their own node count)' : ''}`;
+  }
+
+  /** Traces again with changed contour settings, or says why not and restores them. */
+  private async retune(contour: Partial<ContourParams>): Promise<void> {
+    if (!this.traceable) return;
+    await this.trace(this.traceable, {
+      ...this.state,
+      contour: { ...this.state.contour, ...contour },
+    });
+  }
+
+  private listen(): void {
+    const ui = this.ui;
+    ui.example.addEventListener('change', () => {
+      const [name, side] = ui.example.value.split(':');
+      if (!name || (side !== 'a' && side !== 'b')) return;
+      const input: PaneInput = { kind: 'example', name, side };
+      void this.load({ ...this.state, input });
+    });
+    ui.file.addEventListener('change', () => {
+      const file = ui.file.files?.[0];
+      if (file) void this.open(file, file.name);
+      ui.file.value = '';
+    });
+    ui.preview.addEventListener('dragover', (e) => {
+      e.preventDefault();
+      ui.preview.classList.add('drop');
+    });
+    ui.preview.addEventListener('dragleave', () => ui.preview.classList.remove('drop'));
+    ui.preview.addEventListener('drop', (e) => {
+      e.preventDefault();
+      ui.preview.classList.remove('drop');
+      const file = e.dataTransfer?.files[0];
+      if (file) void this.open(file, file.name);
+    });
+    ui.preview.addEventListener('paste', (e) => {
+      const file = [...(e.clipboardData?.files ?? [])][0];
+      if (file) {
+        e.preventDefault();
+        void this.open(file, file.name || 'pasted image');
+      }
+    });
+    ui.nodes.addEventListener('change', () => {
+      const n = Number(ui.nodes.value);
+      if (!Number.isInteger(n) || n < 3 || n > this.host.maxNodes) {
+        this.fail(
+          `the node count must be a whole number from 3 to ${this.host.maxNodes}, got “${ui.nodes.value}”`,
+        );
+        return;
+      }
+      void this.retune({ nodes: n });
+    });
+    const threshold = () =>
+      void this.retune({
+        threshold:
+          ui.thresholdMode.value === 'otsu' ? 'otsu' : { level: Number(ui.threshold.value) },
+      });
+    ui.thresholdMode.addEventListener('change', threshold);
+    ui.threshold.addEventListener('change', threshold);
+    ui.invert.addEventListener(
+      'change',
+      () =>
+        void this.retune({
+          invert: ui.invert.value === 'auto' ? null : ui.invert.value === 'dark',
+        }),
+    );
+    ui.draw.addEventListener('click', () => {
+      this.drawMode = !this.drawMode;
+      ui.draw.setAttribute('aria-pressed', String(this.drawMode));
+      ui.draw.textContent = this.drawMode ? 'Drawing: drag on the preview' : 'Draw';
+    });
+    ui.preview.addEventListener('pointerdown', (e) => {
+      if (!this.drawMode) return;
+      ui.preview.setPointerCapture(e.pointerId);
+      this.drawing = [this.canvasPoint(e)];
+    });
+    ui.preview.addEventListener('pointermove', (e) => {
+      if (!this.drawing) return;
+      this.drawing.push(this.canvasPoint(e));
+      this.sketch(this.drawing);
+    });
+    ui.preview.addEventListener('pointerup', () => {
+      const drawn = this.drawing;
+      this.drawing = null;
+      if (drawn) void this.fromDrawing(drawn);
+    });
+    ui.preview.addEventListener('click', (e) => {
+      if (this.drawMode || !this.traceable) return;
+      const at = this.imagePoint(this.canvasPoint(e));
+      if (at) void this.retune({ object: { at } });
+    });
+  }
+
+  private canvasPoint(e: MouseEvent): Point {
+    const r = this.ui.preview.getBoundingClientRect();
+    return [
+      ((e.clientX - r.left) * this.ui.preview.width) / r.width,
+      ((e.clientY - r.top) * this.ui.preview.height) / r.height,
+    ];
+  }
+
+  /** The image size a shape was traced on, or the example canvas. */
+  private frameSize(): { width: number; height: number } {
+    const s = this.traceable;
+    if (s && 'width' in s.image) return { width: s.image.width, height: s.image.height };
+    if (s?.bitmap) return { width: s.bitmap.width, height: s.bitmap.height };
+    const src = this.shape?.source;
+    if (src?.width && src.height) return { width: src.width, height: src.height };
+    const xs = this.shape?.nodes.map((p) => Math.max(p[0], p[1])) ?? [400];
+    return { width: Math.max(400, ...xs), height: Math.max(400, ...xs) };
+  }
+
+  /** Scale and offset that fit the frame into the preview. */
+  private fit(): { s: number; x: number; y: number } {
+    const { width, height } = this.frameSize();
+    const s = Math.min(PREVIEW.width / width, PREVIEW.height / height);
+    return { s, x: (PREVIEW.width - s * width) / 2, y: (PREVIEW.height - s * height) / 2 };
+  }
+
+  private imagePoint([cx, cy]: Point): Point | null {
+    const { s, x, y } = this.fit();
+    const { width, height } = this.frameSize();
+    const p: Point = [(cx - x) / s, (cy - y) / s];
+    return p[0] >= 0 && p[1] >= 0 && p[0] < width && p[1] < height ? p : null;
+  }
+
+  private preview(): void {
+    const context = this.ui.preview.getContext('2d');
+    if (!context) return;
+    const { s, x, y } = this.fit();
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, PREVIEW.width, PREVIEW.height);
+    const bitmap = this.traceable?.bitmap;
+    const frame = this.frameSize();
+    if (bitmap) context.drawImage(bitmap, x, y, frame.width * s, frame.height * s);
+    const nodes = this.shape?.nodes ?? [];
+    context.strokeStyle = this.side === 'a' ? css(SHAPE_A) : css(SHAPE_B);
+    context.fillStyle = context.strokeStyle;
+    context.lineWidth = 2;
+    context.beginPath();
+    nodes.forEach(([px, py], i) =>
+      i === 0 ? context.moveTo(x + px * s, y + py * s) : context.lineTo(x + px * s, y + py * s),
+    );
+    context.closePath();
+    context.stroke();
+    for (const [px, py] of nodes) context.fillRect(x + px * s - 2, y + py * s - 2, 4, 4);
+  }
+
+  private sketch(points: Point[]): void {
+    const context = this.ui.preview.getContext('2d');
+    if (!context) return;
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, PREVIEW.width, PREVIEW.height);
+    context.strokeStyle = '#222';
+    context.lineWidth = 2;
+    context.beginPath();
+    points.forEach(([px, py], i) => (i === 0 ? context.moveTo(px, py) : context.lineTo(px, py)));
+    context.stroke();
+  }
+
+  /** Fills the drawn loop on a white picture and traces it as any image. */
+  private async fromDrawing(points: Point[]): Promise<void> {
+    if (points.length < 3) {
+      this.fail('the drawing is too short (drag around the shape you want)');
+      return;
+    }
+    const canvas = new OffscreenCanvas(PREVIEW.width, PREVIEW.height);
+    const context = canvas.getContext('2d');
+    if (!context) return;
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, PREVIEW.width, PREVIEW.height);
+    context.fillStyle = '#000';
+    context.beginPath();
+    points.forEach(([px, py], i) => (i === 0 ? context.moveTo(px, py) : context.lineTo(px, py)));
+    context.closePath();
+    context.fill();
+    const data = context.getImageData(0, 0, PREVIEW.width, PREVIEW.height).data;
+    const image: ImageInput = {
+      rgba: new Uint8ClampedArray(data),
+      width: PREVIEW.width,
+      height: PREVIEW.height,
+    };
+    const placeholder: ShapeJson = { format: 'physmorph-shape/1', nodes: [], closed: true };
+    await this.trace(
+      { image, name: 'drawing', bitmap: null },
+      {
+        input: { kind: 'shape', name: 'drawing', shape: placeholder },
+        contour: { ...this.state.contour, object: 'largest', threshold: 'otsu', invert: null },
+      },
+    );
+  }
+}
+
+async function bitmapOf(bytes: Uint8Array<ArrayBuffer>): Promise<ImageBitmap | null> {
+  try {
+    return await createImageBitmap(new Blob([bytes]));
+  } catch {
+    // The core decodes what the browser cannot show: the contour is still drawn.
+    return null;
+  }
+}
+
+function dataUrlOf(file: Blob): Promise<string> {
+  return new Promise((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(String(reader.result));
+    reader.onerror = () => reject(new Error('the file could not be read (try again)'));
+    reader.readAsDataURL(file);
+  });
+}

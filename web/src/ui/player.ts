@@ -1,0 +1,289 @@
+/**
+ * Run, progress and cancel; then play, pause, step, scrub and speed over the morph's frames,
+ * the colour mode with its legend (drawn by the core into the frame), the energy and
+ * displacement chart, the image-morph view, the exports and sessions.
+ */
+
+import { CancelledError, type Core } from '../core';
+import type { MorphConfig, ShapeJson } from '../formats';
+import type { ExportKind, FrameStyle, MorphSummary } from '../protocol';
+import { messageOf } from '../service';
+import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
+import { download, element, paint, say } from './dom';
+
+export interface PlayerHost {
+  shapes(): [ShapeJson, ShapeJson] | null;
+  pairs(): readonly (readonly [number, number])[] | null;
+  config(): MorphConfig;
+  images(): { a: Uint8Array<ArrayBuffer>; b: Uint8Array<ArrayBuffer> } | null;
+  session(): object;
+  restore(session: unknown): Promise<void>;
+}
+
+const EXTENSIONS: Record<ExportKind, string> = { gif: 'gif', png: 'png', svg: 'svg', json: 'json' };
+
+export class Player {
+  private summary: MorphSummary | null = null;
+  private warped = false;
+  private step = 0;
+  private playing = false;
+  private last = 0;
+  private drawing = false;
+  private pending = false;
+  private host: PlayerHost | null = null;
+  private readonly ui = {
+    run: element('#run', HTMLButtonElement),
+    cancel: element('#cancel', HTMLButtonElement),
+    progress: element('#progress', HTMLProgressElement),
+    runInfo: element('#run-info', HTMLSpanElement),
+    runError: element('#run-error', HTMLParagraphElement),
+    view: element('#view', HTMLCanvasElement),
+    chart: element('#chart', HTMLCanvasElement),
+    warp: element('#warp', HTMLCanvasElement),
+    play: element('#play', HTMLButtonElement),
+    back: element('#back', HTMLButtonElement),
+    forward: element('#forward', HTMLButtonElement),
+    scrub: element('#scrub', HTMLInputElement),
+    stepLabel: element('#step-label', HTMLOutputElement),
+    speed: element('#speed', HTMLSelectElement),
+    color: element('#color', HTMLSelectElement),
+    exportError: element('#export-error', HTMLParagraphElement),
+    exports: [...document.querySelectorAll<HTMLButtonElement>('button[data-export]')],
+    save: element('#save-session', HTMLButtonElement),
+    open: element('#open-session', HTMLInputElement),
+  };
+
+  constructor(
+    private readonly core: Core,
+    private readonly state: () => SessionState,
+    private readonly colorChanged: (color: ColorMode) => void,
+  ) {
+    core.onRestart = () => this.invalidate();
+  }
+
+  attach(host: PlayerHost): void {
+    this.host = host;
+    const ui = this.ui;
+    ui.run.addEventListener('click', () => void this.run());
+    ui.cancel.addEventListener('click', () => this.core.cancel());
+    ui.play.addEventListener('click', () => this.toggle());
+    ui.back.addEventListener('click', () => this.go(Math.floor(this.step) - 1));
+    ui.forward.addEventListener('click', () => this.go(Math.floor(this.step) + 1));
+    ui.scrub.addEventListener('input', () => this.go(Number(ui.scrub.value)));
+    ui.color.addEventListener('change', () => {
+      const color = ui.color.value as ColorMode;
+      if (!COLOR_MODES.includes(color)) return;
+      this.colorChanged(color);
+      void this.draw();
+    });
+    for (const b of ui.exports)
+      b.addEventListener('click', () => void this.export(b.dataset['export'] as ExportKind));
+    ui.save.addEventListener('click', () => {
+      download(
+        JSON.stringify(host.session(), null, 2),
+        'physmorph-session.json',
+        'application/json',
+      );
+    });
+    ui.open.addEventListener('change', () => {
+      const file = ui.open.files?.[0];
+      ui.open.value = '';
+      if (file) void this.open(file);
+    });
+  }
+
+  showColor(color: ColorMode): void {
+    this.ui.color.value = color;
+    void this.draw();
+  }
+
+  /** The shown morph no longer fits the inputs (or the worker was restarted). */
+  invalidate(): void {
+    this.summary = null;
+    this.warped = false;
+    this.ui.warp.hidden = true;
+    this.playing = false;
+    this.enable(false);
+    this.ui.runInfo.textContent = '';
+  }
+
+  private style(): FrameStyle {
+    return { color: this.state().color, markers: true, matches: true, legend: true };
+  }
+
+  private enable(on: boolean): void {
+    const ui = this.ui;
+    for (const c of [ui.play, ui.back, ui.forward, ui.scrub, ...ui.exports]) c.disabled = !on;
+    ui.play.textContent = this.playing ? 'Pause' : 'Play';
+    ui.play.setAttribute('aria-pressed', String(this.playing));
+  }
+
+  private async run(): Promise<void> {
+    const host = this.host;
+    const shapes = host?.shapes();
+    if (!host || !shapes) {
+      say(this.ui.runError, 'both panes need a shape first (pick an example or open an image)');
+      return;
+    }
+    const ui = this.ui;
+    const config = host.config();
+    const pairs = host.pairs();
+    ui.run.disabled = true;
+    ui.cancel.disabled = false;
+    ui.progress.value = 0;
+    say(ui.runError, '');
+    ui.runInfo.textContent = 'matching and solving the modes…';
+    try {
+      const matches = pairs
+        ? (
+            await this.core.call('givenMatches', {
+              pairs,
+              m: shapes[0].nodes.length,
+              n: shapes[1].nodes.length,
+            })
+          ).matches
+        : null;
+      // Copies: the panes keep their own bytes.
+      const images = host.images();
+      const copies = images ? { a: images.a.slice(), b: images.b.slice() } : null;
+      const { summary } = await this.core.call(
+        'morph',
+        { a: shapes[0], b: shapes[1], matches, config, images: copies },
+        (p) => {
+          ui.progress.value = Math.min(1, p.step / Math.max(1, p.maxSteps));
+          ui.runInfo.textContent = `step ${p.step}, mean distance ${p.meanDistance.toFixed(1)} px`;
+        },
+      );
+      this.summary = summary;
+      this.warped = copies !== null;
+      ui.warp.hidden = !this.warped;
+      ui.progress.value = 1;
+      ui.runInfo.textContent = `${summary.steps - 1} steps, stopped by ${summary.stop.replace('_', ' ')}`;
+      ui.scrub.max = String(summary.steps - 1);
+      this.step = 0;
+      this.enable(true);
+      await this.chart();
+      await this.draw();
+      this.playing = true;
+      this.enable(true);
+      this.last = performance.now();
+      requestAnimationFrame((t) => this.tick(t));
+    } catch (thrown) {
+      if (thrown instanceof CancelledError) {
+        ui.runInfo.textContent = 'cancelled';
+        ui.progress.value = 0;
+      } else {
+        say(ui.runError, messageOf(thrown));
+        ui.runInfo.textContent = '';
+      }
+    } finally {
+      ui.run.disabled = false;
+      ui.cancel.disabled = true;
+    }
+  }
+
+  private toggle(): void {
+    if (!this.summary) return;
+    this.playing = !this.playing;
+    this.enable(true);
+    if (this.playing) {
+      this.last = performance.now();
+      requestAnimationFrame((t) => this.tick(t));
+    }
+  }
+
+  private tick(now: number): void {
+    if (!this.playing || !this.summary) return;
+    const previous = Math.floor(this.step);
+    this.step = advance(
+      this.step,
+      this.summary.steps,
+      now - this.last,
+      Number(this.ui.speed.value),
+    );
+    this.last = now;
+    if (Math.floor(this.step) !== previous) void this.draw();
+    requestAnimationFrame((t) => this.tick(t));
+  }
+
+  private go(step: number): void {
+    if (!this.summary) return;
+    this.playing = false;
+    this.enable(true);
+    this.step = Math.max(0, Math.min(this.summary.steps - 1, step));
+    void this.draw();
+  }
+
+  /** Draws the current step; a request made while one is drawn is served once it is done. */
+  private async draw(): Promise<void> {
+    if (!this.summary) return;
+    if (this.drawing) {
+      this.pending = true;
+      return;
+    }
+    this.drawing = true;
+    const step = Math.floor(this.step);
+    try {
+      const { picture } = await this.core.call('frame', {
+        step,
+        style: this.style(),
+        width: this.ui.view.width,
+        height: this.ui.view.height,
+      });
+      paint(this.ui.view, picture);
+      if (this.warped) paint(this.ui.warp, (await this.core.call('warp', { step })).picture);
+      this.ui.scrub.value = String(step);
+      this.ui.stepLabel.textContent = `${step} / ${this.summary.steps - 1}`;
+      this.ui.view.dataset['step'] = String(step);
+    } catch (thrown) {
+      if (!(thrown instanceof CancelledError)) say(this.ui.runError, messageOf(thrown));
+    } finally {
+      this.drawing = false;
+    }
+    if (this.pending) {
+      this.pending = false;
+      void this.draw();
+    }
+  }
+
+  private async chart(): Promise<void> {
+    const { picture } = await this.core.call('chart', {
+      width: this.ui.chart.width,
+      height: this.ui.chart.height,
+    });
+    paint(this.ui.chart, picture);
+  }
+
+  private async export(what: ExportKind): Promise<void> {
+    try {
+      const { bytes, mime } = await this.core.call('export', {
+        what,
+        step: Math.floor(this.step),
+        style: this.style(),
+        width: this.ui.view.width,
+        height: this.ui.view.height,
+      });
+      say(this.ui.exportError, '');
+      download(bytes, `physmorph.${EXTENSIONS[what]}`, mime);
+    } catch (thrown) {
+      say(this.ui.exportError, messageOf(thrown));
+    }
+  }
+
+  private async open(file: Blob): Promise<void> {
+    try {
+      const text = await file.text();
+      let value: unknown;
+      try {
+        value = JSON.parse(text);
+      } catch {
+        throw new Error('the file is not JSON (open a session saved by this page)');
+      }
+      await this.host?.restore(value);
+      say(this.ui.exportError, '');
+      this.invalidate();
+    } catch (thrown) {
+      say(this.ui.exportError, messageOf(thrown));
+    }
+  }
+}
