@@ -59,3 +59,53 @@ pub enum Error {
     #[error(transparent)]
     Export(#[from] ExportError),
 }
+
+/// Longest piece of outside text (a decoder's message, a name from a file) quoted in an error,
+/// in characters.
+const MAX_QUOTED: usize = 200;
+
+/// Outside text made fit to quote in a one-line error message: control characters (a newline
+/// in a JSON key, a decoder's multi-line message) are written as escapes such as `\n`, and text
+/// past [`MAX_QUOTED`] characters is cut with "…". Every error that quotes text it did not
+/// write itself passes it through here, so that `Display` stays one line.
+pub(crate) fn one_line(text: &str) -> String {
+    let text = text.trim();
+    let mut out = String::with_capacity(text.len().min(4 * MAX_QUOTED));
+    for (count, c) in text.chars().enumerate() {
+        if count == MAX_QUOTED {
+            out.push('…');
+            break;
+        }
+        if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}') {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_line_escapes_line_breaks_and_control_characters() {
+        // The JSON key of fuzz finding json_parse/crash-ef8bc10c: `10\` then a real newline.
+        assert_eq!(one_line("field `10\\\n{`"), r"field `10\\n{`");
+        assert_eq!(one_line("a\r\tb\u{2028}c\u{1b}"), r"a\r\tb\u{2028}c\u{1b}");
+        assert_eq!(
+            one_line("  expected 1 but found 0\n"),
+            "expected 1 but found 0"
+        );
+    }
+
+    #[test]
+    fn one_line_cuts_long_text() {
+        let long = "x".repeat(10 * MAX_QUOTED);
+        let quoted = one_line(&long);
+        assert_eq!(quoted.chars().count(), MAX_QUOTED + 1);
+        assert!(quoted.ends_with('…'));
+        assert_eq!(one_line(&long[..MAX_QUOTED]), long[..MAX_QUOTED]);
+    }
+}

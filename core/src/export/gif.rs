@@ -73,7 +73,7 @@ pub fn gif(frames: &[Pixmap], options: &GifOptions) -> Result<Vec<u8>, ExportErr
             height: h,
         });
     };
-    let err = |e: ::gif::EncodingError| ExportError::Gif(e.to_string());
+    let err = |e: ::gif::EncodingError| ExportError::Gif(crate::error::one_line(&e.to_string()));
     let mut out = Vec::new();
     {
         let mut enc = Encoder::new(&mut out, gw, gh, &[]).map_err(err)?;

@@ -56,8 +56,8 @@ pub enum ExportError {
 /// A value (a morph result, a shape, matches...) as pretty-printed JSON ending in a newline,
 /// the form the CLI writes and the page offers for download (shared/cli.md).
 pub fn json<T: serde::Serialize + ?Sized>(value: &T) -> Result<String, ExportError> {
-    let mut s =
-        serde_json::to_string_pretty(value).map_err(|e| ExportError::Json(e.to_string()))?;
+    let mut s = serde_json::to_string_pretty(value)
+        .map_err(|e| ExportError::Json(crate::error::one_line(&e.to_string())))?;
     s.push('\n');
     Ok(s)
 }

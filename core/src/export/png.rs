@@ -7,7 +7,7 @@ use tiny_skia::Pixmap;
 pub fn png(pixmap: &Pixmap) -> Result<Vec<u8>, ExportError> {
     pixmap
         .encode_png()
-        .map_err(|e| ExportError::Png(e.to_string()))
+        .map_err(|e| ExportError::Png(crate::error::one_line(&e.to_string())))
 }
 
 /// The file name of frame `index` of `count`, zero-padded so that names sort in frame order:

@@ -194,7 +194,7 @@ impl Material {
             .find(|p| p.name == wanted || p.aliases.contains(&wanted.as_str()))
             .map(Preset::material)
             .ok_or_else(|| FemError::UnknownMaterial {
-                name: name.to_string(),
+                name: crate::error::one_line(name),
                 known: PRESETS
                     .iter()
                     .map(|p| p.name)

@@ -7,6 +7,7 @@
 //! an animated GIF or WebP gives its first frame; and every failure becomes an [`ImageError`]
 //! whose message says what to do.
 
+use crate::error::one_line;
 use ::image::error::{ImageFormatHint, LimitErrorKind};
 use ::image::{DynamicImage, ImageDecoder, ImageFormat, ImageReader};
 use std::io::Cursor;
@@ -167,19 +168,19 @@ fn from_image_error(e: ::image::ImageError, format: &str, limits: &DecodeLimits)
             },
             _ => ImageError::Corrupt {
                 format: format.to_string(),
-                detail: l.to_string(),
+                detail: one_line(&l.to_string()),
             },
         },
         E::Unsupported(u) => match u.format_hint() {
             ImageFormatHint::Unknown => ImageError::UnknownFormat,
             _ => ImageError::Corrupt {
                 format: format.to_string(),
-                detail: u.to_string(),
+                detail: one_line(&u.to_string()),
             },
         },
         other => ImageError::Corrupt {
             format: format.to_string(),
-            detail: other.to_string(),
+            detail: one_line(&other.to_string()),
         },
     }
 }
@@ -359,6 +360,21 @@ mod tests {
             assert!(!m.contains('\n') && m.ends_with(')'), "{m}");
         }
     }
+    #[test]
+    fn decoder_messages_over_several_lines_become_one() {
+        // Fuzz finding image_contour/crash-88d21f01: a JPEG whose scan data runs out; the
+        // decoder's message ends in a newline, which came through into ours.
+        let bytes =
+            include_bytes!("../../../tests/fixtures/regressions/image_contour-88d21f01.jpg");
+        let e = decode(bytes, &DecodeLimits::default()).unwrap_err();
+        assert!(matches!(e, ImageError::Corrupt { .. }), "{e:?}");
+        let m = e.to_string();
+        assert!(
+            !m.contains('\n') && m.ends_with(" (re-export or re-download it)"),
+            "{m}"
+        );
+    }
+
     #[test]
     fn exif_orientation_is_applied() {
         // 40×30, white on its left quarter; Exif orientation 6 says "rotate 90° clockwise to

@@ -11,6 +11,7 @@
 //! file in one line; `closed` defaults to true and every `source` field is optional, so
 //! hand-written files need only `format` and `nodes`. Unknown fields are ignored.
 
+use crate::error::one_line;
 use crate::geometry::{Point, Shape, ShapeError};
 use serde::{Deserialize, Serialize};
 
@@ -140,9 +141,9 @@ fn check_format(format: &str) -> Result<(), ShapeJsonError> {
     if format == FORMAT {
         Ok(())
     } else if format.starts_with("physmorph-shape/") {
-        Err(ShapeJsonError::UnsupportedVersion(format.to_string()))
+        Err(ShapeJsonError::UnsupportedVersion(one_line(format)))
     } else {
-        Err(ShapeJsonError::WrongFormat(format.to_string()))
+        Err(ShapeJsonError::WrongFormat(one_line(format)))
     }
 }
 
@@ -161,7 +162,7 @@ pub fn parse(text: &str) -> Result<ShapeFile, ShapeJsonError> {
 
 fn syntax(e: serde_json::Error) -> ShapeJsonError {
     ShapeJsonError::Syntax {
-        message: strip_position(&e.to_string()),
+        message: one_line(&strip_position(&e.to_string())),
         line: e.line(),
         column: e.column(),
     }
@@ -265,6 +266,8 @@ mod tests {
             e,
             parse("").unwrap_err(),
             parse(r#"{"format": "physmorph-shape/1", "nodes": [[0,0],[1,1],[2,2]]}"#).unwrap_err(),
+            parse(r#"{"format": "physmorph-\nshape/9"}"#).unwrap_err(),
+            parse(r#"{"format": "physmorph-shape/1", "no\ndes": []}"#).unwrap_err(),
         ] {
             let m = e.to_string();
             assert!(!m.contains('\n') && m.ends_with(')'), "{m}");

@@ -3,6 +3,7 @@
 
 use super::MatchError;
 use crate::contour::MAX_NODES;
+use crate::error::one_line;
 use serde::{Deserialize, Serialize};
 
 /// The `format` tag of a matches file.
@@ -129,7 +130,7 @@ impl Matches {
     /// "given", `costs` are kept when there is one per pair, the unmatched lists are recomputed.
     pub fn from_json(text: &str, m: usize, n: usize) -> Result<Matches, MatchError> {
         let file: MatchesFile =
-            serde_json::from_str(text).map_err(|e| MatchError::Json(e.to_string()))?;
+            serde_json::from_str(text).map_err(|e| MatchError::Json(one_line(&e.to_string())))?;
         file.check_format()?;
         Matches::build(
             file.method.unwrap_or_else(|| GIVEN.to_string()),
@@ -191,7 +192,7 @@ impl MatchesFile {
         if self.format == MATCHES_FORMAT {
             Ok(())
         } else {
-            Err(MatchError::Format(self.format.clone()))
+            Err(MatchError::Format(one_line(&self.format)))
         }
     }
 }
@@ -341,6 +342,21 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("pears"));
+    }
+
+    #[test]
+    fn a_newline_in_an_unknown_key_stays_escaped() {
+        // Fuzz finding json_parse/crash-ef8bc10c: serde_json quotes the unknown key `10\⏎{`,
+        // whose JSON escape is a real newline, and the message came out on two lines.
+        let text = "{\"10\\\\\\n{\"\"0\t{\"0\r\r:\r\r\t&[0(%5\"\t\r\r\r\r:\r\"10\\\\\\n{\"\"0\t{\"0\r\r:\r\r\t";
+        for e in [
+            Matches::from_json(text, 40, 40).unwrap_err(),
+            Matches::from_json("{\"format\": \"a\\nb\", \"pairs\": []}", 4, 4).unwrap_err(),
+        ] {
+            let m = e.to_string();
+            assert!(!m.contains('\n') && m.ends_with(')'), "{m}");
+            assert!(m.contains(r"\n"), "{m}");
+        }
     }
 
     #[test]

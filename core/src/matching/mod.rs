@@ -63,7 +63,7 @@ impl Method {
             "mutual" => Ok(Method::Mutual),
             "optimal" => Ok(Method::Optimal),
             "ordered" => Ok(Method::Ordered),
-            other => Err(MatchError::UnknownMethod(other.to_string())),
+            other => Err(MatchError::UnknownMethod(crate::error::one_line(other))),
         }
     }
 }

@@ -71,7 +71,7 @@ impl FromStr for Palette {
             .find(|p| p.name() == s)
             .ok_or_else(|| RenderError::UnknownName {
                 kind: "palette",
-                name: s.to_string(),
+                name: crate::error::one_line(s),
                 expected: "grey, viridis or cividis",
             })
     }

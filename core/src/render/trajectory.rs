@@ -97,7 +97,7 @@ impl FromStr for ColorMode {
             .find(|c| c.name() == s)
             .ok_or_else(|| RenderError::UnknownName {
                 kind: "colour mode",
-                name: s.to_string(),
+                name: crate::error::one_line(s),
                 expected: "energy-local, energy-global or charges",
             })
     }
