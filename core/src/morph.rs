@@ -16,6 +16,12 @@
 //!    mapped back to pixels, its strain energy (eq. 23-26) and loads recorded, until a stop
 //!    criterion ([`crate::dynamics::stop`]) fires.
 //!
+//! Limits on work (docs/limits.md): a morph takes at most [`MAX_STEPS`] steps, and records at
+//! most [`MAX_NODE_STATES`] node states (steps + 1 times A's nodes), checked before any model
+//! is built; past either, [`DynamicsError::TooMuchWork`] or a `max_steps` parameter error names
+//! `max_steps` (`--max-steps`) and the node count as what to lower. Frames drawn from a result
+//! are bounded where they are drawn (the CLI's picture exports).
+//!
 //! Scale invariance (method.md §0): scaling both shapes (and the pixel thresholds) by s
 //! leaves every normalised quantity unchanged, so the number of steps, the energies and the
 //! loads are the same and every intermediate shape is scaled by s.
@@ -36,6 +42,17 @@ use serde::{Deserialize, Serialize};
 
 /// The `"format"` of a morph result.
 pub const FORMAT: &str = "physmorph-result/1";
+
+/// Largest accepted step limit ([`MorphConfig::max_steps`]). The paper's morphs take 7 to 10
+/// steps and the default limit is 200; a limit a thousand times the paper's still runs in
+/// seconds on a 60-node contour, and bounds the time of a mistaken `--max-steps 1e9`.
+pub const MAX_STEPS: usize = 10_000;
+
+/// Largest number of node states a morph may record: (max_steps + 1) × A's node count. Each
+/// state keeps a position, a local energy and a load (32 bytes, about 80 in JSON), so the
+/// result stays under 160 MB in memory; 200 steps of a 5000-node shape, or 10 000 steps of a
+/// 500-node one, fit.
+pub const MAX_NODE_STATES: usize = 5_000_000;
 
 /// What to do with the similarity (rotation, uniform scale, translation) between the shapes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -250,6 +267,7 @@ pub fn morph_with_progress(
 ) -> Result<MorphResult, Error> {
     let criteria = config.criteria();
     criteria.validate()?;
+    check_work(config.max_steps, a.len())?;
     let settings = config.settings();
     let params = config.model();
     // A's model and modes, kept when the matching builds them with the σ the dynamics uses.
@@ -384,6 +402,27 @@ pub fn morph_with_progress(
         steps,
         energy_unit: energy::UNIT.to_string(),
     })
+}
+
+/// Refuses a step limit past [`MAX_STEPS`], or one that would record more than
+/// [`MAX_NODE_STATES`] states of `nodes` nodes.
+fn check_work(max_steps: usize, nodes: usize) -> Result<(), DynamicsError> {
+    if max_steps > MAX_STEPS {
+        return Err(DynamicsError::Parameter {
+            name: "max_steps",
+            value: max_steps as f64,
+            expected: "a step limit of at most 10000",
+        });
+    }
+    let states = (max_steps + 1).saturating_mul(nodes);
+    if states > MAX_NODE_STATES {
+        return Err(DynamicsError::TooMuchWork {
+            steps: max_steps,
+            nodes,
+            max: MAX_NODE_STATES,
+        });
+    }
+    Ok(())
 }
 
 /// Rayleigh damping with ratio ξ₁ at ω₁ (lowest non-rigid kept mode) and ξ₂ at ω₂ (highest
@@ -985,6 +1024,26 @@ mod tests {
             ..MorphConfig::default()
         });
         assert!(e.contains("stop_mean"), "{e}");
+        let e = bad(MorphConfig {
+            max_steps: MAX_STEPS + 1,
+            ..MorphConfig::default()
+        });
+        assert!(e.starts_with("max_steps = 10001 is invalid"), "{e}");
+        assert!(e.contains(&MAX_STEPS.to_string()), "{e}");
+        // Within MAX_STEPS, but (10⁴ + 1) × 600 node states is past MAX_NODE_STATES.
+        let spec = PairSpec {
+            nodes_a: 600,
+            ..PairSpec::default()
+        };
+        let big = &synth::pairs(1, 3, &spec)[0];
+        let at_limit = MorphConfig {
+            max_steps: MAX_STEPS,
+            ..MorphConfig::default()
+        };
+        let e = morph(&big.a, &big.b, None, &at_limit)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("max_steps") && e.contains("600 nodes"), "{e}");
         // Matches for other shapes.
         let other = Matches::given(vec![(0, 0), (200, 1)], 300, 300).unwrap();
         assert!(morph(&p.a, &p.b, Some(&other), &MorphConfig::default()).is_err());

@@ -7,11 +7,13 @@
 
 use image::{DynamicImage, GrayImage, ImageFormat, Luma};
 use physmorph::contour::{self, ContourParams, ObjectPick, Threshold};
+use physmorph::dynamics::Newmark;
 use physmorph::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
 use physmorph::io::image::{decode, DecodeLimits};
 use physmorph::io::shape_json;
 use physmorph::matching::{self, MatchParams, Matches, Method};
 use physmorph::modal::{self, Modes};
+use physmorph::morph::{morph, MorphConfig, MAX_NODE_STATES, MAX_STEPS};
 use physmorph::{examples, rigid, Point, Shape};
 use std::fmt::Display;
 use std::io::Cursor;
@@ -838,4 +840,198 @@ fn matches_json_with_a_huge_index_read_without_shapes() {
     let m = e.to_string();
     assert!(m.contains("18446744073709551615"), "{m}");
     assert!(m.contains("indices start at 0"), "{m}");
+}
+
+// ---- morph parameters --------------------------------------------------------------------
+
+/// A 24-node circle and a 24-node ellipse, matched node to node.
+fn morph_pair() -> (Shape, Shape, Matches) {
+    let b = Shape::new(examples::ellipse(
+        Point::new(210.0, 200.0),
+        120.0,
+        80.0,
+        0.3,
+        24,
+    ))
+    .unwrap();
+    let pairs = (0..24).map(|i| (i, i)).collect();
+    (circle(24), b, Matches::given(pairs, 24, 24).unwrap())
+}
+
+fn morph_error(config: MorphConfig) -> physmorph::Error {
+    let (a, b, m) = morph_pair();
+    morph(&a, &b, Some(&m), &config).unwrap_err()
+}
+
+#[test]
+fn morph_k_negative_or_not_finite() {
+    for k in [-1.0, f64::NAN, f64::INFINITY] {
+        says(
+            morph_error(MorphConfig {
+                k,
+                ..MorphConfig::default()
+            }),
+            &["k = ", "is invalid"],
+            &["k ≥ 0"],
+        );
+    }
+}
+
+#[test]
+fn morph_time_step_not_positive() {
+    for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        says(
+            morph_error(MorphConfig {
+                dt,
+                ..MorphConfig::default()
+            }),
+            &["time step Δt"],
+            &["Δt > 0"],
+        );
+    }
+}
+
+#[test]
+fn newmark_alpha_below_half_delta() {
+    says(
+        Newmark::new(0.1, 0.5).unwrap_err(),
+        // The advice holds a parenthesis of its own; `says` checks the part after it.
+        &["α = 0.1", "conditionally stable", "use α ≥ δ/2"],
+        &["eq. 17"],
+    );
+}
+
+#[test]
+fn newmark_delta_below_half() {
+    says(
+        Newmark::new(0.25, 0.4).unwrap_err(),
+        &["δ = 0.4", "unstable"],
+        &["δ ≥ 0.5"],
+    );
+}
+
+#[test]
+fn newmark_not_finite() {
+    says(
+        Newmark::new(f64::NAN, 0.5).unwrap_err(),
+        &["finite", "α = NaN"],
+        &["α = 0.25, δ = 0.5"],
+    );
+}
+
+#[test]
+fn newmark_out_of_range_in_a_configuration_file() {
+    // A configuration read from JSON (the page's parameters, a result's "parameters") is
+    // validated as it is read.
+    let text = r#"{"newmark": {"alpha": 0.1, "delta": 0.5}}"#;
+    let e = serde_json::from_str::<MorphConfig>(text).unwrap_err();
+    assert!(e.to_string().contains("α ≥ δ/2"), "{e}");
+}
+
+#[test]
+fn morph_damping_ratio_out_of_range() {
+    for damping in [[-0.01, 0.03], [0.005, f64::NAN], [f64::INFINITY, 0.03]] {
+        says(
+            morph_error(MorphConfig {
+                damping,
+                ..MorphConfig::default()
+            }),
+            &["damping ratio"],
+            &["0.005,0.03"],
+        );
+    }
+}
+
+#[test]
+fn morph_modes_fraction_out_of_range() {
+    for modes_fraction in [0.0, -0.5, 1.5, f64::NAN] {
+        says(
+            morph_error(MorphConfig {
+                modes_fraction,
+                ..MorphConfig::default()
+            }),
+            &["modes_fraction = "],
+            &["(0, 1]"],
+        );
+    }
+}
+
+#[test]
+fn morph_initial_displacement_not_finite() {
+    says(
+        morph_error(MorphConfig {
+            cx: f64::NAN,
+            ..MorphConfig::default()
+        }),
+        &["cx = NaN"],
+        &["finite"],
+    );
+}
+
+#[test]
+fn morph_stop_thresholds_out_of_range() {
+    says(
+        morph_error(MorphConfig {
+            equilibrium: -1.0,
+            ..MorphConfig::default()
+        }),
+        &["equilibrium = -1"],
+        &["≥ 0 in pixels"],
+    );
+    says(
+        morph_error(MorphConfig {
+            divergence_steps: 0,
+            ..MorphConfig::default()
+        }),
+        &["divergence_steps = 0"],
+        &["at least 1 step"],
+    );
+}
+
+#[test]
+fn morph_max_steps_past_the_limit() {
+    says(
+        morph_error(MorphConfig {
+            max_steps: MAX_STEPS + 1,
+            ..MorphConfig::default()
+        }),
+        &["max_steps = 10001"],
+        &["at most 10000"],
+    );
+}
+
+#[test]
+fn morph_recording_too_many_node_states() {
+    // 1000 nodes × 5001 states is past MAX_NODE_STATES; refused before any model is built.
+    let a = circle(1000);
+    let e = morph(
+        &a,
+        &a,
+        None,
+        &MorphConfig {
+            max_steps: 5000,
+            ..MorphConfig::default()
+        },
+    )
+    .unwrap_err();
+    says(
+        e,
+        &[
+            "max_steps = 5000",
+            "1000 nodes",
+            &MAX_NODE_STATES.to_string(),
+        ],
+        &["smaller max_steps", "fewer nodes"],
+    );
+}
+
+#[test]
+fn morph_matches_past_the_shapes() {
+    let (a, b, _) = morph_pair();
+    let other = Matches::given(vec![(0, 0), (200, 1)], 300, 300).unwrap();
+    says(
+        morph(&a, &b, Some(&other), &MorphConfig::default()).unwrap_err(),
+        &["(200, 1)", "missing node", "24 and 24 nodes"],
+        &["below the node counts"],
+    );
 }

@@ -29,6 +29,16 @@ pub enum DynamicsError {
         /// What is accepted.
         expected: &'static str,
     },
+    /// The morph would record more node states than allowed (docs/limits.md).
+    #[error("max_steps = {steps} on {nodes} nodes would record more than the {max} node states allowed (give a smaller max_steps, or shapes with fewer nodes)")]
+    TooMuchWork {
+        /// The step limit asked for.
+        steps: usize,
+        /// Nodes of the initial shape.
+        nodes: usize,
+        /// Largest number of node states ((steps + 1) × nodes) a morph may record.
+        max: usize,
+    },
     /// The matrices, modes and node lists handed to the integration do not fit together.
     #[error("the integration got {dofs} degrees of freedom, {modes} modes and {nodes} nodes, which do not fit (give a 2m × 2m mass, 2m × n modes with n ≥ 1, and m nodes)")]
     Dimension {
