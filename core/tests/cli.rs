@@ -667,6 +667,75 @@ fn morph_and_render_refuse_bad_usage_and_input() {
     fails(&["render", &a], 2);
     let line = fails(&["render", &a, "--gif", &dir.path("x.gif")], 1);
     assert!(line.contains("physmorph-shape/1"), "{line}");
+    // Limits on work (docs/limits.md): steps, and the memory of the frames drawn.
+    let line = fails(&["morph", &a, &b, "--max-steps", "10001"], 2);
+    assert!(
+        line.contains("--max-steps") && line.contains("10000"),
+        "{line}"
+    );
+}
+
+#[test]
+fn malformed_result_files_are_named_with_advice() {
+    let dir = Scratch::new("bad-result");
+    let (a, b) = small_pair(&dir);
+    let result = dir.path("result.json");
+    ok(&["morph", &a, &b, "--max-steps", "2", "-o", &result]);
+    let good: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&result).unwrap()).unwrap();
+    let gif = dir.path("m.gif");
+    let mut short_step = good.clone();
+    short_step["steps"][1]["nodes"] = serde_json::json!([[0, 0], [1, 0], [0, 1]]);
+    let mut no_steps = good.clone();
+    no_steps["steps"] = serde_json::json!([]);
+    let mut no_format = good.clone();
+    no_format.as_object_mut().unwrap().remove("format");
+    for (name, text, says) in [
+        (
+            "truncated",
+            good.to_string()[..200].to_string(),
+            "not valid JSON",
+        ),
+        ("no-format", no_format.to_string(), "no \"format\""),
+        ("no-steps", no_steps.to_string(), "no steps"),
+        ("short-step", short_step.to_string(), "nodes"),
+    ] {
+        let path = dir.path(&format!("{name}.json"));
+        std::fs::write(&path, text).unwrap();
+        let line = fails(&["render", &path, "--gif", &gif], 1);
+        assert!(line.contains(says), "{name}: {line}");
+    }
+    assert!(!Path::new(&gif).exists());
+}
+
+#[test]
+fn pictures_past_the_frame_memory_limit_are_refused() {
+    let dir = Scratch::new("frame-limit");
+    let (a, b) = small_pair(&dir);
+    let result = dir.path("result.json");
+    ok(&["morph", &a, &b, "--max-steps", "3", "-o", &result]);
+    // 20 frames of 4096×4096 RGBA take 1280 MiB, past the 1024 MiB allowed.
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&result).unwrap()).unwrap();
+    let first = v["steps"][0].clone();
+    v["steps"] = serde_json::Value::Array(vec![first; 20]);
+    std::fs::write(&result, v.to_string()).unwrap();
+    let gif = dir.path("m.gif");
+    let line = fails(
+        &["render", &result, "--gif", &gif, "--size", "4096x4096"],
+        1,
+    );
+    assert!(
+        line.contains("20 frames of 4096×4096") && line.contains("1280 MiB"),
+        "{line}"
+    );
+    assert!(
+        line.contains("--size") && line.contains("--max-steps"),
+        "{line}"
+    );
+    assert!(!Path::new(&gif).exists());
+    ok(&["render", &result, "--gif", &gif, "--size", "64x48"]);
+    assert!(Path::new(&gif).exists());
 }
 
 #[test]

@@ -9,7 +9,7 @@ use physmorph::contour::{ContourParams, ObjectPick, Threshold, DEFAULT_NODES, MA
 use physmorph::dynamics::Newmark;
 use physmorph::fem::{Material, ModelParams, Sigma, DEFAULT_SIGMA_FACTOR};
 use physmorph::matching::{MatchParams, Method, DEFAULT_SKIP_LOW};
-use physmorph::morph::{MorphConfig, RigidMode};
+use physmorph::morph::{MorphConfig, RigidMode, MAX_STEPS};
 use physmorph::render::ColorMode;
 use physmorph::Point;
 use std::fmt;
@@ -330,8 +330,10 @@ pub struct StopArgs {
           value_parser = non_negative)]
     pub equilibrium: f64,
 
-    /// Stop after N steps.
-    #[arg(long, value_name = "N", default_value_t = MorphConfig::default().max_steps)]
+    /// Stop after N steps (at most 10000, and at most 5 million node states: N + 1 times the
+    /// nodes of A).
+    #[arg(long, value_name = "N", default_value_t = MorphConfig::default().max_steps,
+          value_parser = clap::value_parser!(u32).range(0..=MAX_STEPS as i64).map(|n| n as usize))]
     pub max_steps: usize,
 
     /// Divergence: stop when the summed distance to the targets grew N steps running beyond

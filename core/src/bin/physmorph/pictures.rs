@@ -13,6 +13,28 @@ use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
 use std::path::Path;
 use tiny_skia::Pixmap;
 
+/// Largest memory the frames of one export may take, bytes: every frame is drawn (RGBA, 4 bytes
+/// a pixel) before the GIF is encoded or the PNGs written. 1 GiB holds 873 frames of the default
+/// 640×480, 16 of the largest --size 4096×4096.
+pub const MAX_FRAME_BYTES: u64 = 1 << 30;
+
+/// Refuses to draw `count` frames of `width`×`height` pixels past [`MAX_FRAME_BYTES`];
+/// `advice` says what to make smaller.
+fn check_frames(count: usize, width: u32, height: u32, advice: &str) -> Result<(), Failure> {
+    let bytes = (count as u64)
+        .saturating_mul(u64::from(width) * u64::from(height))
+        .saturating_mul(4);
+    if bytes > MAX_FRAME_BYTES {
+        return Err(Failure::new(format!(
+            "{count} frames of {width}×{height} pixels need {} MiB, more than the {} MiB allowed \
+             ({advice})",
+            bytes.div_ceil(1 << 20),
+            MAX_FRAME_BYTES >> 20
+        )));
+    }
+    Ok(())
+}
+
 /// Unit printed in the legends. The result file states the energy's definition in full
 /// (`energy_unit`); a colour bar has room for a word.
 const UNIT: &str = "normalised";
@@ -62,9 +84,15 @@ fn gif_options(picture: &PictureArgs) -> GifOptions {
 
 /// One frame per step.
 pub fn frames(result: &MorphResult, picture: &PictureArgs) -> Result<Vec<Pixmap>, Failure> {
+    let (w, h) = picture.size;
+    check_frames(
+        result.steps.len(),
+        w,
+        h,
+        "give a smaller --size, or fewer steps with --max-steps",
+    )?;
     let steps = steps(result);
     let traj = trajectory(result, &steps);
-    let (w, h) = picture.size;
     let renderer = FrameRenderer::new(&traj, &style(picture, ViewMode::OnionSkin), w, h, None)
         .map_err(|e| Failure::new(e.to_string()))?;
     (0..renderer.len())
@@ -134,6 +162,12 @@ pub fn warped_frames(
         pixmap_from_rgba(rgba.as_raw(), rgba.width(), rgba.height())
             .map_err(|e| Failure::new(e.to_string()))
     };
+    check_frames(
+        result.steps.len(),
+        a.width(),
+        a.height(),
+        "scale image A down, or give fewer steps with --max-steps",
+    )?;
     let (pa, pb) = (pixmap(a)?, pixmap(b)?);
     let last = result
         .steps
