@@ -34,5 +34,8 @@ fuzz_target!(|data: &[u8]| {
 });
 
 fn check(message: &str) {
-    assert!(!message.contains('\n') && message.ends_with(')'), "{message}");
+    assert!(
+        !message.contains('\n') && message.ends_with(')'),
+        "{message}"
+    );
 }

@@ -1,11 +1,13 @@
-//! Text → each JSON format's parser: an error with a one-line message, or a value that writes
-//! back to text parsing to the same value; never a panic.
+//! Text → each JSON format's parser (physmorph-shape/1, physmorph-matches/1, the modes report,
+//! physmorph-result/1 and the morph parameters the page sends): an error with a one-line
+//! message, or a value that writes back to text parsing to the same value; never a panic.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
 use physmorph::io::shape_json;
 use physmorph::matching::Matches;
 use physmorph::modal::ModesReport;
+use physmorph::morph::{MorphConfig, MorphResult};
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
@@ -23,8 +25,24 @@ fuzz_target!(|data: &[u8]| {
         assert!(m.pairs.len() >= 2);
     }
     let _ = serde_json::from_str::<ModesReport>(text);
+    // Serde's own messages are wrapped by the CLI and the page; what matters here is that a
+    // value read is valid: its shapes, Newmark pair and matches were checked as it was read.
+    if let Ok(config) = serde_json::from_str::<MorphConfig>(text) {
+        let again = serde_json::to_string(&config).expect("a configuration writes");
+        assert_eq!(
+            serde_json::from_str::<MorphConfig>(&again).ok(),
+            Some(config)
+        );
+    }
+    if let Ok(result) = serde_json::from_str::<MorphResult>(text) {
+        assert!(result.a.len() >= 3 && result.b.len() >= 3);
+        assert!(result.matches.pairs.len() >= 2);
+    }
 });
 
 fn check(message: &str) {
-    assert!(!message.contains('\n') && message.ends_with(')'), "{message}");
+    assert!(
+        !message.contains('\n') && message.ends_with(')'),
+        "{message}"
+    );
 }

@@ -1,11 +1,13 @@
-//! Arbitrary small shapes → model → modes → modal matching: every stage gives finite values or
-//! an error whose message is one line ending in advice; never a panic.
+//! Arbitrary small shapes → model → modes → modal matching → morph dynamics: every stage gives
+//! finite values (a morph: a stop status and finite steps) or an error whose message is one
+//! line ending in advice; never a panic.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
 use physmorph::fem::{Model, ModelParams, Sigma};
 use physmorph::matching::{self, MatchParams, Method};
 use physmorph::modal::Modes;
+use physmorph::morph::{self, MorphConfig};
 use physmorph::{Point, Shape};
 
 /// Nodes from bytes: 4 bytes a node, two signed 16-bit coordinates scaled to pixels.
@@ -25,11 +27,15 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let (head, rest) = data.split_at(4);
-    // Header: nodes of A (3..=34), σ factor (0.1..=3.2), node scale, matching method.
+    // Header: nodes of A (3..=34), σ factor (0.1..=3.2), node scale (low 2 bits) and explicit
+    // or implicit loads (bit 2), matching method (mod 3) and k of the morph (the rest).
     let m = 3 + usize::from(head[0] % 32);
     let sigma = Sigma::Factor(0.1 + f64::from(head[1] % 32) * 0.1);
     let scale = [1e-3, 0.1, 1.0, 37.5][usize::from(head[2] % 4)];
+    let implicit_loads = head[2] & 4 != 0;
     let method = [Method::Mutual, Method::Optimal, Method::Ordered][usize::from(head[3] % 3)];
+    // k = 50 is past the explicit loads' stability limit: the divergence path is exercised too.
+    let k = [0.25, 1.0, 4.0, 50.0][usize::from(head[3] / 3 % 4)];
     let split = (4 * m).min(rest.len());
     let (a, b) = (nodes(&rest[..split], scale), nodes(&rest[split..], scale));
     let params = ModelParams {
@@ -46,10 +52,32 @@ fuzz_target!(|data: &[u8]| {
         method,
         ..MatchParams::default()
     };
-    match matching::match_modes(&a, &modes_a, &b, &modes_b, &match_params) {
-        Ok(found) => {
-            assert!(found.costs.iter().all(|c| c.is_finite()));
-            assert!(found.pairs.iter().all(|&(i, j)| i < a.len() && j < b.len()));
+    let found = match matching::match_modes(&a, &modes_a, &b, &modes_b, &match_params) {
+        Ok(found) => found,
+        Err(e) => return check(&e.to_string()),
+    };
+    assert!(found.costs.iter().all(|c| c.is_finite()));
+    assert!(found.pairs.iter().all(|&(i, j)| i < a.len() && j < b.len()));
+    let config = MorphConfig {
+        sigma,
+        k,
+        implicit_loads,
+        max_steps: 12,
+        ..MorphConfig::default()
+    };
+    match morph::morph(&a, &b, Some(&found), &config) {
+        Ok(result) => {
+            assert!(!result.steps.is_empty() && result.steps.len() <= 13);
+            for step in &result.steps {
+                assert!(step.t.is_finite() && step.energy_global.is_finite());
+                assert!(step.nodes.iter().all(|p| p.is_finite()));
+                assert!(step
+                    .energy_local
+                    .iter()
+                    .chain(&step.charges)
+                    .all(|v| v.is_finite()));
+                assert!(step.total_distance.is_finite() && step.mean_distance.is_finite());
+            }
         }
         Err(e) => check(&e.to_string()),
     }
@@ -57,9 +85,17 @@ fuzz_target!(|data: &[u8]| {
 
 /// Shape, model and modes of some nodes, or None after checking the error.
 fn stage(nodes: &[Point], params: &ModelParams) -> Option<(Shape, Modes)> {
-    let shape = Shape::new(nodes.to_vec()).map_err(|e| check(&e.to_string())).ok()?;
-    let model = Model::build(&shape, params).map_err(|e| check(&e.to_string())).ok()?;
-    assert!(model.mass.iter().chain(model.stiffness.iter()).all(|v| v.is_finite()));
+    let shape = Shape::new(nodes.to_vec())
+        .map_err(|e| check(&e.to_string()))
+        .ok()?;
+    let model = Model::build(&shape, params)
+        .map_err(|e| check(&e.to_string()))
+        .ok()?;
+    assert!(model
+        .mass
+        .iter()
+        .chain(model.stiffness.iter())
+        .all(|v| v.is_finite()));
     let modes = Modes::of(&model).map_err(|e| check(&e.to_string())).ok()?;
     assert!(modes.eigenvalues.iter().all(|w| w.is_finite() && *w >= 0.0));
     assert!(modes.vectors.iter().all(|v| v.is_finite()));
@@ -67,5 +103,8 @@ fn stage(nodes: &[Point], params: &ModelParams) -> Option<(Shape, Modes)> {
 }
 
 fn check(message: &str) {
-    assert!(!message.contains('\n') && message.ends_with(')'), "{message}");
+    assert!(
+        !message.contains('\n') && message.ends_with(')'),
+        "{message}"
+    );
 }
