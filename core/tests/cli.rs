@@ -270,6 +270,30 @@ fn unwritable_output_is_named() {
     let target = dir.path("no/such/folder/shape.json");
     let line = fails(&["contour", &fixture("ellipse.png"), "-o", &target], 1);
     assert!(line.contains(&target), "{line}");
+    // A folder where a file goes, and a file where the --frames folder goes.
+    let folder = dir.path("");
+    let line = fails(&["contour", &fixture("ellipse.png"), "-o", &folder], 1);
+    assert!(
+        line.contains("cannot write") && line.contains(&folder),
+        "{line}"
+    );
+    let file = dir.path("frames.txt");
+    std::fs::write(&file, "in the way").unwrap();
+    let args = [
+        "morph",
+        "--example",
+        "circle-to-ellipse",
+        "--max-steps",
+        "2",
+    ];
+    let line = fails(
+        &[&args[..], &["-o", &dir.path("r.json"), "--frames", &file]].concat(),
+        1,
+    );
+    assert!(
+        line.contains("cannot write") && line.contains(&file),
+        "{line}"
+    );
 }
 
 /// A valid 4×4 PNG of one grey.
@@ -664,6 +688,10 @@ fn morph_and_render_refuse_bad_usage_and_input() {
         1,
     );
     assert!(line.contains("no/such/dir/m.gif"), "{line}");
+    assert!(
+        line.contains("folder") && line.contains("does not exist"),
+        "{line}"
+    );
     fails(&["render", &a], 2);
     let line = fails(&["render", &a, "--gif", &dir.path("x.gif")], 1);
     assert!(line.contains("physmorph-shape/1"), "{line}");

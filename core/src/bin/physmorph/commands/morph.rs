@@ -85,9 +85,13 @@ fn warp_images(
 /// Fails early, before a long computation, when an output's folder does not exist.
 pub fn check_folder(path: &Path) -> Result<(), Failure> {
     match path.parent() {
-        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() && path != Path::new("-") => Err(
-            Failure::write(path, &std::io::Error::from(std::io::ErrorKind::NotFound)),
-        ),
+        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() && path != Path::new("-") => {
+            let missing = std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                format!("the folder '{}' does not exist", dir.display()),
+            );
+            Err(Failure::write(path, &missing))
+        }
         _ => Ok(()),
     }
 }
