@@ -2,7 +2,8 @@
 //! (issue #4): the share of reported pairs within one node of the truth, and the share of A's
 //! nodes matched.
 //!
-//! `cargo run -p physmorph --release --example match_quality [pairs] [seed] [sigma-factor]`
+//! `cargo run -p physmorph --release --example match_quality [pairs] [seed] [sigma-factor]
+//! [sizes]`, sizes as `m:n,m:n` (default `60:60,48:60`).
 
 use physmorph::fem::{Model, ModelParams, Sigma};
 use physmorph::matching::{self, criteria, MatchParams, Method, ModalShape};
@@ -23,6 +24,16 @@ fn main() {
         },
         None => ModelParams::default(),
     };
+    let sizes: Vec<(usize, usize)> = match args.next() {
+        Some(list) => list
+            .split(',')
+            .filter_map(|p| {
+                let (m, n) = p.split_once(':')?;
+                Some((m.parse().ok()?, n.parse().ok()?))
+            })
+            .collect(),
+        None => vec![(60, 60), (48, 60)],
+    };
     println!(
         "{count} pairs, seed {seed}, sigma {:?}, default band; correct = within one node",
         model.sigma
@@ -32,7 +43,7 @@ fn main() {
         "severity", "m", "n", "method", "correct", "matched", "worst"
     );
     for severity in [Severity::Mild, Severity::Moderate] {
-        for (m, n) in [(60, 60), (48, 60)] {
+        for &(m, n) in &sizes {
             let spec = PairSpec {
                 nodes_a: m,
                 nodes_b: n,

@@ -34,6 +34,13 @@ pub const CLUSTER_TOLERANCE: f64 = 0.1;
 /// search O(n · 256 · modes) for large shapes; the final Procrustes fit uses every node.
 const SEARCH_NODES: usize = 256;
 
+/// Band modes used in the offset search at most, whole clusters from the lowest: the offset is
+/// one number, which the smooth low modes fix as well as the whole band does, while high
+/// bands gather into large clusters whose |cluster|² cost per offset made the search dominate
+/// the morph (135 s of 172 s at 1000 nodes). Bands of up to 128 modes (shapes of up to 256
+/// nodes at the default band fraction) are searched whole, as before.
+const SEARCH_MODES: usize = 128;
+
 /// How B's modes were aligned with A's.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Alignment {
@@ -60,10 +67,11 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
             .map(|k| k * a.len() / SEARCH_NODES)
             .collect()
     };
+    let searched = leading_clusters(&clusters, SEARCH_MODES);
     let offsets: Vec<f64> = if closed { b.arc.clone() } else { vec![0.0] };
     let mut best = (f64::NEG_INFINITY, 0.0);
     for &offset in &offsets {
-        let cross = cross_correlations(a, b, &clusters, &search, offset, closed);
+        let cross = cross_correlations(a, b, searched, &search, offset, closed);
         let mut score = 0.0;
         for m in &cross {
             score += nuclear_norm(m)?;
@@ -114,6 +122,12 @@ pub fn clusters(wa: &[f64], wb: &[f64], tol: f64) -> Vec<Range<usize>> {
     out
 }
 
+/// The leading clusters holding at most `modes` modes in all (at least the first cluster).
+fn leading_clusters(clusters: &[Range<usize>], modes: usize) -> &[Range<usize>] {
+    let within = clusters.iter().take_while(|r| r.end <= modes).count();
+    &clusters[..within.max(1).min(clusters.len())]
+}
+
 /// For each cluster, Σ_i b(fᵢ + offset)ᵀ aᵢ over the chosen nodes i of A, where b(f) is B's
 /// signature interpolated linearly at arc fraction f and both components (tangential, normal)
 /// are summed: a |cluster| × |cluster| matrix, rows B's modes, columns A's.
@@ -130,17 +144,13 @@ fn cross_correlations(
         .iter()
         .map(|r| DMatrix::zeros(r.len(), r.len()))
         .collect();
-    let mut row = vec![0.0; 2 * c];
     for &i in nodes {
         let f = a.arc[i] + offset;
         let (j0, j1, w) = locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed);
-        for (k, value) in row.iter_mut().enumerate() {
-            *value = (1.0 - w) * b.rows[(j0, k)] + w * b.rows[(j1, k)];
-        }
         for (range, m) in clusters.iter().zip(out.iter_mut()) {
             for block in [0, c] {
                 for (p, kb) in range.clone().enumerate() {
-                    let vb = row[block + kb];
+                    let vb = (1.0 - w) * b.rows[(j0, block + kb)] + w * b.rows[(j1, block + kb)];
                     for (q, ka) in range.clone().enumerate() {
                         m[(p, q)] += vb * a.rows[(i, block + ka)];
                     }
@@ -282,6 +292,15 @@ mod tests {
         let unaligned = criteria::mutual(&raw);
         let right = unaligned.iter().filter(|&&(i, j)| j == truth(i)).count();
         assert!(right < m / 2, "{right}");
+    }
+
+    #[test]
+    fn the_offset_search_takes_whole_leading_clusters() {
+        let c = [0..2, 2..5, 5..9, 9..10];
+        assert_eq!(leading_clusters(&c, 5), &c[..2]);
+        assert_eq!(leading_clusters(&c, 64), &c[..]);
+        // A first cluster larger than the cap is still searched.
+        assert_eq!(leading_clusters(&c[2..], 3), &c[2..3]);
     }
 
     #[test]
