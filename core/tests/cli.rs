@@ -771,3 +771,91 @@ fn batch_pairs_two_folders_by_name() {
     fails(&["batch", "--out", &out_dir], 2);
     fails(&["batch", &dir.path("nope.txt"), "--out", &out_dir], 1);
 }
+
+/// The committed result fixture read by the page's unit test (web/src/cli-result.test.ts),
+/// and the command that writes it, from the repository's root (tests/fixtures/README.md).
+const RESULT_FIXTURE: &str = "result_ellipse_star.json";
+const RESULT_FIXTURE_ARGS: [&str; 5] = [
+    "morph",
+    "tests/fixtures/ellipse.png",
+    "tests/fixtures/star.png",
+    "--nodes",
+    "16",
+];
+
+/// Whether two JSON values agree: the same structure, keys, strings and integers, and floating
+/// point numbers within `tol` of each other relative to max(1, |a|).
+fn same_json(
+    a: &serde_json::Value,
+    b: &serde_json::Value,
+    tol: f64,
+    at: &str,
+) -> Result<(), String> {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            let (kx, ky): (Vec<_>, Vec<_>) = (x.keys().collect(), y.keys().collect());
+            if kx != ky {
+                return Err(format!("{at}: keys {kx:?} vs {ky:?}"));
+            }
+            x.iter()
+                .try_for_each(|(k, v)| same_json(v, &y[k], tol, &format!("{at}.{k}")))
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            if x.len() != y.len() {
+                return Err(format!("{at}: {} vs {} elements", x.len(), y.len()));
+            }
+            x.iter()
+                .zip(y)
+                .enumerate()
+                .try_for_each(|(i, (v, w))| same_json(v, w, tol, &format!("{at}[{i}]")))
+        }
+        (Value::Number(x), Value::Number(y)) if x.is_f64() || y.is_f64() => {
+            let (p, q) = (
+                x.as_f64().unwrap_or(f64::NAN),
+                y.as_f64().unwrap_or(f64::NAN),
+            );
+            if (p - q).abs() <= tol * p.abs().max(1.0) {
+                Ok(())
+            } else {
+                Err(format!("{at}: {p} vs {q}"))
+            }
+        }
+        _ if a == b => Ok(()),
+        _ => Err(format!("{at}: {a} vs {b}")),
+    }
+}
+
+#[test]
+fn committed_result_fixture_is_what_the_cli_writes() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let out = Command::new(env!("CARGO_BIN_EXE_physmorph"))
+        .args(RESULT_FIXTURE_ARGS)
+        .arg("-q")
+        .current_dir(&root)
+        .output()
+        .expect("the physmorph binary runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let fresh: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_result_format(&fresh);
+    let committed: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(fixture(RESULT_FIXTURE)).unwrap()).unwrap();
+    // Ten Newmark steps from the same inputs: only the last bits of the dense kernels (which
+    // SIMD path the CPU takes, debug or release) may differ, far below 1e-7 of a pixel.
+    if let Err(diff) = same_json(&fresh, &committed, 1e-7, "result") {
+        panic!(
+            "tests/fixtures/{RESULT_FIXTURE} is not what the CLI writes now ({diff}); write it \
+             again with `cargo run -p physmorph -- {} -o tests/fixtures/{RESULT_FIXTURE}`",
+            RESULT_FIXTURE_ARGS.join(" ")
+        );
+    }
+    // The CLI reads its own result back.
+    let dir = Scratch::new("fixture");
+    ok(&[
+        "render",
+        &fixture(RESULT_FIXTURE),
+        "--svg",
+        &dir.path("f.svg"),
+    ]);
+    assert!(Path::new(&dir.path("f.svg")).is_file());
+}
