@@ -674,10 +674,13 @@ fn batch_reports_each_pair_and_survives_a_bad_one() {
     let dir = Scratch::new("batch");
     let (a, b) = small_pair(&dir);
     let list = dir.path("pairs.txt");
+    let blank = dir.path("blank.png");
+    std::fs::write(&blank, blank_png()).unwrap();
     std::fs::write(
         &list,
         format!(
-            "# two good pairs and a missing file\n{a} {b} first\n\n{b} {a} second\nmissing.png {b} third\n"
+            "# two good pairs, a missing file and an image without an object\n{a} {b} first\n\n\
+             {b} {a} second\nmissing.png {b} third\n{blank} {b} fourth\n"
         ),
     )
     .unwrap();
@@ -697,18 +700,23 @@ fn batch_reports_each_pair_and_survives_a_bad_one() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     let report = stdout(&out);
     let status: Vec<&str> = report.lines().collect();
-    assert_eq!(status.len(), 3, "{report}");
+    assert_eq!(status.len(), 4, "{report}");
     assert_eq!(
         status.iter().filter(|l| l.starts_with("ok ")).count(),
         2,
         "{report}"
     );
     let failed: Vec<&&str> = status.iter().filter(|l| l.starts_with("failed ")).collect();
-    assert_eq!(failed.len(), 1, "{report}");
-    assert!(failed[0].contains("third") && failed[0].contains("missing.png"));
+    assert_eq!(failed.len(), 2, "{report}");
+    assert!(failed
+        .iter()
+        .any(|l| l.contains("third") && l.contains("missing.png")));
+    assert!(failed
+        .iter()
+        .any(|l| l.contains("fourth") && l.contains("blank.png")));
     let err = stderr(&out);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("error: 1 of 3 pairs failed"), "{err}");
+    assert!(err.starts_with("error: 2 of 4 pairs failed"), "{err}");
 
     for name in ["first", "second"] {
         let text =
@@ -726,6 +734,8 @@ fn batch_reports_each_pair_and_survives_a_bad_one() {
     assert_eq!(by_name("first")["status"], "ok");
     assert_eq!(by_name("second")["status"], "ok");
     assert_eq!(by_name("third")["status"], "failed");
+    assert_eq!(by_name("fourth")["status"], "failed");
+    assert!(!Path::new(&out_dir).join("fourth.json").exists());
     assert!(by_name("third")["error"]
         .as_str()
         .unwrap()

@@ -73,7 +73,7 @@ pub struct ContourArgs {
           value_parser = clap::value_parser!(u32).range(3..=MAX_NODES as i64).map(|n| n as usize))]
     pub nodes: usize,
 
-    /// Grey level 0-255 separating object from background (instead of Otsu's).
+    /// Grey level 0-255 separating object from background [default: Otsu's, see --otsu].
     #[arg(long, value_name = "T", conflicts_with = "otsu")]
     pub threshold: Option<u8>,
 
@@ -126,7 +126,8 @@ pub struct ModelArgs {
     #[arg(long, value_name = "F", default_value_t = DEFAULT_SIGMA_FACTOR, value_parser = positive)]
     pub sigma_factor: f64,
 
-    /// Gaussian width σ (eq. 1) in pixels, instead of --sigma-factor.
+    /// Gaussian width σ (eq. 1) in pixels, instead of --sigma-factor [default: none, σ from
+    /// --sigma-factor].
     #[arg(long, value_name = "PX", conflicts_with = "sigma_factor", value_parser = positive)]
     pub sigma: Option<f64>,
 
@@ -313,29 +314,30 @@ pub struct DynamicsArgs {
 #[derive(Debug, Clone, Args)]
 #[command(next_help_heading = "Stop criteria")]
 pub struct StopArgs {
-    /// Approach: stop when the summed distance of the matched nodes to their targets is at
-    /// most PX pixels (the paper: 220 px over 59 nodes), or `none`.
+    /// Approach (paper §7): stop when the summed distance of the matched nodes to their
+    /// targets is at most PX pixels (the paper: 220 px over 59 nodes), or `none`.
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_total),
           value_parser = parse_limit)]
     pub stop_total: Limit,
 
-    /// Approach: stop when the mean distance of the matched nodes to their targets is at
-    /// most PX pixels, or `none`.
+    /// Approach (paper §7): stop when the mean distance of the matched nodes to their
+    /// targets is at most PX pixels (the paper's 220 px over 59 nodes), or `none`.
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_mean),
           value_parser = parse_limit)]
     pub stop_mean: Limit,
 
-    /// Equilibrium: stop when no node moves more than PX pixels in a step.
+    /// Equilibrium (paper §7, method.md §6): stop when no node moves more than PX pixels in a
+    /// step.
     #[arg(long, value_name = "PX", default_value_t = MorphConfig::default().equilibrium,
           value_parser = non_negative)]
     pub equilibrium: f64,
 
-    /// Stop after N steps.
+    /// Step limit (method.md §6): stop after N Newmark steps of Δt.
     #[arg(long, value_name = "N", default_value_t = MorphConfig::default().max_steps)]
     pub max_steps: usize,
 
-    /// Divergence: stop when the summed distance to the targets grew N steps running beyond
-    /// its value at the start (method.md §4).
+    /// Divergence (method.md §4): stop when the summed distance to the targets has reached a
+    /// new high above its value at the start N times, or is not finite.
     #[arg(long, value_name = "N", default_value_t = MorphConfig::default().divergence_steps,
           value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
     pub divergence_steps: usize,
@@ -420,7 +422,8 @@ impl MorphArgs {
 #[command(next_help_heading = "Pictures")]
 pub struct PictureArgs {
     /// What colours the intermediate shapes: `energy-local` (each node's strain energy,
-    /// eq. 26), `energy-global` (the shape's, eq. 23-25) or `charges` (each node's load).
+    /// eq. 26), `energy-global` (the shape's, eq. 23-25) or `charges` (each node's load,
+    /// eq. 20-21).
     #[arg(long, value_name = "MODE", default_value = "energy-local", value_parser = parse_color)]
     pub color: ColorMode,
 
