@@ -657,7 +657,8 @@ fn morph_and_render_refuse_bad_usage_and_input() {
     fails(&["morph", &a, &b, "--modes-fraction", "1.5"], 2);
     fails(&["morph", &a, &b, "--damping", "0.01"], 2);
     fails(&["morph", &a, &b, "--rigid", "--rigid-animate"], 2);
-    fails(&["morph", &a, &b, "--warp"], 2);
+    let line = fails(&["morph", &a, &b, "--warp"], 2);
+    assert!(line.contains("--frames <DIR>"), "{line}");
     fails(&["morph", &a, &b, "--stop-mean", "-3"], 2);
     let line = fails(
         &["morph", &a, &b, "--gif", &dir.path("no/such/dir/m.gif")],

@@ -69,11 +69,17 @@ fn usage_error(e: &clap::Error) -> ExitCode {
     ExitCode::from(code)
 }
 
-/// clap's multi-line usage error as one line: its message, its tip, and which `--help` to read.
+/// clap's multi-line usage error as one line: its message with the lines that complete it
+/// (the missing arguments, say), its tip, and which `--help` to read.
 fn one_line(rendered: &str) -> String {
     let mut message = String::new();
+    let mut details = Vec::new();
     let mut advice = Vec::new();
-    for line in rendered.lines().map(str::trim).filter(|l| !l.is_empty()) {
+    let lines = rendered
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with("For more information"));
+    for line in lines {
         if let Some(m) = line.strip_prefix("error: ") {
             message = m.to_string();
         } else if let Some(tip) = line.strip_prefix("tip: ") {
@@ -84,7 +90,12 @@ fn one_line(rendered: &str) -> String {
                 .take_while(|w| !w.starts_with(['[', '<', '-']))
                 .collect();
             advice.push(format!("see `{} --help`", command.join(" ")));
+        } else if advice.is_empty() {
+            details.push(line.to_string());
         }
+    }
+    if !details.is_empty() {
+        message = format!("{message} {}", details.join(", "));
     }
     if advice.is_empty() {
         advice.push("see `physmorph --help`".to_string());
@@ -102,6 +113,11 @@ mod tests {
         assert_eq!(
             one_line(rendered),
             "unexpected argument '--nods' found (a similar argument exists: '--nodes'; see `physmorph contour --help`)"
+        );
+        let missing = "error: the following required arguments were not provided:\n  --frames <DIR>\n  --out <OUT>\n\nUsage: physmorph morph --frames <DIR> --warp [A] [B]\n\nFor more information, try '--help'.\n";
+        assert_eq!(
+            one_line(missing),
+            "the following required arguments were not provided: --frames <DIR>, --out <OUT> (see `physmorph morph --help`)"
         );
     }
 }
