@@ -38,7 +38,7 @@ fn run(cli: &Cli) -> Result<(), Failure> {
         Command::Match(c) => commands::matching::run(c, cli.quiet),
         Command::Morph(c) => commands::morph::run(c, cli.quiet),
         Command::Batch(c) => commands::batch::run(c, cli.quiet),
-        Command::Render(c) => commands::render::run(c),
+        Command::Render(c) => commands::render::run(c, cli.quiet),
         Command::Examples(c) => commands::examples::run(c),
         Command::Bench(c) => commands::bench::run(c, cli.quiet),
     }

@@ -60,6 +60,11 @@ fn gif_options(picture: &PictureArgs) -> GifOptions {
     }
 }
 
+/// Whether any picture of the steps was asked for.
+pub fn wanted(e: &ExportArgs) -> bool {
+    e.gif.is_some() || e.frames.is_some() || e.svg.is_some()
+}
+
 /// One frame per step.
 pub fn frames(result: &MorphResult, picture: &PictureArgs) -> Result<Vec<Pixmap>, Failure> {
     let steps = steps(result);

@@ -34,8 +34,13 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
 
     let text = export::json(&result).map_err(|e| Failure::new(e.to_string()))?;
     output::write(cmd.output.as_deref(), text.as_bytes())?;
+    let drawing = Progress::spinner(
+        &format!("drawing {} steps", result.steps.len()),
+        quiet || !(pictures::wanted(&cmd.export) || images.is_some()),
+    );
     pictures::write_exports(&result, &cmd.export)?;
     if let Some((ia, ib)) = &images {
+        drawing.message(format!("warping {} steps", result.steps.len()));
         let frames = pictures::warped_frames(&result, ia, ib)?;
         if let (true, Some(dir)) = (cmd.warp, &cmd.export.frames) {
             pictures::write_frames(dir, "warp", &frames)?;
@@ -44,6 +49,7 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
             output::write_file(path, &pictures::gif(&frames, &cmd.export.picture)?)?;
         }
     }
+    drop(drawing);
     if !quiet {
         eprintln!("{}", summary(&result));
     }

@@ -3,18 +3,20 @@
 
 use crate::args::RenderCommand;
 use crate::failure::Failure;
+use crate::progress::Progress;
 use crate::{input, pictures};
 use physmorph::morph::{MorphResult, FORMAT};
 
 /// Reads the result and writes the pictures asked for.
-pub fn run(cmd: &RenderCommand) -> Result<(), Failure> {
+pub fn run(cmd: &RenderCommand, quiet: bool) -> Result<(), Failure> {
     let e = &cmd.export;
-    if e.gif.is_none() && e.frames.is_none() && e.svg.is_none() {
+    if !pictures::wanted(e) {
         return Err(Failure::usage(
             "nothing to draw (give --gif FILE, --frames DIR or --svg FILE)",
         ));
     }
     let result = read_result(&cmd.result)?;
+    let _spinner = Progress::spinner(&format!("drawing {} steps", result.steps.len()), quiet);
     pictures::write_exports(&result, e)
 }
 
