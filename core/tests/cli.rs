@@ -657,7 +657,8 @@ fn morph_and_render_refuse_bad_usage_and_input() {
     fails(&["morph", &a, &b, "--modes-fraction", "1.5"], 2);
     fails(&["morph", &a, &b, "--damping", "0.01"], 2);
     fails(&["morph", &a, &b, "--rigid", "--rigid-animate"], 2);
-    fails(&["morph", &a, &b, "--warp"], 2);
+    let line = fails(&["morph", &a, &b, "--warp"], 2);
+    assert!(line.contains("--frames <DIR>"), "{line}");
     fails(&["morph", &a, &b, "--stop-mean", "-3"], 2);
     let line = fails(
         &["morph", &a, &b, "--gif", &dir.path("no/such/dir/m.gif")],
@@ -674,10 +675,13 @@ fn batch_reports_each_pair_and_survives_a_bad_one() {
     let dir = Scratch::new("batch");
     let (a, b) = small_pair(&dir);
     let list = dir.path("pairs.txt");
+    let blank = dir.path("blank.png");
+    std::fs::write(&blank, blank_png()).unwrap();
     std::fs::write(
         &list,
         format!(
-            "# two good pairs and a missing file\n{a} {b} first\n\n{b} {a} second\nmissing.png {b} third\n"
+            "# two good pairs, a missing file and an image without an object\n{a} {b} first\n\n\
+             {b} {a} second\nmissing.png {b} third\n{blank} {b} fourth\n"
         ),
     )
     .unwrap();
@@ -697,18 +701,23 @@ fn batch_reports_each_pair_and_survives_a_bad_one() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
     let report = stdout(&out);
     let status: Vec<&str> = report.lines().collect();
-    assert_eq!(status.len(), 3, "{report}");
+    assert_eq!(status.len(), 4, "{report}");
     assert_eq!(
         status.iter().filter(|l| l.starts_with("ok ")).count(),
         2,
         "{report}"
     );
     let failed: Vec<&&str> = status.iter().filter(|l| l.starts_with("failed ")).collect();
-    assert_eq!(failed.len(), 1, "{report}");
-    assert!(failed[0].contains("third") && failed[0].contains("missing.png"));
+    assert_eq!(failed.len(), 2, "{report}");
+    assert!(failed
+        .iter()
+        .any(|l| l.contains("third") && l.contains("missing.png")));
+    assert!(failed
+        .iter()
+        .any(|l| l.contains("fourth") && l.contains("blank.png")));
     let err = stderr(&out);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("error: 1 of 3 pairs failed"), "{err}");
+    assert!(err.starts_with("error: 2 of 4 pairs failed"), "{err}");
 
     for name in ["first", "second"] {
         let text =
@@ -726,6 +735,8 @@ fn batch_reports_each_pair_and_survives_a_bad_one() {
     assert_eq!(by_name("first")["status"], "ok");
     assert_eq!(by_name("second")["status"], "ok");
     assert_eq!(by_name("third")["status"], "failed");
+    assert_eq!(by_name("fourth")["status"], "failed");
+    assert!(!Path::new(&out_dir).join("fourth.json").exists());
     assert!(by_name("third")["error"]
         .as_str()
         .unwrap()
@@ -770,4 +781,92 @@ fn batch_pairs_two_folders_by_name() {
     assert!(Path::new(&out_dir).join("blob.json").is_file());
     fails(&["batch", "--out", &out_dir], 2);
     fails(&["batch", &dir.path("nope.txt"), "--out", &out_dir], 1);
+}
+
+/// The committed result fixture read by the page's unit test (web/src/cli-result.test.ts),
+/// and the command that writes it, from the repository's root (tests/fixtures/README.md).
+const RESULT_FIXTURE: &str = "result_ellipse_star.json";
+const RESULT_FIXTURE_ARGS: [&str; 5] = [
+    "morph",
+    "tests/fixtures/ellipse.png",
+    "tests/fixtures/star.png",
+    "--nodes",
+    "16",
+];
+
+/// Whether two JSON values agree: the same structure, keys, strings and integers, and floating
+/// point numbers within `tol` of each other relative to max(1, |a|).
+fn same_json(
+    a: &serde_json::Value,
+    b: &serde_json::Value,
+    tol: f64,
+    at: &str,
+) -> Result<(), String> {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            let (kx, ky): (Vec<_>, Vec<_>) = (x.keys().collect(), y.keys().collect());
+            if kx != ky {
+                return Err(format!("{at}: keys {kx:?} vs {ky:?}"));
+            }
+            x.iter()
+                .try_for_each(|(k, v)| same_json(v, &y[k], tol, &format!("{at}.{k}")))
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            if x.len() != y.len() {
+                return Err(format!("{at}: {} vs {} elements", x.len(), y.len()));
+            }
+            x.iter()
+                .zip(y)
+                .enumerate()
+                .try_for_each(|(i, (v, w))| same_json(v, w, tol, &format!("{at}[{i}]")))
+        }
+        (Value::Number(x), Value::Number(y)) if x.is_f64() || y.is_f64() => {
+            let (p, q) = (
+                x.as_f64().unwrap_or(f64::NAN),
+                y.as_f64().unwrap_or(f64::NAN),
+            );
+            if (p - q).abs() <= tol * p.abs().max(1.0) {
+                Ok(())
+            } else {
+                Err(format!("{at}: {p} vs {q}"))
+            }
+        }
+        _ if a == b => Ok(()),
+        _ => Err(format!("{at}: {a} vs {b}")),
+    }
+}
+
+#[test]
+fn committed_result_fixture_is_what_the_cli_writes() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let out = Command::new(env!("CARGO_BIN_EXE_physmorph"))
+        .args(RESULT_FIXTURE_ARGS)
+        .arg("-q")
+        .current_dir(&root)
+        .output()
+        .expect("the physmorph binary runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let fresh: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_result_format(&fresh);
+    let committed: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(fixture(RESULT_FIXTURE)).unwrap()).unwrap();
+    // Ten Newmark steps from the same inputs: only the last bits of the dense kernels (which
+    // SIMD path the CPU takes, debug or release) may differ, far below 1e-7 of a pixel.
+    if let Err(diff) = same_json(&fresh, &committed, 1e-7, "result") {
+        panic!(
+            "tests/fixtures/{RESULT_FIXTURE} is not what the CLI writes now ({diff}); write it \
+             again with `cargo run -p physmorph -- {} -o tests/fixtures/{RESULT_FIXTURE}`",
+            RESULT_FIXTURE_ARGS.join(" ")
+        );
+    }
+    // The CLI reads its own result back.
+    let dir = Scratch::new("fixture");
+    ok(&[
+        "render",
+        &fixture(RESULT_FIXTURE),
+        "--svg",
+        &dir.path("f.svg"),
+    ]);
+    assert!(Path::new(&dir.path("f.svg")).is_file());
 }
