@@ -58,6 +58,22 @@ beforeEach(async () => {
   });
   context.on('request', (r) => requests.push(new URL(r.url())));
   page = await context.newPage();
+  // The pixels of a canvas, read from a copy made for reading (the page's own canvases are
+  // drawn, not read, and Chromium warns about repeated reads of those).
+  await page.addInitScript(() => {
+    Object.assign(window, {
+      pixelsOf: (/** @type {string} */ selector) => {
+        const canvas = /** @type {HTMLCanvasElement} */ (document.querySelector(selector));
+        const copy = document.createElement('canvas');
+        [copy.width, copy.height] = [canvas.width, canvas.height];
+        const c = /** @type {CanvasRenderingContext2D} */ (
+          copy.getContext('2d', { willReadFrequently: true })
+        );
+        c.drawImage(canvas, 0, 0);
+        return c.getImageData(0, 0, canvas.width, canvas.height);
+      },
+    });
+  });
   /** @param {import('playwright-core').ConsoleMessage} m */
   const onConsole = (m) => {
     if (m.type() === 'error' || m.type() === 'warning')
@@ -294,7 +310,7 @@ test('two image files morph, with the image-morph view', async () => {
   await page.goto(server.url);
   await ready();
   await page.setInputFiles('#file-a', `${FIXTURES}ellipse.png`);
-  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  await page.setInputFiles('#file-b', `${FIXTURES}dark_blob_noisy.jpg`);
   await page.waitForFunction(() =>
     ['a', 'b'].every(
       (s) =>
@@ -309,6 +325,7 @@ test('two image files morph, with the image-morph view', async () => {
   await page.waitForTimeout(300);
   const warp = await census('#warp');
   assert.ok(warp.ink > 0.05 * warp.pixels, 'the warped image is blank');
+  assert.equal(await page.isVisible('#warp-error'), false);
   await shot('07-images-morph');
 });
 
@@ -340,6 +357,18 @@ test('a GIF export decodes as an image, a JSON export is a result', async () => 
   const result = JSON.parse(readFileSync(/** @type {string} */ (await json.path()), 'utf8'));
   assert.equal(result.format, 'physmorph-result/1');
   assert.ok(result.steps.length >= 2);
+  const [png] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="png"]'),
+  ]);
+  const frame = readFileSync(/** @type {string} */ (await png.path()));
+  assert.equal(frame.subarray(1, 4).toString('latin1'), 'PNG');
+  const [svg] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="svg"]'),
+  ]);
+  const drawing = readFileSync(/** @type {string} */ (await svg.path()), 'utf8');
+  assert.match(drawing, /<svg[\s\S]*<\/svg>\s*$/);
 });
 
 test('a saved session opened again restores the inputs and parameters', async () => {
@@ -401,4 +430,335 @@ test('the benchmark page prints the wasm timings', async () => {
   const json = JSON.parse((await page.getAttribute('#out', 'data-json')) ?? '{}');
   assert.equal(json.runs.length, 3);
   assert.ok(json.runs.every((/** @type {{ ms: number }} */ r) => r.ms > 0));
+});
+
+/** The share of a canvas's pixels of colour `rgb` in its left and right halves. */
+/** @param {string} selector @param {[number, number, number]} rgb */
+function colourHalves(selector, rgb) {
+  return page.evaluate(([sel, [r, g, b]]) => {
+    const { data, width } = pixelsOf(sel);
+    let [left, right] = [0, 0];
+    for (let i = 0; i < data.length; i += 4) {
+      const near =
+        Math.abs((data[i] ?? 0) - r) + Math.abs((data[i + 1] ?? 0) - g) < 40 &&
+        Math.abs((data[i + 2] ?? 0) - b) < 40;
+      if (!near) continue;
+      if ((i / 4) % width < width / 2) left++;
+      else right++;
+    }
+    return { left, right };
+  }, /** @type {[string, [number, number, number]]} */ ([selector, rgb]));
+}
+
+test('drop and paste take images, a click picks the object, the threshold retraces live', async () => {
+  await page.goto(server.url);
+  await ready();
+  // A picture of two objects: a large disc on the left, a smaller square on the right.
+  await page.evaluate(async () => {
+    const canvas = new OffscreenCanvas(320, 240);
+    const c = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
+    c.fillStyle = '#fff';
+    c.fillRect(0, 0, 320, 240);
+    c.fillStyle = '#000';
+    c.beginPath();
+    c.arc(90, 120, 70, 0, 2 * Math.PI);
+    c.fill();
+    c.fillRect(230, 90, 60, 60);
+    const blob = await canvas.convertToBlob({ type: 'image/png' });
+    const data = new DataTransfer();
+    data.items.add(new File([blob], 'two-objects.png', { type: 'image/png' }));
+    document
+      .querySelector('#preview-a')
+      ?.dispatchEvent(
+        new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }),
+      );
+  });
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-a')).value === '',
+  );
+  const red = /** @type {[number, number, number]} */ ([200, 45, 45]);
+  const largest = await colourHalves('#preview-a', red);
+  assert.ok(largest.left > 10 * largest.right, 'the largest object was not traced first');
+  // A click on the square picks it instead.
+  const box = await page.locator('#preview-a').boundingBox();
+  assert.ok(box);
+  const scale = box.width / 320;
+  await page.click('#preview-a', { position: { x: 260 * scale, y: 120 * scale } });
+  await page.waitForFunction(
+    ([sel]) => {
+      const { data, width } = pixelsOf(sel);
+      const p = data.subarray(4 * (90 * width + 260));
+      return (p[0] ?? 0) > 150 && (p[1] ?? 255) < 100;
+    },
+    ['#preview-a'],
+  );
+  const picked = await colourHalves('#preview-a', red);
+  assert.ok(picked.right > 10 * picked.left, 'the click did not pick the square');
+  await shot('11-picked-object');
+
+  // Paste into pane B, then move its threshold slider: each position is traced at once.
+  const jpeg = [...readFileSync(`${FIXTURES}dark_blob_noisy.jpg`)];
+  await page.evaluate((bytes) => {
+    const data = new DataTransfer();
+    data.items.add(new File([new Uint8Array(bytes)], 'blob.jpg', { type: 'image/jpeg' }));
+    document
+      .querySelector('#preview-b')
+      ?.dispatchEvent(
+        new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }),
+      );
+  }, jpeg);
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-b')).value === '',
+  );
+  await page.selectOption('#threshold-mode-b', 'level');
+  await page.waitForFunction(
+    () => !(/** @type {HTMLInputElement} */ (document.querySelector('#threshold-b')).disabled),
+  );
+  const otsu = await census('#preview-b');
+  await page.locator('#threshold-b').fill('220');
+  await page.waitForFunction((h) => {
+    const { data } = pixelsOf('#preview-b');
+    let hash = 0;
+    for (let i = 0; i < data.length; i += 4)
+      hash = (hash * 31 + (data[i] ?? 0) + (data[i + 1] ?? 0) * 7 + (data[i + 2] ?? 0) * 13) >>> 0;
+    return hash !== h;
+  }, otsu.hash);
+  await shot('12-threshold');
+});
+
+/** The number of pairs the matches view reports. */
+async function pairCount() {
+  const text = (await page.textContent('#match-info')) ?? '';
+  return Number(/(\d+) pairs/.exec(text)?.[1] ?? NaN);
+}
+
+/** Canvas coordinates of the centre of a node square of colour `rgb` in the matches view. */
+/** @param {[number, number, number]} rgb */
+function nodeAt(rgb) {
+  return page.evaluate(([r, g, b]) => {
+    const { data, width, height } = pixelsOf('#matches');
+    const is = (/** @type {number} */ x, /** @type {number} */ y) => {
+      const i = 4 * (y * width + x);
+      const d =
+        Math.abs((data[i] ?? 0) - r) +
+        Math.abs((data[i + 1] ?? 0) - g) +
+        Math.abs((data[i + 2] ?? 0) - b);
+      return d < 30;
+    };
+    // A node is drawn as a filled 5 × 5 square, its edge pixels blended by antialiasing.
+    for (let y = 1; y < height - 1; y++)
+      for (let x = 1; x < width - 1; x++) {
+        let full = true;
+        for (let dy = -1; dy <= 1 && full; dy++)
+          for (let dx = -1; dx <= 1 && full; dx++) full = is(x + dx, y + dy);
+        if (full) return { x, y, width };
+      }
+    return null;
+  }, rgb);
+}
+
+test('clicks and node numbers pair and unpair nodes in the matches view', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.waitForFunction(() =>
+    /\d+ pairs, modal/.test(document.querySelector('#match-info')?.textContent ?? ''),
+  );
+  // By keyboard: type the two node numbers and press the button.
+  await page.focus('#pair-i');
+  await page.keyboard.type('0');
+  await page.keyboard.press('Tab');
+  await page.keyboard.type('0');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() =>
+    /edited by hand/.test(document.querySelector('#match-info')?.textContent ?? ''),
+  );
+  const paired = await pairCount();
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(
+    (n) => document.querySelector('#match-info')?.textContent?.startsWith(`${n - 1} pairs`),
+    paired,
+  );
+  // A node out of range is refused beside the controls.
+  await page.fill('#pair-i', '100000');
+  await page.click('#pair-add');
+  await page.waitForSelector('#match-error:not([hidden])');
+  assert.match((await page.textContent('#match-error')) ?? '', /node of A must be/);
+  assert.equal(await pairCount(), paired - 1);
+
+  // By mouse: a node of A, then a node of B.
+  const before = await pairCount();
+  const a = await nodeAt([200, 45, 45]);
+  const b = await nodeAt([30, 90, 200]);
+  assert.ok(a && b, 'no node squares drawn');
+  const box = await page.locator('#matches').boundingBox();
+  assert.ok(box);
+  const scale = box.width / a.width;
+  await page.click('#matches', { position: { x: a.x * scale, y: a.y * scale } });
+  await page.click('#matches', { position: { x: b.x * scale, y: b.y * scale } });
+  await page.waitForFunction(
+    (n) => !document.querySelector('#match-info')?.textContent?.startsWith(`${n} pairs`),
+    before,
+  );
+  await shot('13-matches-edited');
+  await page.click('#auto-match');
+  await page.waitForFunction(() =>
+    /pairs, modal/.test(document.querySelector('#match-info')?.textContent ?? ''),
+  );
+});
+
+test('parameters out of range are refused beside their field and change nothing', async () => {
+  await page.goto(server.url);
+  await ready();
+  const stored = () =>
+    page.evaluate(() =>
+      JSON.stringify(JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.config),
+    );
+  await page.fill('#param-k', '2');
+  await page.dispatchEvent('#param-k', 'change');
+  const config = await stored();
+  assert.notEqual(config, undefined);
+  const cases = [
+    ['param-material-nu', '0.7'],
+    ['param-material-E', '0'],
+    ['param-sigma-factor', 'wide'],
+    ['param-max_steps', '2.5'],
+    ['param-k', '-1'],
+    ['param-dt', ''],
+  ];
+  for (const [id, bad] of cases) {
+    const good = await page.inputValue(`#${id}`);
+    await page.fill(`#${id}`, bad);
+    await page.dispatchEvent(`#${id}`, 'change');
+    await page.waitForSelector(`#${id}-error:not([hidden])`);
+    const message = (await page.textContent(`#${id}-error`)) ?? '';
+    assert.ok(message.length > 10, `${id} = “${bad}”: no message`);
+    assert.equal(await stored(), config, `${id} = “${bad}” changed the session`);
+    await page.fill(`#${id}`, good);
+    await page.dispatchEvent(`#${id}`, 'change');
+    await page.waitForSelector(`#${id}-error[hidden]`, { state: 'attached' });
+  }
+  // A mode the shape does not have: the core's message beside the mode field.
+  await page.fill('#mode-index', '100000');
+  await page.dispatchEvent('#mode-index', 'change');
+  await page.waitForFunction(() =>
+    /mode/.test(document.querySelector('#mode-error')?.textContent ?? ''),
+  );
+  await shot('14-bad-parameters');
+});
+
+test('a long morph shows its progress and can be cancelled', async () => {
+  await page.goto(server.url);
+  await ready();
+  for (const [id, value] of [
+    ['param-max_steps', '100000'],
+    ['param-stop_mean', ''],
+    ['param-equilibrium', '0'],
+  ]) {
+    await page.fill(`#${id}`, value);
+    await page.dispatchEvent(`#${id}`, 'change');
+  }
+  await page.click('#run');
+  await page.waitForFunction(
+    () => /** @type {HTMLProgressElement} */ (document.querySelector('#progress')).value > 0,
+  );
+  assert.match((await page.textContent('#run-info')) ?? '', /^step \d+/);
+  await page.click('#cancel');
+  await page.waitForFunction(
+    () => document.querySelector('#run-info')?.textContent === 'cancelled',
+  );
+  assert.equal(await page.isEnabled('#run'), true);
+  // The restarted core serves the next morph.
+  await page.fill('#param-max_steps', '5');
+  await page.dispatchEvent('#param-max_steps', 'change');
+  await morph();
+  assert.match((await page.textContent('#run-info')) ?? '', /5 steps/);
+});
+
+test('controls are labelled, keyboard operable, readable; the CSP allows no remote origin', async () => {
+  await page.goto(server.url);
+  await ready();
+  const unnamed = await page.evaluate(() =>
+    [...document.querySelectorAll('input, select, button, textarea, [tabindex]')]
+      .filter((e) => {
+        const named =
+          e.getAttribute('aria-label') ||
+          e.getAttribute('aria-labelledby') ||
+          (e.id && document.querySelector(`label[for="${e.id}"]`)) ||
+          e.closest('label') ||
+          (e.tagName === 'BUTTON' && e.textContent?.trim());
+        return !named;
+      })
+      .map((e) => e.outerHTML.slice(0, 80)),
+  );
+  assert.deepEqual(unnamed, [], 'controls without a label');
+  // WCAG contrast of every visible text against the background behind it.
+  const faint = await page.evaluate(() => {
+    const rgb = (/** @type {string} */ c) => (c.match(/[\d.]+/g) ?? []).map(Number);
+    const lum = (/** @type {number[]} */ [r = 0, g = 0, b = 0]) => {
+      const f = (/** @type {number} */ v) => {
+        const s = v / 255;
+        return s <= 0.03928 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+      };
+      return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
+    };
+    const background = (/** @type {Element | null} */ e) => {
+      for (; e; e = e.parentElement) {
+        const c = rgb(getComputedStyle(e).backgroundColor);
+        if (c.length === 3 || (c.length === 4 && (c[3] ?? 0) > 0.9)) return c;
+      }
+      return [255, 255, 255];
+    };
+    /** @type {string[]} */
+    const bad = [];
+    for (const e of document.querySelectorAll('body *')) {
+      const text = [...e.childNodes].some((n) => n.nodeType === 3 && n.textContent?.trim());
+      if (!text || !(/** @type {HTMLElement} */ (e).offsetParent)) continue;
+      const style = getComputedStyle(e);
+      const [l1, l2] = [lum(rgb(style.color)), lum(background(e))];
+      const ratio = (Math.max(l1, l2) + 0.05) / (Math.min(l1, l2) + 0.05);
+      const large = parseFloat(style.fontSize) >= 24;
+      const disabled = /** @type {HTMLButtonElement} */ (e).disabled === true;
+      if (!disabled && ratio < (large ? 3 : 4.5))
+        bad.push(
+          `${e.tagName}#${e.id} “${e.textContent?.trim().slice(0, 30)}” ${ratio.toFixed(2)}`,
+        );
+    }
+    return bad;
+  });
+  assert.deepEqual(faint, [], 'text below the WCAG AA contrast');
+  // The policy names no origin but the page's own.
+  const policy =
+    (await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content')) ?? '';
+  const sources = policy.split(';').flatMap((d) => d.trim().split(/\s+/).slice(1));
+  const allowed = ["'self'", "'none'", "'wasm-unsafe-eval'", 'data:', 'blob:'];
+  assert.deepEqual(
+    sources.filter((s) => !allowed.includes(s)),
+    [],
+    `remote sources in ${policy}`,
+  );
+  assert.match(policy, /default-src 'self'/);
+  // Keyboard alone: Tab to Run, Enter, then the arrow keys scrub the morph.
+  for (let i = 0; i < 200; i++) {
+    await page.keyboard.press('Tab');
+    if ((await page.evaluate(() => document.activeElement?.id)) === 'run') break;
+  }
+  assert.equal(await page.evaluate(() => document.activeElement?.id), 'run');
+  await page.keyboard.press('Enter');
+  await page.waitForSelector('#view[data-step]', { timeout: 120_000 });
+  await page.waitForFunction(
+    () => !(/** @type {HTMLButtonElement} */ (document.querySelector('#play')).disabled),
+  );
+  await page.focus('#play');
+  await page.keyboard.press('Space');
+  await page.focus('#scrub');
+  await page.keyboard.press('Home');
+  await page.waitForFunction(
+    () => document.querySelector('#view')?.getAttribute('data-step') === '0',
+  );
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(
+    () => document.querySelector('#view')?.getAttribute('data-step') === '1',
+  );
+  await shot('15-keyboard');
 });

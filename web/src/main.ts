@@ -12,6 +12,7 @@ import {
   readSession,
   STORAGE_KEY,
   writeSession,
+  togglePair,
   type SessionState,
   type Side,
 } from './state';
@@ -28,6 +29,9 @@ const ui = {
   description: element('#description', HTMLParagraphElement),
   matches: element('#matches', HTMLCanvasElement),
   autoMatch: element('#auto-match', HTMLButtonElement),
+  pairI: element('#pair-i', HTMLInputElement),
+  pairJ: element('#pair-j', HTMLInputElement),
+  pairAdd: element('#pair-add', HTMLButtonElement),
   matchInfo: element('#match-info', HTMLSpanElement),
   matchError: element('#match-error', HTMLParagraphElement),
   heatmap: element('#heatmap', HTMLCanvasElement),
@@ -109,6 +113,8 @@ async function start(): Promise<void> {
   const redrawMatches = () => {
     const s = shapes();
     matchesView.show(s?.[0] ?? null, s?.[1] ?? null, shownPairs());
+    ui.pairI.max = String((s?.[0].nodes.length ?? 1) - 1);
+    ui.pairJ.max = String((s?.[1].nodes.length ?? 1) - 1);
     const n = shownPairs().length;
     ui.matchInfo.textContent = s
       ? `${n} pairs, ${state.pairs ? 'edited by hand' : `modal matching (${state.config.matching.method})`}`
@@ -206,6 +212,21 @@ async function start(): Promise<void> {
     update({ config: fresh.config });
     player.invalidate();
     void rematch();
+  });
+  ui.pairAdd.addEventListener('click', () => {
+    const s = shapes();
+    if (!s) return;
+    const [i, j] = [Number(ui.pairI.value), Number(ui.pairJ.value)];
+    const [m, n] = [s[0].nodes.length, s[1].nodes.length];
+    if (ui.pairI.value === '' || !Number.isInteger(i) || i < 0 || i >= m) {
+      say(ui.matchError, `the node of A must be a whole number from 0 to ${m - 1}`);
+      return;
+    }
+    if (ui.pairJ.value === '' || !Number.isInteger(j) || j < 0 || j >= n) {
+      say(ui.matchError, `the node of B must be a whole number from 0 to ${n - 1}`);
+      return;
+    }
+    void useGivenPairs(togglePair(shownPairs(), i, j));
   });
   ui.autoMatch.addEventListener('click', () => {
     update({ pairs: null });

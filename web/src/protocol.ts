@@ -152,7 +152,8 @@ export interface Calls {
         readonly b: Uint8Array<ArrayBuffer>;
       } | null;
     };
-    readonly result: { readonly summary: MorphSummary };
+    /** `warpError` says why the images could not be morphed; the shapes' morph stands. */
+    readonly result: { readonly summary: MorphSummary; readonly warpError: string | null };
   };
   frame: {
     readonly args: {
@@ -321,7 +322,9 @@ export function isReply(x: unknown): x is Reply {
     case 'givenMatches':
       return isObject(x['matches']);
     case 'morph':
-      return isObject(x['summary']);
+      return (
+        isObject(x['summary']) && (x['warpError'] === null || typeof x['warpError'] === 'string')
+      );
     case 'export':
       return x['bytes'] instanceof Uint8Array && typeof x['mime'] === 'string';
     default:

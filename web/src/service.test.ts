@@ -202,6 +202,36 @@ describe('the morph', () => {
     });
   });
 
+  it('keeps the morph when its images cannot be warped, and says why', () => {
+    const plain = fake().morph;
+    const session = new Session(
+      fake({
+        morph: (...args) => ({
+          ...plain(...args),
+          setImages: refuse('warp'),
+        }),
+      }),
+    );
+    const bytes = new Uint8Array(4);
+    const run = answer(
+      {
+        id: 1,
+        kind: 'morph',
+        a: shape,
+        b: shape,
+        matches: null,
+        config: { max_steps: 3 } as never,
+        images: { a: bytes, b: bytes },
+      },
+      session,
+    );
+    expect(isReply(run)).toBe(true);
+    expect(run).toMatchObject({ kind: 'morph', warpError: 'warp refused (fix it)' });
+    expect(
+      answer({ id: 2, kind: 'frame', step: 1, style: {}, width: 1, height: 1 }, session),
+    ).toMatchObject({ kind: 'frame' });
+  });
+
   it('says to run the morph before asking for frames', () => {
     const reply = answer({ id: 1, kind: 'chart', width: 2, height: 2 }, new Session(fake()));
     expect(reply).toMatchObject({

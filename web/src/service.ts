@@ -190,8 +190,13 @@ export function answer(
           },
         );
         session.morph = run;
-        if (images) run.setImages(images.a, images.b);
-        return { id, kind: 'morph', summary: parse<MorphSummary>(run.summary()) };
+        let warpError: string | null = null;
+        try {
+          if (images) run.setImages(images.a, images.b);
+        } catch (thrown) {
+          warpError = messageOf(thrown);
+        }
+        return { id, kind: 'morph', summary: parse<MorphSummary>(run.summary()), warpError };
       }
       case 'frame': {
         const { step, style, width, height } = message;

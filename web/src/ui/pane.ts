@@ -35,6 +35,8 @@ export class Pane {
   private traceable: Traceable | null = null;
   private drawing: Point[] | null = null;
   private drawMode = false;
+  private tracing = false;
+  private queued: Partial<ContourParams> | null = null;
   private readonly ui;
 
   constructor(
@@ -110,7 +112,7 @@ export class Pane {
         h(
           'label',
           {
-            for: id('threshold'),
+            for: id('threshold-mode'),
             title: 'Grey level separating object and background; Otsu picks it from the histogram',
           },
           'Threshold',
@@ -272,13 +274,28 @@ export class Pane {
         : `${n} nodes${input.kind === 'example' ? ' (example shapes have their own node count)' : ''}`;
   }
 
-  /** Traces again with changed contour settings, or says why not and restores them. */
+  /**
+   * Traces again with changed contour settings, or says why not and restores them. Changes
+   * made while a trace runs (a threshold slider dragged) are merged and traced once it is done.
+   */
   private async retune(contour: Partial<ContourParams>): Promise<void> {
     if (!this.traceable) return;
-    await this.trace(this.traceable, {
-      ...this.state,
-      contour: { ...this.state.contour, ...contour },
-    });
+    if (this.tracing) {
+      this.queued = { ...this.queued, ...contour };
+      return;
+    }
+    this.tracing = true;
+    try {
+      await this.trace(this.traceable, {
+        ...this.state,
+        contour: { ...this.state.contour, ...contour },
+      });
+    } finally {
+      this.tracing = false;
+    }
+    const next = this.queued;
+    this.queued = null;
+    if (next) await this.retune(next);
   }
 
   private listen(): void {
@@ -328,7 +345,8 @@ export class Pane {
           ui.thresholdMode.value === 'otsu' ? 'otsu' : { level: Number(ui.threshold.value) },
       });
     ui.thresholdMode.addEventListener('change', threshold);
-    ui.threshold.addEventListener('change', threshold);
+    // The preview follows the slider as it moves.
+    ui.threshold.addEventListener('input', threshold);
     ui.invert.addEventListener(
       'change',
       () =>

@@ -100,6 +100,11 @@ export class ParamsForm {
     } else {
       value = input.value;
     }
+    if (JSON.stringify(get(this.config, param.path)) === JSON.stringify(value)) {
+      // The value in force typed again (as after undoing a refused edit): nothing changes.
+      say(error, '');
+      return;
+    }
     let next = set(this.config, param.path, value);
     if (param.path.startsWith('material.')) next = set(next, 'material.name', 'custom');
     const problem = crossCheck(next);

@@ -40,6 +40,7 @@ export class Player {
     view: element('#view', HTMLCanvasElement),
     chart: element('#chart', HTMLCanvasElement),
     warp: element('#warp', HTMLCanvasElement),
+    warpError: element('#warp-error', HTMLParagraphElement),
     play: element('#play', HTMLButtonElement),
     back: element('#back', HTMLButtonElement),
     forward: element('#forward', HTMLButtonElement),
@@ -102,6 +103,7 @@ export class Player {
     this.summary = null;
     this.warped = false;
     this.ui.warp.hidden = true;
+    say(this.ui.warpError, '');
     this.playing = false;
     this.enable(false);
     this.ui.runInfo.textContent = '';
@@ -146,7 +148,7 @@ export class Player {
       // Copies: the panes keep their own bytes.
       const images = host.images();
       const copies = images ? { a: images.a.slice(), b: images.b.slice() } : null;
-      const { summary } = await this.core.call(
+      const { summary, warpError } = await this.core.call(
         'morph',
         { a: shapes[0], b: shapes[1], matches, config, images: copies },
         (p) => {
@@ -155,8 +157,9 @@ export class Player {
         },
       );
       this.summary = summary;
-      this.warped = copies !== null;
+      this.warped = copies !== null && warpError === null;
       ui.warp.hidden = !this.warped;
+      say(ui.warpError, warpError === null ? '' : `The images cannot be morphed: ${warpError}`);
       ui.progress.value = 1;
       ui.runInfo.textContent = `${summary.steps - 1} steps, stopped by ${summary.stop.replace('_', ' ')}`;
       ui.scrub.max = String(summary.steps - 1);
