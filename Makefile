@@ -40,6 +40,7 @@ help:
 	@echo 'make test   formatting, lints, Rust tests, wasm build, type check, unit and browser tests'
 	@echo 'make format rewrite Rust and TypeScript sources in the checked formatting'
 	@echo 'make clean  remove the built wasm, page and test artifacts'
+	@echo 'make bench-web  wasm timings in Chromium (NODES=60,200,1000) and the shipped size'
 
 run: $(PAGE)
 	@cd web && PORT=$(PORT) exec node scripts/serve.js
@@ -75,6 +76,17 @@ page: $(PAGE)
 test-e2e: $(PAGE) $(E2E_DEPS) chromium
 	rm -rf tests/e2e/artifacts
 	cd tests/e2e && node --test --test-reporter=spec
+
+# The web benchmark, not a step of `make test`: wasm timings in Chromium and the shipped size.
+.PHONY: bench-web wasm-package
+
+bench-web: $(PAGE) $(E2E_DEPS) chromium
+	node tests/e2e/bench.js
+
+# The npm package of the wasm layer as it would be published (wasm/pkg: package.json with the
+# crate's name, version and licence, the TypeScript types, wasm/README.md).
+wasm-package: wasm-tools $(WEB_DEPS)
+	wasm-pack build wasm --target web --profile wasm-release --out-dir pkg --mode no-install
 
 # ---- builds ----------------------------------------------------------------------------------
 

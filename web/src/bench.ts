@@ -54,6 +54,15 @@ function time<T>(f: () => T): [T, number] {
   return [r, performance.now() - t0];
 }
 
+/** The median time of `runs` calls of `f`, ms (a frame is short: one call is noise). */
+function median(f: () => void, runs = 5): number {
+  const ms = Array.from({ length: runs }, () => time(f)[1]).sort((x, y) => x - y);
+  return ms[Math.floor(runs / 2)] ?? NaN;
+}
+
+/** The frame the issue's figure is for: 800 × 600, as a large embed would show. */
+const FRAME = { width: 800, height: 600 } as const;
+
 async function run(): Promise<void> {
   await init({ module_or_path: wasmUrl });
   const asked = new URLSearchParams(location.search).get('nodes');
@@ -61,8 +70,9 @@ async function run(): Promise<void> {
     .split(',')
     .map(Number)
     .filter((n) => Number.isInteger(n) && n >= 3);
-  // Big enough that 1000 nodes are spaced by more than the contour's minimum 0.5 px.
-  const side = 800;
+  // The warped frame is of the images' size; 512 px still spaces 1000 nodes by more than the
+  // contour's minimum 0.5 px.
+  const side = 512;
   const [ea, fb] = await Promise.all([picture('ellipse', side), picture('flower', side)]);
   for (const nodes of counts) {
     const params = JSON.stringify({ nodes });
@@ -73,11 +83,31 @@ async function run(): Promise<void> {
     });
     print('whole morph', nodes, ms);
     const last = morph.steps - 1;
-    morph.frame(0, '{}', 640, 480);
-    print('one frame (640×480)', nodes, time(() => morph.frame(last, '{}', 640, 480))[1]);
-    morph.setImages(ea.png, fb.png);
-    morph.warp(0);
-    print(`one warped frame (${side}²)`, nodes, time(() => morph.warp(last))[1]);
+    const { width, height } = FRAME;
+    morph.frame(0, '{}', width, height);
+    print(
+      `one frame (${width}×${height})`,
+      nodes,
+      median(() => morph.frame(last, '{}', width, height)),
+    );
+    const warped = `one warped frame (${side}×${side})`;
+    try {
+      morph.setImages(ea.png, fb.png);
+      morph.warp(0);
+      print(
+        warped,
+        nodes,
+        median(() => morph.warp(last)),
+      );
+    } catch (thrown) {
+      // Said, not fatal: the other figures stand.
+      lines.push(
+        `${warped.padEnd(22)} ${String(nodes).padStart(5)} nodes  not measured: ${
+          thrown instanceof Error ? thrown.message : String(thrown)
+        }`,
+      );
+      out.textContent = lines.join('\n');
+    }
     morph.free();
   }
   out.dataset['json'] = JSON.stringify({ format: 'physmorph-bench-web/1', runs: rows });

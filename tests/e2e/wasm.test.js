@@ -1,0 +1,174 @@
+// @ts-check
+// The wasm package's promise at its boundary (issue #10): every refusal reaches JavaScript as
+// an `Error` carrying the core's one-line message, "what was wrong (what to do)", and no input
+// reaches a panic — which in wasm is a `WebAssembly.RuntimeError` ("unreachable") that leaves
+// the module unusable. Runs the built module (web/pkg) in Node: no browser needed.
+
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { before, test } from 'node:test';
+
+const PKG = new URL('../../web/pkg/', import.meta.url);
+const FIXTURES = new URL('../fixtures/', import.meta.url);
+
+/** @type {typeof import('../../web/pkg/physmorph_wasm.js')} */
+let core;
+
+before(async () => {
+  core = await import(new URL('physmorph_wasm.js', PKG).href);
+  await core.default({ module_or_path: readFileSync(new URL('physmorph_wasm_bg.wasm', PKG)) });
+});
+
+/**
+ * Calls `f`, which must throw the core's kind of error.
+ * @param {string} what @param {() => unknown} f
+ */
+function refused(what, f) {
+  let thrown;
+  try {
+    f();
+  } catch (e) {
+    thrown = e;
+  }
+  assert.ok(thrown !== undefined, `${what}: accepted`);
+  assert.ok(!(thrown instanceof WebAssembly.RuntimeError), `${what}: the wasm trapped: ${thrown}`);
+  assert.ok(thrown instanceof Error, `${what}: threw a ${typeof thrown}, not an Error`);
+  assert.match(
+    thrown.message,
+    /^[^\n]+ \(.+\)$/s,
+    `${what}: not "what (what to do)": ${thrown.message}`,
+  );
+  assert.doesNotMatch(thrown.message, /\n/, `${what}: more than one line`);
+}
+
+/** Calls `f`, which may succeed or refuse, but must not trap. @param {string} what @param {() => unknown} f */
+function survives(what, f) {
+  try {
+    f();
+  } catch (e) {
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: the wasm trapped: ${e}`);
+    assert.ok(e instanceof Error, `${what}: threw a ${typeof e}, not an Error`);
+  }
+}
+
+const png = () => new Uint8Array(readFileSync(new URL('star.png', FIXTURES)));
+const pair = () =>
+  /** @type {{ a: object, b: object }} */ (JSON.parse(core.examplePair('circle-to-ellipse')));
+
+test('shapes: unknown examples, broken images and bad contour settings are refused', () => {
+  refused('unknown example', () => core.examplePair('no-such-pair'));
+  refused('empty image', () => core.contourImage(new Uint8Array(0), 'x.png', '{}'));
+  refused('truncated PNG', () => core.contourImage(png().subarray(0, 80), 'x.png', '{}'));
+  refused('parameters not JSON', () => core.contourImage(png(), 'x.png', '{nodes'));
+  survives('unknown parameter', () => core.contourImage(png(), 'x.png', '{"noodles": 3}'));
+  refused('too few nodes', () => core.contourImage(png(), 'x.png', '{"nodes": 1}'));
+  refused('too many nodes', () => core.contourImage(png(), 'x.png', '{"nodes": 1000000000}'));
+  refused('no object there', () =>
+    core.contourImage(png(), 'x.png', '{"object": {"at": [1e9, 1e9]}}'),
+  );
+  refused('blank picture', () =>
+    core.contourRgba(new Uint8Array(4 * 16 * 16).fill(255), 16, 16, 'blank', '{}'),
+  );
+  refused('RGBA of the wrong length', () =>
+    core.contourRgba(new Uint8Array(10), 16, 16, 'x', '{}'),
+  );
+  refused('zero-size RGBA', () => core.contourRgba(new Uint8Array(0), 0, 0, 'x', '{}'));
+  refused('RGBA size overflowing', () =>
+    core.contourRgba(new Uint8Array(16), 0xffffffff, 0xffffffff, 'x', '{}'),
+  );
+  refused('colours not RGBA', () =>
+    core.drawExamplePair('circle-to-ellipse', 10, 10, new Uint8Array(3)),
+  );
+  refused('picture of zero size', () =>
+    core.drawExamplePair('circle-to-ellipse', 0, 0, new Uint8Array(8)),
+  );
+  refused('picture too large', () =>
+    core.drawExamplePair('circle-to-ellipse', 100000, 100000, new Uint8Array(8)),
+  );
+});
+
+test('modes and matching: bad shapes, parameters, indices and pairs are refused', () => {
+  const { a, b } = pair();
+  const [sa, sb] = [JSON.stringify(a), JSON.stringify(b)];
+  refused('shape not JSON', () => new core.ModalShape('shape', '{}'));
+  refused('not a shape', () => new core.ModalShape('{"format": "physmorph-shape/1"}', '{}'));
+  refused(
+    'two nodes',
+    () => new core.ModalShape('{"format": "physmorph-shape/1", "nodes": [[0, 0], [1, 1]]}', '{}'),
+  );
+  refused(
+    'repeated nodes',
+    () =>
+      new core.ModalShape(
+        '{"format": "physmorph-shape/1", "nodes": [[0, 0], [0, 0], [0, 0], [0, 0]]}',
+        '{}',
+      ),
+  );
+  refused(
+    'negative E',
+    () => new core.ModalShape(sa, '{"material": {"name": "x", "E": -1, "nu": 0.3, "rho": 1}}'),
+  );
+  refused(
+    'nu of 0.5',
+    () => new core.ModalShape(sa, '{"material": {"name": "x", "E": 1, "nu": 0.5, "rho": 1}}'),
+  );
+  refused('sigma of 0', () => new core.ModalShape(sa, '{"sigma": {"factor": 0}}'));
+  const modal = new core.ModalShape(sa, '{}');
+  refused('mode out of range', () => modal.view(modal.count, 0, 10, 50, 50));
+  refused('mode view of zero size', () => modal.view(0, 0, 10, 0, 0));
+  survives('non-finite phase and amplitude', () => modal.view(6, NaN, Infinity, 50, 50));
+  modal.free();
+  refused('unknown criterion', () => core.matchShapes(sa, sb, '{}', '{"method": "best"}'));
+  refused('matching parameters not JSON', () => core.matchShapes(sa, sb, '{}', '['));
+  refused('pair beyond the shape', () => core.givenMatches(Uint32Array.of(0, 0, 99, 1), 10, 10));
+  refused('one pair', () => core.givenMatches(Uint32Array.of(0, 0), 10, 10));
+  refused('matches without affinity', () =>
+    core.affinityHeatmap(core.givenMatches(Uint32Array.of(0, 0, 1, 1), 10, 10), 40, 40),
+  );
+  refused('matches not JSON', () => core.affinityHeatmap('{', 40, 40));
+  refused('affinity of the wrong shape', () =>
+    core.affinityHeatmap(
+      '{"format": "physmorph-matches/1", "pairs": [[5, 5]], "affinity": [[1, 2], [3]]}',
+      40,
+      40,
+    ),
+  );
+});
+
+test('the morph: bad matches and parameters are refused; its frames and exports check their arguments', () => {
+  const { a, b } = pair();
+  const [sa, sb] = [JSON.stringify(a), JSON.stringify(b)];
+  const go = () => true;
+  refused('matches beyond the shapes', () =>
+    core.morph(sa, sb, '{"format": "physmorph-matches/1", "pairs": [[0, 0], [9999, 1]]}', '{}', go),
+  );
+  refused('negative time step', () => core.morph(sa, sb, '', '{"dt": -1}', go));
+  survives('no step allowed', () => core.morph(sa, sb, '', '{"max_steps": 0}', go));
+  refused('damping of three values', () => core.morph(sa, sb, '', '{"damping": [1, 2, 3]}', go));
+  refused('modes fraction above 1', () => core.morph(sa, sb, '', '{"modes_fraction": 2}', go));
+  refused('unknown parameter', () => core.morph(sa, sb, '', '{"speed": 2}', go));
+  // A progress callback that throws stops the morph; it does not break the module.
+  survives('throwing progress', () =>
+    core.morph(sa, sb, '', '{}', () => {
+      throw new Error('stop');
+    }),
+  );
+  const run = core.morph(sa, sb, '', '{"max_steps": 4}', go);
+  refused('step beyond the morph', () => run.frame(run.steps, '{}', 40, 40));
+  refused('style not JSON', () => run.frame(0, 'red', 40, 40));
+  refused('unknown colour mode', () => run.frame(0, '{"color": "rainbow"}', 40, 40));
+  refused('frame of zero size', () => run.frame(0, '{}', 0, 0));
+  refused('frame too large', () => run.frame(0, '{}', 100000, 100000));
+  refused('chart of zero size', () => run.chart(0, 10));
+  refused('GIF of zero size', () => run.gif('{}', 0, 0, 50));
+  refused('PNG of a step beyond the morph', () => run.png(999, '{}', 40, 40));
+  refused('SVG style not JSON', () => run.svg('['));
+  refused('warp before the images', () => run.warp(0));
+  refused('images not images', () => run.setImages(new Uint8Array(5), png()));
+  run.setImages(png(), png());
+  refused('warp of a step beyond the morph', () => run.warp(999));
+  // The module still works after all of the above.
+  run.frame(run.steps - 1, '{}', 40, 40);
+  assert.equal(run.pixels().length, 40 * 40 * 4);
+  run.free();
+});
