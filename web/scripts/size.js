@@ -22,7 +22,8 @@ for (const file of files(DIST).sort()) {
   const bytes = readFileSync(file);
   const gz = gzipSync(bytes, { level: 9 }).length;
   const name = file.slice(DIST.length);
-  if (/^(index\.html|assets\/(index|worker|physmorph).*\.(js|css|wasm))$/.test(name)) total += gz;
+  // Every asset but the other pages' own entry chunks (shared chunks count: index loads them).
+  if (name === 'index.html' || /^assets\/(?!(bench|embed|demo)-)/.test(name)) total += gz;
   console.log(
     `${name.padEnd(48)} ${String(bytes.length).padStart(9)} B  ${String(gz).padStart(9)} B gzipped`,
   );

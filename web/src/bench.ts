@@ -15,7 +15,7 @@ const rows: { what: string; nodes: number; ms: number }[] = [];
 function print(what: string, nodes: number, ms: number): void {
   rows.push({ what, nodes, ms });
   lines.push(
-    `${what.padEnd(22)} ${String(nodes).padStart(5)} nodes  ${ms.toFixed(1).padStart(9)} ms`,
+    `${what.padEnd(27)} ${String(nodes).padStart(5)} nodes  ${ms.toFixed(1).padStart(9)} ms`,
   );
   out.textContent = lines.join('\n');
 }
@@ -102,7 +102,7 @@ async function run(): Promise<void> {
     } catch (thrown) {
       // Said, not fatal: the other figures stand.
       lines.push(
-        `${warped.padEnd(22)} ${String(nodes).padStart(5)} nodes  not measured: ${
+        `${warped.padEnd(27)} ${String(nodes).padStart(5)} nodes  not measured: ${
           thrown instanceof Error ? thrown.message : String(thrown)
         }`,
       );

@@ -167,6 +167,18 @@ async function start(): Promise<void> {
     redrawMatches();
   }
 
+  const describe = () => {
+    ui.description.textContent = examples.find((e) => e.name === ui.pair.value)?.description ?? '';
+  };
+  /** The pair menu names the example pair the panes hold, if they hold one. */
+  const showPair = () => {
+    const [a, b] = [state.a.input, state.b.input];
+    const same =
+      a.kind === 'example' && b.kind === 'example' && a.name === b.name && a.side !== b.side;
+    ui.pair.value = same ? a.name : '';
+    describe();
+  };
+
   const modeView = new ModeAnimation(
     () => panes.a.shape,
     () => ({ sigma: state.config.sigma, material: state.config.material }),
@@ -179,6 +191,7 @@ async function start(): Promise<void> {
     changed: (side: Side, pane: SessionState['a']) => {
       // New shapes: matches by hand no longer name the same nodes.
       update({ [side]: pane, pairs: null } as Partial<SessionState>);
+      showPair();
       modal = null;
       player.invalidate();
       redrawMatches();
@@ -235,19 +248,13 @@ async function start(): Promise<void> {
     player.invalidate();
   });
 
+  ui.pair.add(new Option('— the panes’ own shapes —', ''));
   for (const e of examples) ui.pair.add(new Option(e.name, e.name));
-  const samePair =
-    state.a.input.kind === 'example' &&
-    state.b.input.kind === 'example' &&
-    state.a.input.name === state.b.input.name;
-  ui.pair.value = samePair && state.a.input.kind === 'example' ? state.a.input.name : '';
-  const describe = () => {
-    ui.description.textContent = examples.find((e) => e.name === ui.pair.value)?.description ?? '';
-  };
-  describe();
+  showPair();
   ui.pair.disabled = false;
   ui.pair.addEventListener('change', () => {
     const name = ui.pair.value;
+    if (name === '') return;
     describe();
     void panes.a.load({ ...panes.a.state, input: { kind: 'example', name, side: 'a' } });
     void panes.b.load({ ...panes.b.state, input: { kind: 'example', name, side: 'b' } });
