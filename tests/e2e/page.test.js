@@ -668,6 +668,14 @@ test('a long morph shows its progress and can be cancelled', async () => {
     () => document.querySelector('#run-info')?.textContent === 'cancelled',
   );
   assert.equal(await page.isEnabled('#run'), true);
+  // The mode view, whose pending request the cancel dropped, moves on.
+  const mode = (await census('#mode')).hash;
+  let moved = false;
+  for (let i = 0; i < 25 && !moved; i++) {
+    await page.waitForTimeout(200);
+    moved = (await census('#mode')).hash !== mode;
+  }
+  assert.ok(moved, 'the mode view stopped after the cancel');
   // The restarted core serves the next morph.
   await page.fill('#param-max_steps', '5');
   await page.dispatchEvent('#param-max_steps', 'change');

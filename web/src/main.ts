@@ -342,7 +342,12 @@ class ModeAnimation {
       this.phase = (this.phase + Math.PI / 12) % (2 * Math.PI);
       if (this.playing) this.timer = window.setTimeout(() => void this.frame(), 60);
     } catch (thrown) {
-      if (!(thrown instanceof CancelledError)) say(ui.modeError, messageOf(thrown));
+      // A cancelled morph restarts the worker and drops this request: the animation goes on.
+      if (thrown instanceof CancelledError) {
+        if (this.playing) this.timer = window.setTimeout(() => void this.frame(), 60);
+      } else {
+        say(ui.modeError, messageOf(thrown));
+      }
     } finally {
       this.busy = false;
     }

@@ -41,7 +41,7 @@ export class Pane {
 
   constructor(
     readonly side: Side,
-    root: HTMLElement,
+    private readonly root: HTMLElement,
     private readonly host: PaneHost,
     initial: PaneState,
   ) {
@@ -83,12 +83,12 @@ export class Pane {
         height: String(PREVIEW.height),
         tabindex: '0',
         role: 'img',
-        'aria-label': `${SIDE_NAME[side]}: drop or paste an image here; click the object to pick it`,
+        'aria-label': `${SIDE_NAME[side]} preview: drop or paste an image here; click an object to pick it`,
       }),
       h(
         'p',
         { class: 'hint' },
-        'Drop or paste an image on the preview; click an object to pick it.',
+        'Drop an image on this pane, or paste one (Ctrl+V) while a control of the pane has the focus; click an object in the preview to pick it.',
       ),
       h(
         'div',
@@ -311,18 +311,20 @@ export class Pane {
       if (file) void this.open(file, file.name);
       ui.file.value = '';
     });
-    ui.preview.addEventListener('dragover', (e) => {
+    // The whole pane takes a dropped file, and a pasted one while any of its controls has
+    // the focus (a pasted text, with no file, is left to the field it goes to).
+    this.root.addEventListener('dragover', (e) => {
       e.preventDefault();
       ui.preview.classList.add('drop');
     });
-    ui.preview.addEventListener('dragleave', () => ui.preview.classList.remove('drop'));
-    ui.preview.addEventListener('drop', (e) => {
+    this.root.addEventListener('dragleave', () => ui.preview.classList.remove('drop'));
+    this.root.addEventListener('drop', (e) => {
       e.preventDefault();
       ui.preview.classList.remove('drop');
       const file = e.dataTransfer?.files[0];
       if (file) void this.open(file, file.name);
     });
-    ui.preview.addEventListener('paste', (e) => {
+    this.root.addEventListener('paste', (e) => {
       const file = [...(e.clipboardData?.files ?? [])][0];
       if (file) {
         e.preventDefault();
