@@ -160,7 +160,12 @@ async function start(): Promise<void> {
       });
       if (run === matchRun) paint(ui.heatmap, picture);
     } catch (thrown) {
-      if (run !== matchRun || thrown instanceof CancelledError) return;
+      if (run !== matchRun) return;
+      // A cancelled morph restarted the worker and dropped this request: ask again.
+      if (thrown instanceof CancelledError) {
+        void rematch();
+        return;
+      }
       modal = null;
       say(ui.matchError, messageOf(thrown));
     }

@@ -232,6 +232,21 @@ describe('the morph', () => {
     ).toMatchObject({ kind: 'frame' });
   });
 
+  it('says a trap of the wasm is an internal failure, not the reader’s', () => {
+    const session = new Session(
+      fake({
+        examplePair: () => {
+          throw new WebAssembly.RuntimeError('unreachable');
+        },
+      }),
+    );
+    const reply = answer({ id: 1, kind: 'examplePair', name: 'circle' }, session);
+    expect(reply).toMatchObject({ kind: 'error' });
+    expect(reply.kind === 'error' && reply.message).toMatch(
+      /^the physics core failed internally: unreachable \(reload the page/,
+    );
+  });
+
   it('says to run the morph before asking for frames', () => {
     const reply = answer({ id: 1, kind: 'chart', width: 2, height: 2 }, new Session(fake()));
     expect(reply).toMatchObject({

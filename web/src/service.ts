@@ -223,8 +223,19 @@ export function answer(
       }
     }
   } catch (thrown) {
-    return { id, kind: 'error', message: messageOf(thrown) };
+    return { id, kind: 'error', message: refusal(thrown) };
   }
+}
+
+/**
+ * The message of a failed call. The core refuses with an `Error`; a trap of the wasm itself
+ * (`RuntimeError`, which a panic would be) is a fault of the core, said as such.
+ */
+function refusal(thrown: unknown): string {
+  if (typeof WebAssembly !== 'undefined' && thrown instanceof WebAssembly.RuntimeError) {
+    return `the physics core failed internally: ${thrown.message} (reload the page; please report what you did)`;
+  }
+  return messageOf(thrown);
 }
 
 function ready(session: Session): MorphHandle {
