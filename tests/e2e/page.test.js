@@ -405,6 +405,17 @@ test('the embed page plays the example its URL names', async () => {
   assert.ok(c.ink > 0.01 * c.pixels);
   assert.equal(await page.isVisible('#controls'), true);
   await shot('08-embed');
+  // Controls hidden, no autoplay, a parameter set by the URL.
+  await page.goto(`${server.url}embed.html?example=circle-to-ellipse&controls=0&autoplay=0&k=2`);
+  await ready();
+  await page.waitForSelector('#view[data-step="0"]');
+  assert.equal(await page.isVisible('#controls'), false);
+  await page.waitForTimeout(300);
+  assert.equal(await page.getAttribute('#view', 'data-step'), '0', 'it played without autoplay');
+  // A parameter out of range is said, not ignored.
+  await page.goto(`${server.url}embed.html?example=circle-to-ellipse&k=-1`);
+  await page.waitForSelector('main[data-state="error"]');
+  assert.match((await page.textContent('#status')) ?? '', /k/);
 });
 
 test('the demo page shows the iframe and the custom element', async () => {
