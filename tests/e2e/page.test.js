@@ -781,3 +781,28 @@ test('controls are labelled, keyboard operable, readable; the CSP allows no remo
   );
   await shot('15-keyboard');
 });
+
+test('a contour drawn by hand becomes the shape of its pane', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.click('#draw-a');
+  const box = await page.locator('#preview-a').boundingBox();
+  assert.ok(box);
+  const [cx, cy, r] = [box.x + box.width / 2, box.y + box.height / 2, box.height / 3];
+  await page.mouse.move(cx + r, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 48; k++) {
+    const t = (2 * Math.PI * k) / 48;
+    await page.mouse.move(cx + r * Math.cos(t), cy + 0.6 * r * Math.sin(t));
+  }
+  await page.mouse.up();
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-a')).value === '',
+  );
+  assert.equal(await page.isVisible('#error-a'), false);
+  assert.equal(await nodesOf('a'), 60);
+  await page.waitForFunction(() =>
+    /\d+ pairs, modal/.test(document.querySelector('#match-info')?.textContent ?? ''),
+  );
+  await shot('16-drawn');
+});
