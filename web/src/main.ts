@@ -12,6 +12,7 @@ import {
   readSession,
   STORAGE_KEY,
   writeSession,
+  togglePair,
   type SessionState,
   type Side,
 } from './state';
@@ -28,6 +29,9 @@ const ui = {
   description: element('#description', HTMLParagraphElement),
   matches: element('#matches', HTMLCanvasElement),
   autoMatch: element('#auto-match', HTMLButtonElement),
+  pairI: element('#pair-i', HTMLInputElement),
+  pairJ: element('#pair-j', HTMLInputElement),
+  pairAdd: element('#pair-add', HTMLButtonElement),
   matchInfo: element('#match-info', HTMLSpanElement),
   matchError: element('#match-error', HTMLParagraphElement),
   heatmap: element('#heatmap', HTMLCanvasElement),
@@ -109,6 +113,8 @@ async function start(): Promise<void> {
   const redrawMatches = () => {
     const s = shapes();
     matchesView.show(s?.[0] ?? null, s?.[1] ?? null, shownPairs());
+    ui.pairI.max = String((s?.[0].nodes.length ?? 1) - 1);
+    ui.pairJ.max = String((s?.[1].nodes.length ?? 1) - 1);
     const n = shownPairs().length;
     ui.matchInfo.textContent = s
       ? `${n} pairs, ${state.pairs ? 'edited by hand' : `modal matching (${state.config.matching.method})`}`
@@ -154,12 +160,29 @@ async function start(): Promise<void> {
       });
       if (run === matchRun) paint(ui.heatmap, picture);
     } catch (thrown) {
-      if (run !== matchRun || thrown instanceof CancelledError) return;
+      if (run !== matchRun) return;
+      // A cancelled morph restarted the worker and dropped this request: ask again.
+      if (thrown instanceof CancelledError) {
+        void rematch();
+        return;
+      }
       modal = null;
       say(ui.matchError, messageOf(thrown));
     }
     redrawMatches();
   }
+
+  const describe = () => {
+    ui.description.textContent = examples.find((e) => e.name === ui.pair.value)?.description ?? '';
+  };
+  /** The pair menu names the example pair the panes hold, if they hold one. */
+  const showPair = () => {
+    const [a, b] = [state.a.input, state.b.input];
+    const same =
+      a.kind === 'example' && b.kind === 'example' && a.name === b.name && a.side !== b.side;
+    ui.pair.value = same ? a.name : '';
+    describe();
+  };
 
   const modeView = new ModeAnimation(
     () => panes.a.shape,
@@ -173,6 +196,7 @@ async function start(): Promise<void> {
     changed: (side: Side, pane: SessionState['a']) => {
       // New shapes: matches by hand no longer name the same nodes.
       update({ [side]: pane, pairs: null } as Partial<SessionState>);
+      showPair();
       modal = null;
       player.invalidate();
       redrawMatches();
@@ -207,6 +231,21 @@ async function start(): Promise<void> {
     player.invalidate();
     void rematch();
   });
+  ui.pairAdd.addEventListener('click', () => {
+    const s = shapes();
+    if (!s) return;
+    const [i, j] = [Number(ui.pairI.value), Number(ui.pairJ.value)];
+    const [m, n] = [s[0].nodes.length, s[1].nodes.length];
+    if (ui.pairI.value === '' || !Number.isInteger(i) || i < 0 || i >= m) {
+      say(ui.matchError, `the node of A must be a whole number from 0 to ${m - 1}`);
+      return;
+    }
+    if (ui.pairJ.value === '' || !Number.isInteger(j) || j < 0 || j >= n) {
+      say(ui.matchError, `the node of B must be a whole number from 0 to ${n - 1}`);
+      return;
+    }
+    void useGivenPairs(togglePair(shownPairs(), i, j));
+  });
   ui.autoMatch.addEventListener('click', () => {
     update({ pairs: null });
     say(ui.matchError, '');
@@ -214,19 +253,13 @@ async function start(): Promise<void> {
     player.invalidate();
   });
 
+  ui.pair.add(new Option('— the panes’ own shapes —', ''));
   for (const e of examples) ui.pair.add(new Option(e.name, e.name));
-  const samePair =
-    state.a.input.kind === 'example' &&
-    state.b.input.kind === 'example' &&
-    state.a.input.name === state.b.input.name;
-  ui.pair.value = samePair && state.a.input.kind === 'example' ? state.a.input.name : '';
-  const describe = () => {
-    ui.description.textContent = examples.find((e) => e.name === ui.pair.value)?.description ?? '';
-  };
-  describe();
+  showPair();
   ui.pair.disabled = false;
   ui.pair.addEventListener('change', () => {
     const name = ui.pair.value;
+    if (name === '') return;
     describe();
     void panes.a.load({ ...panes.a.state, input: { kind: 'example', name, side: 'a' } });
     void panes.b.load({ ...panes.b.state, input: { kind: 'example', name, side: 'b' } });
@@ -314,7 +347,12 @@ class ModeAnimation {
       this.phase = (this.phase + Math.PI / 12) % (2 * Math.PI);
       if (this.playing) this.timer = window.setTimeout(() => void this.frame(), 60);
     } catch (thrown) {
-      if (!(thrown instanceof CancelledError)) say(ui.modeError, messageOf(thrown));
+      // A cancelled morph restarts the worker and drops this request: the animation goes on.
+      if (thrown instanceof CancelledError) {
+        if (this.playing) this.timer = window.setTimeout(() => void this.frame(), 60);
+      } else {
+        say(ui.modeError, messageOf(thrown));
+      }
     } finally {
       this.busy = false;
     }
