@@ -35,11 +35,13 @@ export class Pane {
   private traceable: Traceable | null = null;
   private drawing: Point[] | null = null;
   private drawMode = false;
+  private tracing = false;
+  private queued: Partial<ContourParams> | null = null;
   private readonly ui;
 
   constructor(
     readonly side: Side,
-    root: HTMLElement,
+    private readonly root: HTMLElement,
     private readonly host: PaneHost,
     initial: PaneState,
   ) {
@@ -81,12 +83,12 @@ export class Pane {
         height: String(PREVIEW.height),
         tabindex: '0',
         role: 'img',
-        'aria-label': `${SIDE_NAME[side]}: drop or paste an image here; click the object to pick it`,
+        'aria-label': `${SIDE_NAME[side]} preview: drop or paste an image here; click an object to pick it`,
       }),
       h(
         'p',
         { class: 'hint' },
-        'Drop or paste an image on the preview; click an object to pick it.',
+        'Drop an image on this pane, or paste one (Ctrl+V) while a control of the pane has the focus; click an object in the preview to pick it.',
       ),
       h(
         'div',
@@ -110,7 +112,7 @@ export class Pane {
         h(
           'label',
           {
-            for: id('threshold'),
+            for: id('threshold-mode'),
             title: 'Grey level separating object and background; Otsu picks it from the histogram',
           },
           'Threshold',
@@ -272,13 +274,28 @@ export class Pane {
         : `${n} nodes${input.kind === 'example' ? ' (example shapes have their own node count)' : ''}`;
   }
 
-  /** Traces again with changed contour settings, or says why not and restores them. */
+  /**
+   * Traces again with changed contour settings, or says why not and restores them. Changes
+   * made while a trace runs (a threshold slider dragged) are merged and traced once it is done.
+   */
   private async retune(contour: Partial<ContourParams>): Promise<void> {
     if (!this.traceable) return;
-    await this.trace(this.traceable, {
-      ...this.state,
-      contour: { ...this.state.contour, ...contour },
-    });
+    if (this.tracing) {
+      this.queued = { ...this.queued, ...contour };
+      return;
+    }
+    this.tracing = true;
+    try {
+      await this.trace(this.traceable, {
+        ...this.state,
+        contour: { ...this.state.contour, ...contour },
+      });
+    } finally {
+      this.tracing = false;
+    }
+    const next = this.queued;
+    this.queued = null;
+    if (next) await this.retune(next);
   }
 
   private listen(): void {
@@ -294,18 +311,20 @@ export class Pane {
       if (file) void this.open(file, file.name);
       ui.file.value = '';
     });
-    ui.preview.addEventListener('dragover', (e) => {
+    // The whole pane takes a dropped file, and a pasted one while any of its controls has
+    // the focus (a pasted text, with no file, is left to the field it goes to).
+    this.root.addEventListener('dragover', (e) => {
       e.preventDefault();
       ui.preview.classList.add('drop');
     });
-    ui.preview.addEventListener('dragleave', () => ui.preview.classList.remove('drop'));
-    ui.preview.addEventListener('drop', (e) => {
+    this.root.addEventListener('dragleave', () => ui.preview.classList.remove('drop'));
+    this.root.addEventListener('drop', (e) => {
       e.preventDefault();
       ui.preview.classList.remove('drop');
       const file = e.dataTransfer?.files[0];
       if (file) void this.open(file, file.name);
     });
-    ui.preview.addEventListener('paste', (e) => {
+    this.root.addEventListener('paste', (e) => {
       const file = [...(e.clipboardData?.files ?? [])][0];
       if (file) {
         e.preventDefault();
@@ -328,7 +347,8 @@ export class Pane {
           ui.thresholdMode.value === 'otsu' ? 'otsu' : { level: Number(ui.threshold.value) },
       });
     ui.thresholdMode.addEventListener('change', threshold);
-    ui.threshold.addEventListener('change', threshold);
+    // The preview follows the slider as it moves.
+    ui.threshold.addEventListener('input', threshold);
     ui.invert.addEventListener(
       'change',
       () =>
