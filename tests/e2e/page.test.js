@@ -661,8 +661,30 @@ test('parameters out of range are refused beside their field and change nothing'
 test('a long morph shows its progress and can be cancelled', async () => {
   await page.goto(server.url);
   await ready();
+  // Images traced at 300 nodes and the step limit at its maximum: each of the 10 000 steps
+  // superposes 600 modes, so the morph outlasts the cancel by far on any machine.
+  await page.setInputFiles('#file-a', `${FIXTURES}ellipse.png`);
+  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  for (const side of ['a', 'b']) {
+    await page.waitForFunction(
+      (s) =>
+        /** @type {HTMLSelectElement} */ (document.querySelector(`#example-${s}`)).value === '',
+      side,
+    );
+    await page.fill(`#nodes-${side}`, '300');
+    await page.dispatchEvent(`#nodes-${side}`, 'change');
+    await page.waitForFunction(
+      (s) => document.querySelector(`#info-${s}`)?.textContent?.startsWith('300 nodes') ?? false,
+      side,
+    );
+  }
+  await page.waitForFunction(
+    () => /\d+ pairs/.test(document.querySelector('#match-info')?.textContent ?? ''),
+    undefined,
+    { timeout: 60_000 },
+  );
   for (const [id, value] of [
-    ['param-max_steps', '100000'],
+    ['param-max_steps', '10000'],
     ['param-stop_mean', ''],
     ['param-equilibrium', '0'],
   ]) {
@@ -672,6 +694,8 @@ test('a long morph shows its progress and can be cancelled', async () => {
   await page.click('#run');
   await page.waitForFunction(
     () => /** @type {HTMLProgressElement} */ (document.querySelector('#progress')).value > 0,
+    undefined,
+    { timeout: 60_000 },
   );
   assert.match((await page.textContent('#run-info')) ?? '', /^step \d+/);
   await page.click('#cancel');
