@@ -391,17 +391,30 @@ pub fn signed_area(points: &[Point]) -> f64 {
         * 0.5
 }
 
-/// True when two non-adjacent segments of the polyline cross or touch.
+/// True when two non-adjacent segments of the polyline cross (exact orientation tests).
+///
+/// A sweep over x: segments sorted by their left end, each tested only against the ones after
+/// it whose x-range overlaps its own, so that a trajectory of thousands of nodes can be checked
+/// at every step (typically O(m √m) tests rather than m²/2).
 pub fn polyline_self_intersects(points: &[Point], closed: bool) -> bool {
     let m = points.len();
     let segs = if closed { m } else { m.saturating_sub(1) };
-    for i in 0..segs {
-        let (a, b) = (points[i], points[(i + 1) % m]);
-        for j in (i + 2)..segs {
-            if closed && i == 0 && j == m - 1 {
+    let seg = |i: usize| (points[i], points[(i + 1) % m]);
+    let left = |i: usize| points[i].x.min(points[(i + 1) % m].x);
+    let mut order: Vec<usize> = (0..segs).collect();
+    order.sort_by(|&i, &j| left(i).total_cmp(&left(j)));
+    for (k, &i) in order.iter().enumerate() {
+        let (a, b) = seg(i);
+        let right = a.x.max(b.x);
+        for &j in &order[k + 1..] {
+            if left(j) > right {
+                break;
+            }
+            let (lo, hi) = (i.min(j), i.max(j));
+            if hi - lo == 1 || (closed && lo == 0 && hi == segs - 1) {
                 continue;
             }
-            let (c, d) = (points[j], points[(j + 1) % m]);
+            let (c, d) = seg(j);
             if segments_intersect(a, b, c, d) {
                 return true;
             }
@@ -576,5 +589,46 @@ mod tests {
         ])
         .unwrap();
         assert!(bow.self_intersects());
+    }
+
+    #[test]
+    fn sweep_finds_the_crossings_that_testing_every_pair_finds() {
+        // Random polylines, some simple and many not: the sweep must agree with the plain
+        // test of every non-adjacent pair, closed and open.
+        let brute = |p: &[Point], closed: bool| {
+            let m = p.len();
+            let segs = if closed { m } else { m - 1 };
+            (0..segs).any(|i| {
+                ((i + 2)..segs).any(|j| {
+                    !(closed && i == 0 && j == m - 1)
+                        && segments_intersect(p[i], p[(i + 1) % m], p[j], p[(j + 1) % m])
+                })
+            })
+        };
+        let mut rng = fastrand::Rng::with_seed(5);
+        let (mut crossing, mut simple) = (0, 0);
+        for _ in 0..400 {
+            let m = rng.usize(3..40);
+            let wobble = rng.f64();
+            let points: Vec<Point> = (0..m)
+                .map(|i| {
+                    // Angles jittered by up to ±2 node spacings: some nodes swap order.
+                    let t = std::f64::consts::TAU * (i as f64 + 4.0 * wobble * (rng.f64() - 0.5))
+                        / m as f64;
+                    let r = 10.0 * (1.0 + wobble * (rng.f64() - 0.5));
+                    Point::new(r * t.cos(), r * t.sin())
+                })
+                .collect();
+            for closed in [true, false] {
+                let want = brute(&points, closed);
+                assert_eq!(polyline_self_intersects(&points, closed), want);
+                if want {
+                    crossing += 1;
+                } else {
+                    simple += 1;
+                }
+            }
+        }
+        assert!(crossing > 50 && simple > 50, "{crossing} {simple}");
     }
 }

@@ -17,6 +17,7 @@ mod linalg;
 pub mod matching;
 pub mod modal;
 pub mod morph;
+pub mod quality;
 pub mod render;
 pub mod rigid;
 pub mod synth;

@@ -14,7 +14,8 @@
 //! 4. targets of every node (eq. 20-21, [`crate::dynamics::loads`]) expressed in that frame;
 //! 5. Newmark mode superposition ([`crate::dynamics::Integration`]) step by step, each state
 //!    mapped back to pixels, its strain energy (eq. 23-26) and loads recorded, until a stop
-//!    criterion ([`crate::dynamics::stop`]) fires.
+//!    criterion ([`crate::dynamics::stop`]) fires;
+//! 6. the quality of the in-betweens ([`crate::quality`]) measured on the recorded steps.
 //!
 //! Scale invariance (method.md §0): scaling both shapes (and the pixel thresholds) by s
 //! leaves every normalised quantity unchanged, so the number of steps, the energies and the
@@ -29,6 +30,7 @@ use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
 use crate::geometry::{Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
+use crate::quality::Quality;
 use crate::rigid::{self, Similarity};
 use crate::Error;
 use nalgebra::DVector;
@@ -225,6 +227,10 @@ pub struct MorphResult {
     pub steps: Vec<Step>,
     /// The unit of the energies.
     pub energy_unit: String,
+    /// How good the in-betweens are ([`crate::quality`]): folds, half-way area, edge-length
+    /// distortion. Always given by [`morph`]; absent in results written before it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quality: Option<Quality>,
 }
 
 /// Morphs shape `a` into shape `b` (method.md §0-8). `matches` pairs nodes of `a` with
@@ -373,6 +379,7 @@ pub fn morph_with_progress(
     if let (RigidMode::Animate, Some(s)) = (config.rigid, &similarity) {
         animate_rigid(&mut steps, s, &matches.pairs, b);
     }
+    let quality = Quality::of_steps(&steps, a.closed);
     Ok(MorphResult {
         format: FORMAT.to_string(),
         parameters: config.clone(),
@@ -383,6 +390,7 @@ pub fn morph_with_progress(
         stop,
         steps,
         energy_unit: energy::UNIT.to_string(),
+        quality,
     })
 }
 

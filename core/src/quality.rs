@@ -1,0 +1,305 @@
+//! How good the in-between shapes of a morph are (issue #11): people judge a morph by its
+//! in-betweens first, and a node-wise linear blend — like linear elasticity — shrinks an
+//! object that turns and can fold it over itself.
+//!
+//! The measures are taken on a *trajectory*: states 0..=N (node lists in pixels, state 0 the
+//! start, state N the end) each with a *progress* p_n, the fraction of the way covered. For a
+//! morph ([`Quality::of_steps`]) p_n = (D₀ − D_n) / (D₀ − D_N), D_n the summed distance of the
+//! matched nodes to their partners at step n (`total_distance`), so p₀ = 0 and p_N = 1; a
+//! morph that got no closer (D_N ≥ D₀) is measured by time instead, p_n = n / N. A node-wise
+//! linear blend (1 − t) a + t b has D(t) = (1 − t) D₀: its progress is t itself, so both are
+//! measured at the same point of the way.
+//!
+//! - **Self-intersection**: whether either end crosses itself, and the first in-between state
+//!   (1..N − 1) whose contour crosses itself ([`crate::geometry::polyline_self_intersects`]).
+//!   A fold is a defect only when neither end has one.
+//! - **Half-way area**: the area (shoelace, px²) at progress ½ against the mean of the two end
+//!   areas. The half-way area is that of the first state n with p_n ≥ ½, interpolated
+//!   linearly in progress with state n − 1's: A(½) = A_{n−1} + w (A_n − A_{n−1}),
+//!   w = (½ − p_{n−1}) / (p_n − p_{n−1}). Interpolating the areas, not the nodes, keeps a turn
+//!   between two recorded states from reading as a shrink. The ratio A(½) / ((A₀ + A_N)/2) is
+//!   1 for a pure translation; a linear blend of a shape and its copy turned by θ gives
+//!   (1 + cos θ)/2 (0.75 at 60°).
+//! - **Edge-length distortion**: for every in-between edge (neighbouring nodes), how far its
+//!   length ℓ falls outside the range its lengths at the two ends span:
+//!   max(ℓ / max(ℓ₀, ℓ_N), min(ℓ₀, ℓ_N) / ℓ) − 1, or 0 inside the range. The worst over
+//!   in-betweens and edges, and the mean. A blend through a turn by θ shortens every edge by
+//!   cos(θ/2) half-way: distortion 1 / cos(θ/2) − 1.
+//!
+//! In physmorph-result/1 (shared/cli.md) the measures are the additive field `"quality"`:
+//! `{"ends_simple": bool, "first_self_intersection": step or null, "halfway_area": px²,
+//! "end_area_mean": px², "halfway_area_ratio", "edge_distortion_max",
+//! "edge_distortion_mean"}` (absent in results written before it).
+
+use crate::geometry::{polyline_self_intersects, signed_area, Point};
+use crate::morph::Step;
+use serde::{Deserialize, Serialize};
+
+/// Quality measures of a trajectory of in-between shapes (module docs give the definitions).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Quality {
+    /// Neither the first nor the last state crosses itself.
+    pub ends_simple: bool,
+    /// The first in-between state (1..N − 1) whose contour crosses itself, or `None`.
+    pub first_self_intersection: Option<usize>,
+    /// Area at progress ½, px² (interpolated in progress between the bracketing states).
+    pub halfway_area: f64,
+    /// Mean of the first and last states' areas, px².
+    pub end_area_mean: f64,
+    /// `halfway_area / end_area_mean` (1 when the end areas are both 0).
+    pub halfway_area_ratio: f64,
+    /// Worst relative excess of an in-between edge's length beyond the range of its end
+    /// lengths (0: every edge stays between its end lengths).
+    pub edge_distortion_max: f64,
+    /// Mean of that excess over all in-between edges.
+    pub edge_distortion_mean: f64,
+}
+
+impl Quality {
+    /// The measures of a trajectory: `states[n]` the nodes of state n (all of the same
+    /// length, at least one state), `progress[n]` its progress p_n (p₀ = 0, p_N = 1, not
+    /// necessarily monotone in between), `closed` whether the last node joins the first.
+    /// `None` when the lengths disagree or no state is given.
+    pub fn of_trajectory(states: &[Vec<Point>], progress: &[f64], closed: bool) -> Option<Quality> {
+        let (first, last) = (states.first()?, states.last()?);
+        if progress.len() != states.len() || states.iter().any(|s| s.len() != first.len()) {
+            return None;
+        }
+        let inner = &states[1..states.len().saturating_sub(1).max(1)];
+        let ends_simple =
+            !polyline_self_intersects(first, closed) && !polyline_self_intersects(last, closed);
+        let first_self_intersection = inner
+            .iter()
+            .position(|s| polyline_self_intersects(s, closed))
+            .map(|n| n + 1);
+
+        let area = |s: &[Point]| signed_area(s).abs();
+        let halfway_area = match halfway(progress) {
+            (0, _) => area(first),
+            (n, w) => area(&states[n - 1]) + w * (area(&states[n]) - area(&states[n - 1])),
+        };
+        let end_area_mean = 0.5 * (area(first) + area(last));
+        let halfway_area_ratio = if end_area_mean > 0.0 {
+            halfway_area / end_area_mean
+        } else {
+            1.0
+        };
+
+        let (ends0, ends1) = (edge_lengths(first, closed), edge_lengths(last, closed));
+        let (mut worst, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+        for s in inner {
+            for ((l, a), b) in edge_lengths(s, closed).iter().zip(&ends0).zip(&ends1) {
+                let e = excess(*l, a.min(*b), a.max(*b));
+                worst = worst.max(e);
+                sum += e;
+                count += 1;
+            }
+        }
+        Some(Quality {
+            ends_simple,
+            first_self_intersection,
+            halfway_area,
+            end_area_mean,
+            halfway_area_ratio,
+            edge_distortion_max: worst,
+            edge_distortion_mean: sum / count.max(1) as f64,
+        })
+    }
+
+    /// The measures of a morph's steps, progress from their `total_distance` (module docs).
+    pub fn of_steps(steps: &[Step], closed: bool) -> Option<Quality> {
+        let distances: Vec<f64> = steps.iter().map(|s| s.total_distance).collect();
+        let states: Vec<Vec<Point>> = steps.iter().map(|s| s.nodes.clone()).collect();
+        Quality::of_trajectory(&states, &progress_of_distances(&distances), closed)
+    }
+}
+
+/// Progress p_n = (D₀ − D_n) / (D₀ − D_N) of states at distances D_n from the target, or
+/// n / N when D_N ≥ D₀ (no progress by distance); p₀ = 0 and p_N = 1 either way (a single
+/// state has progress 1).
+pub fn progress_of_distances(distances: &[f64]) -> Vec<f64> {
+    let last = distances.len().saturating_sub(1);
+    let (d0, dn) = match (distances.first(), distances.last()) {
+        (Some(&d0), Some(&dn)) => (d0, dn),
+        _ => return Vec::new(),
+    };
+    let span = d0 - dn;
+    (0..distances.len())
+        .map(|n| {
+            if n == last {
+                1.0
+            } else if span > 0.0 && span.is_finite() {
+                (d0 - distances[n]) / span
+            } else {
+                n as f64 / last as f64
+            }
+        })
+        .collect()
+}
+
+/// The first state n ≥ 1 with p_n ≥ ½ and the weight w of state n against n − 1 that puts
+/// the linear interpolation of progress at ½; (0, 1) for a single state.
+fn halfway(progress: &[f64]) -> (usize, f64) {
+    let Some(n) = (1..progress.len()).find(|&n| progress[n] >= 0.5) else {
+        return (0, 1.0);
+    };
+    let (p0, p1) = (progress[n - 1], progress[n]);
+    let w = if p1 > p0 {
+        ((0.5 - p0) / (p1 - p0)).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
+    (n, w)
+}
+
+/// Lengths of the edges between neighbouring nodes (m − 1 → 0 included when closed), px.
+fn edge_lengths(nodes: &[Point], closed: bool) -> Vec<f64> {
+    let m = nodes.len();
+    let count = if closed { m } else { m.saturating_sub(1) };
+    (0..count)
+        .map(|i| nodes[i].distance(nodes[(i + 1) % m]))
+        .collect()
+}
+
+/// How far `l` falls outside [lo, hi], relatively: l / hi − 1 above, lo / l − 1 below, else 0.
+/// A collapsed edge counts as shortened a billion times rather than infinitely (finite
+/// output).
+fn excess(l: f64, lo: f64, hi: f64) -> f64 {
+    const FLOOR: f64 = 1e-9;
+    if l > hi {
+        l / hi.max(FLOOR * l) - 1.0
+    } else if l < lo {
+        lo / l.max(FLOOR * lo) - 1.0
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rigid::Similarity;
+
+    fn square(side: f64) -> Vec<Point> {
+        let h = side / 2.0;
+        vec![
+            Point::new(-h, -h),
+            Point::new(h, -h),
+            Point::new(h, h),
+            Point::new(-h, h),
+        ]
+    }
+
+    /// States of the node-wise linear blend from `a` to `b` at t = n / count, progress t.
+    fn blend(a: &[Point], b: &[Point], count: usize) -> (Vec<Vec<Point>>, Vec<f64>) {
+        let t: Vec<f64> = (0..=count).map(|n| n as f64 / count as f64).collect();
+        let states = t
+            .iter()
+            .map(|&t| a.iter().zip(b).map(|(p, q)| p.lerp(*q, t)).collect())
+            .collect();
+        (states, t)
+    }
+
+    #[test]
+    fn a_growing_square_is_measured_against_the_mean_of_its_end_areas() {
+        // Side 10 → 20 by a blend about the centre: side 15 half-way, 225 px² against the
+        // mean (100 + 400) / 2 = 250 px².
+        let (states, t) = blend(&square(10.0), &square(20.0), 10);
+        let q = Quality::of_trajectory(&states, &t, true).unwrap();
+        assert!((q.halfway_area - 225.0).abs() < 1e-9, "{}", q.halfway_area);
+        assert!((q.end_area_mean - 250.0).abs() < 1e-9);
+        assert!((q.halfway_area_ratio - 0.9).abs() < 1e-12);
+        assert!(q.ends_simple);
+        assert_eq!(q.first_self_intersection, None);
+        // Every edge grows from 10 to 20: always inside its range.
+        assert_eq!(q.edge_distortion_max, 0.0);
+    }
+
+    #[test]
+    fn a_figure_eight_in_between_is_reported_with_its_step() {
+        let sq = square(10.0);
+        // Nodes 1 and 2 swapped: the contour crosses itself (a bow tie).
+        let eight = vec![sq[0], sq[2], sq[1], sq[3]];
+        let states = vec![sq.clone(), sq.clone(), eight.clone(), sq.clone()];
+        let q = Quality::of_trajectory(&states, &[0.0, 0.3, 0.6, 1.0], true).unwrap();
+        assert!(q.ends_simple);
+        assert_eq!(q.first_self_intersection, Some(2));
+        // The eight's shoelace area is 0 (its lobes cancel): half-way is 2/3 of the way from
+        // state 1 (100 px²) to state 2 (0 px²).
+        assert!(
+            (q.halfway_area - 100.0 / 3.0).abs() < 1e-9,
+            "{}",
+            q.halfway_area
+        );
+        let q = Quality::of_trajectory(&[eight.clone(), sq.clone()], &[0.0, 1.0], true).unwrap();
+        assert!(!q.ends_simple);
+    }
+
+    #[test]
+    fn a_turning_blend_shrinks_by_the_analytic_amount() {
+        // Node-wise blend of a shape and its copy turned by θ about its centroid: half-way it
+        // is the shape scaled by |1 + e^{iθ}| / 2 = cos(θ/2), so the area ratio is
+        // cos²(θ/2) = (1 + cos θ)/2 and every edge is cos(θ/2) of its length.
+        let shape = crate::examples::ellipse(Point::new(0.0, 0.0), 80.0, 40.0, 0.0, 60);
+        for degrees in [30.0f64, 60.0, 90.0] {
+            let turn = Similarity {
+                angle_rad: degrees.to_radians(),
+                scale: 1.0,
+                translation: Point::default(),
+            };
+            let (states, t) = blend(&shape, &turn.apply_all(&shape), 20);
+            let q = Quality::of_trajectory(&states, &t, true).unwrap();
+            let half = (0.5 * degrees.to_radians()).cos();
+            assert!(
+                (q.halfway_area_ratio - half * half).abs() < 1e-9,
+                "{degrees}°: {}",
+                q.halfway_area_ratio
+            );
+            assert!((q.edge_distortion_max - (1.0 / half - 1.0)).abs() < 1e-9);
+            assert!(q.edge_distortion_mean > 0.0 && q.edge_distortion_mean < q.edge_distortion_max);
+            assert_eq!(q.first_self_intersection, None);
+        }
+        // The same turn done as a turn (a similarity interpolated in angle) keeps the area.
+        let turn = Similarity {
+            angle_rad: 1.0,
+            scale: 1.0,
+            translation: Point::default(),
+        };
+        let t: Vec<f64> = (0..=7).map(|n| n as f64 / 7.0).collect();
+        let states: Vec<Vec<Point>> = t
+            .iter()
+            .map(|&t| turn.interpolate(t).apply_all(&shape))
+            .collect();
+        let q = Quality::of_trajectory(&states, &t, true).unwrap();
+        assert!((q.halfway_area_ratio - 1.0).abs() < 1e-9);
+        assert!(q.edge_distortion_max < 1e-9);
+    }
+
+    #[test]
+    fn progress_follows_the_distance_and_falls_back_to_time() {
+        assert_eq!(
+            progress_of_distances(&[10.0, 6.0, 1.0, 2.0]),
+            vec![0.0, 0.5, 1.125, 1.0]
+        );
+        // No progress by distance: by time.
+        assert_eq!(progress_of_distances(&[5.0, 6.0, 5.0]), vec![0.0, 0.5, 1.0]);
+        assert_eq!(progress_of_distances(&[3.0]), vec![1.0]);
+        // Half-way between two states at progress 0.4 and 0.9: a fifth of the way.
+        let (n, w) = halfway(&[0.0, 0.4, 0.9, 1.0]);
+        assert_eq!(n, 2);
+        assert!((w - 0.2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mismatched_or_empty_trajectories_have_no_measures() {
+        let sq = square(4.0);
+        assert!(Quality::of_trajectory(&[], &[], true).is_none());
+        assert!(Quality::of_trajectory(&[sq.clone()], &[0.0, 1.0], true).is_none());
+        assert!(
+            Quality::of_trajectory(&[sq.clone(), sq[..3].to_vec()], &[0.0, 1.0], true).is_none()
+        );
+        let q = Quality::of_trajectory(&[sq.clone()], &[1.0], true).unwrap();
+        assert_eq!(q.halfway_area_ratio, 1.0);
+        assert_eq!(q.edge_distortion_mean, 0.0);
+    }
+}
