@@ -9,6 +9,7 @@ use physmorph::export::{self, GifOptions};
 use physmorph::io::image::{decode, DecodeLimits};
 use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
+use physmorph::quality::Quality;
 use physmorph::render::{
     self, FrameRenderer, FrameStyle, RenderError, StepData, Trajectory, ViewMode,
 };
@@ -31,7 +32,8 @@ pub struct Morph {
     images: Option<ImageMorph>,
 }
 
-/// What the page needs to play a morph: step count, why it stopped, per-step curves.
+/// What the page needs to play a morph: step count, why it stopped, per-step curves, and the
+/// quality of the in-betweens (physmorph::quality, as in the result JSON).
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct Summary<'a> {
@@ -41,6 +43,7 @@ struct Summary<'a> {
     energy_global: Vec<f64>,
     energy_unit: &'a str,
     pairs: &'a [(usize, usize)],
+    quality: Option<&'a Quality>,
 }
 
 fn config(json: &str) -> Result<MorphConfig, BindingError> {
@@ -119,6 +122,7 @@ impl Morph {
             energy_global: r.steps.iter().map(|s| s.energy_global).collect(),
             energy_unit: &r.energy_unit,
             pairs: &r.matches.pairs,
+            quality: r.quality.as_ref(),
         };
         serde_json::to_string(&s).unwrap_or_default()
     }
@@ -391,6 +395,10 @@ mod tests {
         // The matched nodes approach their partners: the last mean distance is below the first.
         let d = summary["meanDistance"].as_array().unwrap();
         assert!(d.last().unwrap().as_f64() < d[0].as_f64());
+        // The quality of the in-betweens, as the result JSON has it.
+        let q = &summary["quality"];
+        assert!(q["halfway_area_ratio"].as_f64().unwrap() > 0.0);
+        assert_eq!(q, &serde_json::to_value(&m.result().quality).unwrap());
     }
 
     #[test]

@@ -79,6 +79,17 @@ export interface MorphConfig {
   readonly implicit_loads: boolean;
 }
 
+/** The core's `Quality` of a morph's in-betweens (core/src/quality.rs). */
+export interface Quality {
+  readonly ends_simple: boolean;
+  readonly first_self_intersection: number | null;
+  readonly halfway_area: number;
+  readonly end_area_mean: number;
+  readonly halfway_area_ratio: number;
+  readonly edge_distortion_max: number;
+  readonly edge_distortion_mean: number;
+}
+
 export function isShapeJson(x: unknown): x is ShapeJson {
   if (typeof x !== 'object' || x === null) return false;
   const s = x as Record<string, unknown>;

@@ -13,6 +13,7 @@ import type {
   Material,
   ModelParams,
   MorphConfig,
+  Quality,
   ShapeJson,
 } from './formats';
 
@@ -60,6 +61,7 @@ export interface MorphSummary {
   readonly energyGlobal: readonly number[];
   readonly energyUnit: string;
   readonly pairs: readonly (readonly [number, number])[];
+  readonly quality: Quality | null;
 }
 
 export type ExportKind = 'gif' | 'png' | 'svg' | 'json';

@@ -7,6 +7,7 @@
 import { CancelledError, type Core } from '../core';
 import type { MorphConfig, ShapeJson } from '../formats';
 import type { ExportKind, FrameStyle, MorphSummary } from '../protocol';
+import { describeQuality } from '../quality';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
 import { download, element, paint, say } from './dom';
@@ -36,6 +37,7 @@ export class Player {
     cancel: element('#cancel', HTMLButtonElement),
     progress: element('#progress', HTMLProgressElement),
     runInfo: element('#run-info', HTMLSpanElement),
+    quality: element('#quality', HTMLParagraphElement),
     runError: element('#run-error', HTMLParagraphElement),
     view: element('#view', HTMLCanvasElement),
     chart: element('#chart', HTMLCanvasElement),
@@ -105,6 +107,7 @@ export class Player {
     this.playing = false;
     this.enable(false);
     this.ui.runInfo.textContent = '';
+    this.ui.quality.textContent = '';
   }
 
   private style(): FrameStyle {
@@ -159,6 +162,7 @@ export class Player {
       ui.warp.hidden = !this.warped;
       ui.progress.value = 1;
       ui.runInfo.textContent = `${summary.steps - 1} steps, stopped by ${summary.stop.replace('_', ' ')}`;
+      ui.quality.textContent = describeQuality(summary.quality);
       ui.scrub.max = String(summary.steps - 1);
       this.step = 0;
       this.enable(true);
