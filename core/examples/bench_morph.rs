@@ -25,7 +25,10 @@ fn time<T>(repeats: usize, mut f: impl FnMut() -> T) -> ([f64; 3], T) {
     }
     times.sort_by(f64::total_cmp);
     let out = last.expect("at least one repeat");
-    ([times[times.len() / 2], times[0], times[times.len() - 1]], out)
+    (
+        [times[times.len() / 2], times[0], times[times.len() - 1]],
+        out,
+    )
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -44,7 +47,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for m in counts {
         let a = Shape::new(examples::rounded_square(c, 100.0, m))?;
         let b = Shape::new(examples::flower(c, 110.0, 5, 0.25, m))?;
-        let repeats = if m >= 1000 { 3 } else if m >= 200 { 7 } else { 21 };
+        let repeats = if m >= 1000 {
+            3
+        } else if m >= 200 {
+            7
+        } else {
+            21
+        };
         let (t, r) = time(repeats, || morph(&a, &b, None, &config));
         let r = r?;
         let steps = r.steps.len() - 1;
