@@ -324,6 +324,10 @@ pub fn morph_with_progress(
         stiffness_damping: rayleigh.beta,
     };
     let mut sim = Integration::start(system, &settings, &initial, &goal, &matched)?;
+    let mut turn = match (config.rigid, similarity) {
+        (RigidMode::Animate, Some(s)) => Some(RigidPath::new(s, &system, &settings)),
+        _ => None,
+    };
     let recorder = Recorder {
         frame,
         model: &model,
@@ -332,7 +336,8 @@ pub fn morph_with_progress(
         target: b,
     };
 
-    let first = recorder.record(&sim)?;
+    let mut raw = recorder.record(&sim)?;
+    let first = shown(&raw, turn.as_ref(), &matches.pairs, b);
     if !first.is_finite() {
         return Err(DynamicsError::NonFiniteStart.into());
     }
@@ -356,7 +361,11 @@ pub fn morph_with_progress(
     let mut steps = vec![first];
     while stop.is_none() {
         sim.advance();
-        let step = recorder.record(&sim)?;
+        if let Some(t) = turn.as_mut() {
+            t.advance();
+        }
+        raw = recorder.record(&sim)?;
+        let step = shown(&raw, turn.as_ref(), &matches.pairs, b);
         if !step.is_finite() {
             // The blown-up state is not recorded: the result holds finite numbers only.
             stop = Some(Stop::Diverged);
@@ -376,8 +385,12 @@ pub fn morph_with_progress(
     }
     let stop = stop.unwrap_or(Stop::MaxSteps);
 
-    if let (RigidMode::Animate, Some(s)) = (config.rigid, &similarity) {
-        animate_rigid(&mut steps, s, &matches.pairs, b);
+    // The last step lands where the dynamics does, however the morph stopped.
+    if let (Some(t), Some(last)) = (turn.as_mut(), steps.last_mut()) {
+        if t.progress < 1.0 && raw.t == last.t {
+            t.progress = 1.0;
+            *last = shown(&raw, Some(t), &matches.pairs, b);
+        }
     }
     let quality = Quality::of_steps(&steps, a.closed);
     Ok(MorphResult {
@@ -481,31 +494,108 @@ fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -
     }
 }
 
-/// [`RigidMode::Animate`]: re-expresses the non-rigid trajectory (from s(A)) as the full
-/// one from A. Step n shows s_p ∘ s⁻¹ applied to the dynamic shape, where s_p is the
-/// similarity interpolated to the progress p = fraction of the initial distance covered
-/// (made monotone, 0 at step 0 and 1 at the last step).
-fn animate_rigid(steps: &mut [Step], s: &Similarity, pairs: &[(usize, usize)], target: &Shape) {
-    let last = steps.len() - 1;
-    let d0 = steps[0].total_distance;
-    let span = d0 - steps[last].total_distance;
-    let inverse = s.inverse();
-    let mut p_max: f64 = 0.0;
-    for (n, step) in steps.iter_mut().enumerate() {
-        let covered = if span > 0.0 {
-            (d0 - step.total_distance) / span
-        } else {
-            0.0
+/// [`RigidMode::Animate`]: how far along the similarity s (A → aligned A) the shown shape is.
+///
+/// The rigid part moves as a rigid body pulled by the same attraction as the nodes: in the
+/// dynamics of [`RigidMode::None`] the rigid-like modes (the lowest three, method.md §3) are
+/// oscillators of frequency² ω_j² + k |φ_j|² (φ_j mass-normalised: the spring of eq. 20-21
+/// as that mode sees it), damped by Rayleigh's α̂ + β̂ ω_j² and the attraction's dashpot
+/// β̂ k |φ_j|² (as [`Integration`] damps it). The progress q follows the mean of these three oscillators started at
+/// q = c_X (eq. 18-19: velocity c_V c_X), with the morph's Newmark rule, Δt and explicit or
+/// implicit loads, so that it takes the time the whole dynamics would take to turn the
+/// shape. Where that oscillator would overshoot (q > 1) the rigid part has arrived and stays:
+/// it carries no strain, and swinging past the target's orientation would only be a detour.
+/// The shown shape at progress q is s_q ∘ s⁻¹ applied to the non-rigid dynamics' shape, s_q
+/// the similarity interpolated to q ([`Similarity::interpolate`]).
+struct RigidPath {
+    similarity: Similarity,
+    inverse: Similarity,
+    /// Progress q ∈ [0, 1] and its rate and acceleration, per unit of normalised time.
+    progress: f64,
+    rate: f64,
+    acceleration: f64,
+    /// ω_j² of the rigid-like modes, the attraction's spring k Σ φ_j², and the damping.
+    omega2: f64,
+    spring: f64,
+    damping: f64,
+    dt: f64,
+    newmark: Newmark,
+    implicit: bool,
+}
+
+impl RigidPath {
+    fn new(s: Similarity, system: &System<'_>, settings: &Settings) -> Self {
+        let rigid = 3.min(system.omega2.len());
+        let mean = |f: &dyn Fn(usize) -> f64| (0..rigid).map(f).sum::<f64>() / rigid as f64;
+        let spring = settings.k * mean(&|j| system.modes.column(j).norm_squared());
+        let mut path = RigidPath {
+            similarity: s,
+            inverse: s.inverse(),
+            progress: settings.cx.clamp(0.0, 1.0),
+            rate: settings.cv * settings.cx,
+            acceleration: 0.0,
+            omega2: mean(&|j| system.omega2[j].max(0.0)),
+            spring,
+            damping: mean(&|j| system.damping[j]) + system.stiffness_damping * spring,
+            dt: settings.dt,
+            newmark: settings.newmark,
+            implicit: settings.implicit_loads,
         };
-        p_max = p_max.max(covered.clamp(0.0, 1.0));
-        let p = if n == last { 1.0 } else { p_max };
-        let shown = s.interpolate(p);
-        for q in step.nodes.iter_mut() {
-            *q = shown.apply(inverse.apply(*q));
+        path.acceleration =
+            path.load() - path.damping * path.rate - path.stiffness() * path.progress;
+        path
+    }
+
+    /// Stiffness acting on q: the modes' own, plus the attraction when it is implicit.
+    fn stiffness(&self) -> f64 {
+        self.omega2 + if self.implicit { self.spring } else { 0.0 }
+    }
+
+    /// The attraction towards q = 1: k Σ φ² (1 − q) evaluated now (R^t, eq. 16), or its
+    /// constant part when the spring is in the stiffness.
+    fn load(&self) -> f64 {
+        if self.implicit {
+            self.spring
+        } else {
+            self.spring * (1.0 - self.progress)
         }
-        let d = matched_distance(&step.nodes, pairs, target);
-        step.total_distance = d.total;
-        step.mean_distance = d.mean;
+    }
+
+    /// One Newmark step (eq. 15-16) of q̈ + c q̇ + K q = f; q stays at 1 once there.
+    fn advance(&mut self) {
+        if self.progress >= 1.0 {
+            return;
+        }
+        let (a, d, h) = (self.newmark.alpha(), self.newmark.delta(), self.dt);
+        let q = self.progress + h * self.rate + h * h * (0.5 - a) * self.acceleration;
+        let v = self.rate + h * (1.0 - d) * self.acceleration;
+        let k = self.stiffness();
+        let next =
+            (self.load() - self.damping * v - k * q) / (1.0 + self.damping * d * h + k * a * h * h);
+        self.progress = (q + a * h * h * next).min(1.0);
+        self.rate = v + d * h * next;
+        self.acceleration = next;
+    }
+}
+
+/// The recorded step as shown: the dynamics' own, or with [`RigidMode::Animate`] moved back
+/// by s⁻¹ and along s to the rigid path's progress, its distances to the target recomputed.
+fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target: &Shape) -> Step {
+    let Some(turn) = turn else {
+        return step.clone();
+    };
+    let along = turn.similarity.interpolate(turn.progress);
+    let nodes: Vec<Point> = step
+        .nodes
+        .iter()
+        .map(|&q| along.apply(turn.inverse.apply(q)))
+        .collect();
+    let d = matched_distance(&nodes, pairs, target);
+    Step {
+        nodes,
+        total_distance: d.total,
+        mean_distance: d.mean,
+        ..step.clone()
     }
 }
 
@@ -924,8 +1014,15 @@ mod tests {
             assert!(!step[key].is_null(), "{key}");
         }
         assert_eq!(v["energy_unit"], energy::UNIT);
-        let back: MorphResult = serde_json::from_value(v).unwrap();
+        assert!(v["quality"]["halfway_area_ratio"].is_number());
+        assert!(v["quality"]["first_self_intersection"].is_null());
+        let back: MorphResult = serde_json::from_value(v.clone()).unwrap();
         assert_eq!(back, r);
+        // A result written before the quality measures still reads.
+        let mut old = v;
+        old.as_object_mut().unwrap().remove("quality");
+        let back: MorphResult = serde_json::from_value(old).unwrap();
+        assert_eq!(back.quality, None);
         // A configuration file may give only what differs from the defaults.
         let c: MorphConfig = serde_json::from_str(r#"{"k": 2, "rigid": "remove"}"#).unwrap();
         assert_eq!((c.k, c.rigid, c.dt), (2.0, RigidMode::Remove, 1.0));
@@ -933,7 +1030,7 @@ mod tests {
     }
 
     #[test]
-    fn animated_rigid_part_starts_at_a_and_lands_on_the_target() {
+    fn animated_rigid_part_starts_at_a_turns_steadily_and_lands_on_the_target() {
         let p = turned(&mild(1, 53)[0], 35.0);
         let config = MorphConfig {
             rigid: RigidMode::Animate,
@@ -944,21 +1041,33 @@ mod tests {
         for (q, a) in r.steps[0].nodes.iter().zip(&p.a.nodes) {
             assert!((*q - *a).norm() < 1e-9);
         }
-        // The last step is the dynamics' own (the full similarity applied), within the
-        // threshold like the non-animated run.
+        let last = r.steps.last().unwrap();
+        assert!(last.mean_distance <= 3.7);
+        // The last step is the aligned dynamics' own state at that time (the whole similarity
+        // applied): a run without the animation, held to as many steps, ends there too.
         let removed = run(
             &p,
             &MorphConfig {
                 rigid: RigidMode::Remove,
+                stop_mean: None,
+                equilibrium: 0.0,
+                max_steps: steps(&r),
                 ..config.clone()
             },
         );
-        assert_eq!(r.steps.len(), removed.steps.len());
-        let (last, want) = (r.steps.last().unwrap(), removed.steps.last().unwrap());
-        for (q, w) in last.nodes.iter().zip(&want.nodes) {
+        assert_eq!(removed.steps.len(), r.steps.len());
+        for (q, w) in last.nodes.iter().zip(&removed.steps.last().unwrap().nodes) {
             assert!((*q - *w).norm() < 1e-9);
         }
-        assert!(last.mean_distance <= 3.7);
+        // The turn takes the time the attraction needs to turn a rigid body (≈ 11 steps at
+        // k = 1, as the unaligned dynamics takes), not the few steps of the non-rigid rest.
+        let plain = run(&p, &MorphConfig::default());
+        assert!(
+            steps(&r) + 3 >= steps(&plain),
+            "{} vs {}",
+            steps(&r),
+            steps(&plain)
+        );
         // In between, the angle turns monotonically: the shape's orientation relative to A
         // follows the progress, never going back.
         let angle = |nodes: &[Point]| rigid::estimate(&p.a.nodes, nodes).unwrap().angle_rad;
