@@ -27,7 +27,7 @@ use crate::dynamics::{
 };
 use crate::energy::{self, strain_energy};
 use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
-use crate::geometry::{Normalization, Point, Shape};
+use crate::geometry::{centroid, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
@@ -277,10 +277,10 @@ pub fn morph_with_progress(
     };
 
     // Method.md §8: the similarity of the matched pairs, applied to A.
+    let from: Vec<Point> = matches.pairs.iter().map(|&(i, _)| a.nodes[i]).collect();
     let similarity = match config.rigid {
         RigidMode::None => None,
         RigidMode::Remove | RigidMode::Animate => {
-            let from: Vec<Point> = matches.pairs.iter().map(|&(i, _)| a.nodes[i]).collect();
             let to: Vec<Point> = matches.pairs.iter().map(|&(_, j)| b.nodes[j]).collect();
             Some(rigid::estimate(&from, &to)?)
         }
@@ -325,7 +325,9 @@ pub fn morph_with_progress(
     };
     let mut sim = Integration::start(system, &settings, &initial, &goal, &matched)?;
     let mut turn = match (config.rigid, similarity) {
-        (RigidMode::Animate, Some(s)) => Some(RigidPath::new(s, &system, &settings)),
+        (RigidMode::Animate, Some(s)) => {
+            Some(RigidPath::new(s, centroid(&from), &system, &settings))
+        }
         _ => None,
     };
     let recorder = Recorder {
@@ -506,10 +508,14 @@ fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -
 /// shape. Where that oscillator would overshoot (q > 1) the rigid part has arrived and stays:
 /// it carries no strain, and swinging past the target's orientation would only be a detour.
 /// The shown shape at progress q is s_q ∘ s⁻¹ applied to the non-rigid dynamics' shape, s_q
-/// the similarity interpolated to q ([`Similarity::interpolate`]).
+/// the similarity interpolated to q about the centroid of A's matched nodes, which moves on
+/// a straight line ([`Similarity::interpolate_about`]).
 struct RigidPath {
     similarity: Similarity,
     inverse: Similarity,
+    /// Centroid of A's matched nodes: the shape turns and scales about it while it moves
+    /// on a straight line ([`Similarity::interpolate_about`]).
+    pivot: Point,
     /// Progress q ∈ [0, 1] and its rate and acceleration, per unit of normalised time.
     progress: f64,
     rate: f64,
@@ -524,13 +530,14 @@ struct RigidPath {
 }
 
 impl RigidPath {
-    fn new(s: Similarity, system: &System<'_>, settings: &Settings) -> Self {
+    fn new(s: Similarity, pivot: Point, system: &System<'_>, settings: &Settings) -> Self {
         let rigid = 3.min(system.omega2.len());
         let mean = |f: &dyn Fn(usize) -> f64| (0..rigid).map(f).sum::<f64>() / rigid as f64;
         let spring = settings.k * mean(&|j| system.modes.column(j).norm_squared());
         let mut path = RigidPath {
             similarity: s,
             inverse: s.inverse(),
+            pivot,
             progress: settings.cx.clamp(0.0, 1.0),
             rate: settings.cv * settings.cx,
             acceleration: 0.0,
@@ -584,7 +591,7 @@ fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target
     let Some(turn) = turn else {
         return step.clone();
     };
-    let along = turn.similarity.interpolate(turn.progress);
+    let along = turn.similarity.interpolate_about(turn.pivot, turn.progress);
     let nodes: Vec<Point> = step
         .nodes
         .iter()

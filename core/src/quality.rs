@@ -3,12 +3,14 @@
 //! object that turns and can fold it over itself.
 //!
 //! The measures are taken on a *trajectory*: states 0..=N (node lists in pixels, state 0 the
-//! start, state N the end) each with a *progress* p_n, the fraction of the way covered. For a
-//! morph ([`Quality::of_steps`]) p_n = (D₀ − D_n) / (D₀ − D_N), D_n the summed distance of the
-//! matched nodes to their partners at step n (`total_distance`), so p₀ = 0 and p_N = 1; a
-//! morph that got no closer (D_N ≥ D₀) is measured by time instead, p_n = n / N. A node-wise
-//! linear blend (1 − t) a + t b has D(t) = (1 − t) D₀: its progress is t itself, so both are
-//! measured at the same point of the way.
+//! start, state N the end) each with a *progress* p_n, the fraction of the way covered.
+//! [`Quality::of_steps`] takes the fraction of the nodes' whole path travelled,
+//! p_n = L_n / L_N with L_n = Σ_i Σ_{k ≤ n} |x_i^k − x_i^{k−1}| (every node of every step
+//! up to n, pixels), so p₀ = 0 and p_N = 1 (a trajectory that never moves is measured by
+//! step, p_n = n / N). A node-wise linear blend (1 − t) a + t b travels its straight paths at
+//! constant speed, so its progress is t itself; a shape turned by θ at any pace is half-way
+//! at θ / 2 (measured by the distance left to the target, a turn would read as half done
+//! past θ / 2: a chord shrinks slower than its arc).
 //!
 //! - **Self-intersection**: whether either end crosses itself, and the first in-between state
 //!   (1..N − 1) whose contour crosses itself ([`crate::geometry::polyline_self_intersects`]).
@@ -106,30 +108,29 @@ impl Quality {
         })
     }
 
-    /// The measures of a morph's steps, progress from their `total_distance` (module docs).
+    /// The measures of a morph's steps, progress by path length (module docs).
     pub fn of_steps(steps: &[Step], closed: bool) -> Option<Quality> {
-        let distances: Vec<f64> = steps.iter().map(|s| s.total_distance).collect();
         let states: Vec<Vec<Point>> = steps.iter().map(|s| s.nodes.clone()).collect();
-        Quality::of_trajectory(&states, &progress_of_distances(&distances), closed)
+        Quality::of_trajectory(&states, &progress_by_path(&states), closed)
     }
 }
 
-/// Progress p_n = (D₀ − D_n) / (D₀ − D_N) of states at distances D_n from the target, or
-/// n / N when D_N ≥ D₀ (no progress by distance); p₀ = 0 and p_N = 1 either way (a single
-/// state has progress 1).
-pub fn progress_of_distances(distances: &[f64]) -> Vec<f64> {
-    let last = distances.len().saturating_sub(1);
-    let (d0, dn) = match (distances.first(), distances.last()) {
-        (Some(&d0), Some(&dn)) => (d0, dn),
-        _ => return Vec::new(),
-    };
-    let span = d0 - dn;
-    (0..distances.len())
+/// Progress p_n = L_n / L_N of each state, L_n the nodes' summed path length from state 0
+/// to state n (pixels); n / N when nothing moves. A single state has progress 1.
+pub fn progress_by_path(states: &[Vec<Point>]) -> Vec<f64> {
+    let mut travelled = vec![0.0];
+    for w in states.windows(2) {
+        let step: f64 = w[0].iter().zip(&w[1]).map(|(p, q)| p.distance(*q)).sum();
+        travelled.push(travelled[travelled.len() - 1] + step);
+    }
+    let last = states.len().saturating_sub(1);
+    let total = travelled[last.min(travelled.len() - 1)];
+    (0..states.len())
         .map(|n| {
             if n == last {
                 1.0
-            } else if span > 0.0 && span.is_finite() {
-                (d0 - distances[n]) / span
+            } else if total > 0.0 && total.is_finite() {
+                travelled[n] / total
             } else {
                 n as f64 / last as f64
             }
@@ -276,14 +277,37 @@ mod tests {
     }
 
     #[test]
-    fn progress_follows_the_distance_and_falls_back_to_time() {
+    fn progress_follows_the_path_travelled_and_falls_back_to_steps() {
+        let sq = square(2.0);
+        let shifted =
+            |dx: f64| -> Vec<Point> { sq.iter().map(|&p| p + Point::new(dx, 0.0)).collect() };
+        // Moves of 1, 3 and 4 px (every node): 1/8, 4/8 and the end.
+        let states = vec![shifted(0.0), shifted(1.0), shifted(4.0), shifted(0.0)];
+        assert_eq!(progress_by_path(&states), vec![0.0, 0.125, 0.5, 1.0]);
+        // Nothing moves: by step.
         assert_eq!(
-            progress_of_distances(&[10.0, 6.0, 1.0, 2.0]),
-            vec![0.0, 0.5, 1.125, 1.0]
+            progress_by_path(&[sq.clone(), sq.clone(), sq.clone()]),
+            vec![0.0, 0.5, 1.0]
         );
-        // No progress by distance: by time.
-        assert_eq!(progress_of_distances(&[5.0, 6.0, 5.0]), vec![0.0, 0.5, 1.0]);
-        assert_eq!(progress_of_distances(&[3.0]), vec![1.0]);
+        assert_eq!(progress_by_path(&[sq.clone()]), vec![1.0]);
+        // A turn done at an uneven pace is half-way at half the angle.
+        let shape = crate::examples::ellipse(Point::new(50.0, 0.0), 80.0, 40.0, 0.0, 40);
+        let turn = Similarity {
+            angle_rad: 1.5,
+            scale: 1.0,
+            translation: Point::default(),
+        };
+        let pace = [0.0, 0.05, 0.3, 0.5, 0.9, 1.0];
+        let states: Vec<Vec<Point>> = pace
+            .iter()
+            .map(|&q| turn.interpolate(q).apply_all(&shape))
+            .collect();
+        let p = progress_by_path(&states);
+        // Each step's chords are the same fraction shorter than its arcs only to second order
+        // in the step angle (0.6 rad at most): 2 % of the progress.
+        for (got, want) in p.iter().zip(pace) {
+            assert!((got - want).abs() < 0.02, "{got} vs {want}");
+        }
         // Half-way between two states at progress 0.4 and 0.9: a fifth of the way.
         let (n, w) = halfway(&[0.0, 0.4, 0.9, 1.0]);
         assert_eq!(n, 2);

@@ -96,6 +96,24 @@ impl Similarity {
         }
     }
 
+    /// The fraction `t` of the way from the identity (t = 0) to `self` (t = 1) turning and
+    /// scaling about `pivot`: the pivot moves on the straight line to its image, angle and
+    /// log-scale interpolated linearly. About the shape's centroid this is the motion one
+    /// sees as "turning while moving"; [`Similarity::interpolate`] turns about the image
+    /// origin, which swings a shape far from it along an arc.
+    pub fn interpolate_about(&self, pivot: Point, t: f64) -> Similarity {
+        let linear = Similarity {
+            angle_rad: self.angle_rad * t,
+            scale: self.scale.powf(t),
+            translation: Point::default(),
+        };
+        let moved = pivot.lerp(self.apply(pivot), t);
+        Similarity {
+            translation: moved - linear.apply(pivot),
+            ..linear
+        }
+    }
+
     /// The transform undoing `self`: p = R(−θ) (q − t) / s.
     pub fn inverse(&self) -> Similarity {
         let rot = Similarity {
@@ -287,6 +305,14 @@ mod tests {
         let half = s.interpolate(0.5);
         assert!((half.scale * half.scale - s.scale).abs() < 1e-12);
         assert!((half.angle_rad * 2.0 - s.angle_rad).abs() < 1e-15);
+        // About a pivot: the same ends, the pivot half-way on the straight line at t = ½,
+        // and the same turn and scale as about the origin.
+        let c = Point::new(200.0, 180.0);
+        assert!((s.interpolate_about(c, 0.0).apply(p) - p).norm() < 1e-12);
+        assert!((s.interpolate_about(c, 1.0).apply(p) - s.apply(p)).norm() < 1e-9);
+        let about = s.interpolate_about(c, 0.5);
+        assert!((about.apply(c) - c.lerp(s.apply(c), 0.5)).norm() < 1e-9);
+        assert_eq!((about.angle_rad, about.scale), (half.angle_rad, half.scale));
         let back = s.inverse().apply(s.apply(p));
         assert!((back - p).norm() < 1e-12);
         let json = serde_json::to_value(s).unwrap();
