@@ -15,7 +15,7 @@
 //! node of A for each node of B, as the tests do), so that matching plays no part. Then:
 //!
 //! - physmorph with the default parameters and `rigid` none, remove (`--rigid`), animate
-//!   (`--rigid-animate`); measured on the recorded steps, progress by distance;
+//!   (`--rigid-animate`); measured on the recorded steps, progress by path travelled;
 //! - the blend (1 − t) a_i + t T_i of every node towards its target T_i (method.md §5: the
 //!   partner, or the neighbourhood rule for the few unmatched nodes), at t = 0, 1/20, …, 1.
 //!
@@ -24,7 +24,9 @@
 //! that crosses itself, and the worst edge-length distortion; and writes FILE (default
 //! `target/inbetween_quality.json`) with the shapes and every measure, which the flubber
 //! script reads. "remove" starts from A aligned on B, so its ends are those of the non-rigid
-//! part only.
+//! part only, and when that part is already within the approach threshold its morph has no
+//! in-between (step 0 only, ratio 1 by definition). θ is the turn applied to the pair; the one
+//! estimated from the matches differs by what the strain adds (a few degrees).
 
 use physmorph::dynamics::Targets;
 use physmorph::matching::Matches;

@@ -1085,6 +1085,49 @@ mod tests {
     }
 
     #[test]
+    fn animating_the_rigid_part_keeps_the_half_way_area_that_a_blend_loses() {
+        // A generated pair turned 60° in all: the node-wise blend towards the same targets is
+        // ≈ (1 + cos 60°)/2 = 0.75 of the mean end area half-way (quality.rs); turning the
+        // rigid part as a turn leaves only the non-rigid part (a few % strain) to the
+        // dynamics, whose half-way area the issue wants within 3 % of the mean.
+        let p = &mild(1, 61)[0];
+        let p = turned(p, 60.0 - p.similarity.angle_rad.to_degrees());
+        let m = truth(&p);
+        let animate = MorphConfig {
+            rigid: RigidMode::Animate,
+            ..MorphConfig::default()
+        };
+        let r = morph(&p.a, &p.b, Some(&m), &animate).unwrap();
+        assert_eq!(r.stop, Stop::Approach);
+        // The estimated turn differs from the one applied by what the strain adds (5° here).
+        let turn = r.rigid.unwrap().angle_rad.to_degrees();
+        assert!(turn > 50.0, "{turn}°");
+        let q = r.quality.unwrap();
+        assert!(q.ends_simple);
+        assert_eq!(q.first_self_intersection, None);
+        assert!(
+            (q.halfway_area_ratio - 1.0).abs() <= 0.03,
+            "{}",
+            q.halfway_area_ratio
+        );
+
+        let targets = Targets::new(&p.a, &p.b, &m.pairs).unwrap();
+        let t: Vec<f64> = (0..=20).map(|n| f64::from(n) / 20.0).collect();
+        let blend: Vec<Vec<Point>> = t
+            .iter()
+            .map(|&t| {
+                p.a.nodes
+                    .iter()
+                    .zip(&targets.points)
+                    .map(|(a, b)| a.lerp(*b, t))
+                    .collect()
+            })
+            .collect();
+        let lost = Quality::of_trajectory(&blend, &t, true).unwrap();
+        assert!(lost.halfway_area_ratio < 0.9, "{}", lost.halfway_area_ratio);
+    }
+
+    #[test]
     fn invalid_configurations_are_refused() {
         let p = &mild(1, 59)[0];
         let m = truth(p);
