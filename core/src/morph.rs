@@ -22,8 +22,8 @@
 //! loads are the same and every intermediate shape is scaled by s.
 
 use crate::dynamics::{
-    loads, Criteria, Distance, DynamicsError, Integration, Monitor, Newmark, Settings, Stop,
-    System, Targets,
+    loads, Criteria, Distance, DynamicsError, Integration, LoadError, Monitor, Newmark, Settings,
+    Stop, System, Targets,
 };
 use crate::energy::{self, strain_energy};
 use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
@@ -277,6 +277,11 @@ pub fn morph_with_progress(
     };
 
     // Method.md §8: the similarity of the matched pairs, applied to A.
+    // Given matches may name nodes that do not exist: refused before anything indexes them.
+    let (m, n) = (a.len(), b.len());
+    if let Some(&(i, j)) = matches.pairs.iter().find(|&&(i, j)| i >= m || j >= n) {
+        return Err(DynamicsError::from(LoadError::OutOfRange { a: i, b: j, m, n }).into());
+    }
     let from: Vec<Point> = matches.pairs.iter().map(|&(i, _)| a.nodes[i]).collect();
     let similarity = match config.rigid {
         RigidMode::None => None,
@@ -1154,6 +1159,13 @@ mod tests {
         assert!(e.contains("stop_mean"), "{e}");
         // Matches for other shapes.
         let other = Matches::given(vec![(0, 0), (200, 1)], 300, 300).unwrap();
-        assert!(morph(&p.a, &p.b, Some(&other), &MorphConfig::default()).is_err());
+        for rigid in [RigidMode::None, RigidMode::Remove, RigidMode::Animate] {
+            let c = MorphConfig {
+                rigid,
+                ..MorphConfig::default()
+            };
+            let e = morph(&p.a, &p.b, Some(&other), &c).unwrap_err().to_string();
+            assert!(e.contains("missing node"), "{e}");
+        }
     }
 }
