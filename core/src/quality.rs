@@ -289,7 +289,7 @@ mod tests {
             progress_by_path(&[sq.clone(), sq.clone(), sq.clone()]),
             vec![0.0, 0.5, 1.0]
         );
-        assert_eq!(progress_by_path(&[sq.clone()]), vec![1.0]);
+        assert_eq!(progress_by_path(std::slice::from_ref(&sq)), vec![1.0]);
         // A turn done at an uneven pace is half-way at half the angle.
         let shape = crate::examples::ellipse(Point::new(50.0, 0.0), 80.0, 40.0, 0.0, 40);
         let turn = Similarity {
@@ -318,11 +318,11 @@ mod tests {
     fn mismatched_or_empty_trajectories_have_no_measures() {
         let sq = square(4.0);
         assert!(Quality::of_trajectory(&[], &[], true).is_none());
-        assert!(Quality::of_trajectory(&[sq.clone()], &[0.0, 1.0], true).is_none());
+        assert!(Quality::of_trajectory(std::slice::from_ref(&sq), &[0.0, 1.0], true).is_none());
         assert!(
             Quality::of_trajectory(&[sq.clone(), sq[..3].to_vec()], &[0.0, 1.0], true).is_none()
         );
-        let q = Quality::of_trajectory(&[sq.clone()], &[1.0], true).unwrap();
+        let q = Quality::of_trajectory(std::slice::from_ref(&sq), &[1.0], true).unwrap();
         assert_eq!(q.halfway_area_ratio, 1.0);
         assert_eq!(q.edge_distortion_mean, 0.0);
     }
