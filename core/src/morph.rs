@@ -14,7 +14,8 @@
 //! 4. targets of every node (eq. 20-21, [`crate::dynamics::loads`]) expressed in that frame;
 //! 5. Newmark mode superposition ([`crate::dynamics::Integration`]) step by step, each state
 //!    mapped back to pixels, its strain energy (eq. 23-26) and loads recorded, until a stop
-//!    criterion ([`crate::dynamics::stop`]) fires.
+//!    criterion ([`crate::dynamics::stop`]) fires;
+//! 6. the quality of the in-betweens ([`crate::quality`]) measured on the recorded steps.
 //!
 //! Limits on work (docs/limits.md): a morph takes at most [`MAX_STEPS`] steps, and records at
 //! most [`MAX_NODE_STATES`] node states (steps + 1 times A's nodes), checked before any model
@@ -27,14 +28,15 @@
 //! loads are the same and every intermediate shape is scaled by s.
 
 use crate::dynamics::{
-    loads, Criteria, Distance, DynamicsError, Integration, Monitor, Newmark, Settings, Stop,
-    System, Targets,
+    loads, Criteria, Distance, DynamicsError, Integration, LoadError, Monitor, Newmark, Settings,
+    Stop, System, Targets,
 };
 use crate::energy::{self, strain_energy};
 use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
-use crate::geometry::{Normalization, Point, Shape};
+use crate::geometry::{centroid, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
+use crate::quality::Quality;
 use crate::rigid::{self, Similarity};
 use crate::Error;
 use nalgebra::DVector;
@@ -242,6 +244,10 @@ pub struct MorphResult {
     pub steps: Vec<Step>,
     /// The unit of the energies.
     pub energy_unit: String,
+    /// How good the in-betweens are ([`crate::quality`]): folds, half-way area, edge-length
+    /// distortion. Always given by [`morph`]; absent in results written before it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quality: Option<Quality>,
 }
 
 /// Morphs shape `a` into shape `b` (method.md §0-8). `matches` pairs nodes of `a` with
@@ -289,10 +295,15 @@ pub fn morph_with_progress(
     };
 
     // Method.md §8: the similarity of the matched pairs, applied to A.
+    // Given matches may name nodes that do not exist: refused before anything indexes them.
+    let (m, n) = (a.len(), b.len());
+    if let Some(&(i, j)) = matches.pairs.iter().find(|&&(i, j)| i >= m || j >= n) {
+        return Err(DynamicsError::from(LoadError::OutOfRange { a: i, b: j, m, n }).into());
+    }
+    let from: Vec<Point> = matches.pairs.iter().map(|&(i, _)| a.nodes[i]).collect();
     let similarity = match config.rigid {
         RigidMode::None => None,
         RigidMode::Remove | RigidMode::Animate => {
-            let from: Vec<Point> = matches.pairs.iter().map(|&(i, _)| a.nodes[i]).collect();
             let to: Vec<Point> = matches.pairs.iter().map(|&(_, j)| b.nodes[j]).collect();
             Some(rigid::estimate(&from, &to)?)
         }
@@ -336,6 +347,12 @@ pub fn morph_with_progress(
         stiffness_damping: rayleigh.beta,
     };
     let mut sim = Integration::start(system, &settings, &initial, &goal, &matched)?;
+    let mut turn = match (config.rigid, similarity) {
+        (RigidMode::Animate, Some(s)) => {
+            Some(RigidPath::new(s, centroid(&from), &system, &settings))
+        }
+        _ => None,
+    };
     let recorder = Recorder {
         frame,
         model: &model,
@@ -344,7 +361,8 @@ pub fn morph_with_progress(
         target: b,
     };
 
-    let first = recorder.record(&sim)?;
+    let mut raw = recorder.record(&sim)?;
+    let first = shown(&raw, turn.as_ref(), &matches.pairs, b);
     if !first.is_finite() {
         return Err(DynamicsError::NonFiniteStart.into());
     }
@@ -368,7 +386,11 @@ pub fn morph_with_progress(
     let mut steps = vec![first];
     while stop.is_none() {
         sim.advance();
-        let step = recorder.record(&sim)?;
+        if let Some(t) = turn.as_mut() {
+            t.advance();
+        }
+        raw = recorder.record(&sim)?;
+        let step = shown(&raw, turn.as_ref(), &matches.pairs, b);
         if !step.is_finite() {
             // The blown-up state is not recorded: the result holds finite numbers only.
             stop = Some(Stop::Diverged);
@@ -388,9 +410,14 @@ pub fn morph_with_progress(
     }
     let stop = stop.unwrap_or(Stop::MaxSteps);
 
-    if let (RigidMode::Animate, Some(s)) = (config.rigid, &similarity) {
-        animate_rigid(&mut steps, s, &matches.pairs, b);
+    // The last step lands where the dynamics does, however the morph stopped.
+    if let (Some(t), Some(last)) = (turn.as_mut(), steps.last_mut()) {
+        if t.progress < 1.0 && raw.t == last.t {
+            t.progress = 1.0;
+            *last = shown(&raw, Some(t), &matches.pairs, b);
+        }
     }
+    let quality = Quality::of_steps(&steps, a.closed);
     Ok(MorphResult {
         format: FORMAT.to_string(),
         parameters: config.clone(),
@@ -401,6 +428,7 @@ pub fn morph_with_progress(
         stop,
         steps,
         energy_unit: energy::UNIT.to_string(),
+        quality,
     })
 }
 
@@ -512,31 +540,113 @@ fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -
     }
 }
 
-/// [`RigidMode::Animate`]: re-expresses the non-rigid trajectory (from s(A)) as the full
-/// one from A. Step n shows s_p ∘ s⁻¹ applied to the dynamic shape, where s_p is the
-/// similarity interpolated to the progress p = fraction of the initial distance covered
-/// (made monotone, 0 at step 0 and 1 at the last step).
-fn animate_rigid(steps: &mut [Step], s: &Similarity, pairs: &[(usize, usize)], target: &Shape) {
-    let last = steps.len() - 1;
-    let d0 = steps[0].total_distance;
-    let span = d0 - steps[last].total_distance;
-    let inverse = s.inverse();
-    let mut p_max: f64 = 0.0;
-    for (n, step) in steps.iter_mut().enumerate() {
-        let covered = if span > 0.0 {
-            (d0 - step.total_distance) / span
-        } else {
-            0.0
+/// [`RigidMode::Animate`]: how far along the similarity s (A → aligned A) the shown shape is.
+///
+/// The rigid part moves as a rigid body pulled by the same attraction as the nodes: in the
+/// dynamics of [`RigidMode::None`] the rigid-like modes (the lowest three, method.md §3) are
+/// oscillators of frequency² ω_j² + k |φ_j|² (φ_j mass-normalised: the spring of eq. 20-21
+/// as that mode sees it), damped by Rayleigh's α̂ + β̂ ω_j² and the attraction's dashpot
+/// β̂ k |φ_j|² (as [`Integration`] damps it). The progress q follows the mean of these three oscillators started at
+/// q = c_X (eq. 18-19: velocity c_V c_X), with the morph's Newmark rule, Δt and explicit or
+/// implicit loads, so that it takes the time the whole dynamics would take to turn the
+/// shape. Where that oscillator would overshoot (q > 1) the rigid part has arrived and stays:
+/// it carries no strain, and swinging past the target's orientation would only be a detour.
+/// The shown shape at progress q is s_q ∘ s⁻¹ applied to the non-rigid dynamics' shape, s_q
+/// the similarity interpolated to q about the centroid of A's matched nodes, which moves on
+/// a straight line ([`Similarity::interpolate_about`]).
+struct RigidPath {
+    similarity: Similarity,
+    inverse: Similarity,
+    /// Centroid of A's matched nodes: the shape turns and scales about it while it moves
+    /// on a straight line ([`Similarity::interpolate_about`]).
+    pivot: Point,
+    /// Progress q ∈ [0, 1] and its rate and acceleration, per unit of normalised time.
+    progress: f64,
+    rate: f64,
+    acceleration: f64,
+    /// ω_j² of the rigid-like modes, the attraction's spring k Σ φ_j², and the damping.
+    omega2: f64,
+    spring: f64,
+    damping: f64,
+    dt: f64,
+    newmark: Newmark,
+    implicit: bool,
+}
+
+impl RigidPath {
+    fn new(s: Similarity, pivot: Point, system: &System<'_>, settings: &Settings) -> Self {
+        let rigid = 3.min(system.omega2.len());
+        let mean = |f: &dyn Fn(usize) -> f64| (0..rigid).map(f).sum::<f64>() / rigid as f64;
+        let spring = settings.k * mean(&|j| system.modes.column(j).norm_squared());
+        let mut path = RigidPath {
+            similarity: s,
+            inverse: s.inverse(),
+            pivot,
+            progress: settings.cx.clamp(0.0, 1.0),
+            rate: settings.cv * settings.cx,
+            acceleration: 0.0,
+            omega2: mean(&|j| system.omega2[j].max(0.0)),
+            spring,
+            damping: mean(&|j| system.damping[j]) + system.stiffness_damping * spring,
+            dt: settings.dt,
+            newmark: settings.newmark,
+            implicit: settings.implicit_loads,
         };
-        p_max = p_max.max(covered.clamp(0.0, 1.0));
-        let p = if n == last { 1.0 } else { p_max };
-        let shown = s.interpolate(p);
-        for q in step.nodes.iter_mut() {
-            *q = shown.apply(inverse.apply(*q));
+        path.acceleration =
+            path.load() - path.damping * path.rate - path.stiffness() * path.progress;
+        path
+    }
+
+    /// Stiffness acting on q: the modes' own, plus the attraction when it is implicit.
+    fn stiffness(&self) -> f64 {
+        self.omega2 + if self.implicit { self.spring } else { 0.0 }
+    }
+
+    /// The attraction towards q = 1: k Σ φ² (1 − q) evaluated now (R^t, eq. 16), or its
+    /// constant part when the spring is in the stiffness.
+    fn load(&self) -> f64 {
+        if self.implicit {
+            self.spring
+        } else {
+            self.spring * (1.0 - self.progress)
         }
-        let d = matched_distance(&step.nodes, pairs, target);
-        step.total_distance = d.total;
-        step.mean_distance = d.mean;
+    }
+
+    /// One Newmark step (eq. 15-16) of q̈ + c q̇ + K q = f; q stays at 1 once there.
+    fn advance(&mut self) {
+        if self.progress >= 1.0 {
+            return;
+        }
+        let (a, d, h) = (self.newmark.alpha(), self.newmark.delta(), self.dt);
+        let q = self.progress + h * self.rate + h * h * (0.5 - a) * self.acceleration;
+        let v = self.rate + h * (1.0 - d) * self.acceleration;
+        let k = self.stiffness();
+        let next =
+            (self.load() - self.damping * v - k * q) / (1.0 + self.damping * d * h + k * a * h * h);
+        self.progress = (q + a * h * h * next).min(1.0);
+        self.rate = v + d * h * next;
+        self.acceleration = next;
+    }
+}
+
+/// The recorded step as shown: the dynamics' own, or with [`RigidMode::Animate`] moved back
+/// by s⁻¹ and along s to the rigid path's progress, its distances to the target recomputed.
+fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target: &Shape) -> Step {
+    let Some(turn) = turn else {
+        return step.clone();
+    };
+    let along = turn.similarity.interpolate_about(turn.pivot, turn.progress);
+    let nodes: Vec<Point> = step
+        .nodes
+        .iter()
+        .map(|&q| along.apply(turn.inverse.apply(q)))
+        .collect();
+    let d = matched_distance(&nodes, pairs, target);
+    Step {
+        nodes,
+        total_distance: d.total,
+        mean_distance: d.mean,
+        ..step.clone()
     }
 }
 
@@ -955,8 +1065,15 @@ mod tests {
             assert!(!step[key].is_null(), "{key}");
         }
         assert_eq!(v["energy_unit"], energy::UNIT);
-        let back: MorphResult = serde_json::from_value(v).unwrap();
+        assert!(v["quality"]["halfway_area_ratio"].is_number());
+        assert!(v["quality"]["first_self_intersection"].is_null());
+        let back: MorphResult = serde_json::from_value(v.clone()).unwrap();
         assert_eq!(back, r);
+        // A result written before the quality measures still reads.
+        let mut old = v;
+        old.as_object_mut().unwrap().remove("quality");
+        let back: MorphResult = serde_json::from_value(old).unwrap();
+        assert_eq!(back.quality, None);
         // A configuration file may give only what differs from the defaults.
         let c: MorphConfig = serde_json::from_str(r#"{"k": 2, "rigid": "remove"}"#).unwrap();
         assert_eq!((c.k, c.rigid, c.dt), (2.0, RigidMode::Remove, 1.0));
@@ -964,7 +1081,7 @@ mod tests {
     }
 
     #[test]
-    fn animated_rigid_part_starts_at_a_and_lands_on_the_target() {
+    fn animated_rigid_part_starts_at_a_turns_steadily_and_lands_on_the_target() {
         let p = turned(&mild(1, 53)[0], 35.0);
         let config = MorphConfig {
             rigid: RigidMode::Animate,
@@ -975,21 +1092,33 @@ mod tests {
         for (q, a) in r.steps[0].nodes.iter().zip(&p.a.nodes) {
             assert!((*q - *a).norm() < 1e-9);
         }
-        // The last step is the dynamics' own (the full similarity applied), within the
-        // threshold like the non-animated run.
+        let last = r.steps.last().unwrap();
+        assert!(last.mean_distance <= 3.7);
+        // The last step is the aligned dynamics' own state at that time (the whole similarity
+        // applied): a run without the animation, held to as many steps, ends there too.
         let removed = run(
             &p,
             &MorphConfig {
                 rigid: RigidMode::Remove,
+                stop_mean: None,
+                equilibrium: 0.0,
+                max_steps: steps(&r),
                 ..config.clone()
             },
         );
-        assert_eq!(r.steps.len(), removed.steps.len());
-        let (last, want) = (r.steps.last().unwrap(), removed.steps.last().unwrap());
-        for (q, w) in last.nodes.iter().zip(&want.nodes) {
+        assert_eq!(removed.steps.len(), r.steps.len());
+        for (q, w) in last.nodes.iter().zip(&removed.steps.last().unwrap().nodes) {
             assert!((*q - *w).norm() < 1e-9);
         }
-        assert!(last.mean_distance <= 3.7);
+        // The turn takes the time the attraction needs to turn a rigid body (≈ 11 steps at
+        // k = 1, as the unaligned dynamics takes), not the few steps of the non-rigid rest.
+        let plain = run(&p, &MorphConfig::default());
+        assert!(
+            steps(&r) + 3 >= steps(&plain),
+            "{} vs {}",
+            steps(&r),
+            steps(&plain)
+        );
         // In between, the angle turns monotonically: the shape's orientation relative to A
         // follows the progress, never going back.
         let angle = |nodes: &[Point]| rigid::estimate(&p.a.nodes, nodes).unwrap().angle_rad;
@@ -997,6 +1126,49 @@ mod tests {
         assert!(angles
             .windows(2)
             .all(|w| (w[1] - w[0]) * angles[angles.len() - 1].signum() >= -1e-3));
+    }
+
+    #[test]
+    fn animating_the_rigid_part_keeps_the_half_way_area_that_a_blend_loses() {
+        // A generated pair turned 60° in all: the node-wise blend towards the same targets is
+        // ≈ (1 + cos 60°)/2 = 0.75 of the mean end area half-way (quality.rs); turning the
+        // rigid part as a turn leaves only the non-rigid part (a few % strain) to the
+        // dynamics, whose half-way area the issue wants within 3 % of the mean.
+        let p = &mild(1, 61)[0];
+        let p = turned(p, 60.0 - p.similarity.angle_rad.to_degrees());
+        let m = truth(&p);
+        let animate = MorphConfig {
+            rigid: RigidMode::Animate,
+            ..MorphConfig::default()
+        };
+        let r = morph(&p.a, &p.b, Some(&m), &animate).unwrap();
+        assert_eq!(r.stop, Stop::Approach);
+        // The estimated turn differs from the one applied by what the strain adds (5° here).
+        let turn = r.rigid.unwrap().angle_rad.to_degrees();
+        assert!(turn > 50.0, "{turn}°");
+        let q = r.quality.unwrap();
+        assert!(q.ends_simple);
+        assert_eq!(q.first_self_intersection, None);
+        assert!(
+            (q.halfway_area_ratio - 1.0).abs() <= 0.03,
+            "{}",
+            q.halfway_area_ratio
+        );
+
+        let targets = Targets::new(&p.a, &p.b, &m.pairs).unwrap();
+        let t: Vec<f64> = (0..=20).map(|n| f64::from(n) / 20.0).collect();
+        let blend: Vec<Vec<Point>> = t
+            .iter()
+            .map(|&t| {
+                p.a.nodes
+                    .iter()
+                    .zip(&targets.points)
+                    .map(|(a, b)| a.lerp(*b, t))
+                    .collect()
+            })
+            .collect();
+        let lost = Quality::of_trajectory(&blend, &t, true).unwrap();
+        assert!(lost.halfway_area_ratio < 0.9, "{}", lost.halfway_area_ratio);
     }
 
     #[test]
@@ -1046,6 +1218,13 @@ mod tests {
         assert!(e.contains("max_steps") && e.contains("600 nodes"), "{e}");
         // Matches for other shapes.
         let other = Matches::given(vec![(0, 0), (200, 1)], 300, 300).unwrap();
-        assert!(morph(&p.a, &p.b, Some(&other), &MorphConfig::default()).is_err());
+        for rigid in [RigidMode::None, RigidMode::Remove, RigidMode::Animate] {
+            let c = MorphConfig {
+                rigid,
+                ..MorphConfig::default()
+            };
+            let e = morph(&p.a, &p.b, Some(&other), &c).unwrap_err().to_string();
+            assert!(e.contains("missing node"), "{e}");
+        }
     }
 }
