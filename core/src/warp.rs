@@ -93,6 +93,11 @@ const TOLERANCE_PX: f64 = 1e-3;
 const MAX_ITERATIONS: usize = 12;
 /// Steps of the continuation that [`Field::inverse`] falls back on.
 const CONTINUATION_STAGES: usize = 4;
+/// Reference nodes closer than 0.05 σ are merged into one centre of the field. Two Gaussians
+/// that close differ by under 0.2 % anywhere, while G gains an eigenvalue of about
+/// d²/(2σ²) ≈ 1e-3 that makes it numerically singular as d → 0: a morph's last shape can
+/// bring two nodes of A within a fraction of a pixel of the same node of B.
+const MERGE_SIGMAS: f64 = 0.05;
 
 /// A 2×2 matrix and a translation: p ↦ M p + c.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -189,6 +194,13 @@ impl Affine {
 /// A reference shape's interpolation functions h(X), in pixels, ready to build fields.
 #[derive(Clone, Debug)]
 pub struct Interpolator {
+    /// The reference nodes as given.
+    reference: Vec<Point>,
+    /// For each reference node, its centre in `nodes`.
+    centre_of: Vec<usize>,
+    /// How many reference nodes each centre stands for.
+    members: Vec<usize>,
+    /// The centres of the Gaussians: the reference nodes, near-coincident ones merged.
     nodes: Vec<Point>,
     sigma: f64,
     coefficients: DMatrix<f64>,
@@ -268,7 +280,8 @@ impl CellGrid {
 impl Interpolator {
     /// The interpolation functions of the element over `nodes` (pixels) with Gaussian width
     /// `sigma` pixels: the element is built in the nodes' normalised frame (method.md §0), as
-    /// [`crate::fem::Model::build`] does, so its A is the model's.
+    /// [`crate::fem::Model::build`] does, so its A is the model's. Nodes closer than
+    /// 0.05 σ share one Gaussian, whose displacement is their mean.
     pub fn new(nodes: &[Point], sigma: f64) -> Result<Interpolator, WarpError> {
         if !sigma.is_finite() || nodes.iter().any(|p| !p.is_finite()) {
             return Err(WarpError::NonFinite("reference nodes or sigma"));
@@ -276,20 +289,24 @@ impl Interpolator {
         if sigma <= 0.0 {
             return Err(WarpError::Sigma(sigma));
         }
-        let frame = Normalization::of(nodes);
-        let normalized: Vec<Point> = nodes.iter().map(|&p| frame.to_normalized(p)).collect();
+        let (centres, centre_of, members) = merge_near(nodes, MERGE_SIGMAS * sigma);
+        let frame = Normalization::of(&centres);
+        let normalized: Vec<Point> = centres.iter().map(|&p| frame.to_normalized(p)).collect();
         let element = Element::new(&normalized, sigma / frame.scale)?;
         Ok(Interpolator {
-            nodes: nodes.to_vec(),
+            reference: nodes.to_vec(),
+            centre_of,
+            members,
+            cells: CellGrid::new(&centres, CUTOFF_SIGMAS * sigma),
+            nodes: centres,
             sigma,
             coefficients: element.coefficients().clone(),
-            cells: CellGrid::new(nodes, CUTOFF_SIGMAS * sigma),
         })
     }
 
     /// The reference nodes, in pixels.
     pub fn nodes(&self) -> &[Point] {
-        &self.nodes
+        &self.reference
     }
 
     /// σ in pixels.
@@ -299,7 +316,7 @@ impl Interpolator {
 
     /// The field taking the reference nodes to `deformed` (pixels, same order).
     pub fn field(&self, deformed: &[Point], affine: bool) -> Result<Field<'_>, WarpError> {
-        let m = self.nodes.len();
+        let m = self.reference.len();
         if deformed.len() != m {
             return Err(WarpError::Length {
                 expected: m,
@@ -310,26 +327,51 @@ impl Interpolator {
             return Err(WarpError::NonFinite("deformed nodes"));
         }
         let t = if affine {
-            Affine::fit(&self.nodes, deformed)
+            Affine::fit(&self.reference, deformed)
         } else {
             Affine::IDENTITY
         };
-        let residual = DMatrix::from_fn(m, 2, |i, c| {
-            let r = deformed[i] - t.apply(self.nodes[i]);
-            if c == 0 {
-                r.x
-            } else {
-                r.y
-            }
-        });
+        let centres = self.nodes.len();
+        let mut residual = DMatrix::zeros(centres, 2);
+        for (i, (&d, &r)) in deformed.iter().zip(&self.reference).enumerate() {
+            let k = self.centre_of[i];
+            let share = (d - t.apply(r)) * (1.0 / self.members[k] as f64);
+            residual[(k, 0)] += share.x;
+            residual[(k, 1)] += share.y;
+        }
         let w = &self.coefficients * residual;
         Ok(Field {
             interpolator: self,
             affine: t,
             inverse_affine: t.inverse(),
-            weights: (0..m).map(|k| Point::new(w[(k, 0)], w[(k, 1)])).collect(),
+            weights: (0..centres)
+                .map(|k| Point::new(w[(k, 0)], w[(k, 1)]))
+                .collect(),
         })
     }
+}
+
+/// Merges nodes within `radius` of an earlier kept node: the kept centres, each node's centre
+/// and how many nodes each centre stands for.
+fn merge_near(nodes: &[Point], radius: f64) -> (Vec<Point>, Vec<usize>, Vec<usize>) {
+    let r2 = radius * radius;
+    let mut centres: Vec<Point> = Vec::with_capacity(nodes.len());
+    let mut members: Vec<usize> = Vec::with_capacity(nodes.len());
+    let mut centre_of = Vec::with_capacity(nodes.len());
+    for &p in nodes {
+        match centres.iter().position(|&c| (p - c).norm2() < r2) {
+            Some(k) => {
+                members[k] += 1;
+                centre_of.push(k);
+            }
+            None => {
+                centre_of.push(centres.len());
+                centres.push(p);
+                members.push(1);
+            }
+        }
+    }
+    (centres, centre_of, members)
 }
 
 /// A displacement field of the plane, φ(X) = T(X) + Σ_k g_k(X) w_k (module documentation).
@@ -911,6 +953,34 @@ mod tests {
                     "{affine}: {x:?} -> {y:?} -> {back:?}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn near_coincident_reference_nodes_share_a_gaussian() {
+        // A morph's last shape can bring two nodes within a fraction of a pixel (ellipse.png
+        // to star.png at 60 nodes put two 0.06 px apart): G is then numerically singular.
+        let mut nodes = ellipse(Point::new(100.0, 90.0), 60.0, 40.0, 0.2, 36);
+        let sigma = spacing(&nodes);
+        nodes.insert(11, nodes[10] + Point::new(0.06, 0.0));
+        let ip = Interpolator::new(&nodes, sigma).unwrap();
+        assert_eq!(ip.nodes().len(), 37);
+        let target: Vec<Point> = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, &p)| p + Point::new(0.1 * i as f64, 2.0))
+            .collect();
+        let field = ip.field(&target, true).unwrap();
+        for (i, (x, y)) in nodes.iter().zip(&target).enumerate() {
+            // Every other node is interpolated as before (see the test above). The merged
+            // pair goes to the mean of its two targets give or take half the affine image of
+            // their 0.06 px separation: within 0.1 px.
+            let (want, tolerance) = if i == 10 || i == 11 {
+                ((target[10] + target[11]) * 0.5, 0.1)
+            } else {
+                (*y, 1e-2)
+            };
+            assert!((field.map(*x) - want).norm() < tolerance, "node {i}");
         }
     }
 
