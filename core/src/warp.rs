@@ -195,13 +195,13 @@ impl Affine {
 #[derive(Clone, Debug)]
 pub struct Interpolator {
     /// The reference nodes as given.
-    reference: Vec<Point>,
-    /// For each reference node, its centre in `nodes`.
+    nodes: Vec<Point>,
+    /// For each reference node, its centre in `centres`.
     centre_of: Vec<usize>,
     /// How many reference nodes each centre stands for.
     members: Vec<usize>,
     /// The centres of the Gaussians: the reference nodes, near-coincident ones merged.
-    nodes: Vec<Point>,
+    centres: Vec<Point>,
     sigma: f64,
     coefficients: DMatrix<f64>,
     cells: CellGrid,
@@ -294,11 +294,11 @@ impl Interpolator {
         let normalized: Vec<Point> = centres.iter().map(|&p| frame.to_normalized(p)).collect();
         let element = Element::new(&normalized, sigma / frame.scale)?;
         Ok(Interpolator {
-            reference: nodes.to_vec(),
+            nodes: nodes.to_vec(),
             centre_of,
             members,
             cells: CellGrid::new(&centres, CUTOFF_SIGMAS * sigma),
-            nodes: centres,
+            centres,
             sigma,
             coefficients: element.coefficients().clone(),
         })
@@ -306,7 +306,7 @@ impl Interpolator {
 
     /// The reference nodes, in pixels.
     pub fn nodes(&self) -> &[Point] {
-        &self.reference
+        &self.nodes
     }
 
     /// σ in pixels.
@@ -316,7 +316,7 @@ impl Interpolator {
 
     /// The field taking the reference nodes to `deformed` (pixels, same order).
     pub fn field(&self, deformed: &[Point], affine: bool) -> Result<Field<'_>, WarpError> {
-        let m = self.reference.len();
+        let m = self.nodes.len();
         if deformed.len() != m {
             return Err(WarpError::Length {
                 expected: m,
@@ -327,13 +327,13 @@ impl Interpolator {
             return Err(WarpError::NonFinite("deformed nodes"));
         }
         let t = if affine {
-            Affine::fit(&self.reference, deformed)
+            Affine::fit(&self.nodes, deformed)
         } else {
             Affine::IDENTITY
         };
-        let centres = self.nodes.len();
+        let centres = self.centres.len();
         let mut residual = DMatrix::zeros(centres, 2);
-        for (i, (&d, &r)) in deformed.iter().zip(&self.reference).enumerate() {
+        for (i, (&d, &r)) in deformed.iter().zip(&self.nodes).enumerate() {
             let k = self.centre_of[i];
             let share = (d - t.apply(r)) * (1.0 / self.members[k] as f64);
             residual[(k, 0)] += share.x;
@@ -392,7 +392,7 @@ impl Field<'_> {
         let mut r = Point::default();
         let mut j = [[0.0; 2]; 2];
         ip.cells.near(x, |k| {
-            let d = x - ip.nodes[k];
+            let d = x - ip.centres[k];
             let d2 = d.norm2();
             if d2 >= reach2 {
                 return;
@@ -964,7 +964,7 @@ mod tests {
         let sigma = spacing(&nodes);
         nodes.insert(11, nodes[10] + Point::new(0.06, 0.0));
         let ip = Interpolator::new(&nodes, sigma).unwrap();
-        assert_eq!(ip.nodes().len(), 37);
+        assert_eq!((ip.nodes().len(), ip.centres.len()), (37, 36));
         let target: Vec<Point> = nodes
             .iter()
             .enumerate()
