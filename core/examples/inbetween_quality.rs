@@ -31,7 +31,7 @@
 use physmorph::dynamics::Targets;
 use physmorph::matching::Matches;
 use physmorph::morph::{morph, MorphConfig, RigidMode};
-use physmorph::quality::Quality;
+use physmorph::quality::{linear_blend, Quality};
 use physmorph::rigid::Similarity;
 use physmorph::synth::{pair, Pair, PairSpec, Severity};
 use physmorph::{Point, Shape};
@@ -131,19 +131,7 @@ fn score(p: &Pair, angle_deg: f64, seed: u64) -> Result<Row, Box<dyn std::error:
         quality.push(r.quality.ok_or("a morph without quality")?);
     }
     let targets = Targets::new(&p.a, &p.b, &pairs)?;
-    let t: Vec<f64> = (0..=BLEND_STATES)
-        .map(|n| n as f64 / BLEND_STATES as f64)
-        .collect();
-    let states: Vec<Vec<Point>> = t
-        .iter()
-        .map(|&t| {
-            p.a.nodes
-                .iter()
-                .zip(&targets.points)
-                .map(|(a, b)| a.lerp(*b, t))
-                .collect()
-        })
-        .collect();
+    let (states, t) = linear_blend(&p.a.nodes, &targets.points, BLEND_STATES);
     quality.push(Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?);
     steps.push(BLEND_STATES);
     Ok(Row {

@@ -37,6 +37,7 @@ use crate::geometry::{centroid, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
+use crate::render::{StepData, Trajectory};
 use crate::rigid::{self, Similarity};
 use crate::Error;
 use nalgebra::DVector;
@@ -248,6 +249,41 @@ pub struct MorphResult {
     /// distortion. Always given by [`morph`]; absent in results written before it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quality: Option<Quality>,
+}
+
+impl MorphResult {
+    /// The steps as the renderer takes them ([`StepData`], borrowing this result).
+    pub fn step_data(&self) -> Vec<StepData<'_>> {
+        self.steps
+            .iter()
+            .map(|s| StepData {
+                nodes: &s.nodes,
+                energy_local: &s.energy_local,
+                energy_global: s.energy_global,
+                charges: &s.charges,
+                mean_distance: s.mean_distance,
+            })
+            .collect()
+    }
+
+    /// The whole morph as the renderer takes it: `steps` from [`MorphResult::step_data`], and
+    /// the units the legends print.
+    pub fn trajectory<'a>(
+        &'a self,
+        steps: &'a [StepData<'a>],
+        energy_unit: &'a str,
+        load_unit: &'a str,
+    ) -> Trajectory<'a> {
+        Trajectory {
+            a: &self.a.nodes,
+            b: &self.b.nodes,
+            pairs: &self.matches.pairs,
+            steps,
+            closed: self.a.closed,
+            energy_unit,
+            load_unit,
+        }
+    }
 }
 
 /// Morphs shape `a` into shape `b` (method.md §0-8). `matches` pairs nodes of `a` with
@@ -1156,17 +1192,7 @@ mod tests {
         );
 
         let targets = Targets::new(&p.a, &p.b, &m.pairs).unwrap();
-        let t: Vec<f64> = (0..=20).map(|n| f64::from(n) / 20.0).collect();
-        let blend: Vec<Vec<Point>> = t
-            .iter()
-            .map(|&t| {
-                p.a.nodes
-                    .iter()
-                    .zip(&targets.points)
-                    .map(|(a, b)| a.lerp(*b, t))
-                    .collect()
-            })
-            .collect();
+        let (blend, t) = crate::quality::linear_blend(&p.a.nodes, &targets.points, 20);
         let lost = Quality::of_trajectory(&blend, &t, true).unwrap();
         assert!(lost.halfway_area_ratio < 0.9, "{}", lost.halfway_area_ratio);
     }

@@ -176,6 +176,19 @@ fn excess(l: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
+/// The node-wise linear blend (1 − t) a + t b that browser shape-morphing libraries use, the
+/// reference the measures are compared against: states at t = n / count (n = 0..=count) with
+/// their progress t, for [`Quality::of_trajectory`]. Node i of `a` goes to node i of `b`.
+pub fn linear_blend(a: &[Point], b: &[Point], count: usize) -> (Vec<Vec<Point>>, Vec<f64>) {
+    let count = count.max(1);
+    let t: Vec<f64> = (0..=count).map(|n| n as f64 / count as f64).collect();
+    let states = t
+        .iter()
+        .map(|&t| a.iter().zip(b).map(|(p, q)| p.lerp(*q, t)).collect())
+        .collect();
+    (states, t)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -191,21 +204,11 @@ mod tests {
         ]
     }
 
-    /// States of the node-wise linear blend from `a` to `b` at t = n / count, progress t.
-    fn blend(a: &[Point], b: &[Point], count: usize) -> (Vec<Vec<Point>>, Vec<f64>) {
-        let t: Vec<f64> = (0..=count).map(|n| n as f64 / count as f64).collect();
-        let states = t
-            .iter()
-            .map(|&t| a.iter().zip(b).map(|(p, q)| p.lerp(*q, t)).collect())
-            .collect();
-        (states, t)
-    }
-
     #[test]
     fn a_growing_square_is_measured_against_the_mean_of_its_end_areas() {
         // Side 10 → 20 by a blend about the centre: side 15 half-way, 225 px² against the
         // mean (100 + 400) / 2 = 250 px².
-        let (states, t) = blend(&square(10.0), &square(20.0), 10);
+        let (states, t) = linear_blend(&square(10.0), &square(20.0), 10);
         let q = Quality::of_trajectory(&states, &t, true).unwrap();
         assert!((q.halfway_area - 225.0).abs() < 1e-9, "{}", q.halfway_area);
         assert!((q.end_area_mean - 250.0).abs() < 1e-9);
@@ -248,7 +251,7 @@ mod tests {
                 scale: 1.0,
                 translation: Point::default(),
             };
-            let (states, t) = blend(&shape, &turn.apply_all(&shape), 20);
+            let (states, t) = linear_blend(&shape, &turn.apply_all(&shape), 20);
             let q = Quality::of_trajectory(&states, &t, true).unwrap();
             let half = (0.5 * degrees.to_radians()).cos();
             assert!(

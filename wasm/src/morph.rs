@@ -10,9 +10,7 @@ use physmorph::io::image::{decode, DecodeLimits};
 use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
 use physmorph::quality::Quality;
-use physmorph::render::{
-    self, FrameRenderer, FrameStyle, RenderError, StepData, Trajectory, ViewMode,
-};
+use physmorph::render::{self, FrameRenderer, FrameStyle, RenderError, ViewMode};
 use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
 use serde::Serialize;
 use tiny_skia::{ColorU8, IntSize, Pixmap};
@@ -157,8 +155,10 @@ impl Morph {
 
     /// The energy and displacement chart (the paper's figure 9), straight RGBA.
     pub fn chart(&self, width: u32, height: u32) -> Result<Clamped<Vec<u8>>, JsError> {
-        let steps = step_data(&self.result);
-        let traj = trajectory(&self.result, &steps);
+        let steps = self.result.step_data();
+        let traj = self
+            .result
+            .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
         render::energy_displacement_chart(&traj, width, height)
             .map(|p| Clamped(straight_rgba(&p)))
             .map_err(|e| js(e.into()))
@@ -214,8 +214,14 @@ impl Morph {
     /// An SVG of the morph drawn with `style`.
     pub fn svg(&self, style: &str) -> Result<String, JsError> {
         let style = frame_style(style).map_err(js)?;
-        let steps = step_data(&self.result);
-        export::svg(&trajectory(&self.result, &steps), &style).map_err(|e| js(e.into()))
+        let steps = self.result.step_data();
+        export::svg(
+            &self
+                .result
+                .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT),
+            &style,
+        )
+        .map_err(|e| js(e.into()))
     }
 }
 
@@ -245,31 +251,6 @@ fn pixmap_of(bytes: &[u8]) -> Result<Pixmap, BindingError> {
     ))
 }
 
-fn step_data(r: &MorphResult) -> Vec<StepData<'_>> {
-    r.steps
-        .iter()
-        .map(|s| StepData {
-            nodes: &s.nodes,
-            energy_local: &s.energy_local,
-            energy_global: s.energy_global,
-            charges: &s.charges,
-            mean_distance: s.mean_distance,
-        })
-        .collect()
-}
-
-fn trajectory<'a>(r: &'a MorphResult, steps: &'a [StepData<'a>]) -> Trajectory<'a> {
-    Trajectory {
-        a: &r.a.nodes,
-        b: &r.b.nodes,
-        pairs: &r.matches.pairs,
-        steps,
-        closed: r.a.closed,
-        energy_unit: &r.energy_unit,
-        load_unit: LOAD_UNIT,
-    }
-}
-
 impl Morph {
     /// The result.
     pub fn result(&self) -> &MorphResult {
@@ -287,9 +268,11 @@ impl Morph {
         let fresh = !matches!(&self.renderer, Some((s, w, h, _)) if s == style_json && *w == width && *h == height);
         if fresh {
             let style = frame_style(style_json)?;
-            let steps = step_data(&self.result);
+            let steps = self.result.step_data();
             let r = FrameRenderer::new(
-                &trajectory(&self.result, &steps),
+                &self
+                    .result
+                    .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT),
                 &style,
                 width,
                 height,
@@ -351,9 +334,11 @@ impl Morph {
         delay_ms: u32,
     ) -> Result<Vec<u8>, BindingError> {
         let style = frame_style(style_json)?;
-        let steps = step_data(&self.result);
+        let steps = self.result.step_data();
         let frames = render::frame_sequence(
-            &trajectory(&self.result, &steps),
+            &self
+                .result
+                .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT),
             &style,
             width,
             height,

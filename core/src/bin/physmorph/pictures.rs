@@ -6,9 +6,7 @@ use crate::failure::Failure;
 use crate::output;
 use physmorph::export::{self, GifOptions};
 use physmorph::morph::MorphResult;
-use physmorph::render::{
-    self, pixmap_from_rgba, FrameRenderer, FrameStyle, StepData, Trajectory, ViewMode,
-};
+use physmorph::render::{self, pixmap_from_rgba, FrameRenderer, FrameStyle, ViewMode};
 use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
 use std::path::Path;
 use tiny_skia::Pixmap;
@@ -39,34 +37,6 @@ fn check_frames(count: usize, width: u32, height: u32, advice: &str) -> Result<(
 /// (`energy_unit`); a colour bar has room for a word.
 const UNIT: &str = "normalised";
 
-/// The steps of a result as the renderer takes them.
-pub fn steps(result: &MorphResult) -> Vec<StepData<'_>> {
-    result
-        .steps
-        .iter()
-        .map(|s| StepData {
-            nodes: &s.nodes,
-            energy_local: &s.energy_local,
-            energy_global: s.energy_global,
-            charges: &s.charges,
-            mean_distance: s.mean_distance,
-        })
-        .collect()
-}
-
-/// The whole morph as the renderer takes it.
-pub fn trajectory<'a>(result: &'a MorphResult, steps: &'a [StepData<'a>]) -> Trajectory<'a> {
-    Trajectory {
-        a: &result.a.nodes,
-        b: &result.b.nodes,
-        pairs: &result.matches.pairs,
-        steps,
-        closed: result.a.closed,
-        energy_unit: UNIT,
-        load_unit: UNIT,
-    }
-}
-
 fn style(picture: &PictureArgs, view: ViewMode) -> FrameStyle {
     FrameStyle {
         view,
@@ -96,8 +66,8 @@ pub fn frames(result: &MorphResult, picture: &PictureArgs) -> Result<Vec<Pixmap>
         h,
         "give a smaller --size, or fewer steps with --max-steps",
     )?;
-    let steps = steps(result);
-    let traj = trajectory(result, &steps);
+    let steps = result.step_data();
+    let traj = result.trajectory(&steps, UNIT, UNIT);
     let renderer = FrameRenderer::new(&traj, &style(picture, ViewMode::OnionSkin), w, h, None)
         .map_err(|e| Failure::new(e.to_string()))?;
     (0..renderer.len())
@@ -116,8 +86,8 @@ pub fn gif(frames: &[Pixmap], picture: &PictureArgs) -> Result<Vec<u8>, Failure>
 
 /// The SVG of every step at once over both shapes.
 pub fn svg(result: &MorphResult, picture: &PictureArgs) -> Result<String, Failure> {
-    let steps = steps(result);
-    let traj = trajectory(result, &steps);
+    let steps = result.step_data();
+    let traj = result.trajectory(&steps, UNIT, UNIT);
     export::svg(&traj, &style(picture, ViewMode::OnionSkin))
         .map_err(|e| Failure::new(e.to_string()))
 }
@@ -188,8 +158,8 @@ pub fn warped_frames(
     let sigma = result.parameters.sigma.pixels(&result.a);
     let morph = ImageMorph::new(images, sigma, WarpOptions::default())
         .map_err(|e| Failure::new(e.to_string()))?;
-    let steps = steps(result);
+    let steps = result.step_data();
     morph
-        .frames(&trajectory(result, &steps))
+        .frames(&result.trajectory(&steps, UNIT, UNIT))
         .map_err(|e| Failure::new(e.to_string()))
 }
