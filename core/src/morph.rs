@@ -37,11 +37,13 @@ use crate::geometry::{centroid, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
-use crate::render::{StepData, Trajectory};
+use crate::render::{RenderError, StepData, Trajectory};
 use crate::rigid::{self, Similarity};
+use crate::warp::{ImageMorph, MorphImages, WarpOptions};
 use crate::Error;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
+use tiny_skia::PixmapRef;
 
 /// The `"format"` of a morph result.
 pub const FORMAT: &str = "physmorph-result/1";
@@ -264,6 +266,25 @@ impl MorphResult {
                 mean_distance: s.mean_distance,
             })
             .collect()
+    }
+
+    /// The image morph of this result: image `a` warped from shape A to each step, image `b`
+    /// back from the last step, with the morph model's σ in pixels (method.md §9).
+    pub fn image_morph(
+        &self,
+        a: PixmapRef<'_>,
+        b: PixmapRef<'_>,
+        options: WarpOptions,
+    ) -> Result<ImageMorph, Error> {
+        let last = self.steps.last().ok_or(RenderError::NoSteps)?;
+        let images = MorphImages {
+            a,
+            a_nodes: &self.a.nodes,
+            b,
+            b_nodes: &last.nodes,
+        };
+        let sigma = self.parameters.sigma.pixels(&self.a);
+        Ok(ImageMorph::new(images, sigma, options)?)
     }
 
     /// The whole morph as the renderer takes it: `steps` from [`MorphResult::step_data`], and

@@ -11,7 +11,7 @@ use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
 use physmorph::quality::Quality;
 use physmorph::render::{self, FrameRenderer, FrameStyle, RenderError, ViewMode};
-use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
+use physmorph::warp::{ImageMorph, WarpOptions};
 use serde::Serialize;
 use tiny_skia::{ColorU8, IntSize, Pixmap};
 use wasm_bindgen::prelude::*;
@@ -295,19 +295,11 @@ impl Morph {
     /// [`Morph::set_images`] with the binding's error.
     pub fn prepare_images(&mut self, a: &[u8], b: &[u8]) -> Result<(), BindingError> {
         let (pa, pb) = (pixmap_of(a)?, pixmap_of(b)?);
-        let r = &self.result;
-        let last = r.steps.last().ok_or(RenderError::NoSteps)?;
-        let images = MorphImages {
-            a: pa.as_ref(),
-            a_nodes: &r.a.nodes,
-            b: pb.as_ref(),
-            b_nodes: &last.nodes,
-        };
-        let sigma = r.parameters.sigma.pixels(&r.a);
-        self.images = Some(
-            ImageMorph::new(images, sigma, WarpOptions::default())
-                .map_err(physmorph::Error::from)?,
-        );
+        self.images = Some(self.result.image_morph(
+            pa.as_ref(),
+            pb.as_ref(),
+            WarpOptions::default(),
+        )?);
         Ok(())
     }
 

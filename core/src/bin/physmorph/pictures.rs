@@ -6,8 +6,8 @@ use crate::failure::Failure;
 use crate::output;
 use physmorph::export::{self, GifOptions};
 use physmorph::morph::MorphResult;
-use physmorph::render::{self, pixmap_from_rgba, FrameRenderer, FrameStyle, ViewMode};
-use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
+use physmorph::render::{pixmap_from_rgba, FrameRenderer, FrameStyle, ViewMode};
+use physmorph::warp::WarpOptions;
 use std::path::Path;
 use tiny_skia::Pixmap;
 
@@ -144,19 +144,8 @@ pub fn warped_frames(
         "scale image A down, or give fewer steps with --max-steps",
     )?;
     let (pa, pb) = (pixmap(a)?, pixmap(b)?);
-    let last = result
-        .steps
-        .last()
-        .ok_or_else(|| Failure::new(render::RenderError::NoSteps.to_string()))?;
-    let images = MorphImages {
-        a: pa.as_ref(),
-        a_nodes: &result.a.nodes,
-        b: pb.as_ref(),
-        b_nodes: &last.nodes,
-    };
-    // The morph model's σ in pixels, on the shape the warp's reference nodes are.
-    let sigma = result.parameters.sigma.pixels(&result.a);
-    let morph = ImageMorph::new(images, sigma, WarpOptions::default())
+    let morph = result
+        .image_morph(pa.as_ref(), pb.as_ref(), WarpOptions::default())
         .map_err(|e| Failure::new(e.to_string()))?;
     let steps = result.step_data();
     morph
