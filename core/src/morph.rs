@@ -824,6 +824,31 @@ mod tests {
     }
 
     #[test]
+    fn every_built_in_example_reaches_its_target_with_the_default_pipeline() {
+        // The page's and the CLI's examples, modally matched. The rotated ellipse is the
+        // paper's case for removing the rigid part first (§6.2): plain, a 50° turn is a large
+        // linear strain that the loads never close, so it runs with `rigid: remove`.
+        for p in crate::examples::pairs() {
+            let rigid = if p.name == "rotated-ellipse" {
+                RigidMode::Remove
+            } else {
+                RigidMode::None
+            };
+            let config = MorphConfig {
+                rigid,
+                ..MorphConfig::default()
+            };
+            let r = morph(&p.a, &p.b, None, &config).unwrap();
+            assert_eq!(r.stop, Stop::Approach, "{}", p.name);
+            assert!(steps(&r) <= 30, "{}: {} steps", p.name, steps(&r));
+            // The matching turns the numbering little: nodes start within a fifth of the
+            // shapes' ~100 px radius of their targets (a square matched onto the five-petal
+            // flower by a 132° turn started 204 px away, and swung past without arriving).
+            assert!(r.steps[0].mean_distance < 40.0, "{}", p.name);
+        }
+    }
+
+    #[test]
     fn a_larger_k_needs_fewer_steps_inside_the_stable_range() {
         // Medians on 30 pairs (examples/morph_survey): k = 0.5, 1, 3, 4 take 16, 12, 7, 6
         // steps. Around k = 1.5-2 a few pairs' first pass misses the threshold by a fraction

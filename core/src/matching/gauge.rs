@@ -41,6 +41,13 @@ const SEARCH_NODES: usize = 256;
 /// nodes at the default band fraction) are searched whole, as before.
 const SEARCH_MODES: usize = 128;
 
+/// Peaks of the offset score within 2 % of the best are tied, and the one that lays B's nodes
+/// nearest to A's (in the standardised frame of [`Signatures::positions`]) is taken. Shapes of
+/// different symmetry — a square into a five-petal flower — score nearly alike at every turn
+/// (within 1.3 % there), and the largest score then picked a turn of 132°, which sends every
+/// node across the shape; the nearest of the tied turns keeps a plain morph from spinning.
+const OFFSET_TIE: f64 = 0.02;
+
 /// How B's modes were aligned with A's.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Alignment {
@@ -69,18 +76,31 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
     };
     let searched = leading_clusters(&clusters, SEARCH_MODES);
     let offsets: Vec<f64> = if closed { b.arc.clone() } else { vec![0.0] };
-    let mut best = (f64::NEG_INFINITY, 0.0);
+    let mut scores = Vec::with_capacity(offsets.len());
     for &offset in &offsets {
         let cross = cross_correlations(a, b, searched, &search, offset, closed);
         let mut score = 0.0;
         for m in &cross {
             score += nuclear_norm(m)?;
         }
-        if score > best.0 {
-            best = (score, offset);
+        scores.push(score);
+    }
+    let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut offset = 0.0;
+    let mut nearest = f64::INFINITY;
+    let n = scores.len();
+    for (k, (&o, &score)) in offsets.iter().zip(&scores).enumerate() {
+        // Only peaks compete: next to a peak its neighbours score nearly as well, and a
+        // slope's mirror-symmetric fit (a circle onto an ellipse at exactly 0°) leaves eq. 9
+        // with ties between a node and its mirror image.
+        let peak = score >= scores[(k + n - 1) % n] && score >= scores[(k + 1) % n];
+        if peak && score >= best * (1.0 - OFFSET_TIE) {
+            let d = misfit(a, b, &search, o, closed);
+            if d < nearest {
+                (nearest, offset) = (d, o);
+            }
         }
     }
-    let offset = best.1;
     let all: Vec<usize> = (0..a.len()).collect();
     let cross = cross_correlations(a, b, &clusters, &all, offset, closed);
     let mut rows = b.rows.clone();
@@ -159,6 +179,19 @@ fn cross_correlations(
         }
     }
     out
+}
+
+/// Mean squared distance Σ_i |a_i − b(f_i + offset)|² / |nodes| of the standardised positions
+/// of A's chosen nodes to B's at the arc-length guess (dimensionless).
+fn misfit(a: &Signatures, b: &Signatures, nodes: &[usize], offset: f64, closed: bool) -> f64 {
+    let mut sum = 0.0;
+    for &i in nodes {
+        let f = a.arc[i] + offset;
+        let (j0, j1, w) = locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed);
+        let p = b.positions[j0] * (1.0 - w) + b.positions[j1] * w;
+        sum += (a.positions[i] - p).norm2();
+    }
+    sum / nodes.len().max(1) as f64
 }
 
 /// The two nodes of B around arc fraction `f` and the weight of the second.

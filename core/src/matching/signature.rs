@@ -31,6 +31,10 @@ pub struct Signatures {
     pub arc: Vec<f64>,
     /// Whether the contour is closed.
     pub closed: bool,
+    /// Node positions about the centroid divided by their root-mean-square distance to it
+    /// (dimensionless): where on the shape each node lies, for the offset search's tie-break
+    /// ([`super::gauge`]).
+    pub positions: Vec<Point>,
 }
 
 impl Signatures {
@@ -85,6 +89,7 @@ impl Signatures {
             eigenvalues: eigenvalues[skip..skip + count].to_vec(),
             arc: arc_fractions(nodes, closed),
             closed,
+            positions: standardised(nodes),
         })
     }
 
@@ -102,6 +107,16 @@ impl Signatures {
     pub fn modes(&self) -> usize {
         self.rows.ncols() / 2
     }
+}
+
+/// `nodes` about their centroid, divided by their root-mean-square distance to it (left as
+/// they are when all coincide, which a valid shape never does).
+fn standardised(nodes: &[Point]) -> Vec<Point> {
+    let m = nodes.len().max(1) as f64;
+    let c = nodes.iter().fold(Point::new(0.0, 0.0), |s, &p| s + p) * (1.0 / m);
+    let rms = (nodes.iter().map(|&p| (p - c).dot(p - c)).sum::<f64>() / m).sqrt();
+    let scale = if rms > 0.0 { 1.0 / rms } else { 1.0 };
+    nodes.iter().map(|&p| (p - c) * scale).collect()
 }
 
 /// Z_ij = |s_i − s'_j|² between the signature rows of two shapes (eq. 9): m × n, zero for
