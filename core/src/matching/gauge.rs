@@ -160,25 +160,42 @@ fn cross_correlations(
     closed: bool,
 ) -> Vec<DMatrix<f64>> {
     let c = a.modes();
-    let mut out: Vec<DMatrix<f64>> = clusters
+    let width = clusters.last().map_or(0, |r| r.end);
+    // B read at A's chosen nodes and A's rows there, both |nodes| × 2·width with each mode's
+    // column contiguous, so that every cluster's sum is one small product of whole columns.
+    let mut read = DMatrix::zeros(nodes.len(), 2 * width);
+    let mut rows = DMatrix::zeros(nodes.len(), 2 * width);
+    let places: Vec<(usize, usize, f64)> = nodes
         .iter()
-        .map(|r| DMatrix::zeros(r.len(), r.len()))
+        .map(|&i| {
+            let f = a.arc[i] + offset;
+            locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed)
+        })
         .collect();
-    for &i in nodes {
-        let f = a.arc[i] + offset;
-        let (j0, j1, w) = locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed);
-        for (range, m) in clusters.iter().zip(out.iter_mut()) {
-            for block in [0, c] {
-                for (p, kb) in range.clone().enumerate() {
-                    let vb = (1.0 - w) * b.rows[(j0, block + kb)] + w * b.rows[(j1, block + kb)];
-                    for (q, ka) in range.clone().enumerate() {
-                        m[(p, q)] += vb * a.rows[(i, block + ka)];
-                    }
-                }
+    for (half, block) in [0, c].into_iter().enumerate() {
+        for k in 0..width {
+            let column = half * width + k;
+            let from = b.rows.column(block + k);
+            let to = read.column_mut(column);
+            for (r, &(j0, j1, w)) in to.into_iter().zip(&places) {
+                *r = (1.0 - w) * from[j0] + w * from[j1];
+            }
+            let own = a.rows.column(block + k);
+            for (r, &i) in rows.column_mut(column).into_iter().zip(nodes) {
+                *r = own[i];
             }
         }
     }
-    out
+    clusters
+        .iter()
+        .map(|range| {
+            DMatrix::from_fn(range.len(), range.len(), |p, q| {
+                let (kb, ka) = (range.start + p, range.start + q);
+                read.column(kb).dot(&rows.column(ka))
+                    + read.column(width + kb).dot(&rows.column(width + ka))
+            })
+        })
+        .collect()
 }
 
 /// Mean squared distance Σ_i |a_i − b(f_i + offset)|² / |nodes| of the standardised positions
