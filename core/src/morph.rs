@@ -71,10 +71,11 @@ pub enum RigidMode {
     /// `--rigid`). The trajectory starts from the aligned shape.
     Remove,
     /// Split the similarity off as for `Remove`, simulate the non-rigid part, and animate
-    /// the similarity alongside it (angle and log-scale interpolated, translation linear),
-    /// driven by the same progress — the fraction of the initial distance to the target
-    /// covered — so that step 0 is A itself and the last step lands where the dynamics
-    /// does (`--rigid-animate`, issue #11). Energies and loads are the non-rigid part's.
+    /// the similarity alongside it (angle and area interpolated, translation linear),
+    /// its progress that of a rigid body pulled by the same attraction and integrated with
+    /// the same Newmark steps, so that step 0 is A itself and the last step lands where the
+    /// dynamics does (`--rigid-animate`, issue #11). Energies and loads are the non-rigid
+    /// part's.
     Animate,
 }
 

@@ -97,14 +97,19 @@ impl Similarity {
     }
 
     /// The fraction `t` of the way from the identity (t = 0) to `self` (t = 1) turning and
-    /// scaling about `pivot`: the pivot moves on the straight line to its image, angle and
-    /// log-scale interpolated linearly. About the shape's centroid this is the motion one
-    /// sees as "turning while moving"; [`Similarity::interpolate`] turns about the image
-    /// origin, which swings a shape far from it along an arc.
+    /// scaling about `pivot`: the pivot moves on the straight line to its image, the angle
+    /// is interpolated linearly and the squared scale too, s_t² = 1 + t (s² − 1), so that
+    /// the area of the shape it carries is the linear blend of the two end areas (issue #11:
+    /// the half-way area against the mean of the ends). Log-scale, s_t = s^t, would give
+    /// their geometric mean instead: half-way, 2s / (1 + s²) of the mean, 0.93 for a shape
+    /// shrinking to 46 % of its area. About the shape's centroid this is the motion one sees
+    /// as "turning while moving"; [`Similarity::interpolate`] turns about the image origin,
+    /// which swings a shape far from it along an arc.
     pub fn interpolate_about(&self, pivot: Point, t: f64) -> Similarity {
         let linear = Similarity {
             angle_rad: self.angle_rad * t,
-            scale: self.scale.powf(t),
+            // s > 0, so 1 + t (s² − 1) lies between 1 and s² for t in [0, 1].
+            scale: (1.0 + t * (self.scale * self.scale - 1.0)).max(0.0).sqrt(),
             translation: Point::default(),
         };
         let moved = pivot.lerp(self.apply(pivot), t);
@@ -312,7 +317,13 @@ mod tests {
         assert!((s.interpolate_about(c, 1.0).apply(p) - s.apply(p)).norm() < 1e-9);
         let about = s.interpolate_about(c, 0.5);
         assert!((about.apply(c) - c.lerp(s.apply(c), 0.5)).norm() < 1e-9);
-        assert_eq!((about.angle_rad, about.scale), (half.angle_rad, half.scale));
+        assert_eq!(about.angle_rad, half.angle_rad);
+        // About a pivot the area (∝ scale²) blends linearly: half-way, the mean of 1 and s².
+        for t in [0.25, 0.5, 0.75] {
+            let st = s.interpolate_about(c, t).scale;
+            let blend = 1.0 + t * (s.scale * s.scale - 1.0);
+            assert!((st * st - blend).abs() < 1e-12, "t = {t}");
+        }
         let back = s.inverse().apply(s.apply(p));
         assert!((back - p).norm() < 1e-12);
         let json = serde_json::to_value(s).unwrap();
