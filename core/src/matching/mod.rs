@@ -594,6 +594,58 @@ mod tests {
         }
     }
 
+    /// The basis of an exactly degenerate eigenspace is the eigensolver's choice (the native
+    /// and the wasm builds choose differently): turning each of the circle's degenerate pairs
+    /// within its plane must leave the matches of circle-to-ellipse as they are.
+    #[test]
+    fn matches_do_not_depend_on_the_basis_of_degenerate_modes() {
+        let p = crate::examples::pair("circle-to-ellipse").unwrap();
+        let model = ModelParams::default();
+        let modes_a = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
+        let modes_b = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+        let params = MatchParams::default();
+        let found = match_modes(&p.a, &modes_a, &p.b, &modes_b, &params).unwrap();
+        let mut turned = modes_a.clone();
+        let w = &modes_a.eigenvalues;
+        let mut k = 3;
+        let mut pairs_turned = 0;
+        while k + 1 < w.len() {
+            if (w[k + 1] - w[k]).abs() <= 1e-9 * w[k + 1] {
+                let angle = 0.7 + 0.3 * k as f64;
+                let (s, c) = f64::sin_cos(angle);
+                let (x, y) = (
+                    modes_a.vectors.column(k).clone_owned(),
+                    modes_a.vectors.column(k + 1).clone_owned(),
+                );
+                turned.vectors.set_column(k, &(&x * c + &y * s));
+                turned.vectors.set_column(k + 1, &(&y * c - &x * s));
+                pairs_turned += 1;
+                k += 2;
+            } else {
+                k += 1;
+            }
+        }
+        assert!(pairs_turned >= 10, "{pairs_turned} degenerate pairs");
+        let again = match_modes(&p.a, &turned, &p.b, &modes_b, &params).unwrap();
+        // The circle looks the same turned, so the offset search's peaks near 0° tie to
+        // rounding and the two bases may settle a node or two apart; what must not change is
+        // the turn of the numbering beyond that slip.
+        let n = p.b.len();
+        let turn = |m: &Matches| {
+            let mut count = vec![0; n];
+            for &(i, j) in &m.pairs {
+                count[(j + n - i) % n] += 1;
+            }
+            (0..n).max_by_key(|&d| count[d]).unwrap_or(0)
+        };
+        let (t0, t1) = (turn(&found), turn(&again));
+        let apart = (t0 + n - t1) % n;
+        assert!(apart.min(n - apart) <= 3, "turns {t0} and {t1} of {n}");
+        for t in [t0, t1] {
+            assert!(t.min(n - t) <= 3, "turned by {t} nodes of {n}");
+        }
+    }
+
     #[test]
     fn band_defaults_and_limits() {
         let p = MatchParams::default();
