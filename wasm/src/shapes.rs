@@ -120,7 +120,7 @@ fn contour_params(json: &str) -> Result<ContourParams, BindingError> {
     Ok(params)
 }
 
-/// Traces the object of an encoded image (PNG, JPEG, GIF, BMP, WebP) into a physmorph-shape/1
+/// Traces the object of an encoded image (PNG, JPEG, GIF, BMP) into a physmorph-shape/1
 /// JSON value whose `source` names `image_name` and records the image size and threshold.
 /// `params` is the JSON of the core's `ContourParams`, e.g. `{"nodes": 60, "threshold":
 /// "otsu", "object": {"at": [x, y]}}`; missing fields take their defaults.

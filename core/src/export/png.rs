@@ -1,13 +1,32 @@
-//! PNG export of a pixmap (tiny-skia's encoder, which un-premultiplies the colours).
+//! PNG export of a pixmap, encoded by `image`'s PNG codec: the one that also decodes the
+//! input images, so the wasm module carries a single PNG implementation (tiny-skia's own
+//! `png-format` would bring a second version of the `png` crate).
 
 use super::ExportError;
+use ::image::codecs::png::PngEncoder;
+use ::image::{ExtendedColorType, ImageEncoder};
 use tiny_skia::Pixmap;
 
-/// The PNG file of a pixmap (8-bit RGBA).
+/// The PNG file of a pixmap (8-bit RGBA, colours un-premultiplied as PNG stores them).
 pub fn png(pixmap: &Pixmap) -> Result<Vec<u8>, ExportError> {
-    pixmap
-        .encode_png()
-        .map_err(|e| ExportError::Png(crate::error::one_line(&e.to_string())))
+    let rgba: Vec<u8> = pixmap
+        .pixels()
+        .iter()
+        .flat_map(|p| {
+            let c = p.demultiply();
+            [c.red(), c.green(), c.blue(), c.alpha()]
+        })
+        .collect();
+    let mut out = Vec::new();
+    PngEncoder::new(&mut out)
+        .write_image(
+            &rgba,
+            pixmap.width(),
+            pixmap.height(),
+            ExtendedColorType::Rgba8,
+        )
+        .map_err(|e| ExportError::Png(crate::error::one_line(&e.to_string())))?;
+    Ok(out)
 }
 
 /// The file name of frame `index` of `count`, zero-padded so that names sort in frame order:
@@ -29,6 +48,23 @@ mod tests {
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
         let back = Pixmap::decode_png(&bytes).unwrap();
         assert_eq!(back.data(), p.data());
+    }
+
+    #[test]
+    fn translucent_pixels_are_stored_unpremultiplied() {
+        let mut p = Pixmap::new(3, 2).unwrap();
+        p.fill(tiny_skia::Color::from_rgba8(200, 100, 50, 128));
+        let back = ::image::load_from_memory(&png(&p).unwrap())
+            .unwrap()
+            .to_rgba8();
+        assert_eq!((back.width(), back.height()), (3, 2));
+        for px in back.pixels() {
+            // Premultiplying by 128/255 and back loses at most one level to rounding.
+            let expected = [200u8, 100, 50, 128];
+            for (got, want) in px.0.iter().zip(expected) {
+                assert!(got.abs_diff(want) <= 1, "{:?}", px.0);
+            }
+        }
     }
 
     #[test]

@@ -1,10 +1,10 @@
-//! Decoding of image files (PNG, JPEG, GIF, BMP, WebP) under explicit limits.
+//! Decoding of image files (PNG, JPEG, GIF, BMP) under explicit limits.
 //!
 //! Decoding is delegated to the `image` crate. What this module adds is the policy: the header is
 //! read first and the pixel size checked against [`DecodeLimits`] before any pixel buffer is
 //! allocated, so a 100000×100000 header costs nothing; the decoder's own allocation limit then
 //! bounds memory; a JPEG cut short is refused; the Exif orientation is applied, as browsers do;
-//! an animated GIF or WebP gives its first frame; and every failure becomes an [`ImageError`]
+//! an animated GIF gives its first frame; and every failure becomes an [`ImageError`]
 //! whose message says what to do.
 
 use crate::error::one_line;
@@ -44,13 +44,13 @@ impl Default for DecodeLimits {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ImageError {
     /// No bytes at all.
-    #[error("the image file is empty (give a PNG, JPEG, GIF, BMP or WebP file)")]
+    #[error("the image file is empty (give a PNG, JPEG, GIF or BMP file)")]
     Empty,
     /// The bytes start like no format we know.
-    #[error("the file is not a PNG, JPEG, GIF, BMP or WebP image (convert it to one of these)")]
+    #[error("the file is not a PNG, JPEG, GIF or BMP image (convert it to one of these)")]
     UnknownFormat,
     /// A known format that this build does not decode.
-    #[error("{0} images are not supported (convert the image to PNG, JPEG, GIF, BMP or WebP)")]
+    #[error("{0} images are not supported (convert the image to PNG, JPEG, GIF or BMP)")]
     UnsupportedFormat(String),
     /// The header announces more pixels than the limits allow.
     #[error("the image is {width}×{height} pixels, more than the {max_width}×{max_height} allowed (scale it down)")]
@@ -214,7 +214,6 @@ mod tests {
             ImageFormat::Jpeg,
             ImageFormat::Gif,
             ImageFormat::Bmp,
-            ImageFormat::WebP,
         ] {
             let bytes = encode(&img, format);
             let decoded = decode(&bytes, &DecodeLimits::default())
@@ -252,6 +251,14 @@ mod tests {
             decode(tiff, &DecodeLimits::default()),
             Err(ImageError::UnsupportedFormat("TIFF".to_string()))
         );
+        // WebP is recognised too, and refused with a message saying what to convert it to.
+        let webp = b"RIFF\x1a\0\0\0WEBPVP8L";
+        let err = decode(webp, &DecodeLimits::default()).unwrap_err();
+        assert_eq!(err, ImageError::UnsupportedFormat("WEBP".to_string()));
+        assert!(
+            err.to_string().contains("convert the image to PNG"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -262,7 +269,6 @@ mod tests {
             ImageFormat::Jpeg,
             ImageFormat::Gif,
             ImageFormat::Bmp,
-            ImageFormat::WebP,
         ] {
             let bytes = encode(&img, format);
             // Cuts in the header, in the middle and in the last pixel data.

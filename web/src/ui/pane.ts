@@ -71,7 +71,7 @@ export class Pane {
         h('input', {
           id: id('file'),
           type: 'file',
-          accept: 'image/png,image/jpeg,image/gif,image/bmp,image/webp,.json',
+          accept: 'image/png,image/jpeg,image/gif,image/bmp,.json',
           class: 'visually-hidden',
         }),
         h('button', { id: id('draw'), type: 'button', 'aria-pressed': 'false' }, 'Draw'),

@@ -23,7 +23,7 @@ use std::path::PathBuf;
 /// (eq. N) are those of Pinho and Tavares, "Morphing of Image Represented Objects Using a
 /// Physical Methodology".
 ///
-/// SHAPE, A and B are an image file (PNG, JPEG, GIF, BMP, WebP: its contour is traced first
+/// SHAPE, A and B are an image file (PNG, JPEG, GIF, BMP: its contour is traced first
 /// with the contour flags), a physmorph-shape/1 JSON file, or a built-in example shape such as
 /// `example:circle-to-ellipse:a` (see `physmorph examples`).
 #[derive(Debug, Parser)]
@@ -153,7 +153,7 @@ impl ModelArgs {
 /// `physmorph contour`.
 #[derive(Debug, Args)]
 pub struct ContourCommand {
-    /// The image (PNG, JPEG, GIF, BMP or WebP).
+    /// The image (PNG, JPEG, GIF or BMP).
     #[arg(value_name = "IMAGE")]
     pub image: PathBuf,
 

@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 pub const FORMAT: &str = "physmorph-batch/1";
 
 /// Extensions of the files `--dirs` pairs up: shape files and images.
-const EXTENSIONS: [&str; 7] = ["json", "png", "jpg", "jpeg", "gif", "bmp", "webp"];
+const EXTENSIONS: [&str; 6] = ["json", "png", "jpg", "jpeg", "gif", "bmp"];
 
 /// One pair to morph.
 #[derive(Debug, Clone, PartialEq)]

@@ -10,7 +10,7 @@ pub fn run(cmd: &ContourCommand) -> Result<(), Failure> {
     if input::kind(&cmd.image, &bytes) == input::Kind::Json {
         return Err(Failure::about(
             cmd.image.display(),
-            "this is a JSON file, not an image (give a PNG, JPEG, GIF, BMP or WebP image)",
+            "this is a JSON file, not an image (give a PNG, JPEG, GIF or BMP image)",
         ));
     }
     let file = input::trace(&cmd.image, &bytes, &cmd.contour.params())?;
