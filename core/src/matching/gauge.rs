@@ -19,7 +19,7 @@
 //! the pairs are then read off Z by the chosen criterion, so nodes still find partners away from
 //! the arc-length guess.
 
-use super::signature::Signatures;
+use super::signature::{Signatures, DEGENERATE};
 use super::MatchError;
 use nalgebra::{DMatrix, SVD};
 use std::ops::Range;
@@ -120,8 +120,9 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
 }
 
 /// Runs of consecutive band modes whose ω² stay within `tol` (relative) of the run's first on
-/// both shapes. Eigenvalues near zero are measured against 1e-9 of the band's largest so that
-/// rigid-like modes do not all merge.
+/// both shapes, or within [`DEGENERATE`] on either: one shape's degenerate pair (a circle's)
+/// stays whole against the other's split, its basis being arbitrary. Eigenvalues near zero
+/// are measured against 1e-9 of the band's largest so that rigid-like modes do not all merge.
 pub fn clusters(wa: &[f64], wb: &[f64], tol: f64) -> Vec<Range<usize>> {
     let c = wa.len().min(wb.len());
     let floor = |w: &[f64]| 1e-9 * w.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
@@ -130,9 +131,13 @@ pub fn clusters(wa: &[f64], wb: &[f64], tol: f64) -> Vec<Range<usize>> {
     let mut start = 0;
     while start < c {
         let mut end = start + 1;
+        let near = |w: &[f64], floor: f64, end: usize| {
+            w[end] - w[start] <= tol * w[start].abs().max(floor)
+        };
+        // Degenerate with the mode before it, which the run already holds.
+        let twin = |w: &[f64], end: usize| w[end] - w[end - 1] <= DEGENERATE * w[end].abs();
         while end < c
-            && wa[end] - wa[start] <= tol * wa[start].abs().max(fa)
-            && wb[end] - wb[start] <= tol * wb[start].abs().max(fb)
+            && ((near(wa, fa, end) && near(wb, fb, end)) || twin(wa, end) || twin(wb, end))
         {
             end += 1;
         }
@@ -295,7 +300,16 @@ mod tests {
         let c = clusters(&wa, &wb, 0.1);
         // 0.011 vs 0.01 is 10 % on A, 5 % on B: joined. 2.1 is within 10 % of 2.0.
         assert_eq!(c, vec![0..2, 2..4, 4..5, 5..8, 8..9]);
-        assert_eq!(clusters(&wa, &wb, 0.0).len(), 9);
+        // Without tolerance only B's exact pair (2.0, 2.0) stays together.
+        assert_eq!(
+            clusters(&wa, &wb, 0.0),
+            vec![0..1, 1..2, 2..3, 3..4, 4..5, 5..7, 7..8, 8..9]
+        );
+        // A circle's exact pair against an ellipse's split by 30 %: still one cluster, the
+        // circle's basis in it being arbitrary.
+        let circle = [1.0, 3.0, 3.0 * (1.0 + 1e-12), 7.0];
+        let ellipse = [1.0, 2.6, 3.4, 7.0];
+        assert_eq!(clusters(&circle, &ellipse, 0.1), vec![0..1, 1..3, 3..4]);
     }
 
     #[test]

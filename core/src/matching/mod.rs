@@ -335,19 +335,34 @@ pub fn modal_affinity(
     let (m, n) = (a.nodes.len(), b.nodes.len());
     let available = a.vectors.ncols().min(b.vectors.ncols());
     let count = params.band(m, n, available)?;
+    let (skip, count) = whole_runs(a.eigenvalues, b.eigenvalues, params.skip_low, count);
     let signatures = |s: ModalShape<'_>| {
-        signature::Signatures::new(
-            s.nodes,
-            s.closed,
-            s.eigenvalues,
-            s.vectors,
-            params.skip_low,
-            count,
-        )
+        signature::Signatures::new(s.nodes, s.closed, s.eigenvalues, s.vectors, skip, count)
     };
     let (sa, sb) = (signatures(a)?, signatures(b)?);
     let aligned = gauge::align(&sa, &sb)?;
     Ok(signature::affinity(&sa.rows, &aligned.rows))
+}
+
+/// The band `skip .. skip + count` widened so that neither end cuts a degenerate run of
+/// either shape ([`signature::DEGENERATE`]): a run's basis is the eigensolver's choice, and a
+/// band holding only part of it holds an arbitrary part. A circle's band of 30 modes ended
+/// inside its pair (cos 16θ, sin 16θ); turning that pair's basis moved the offset search's
+/// best turn of circle-to-ellipse.
+fn whole_runs(wa: &[f64], wb: &[f64], skip: usize, count: usize) -> (usize, usize) {
+    let twin = |w: &[f64], k: usize| {
+        k > 0 && k < w.len() && w[k] - w[k - 1] <= signature::DEGENERATE * w[k].abs()
+    };
+    let cut = |k: usize| twin(wa, k) || twin(wb, k);
+    let available = wa.len().min(wb.len());
+    let (mut start, mut end) = (skip, skip + count);
+    while start > 0 && cut(start) {
+        start -= 1;
+    }
+    while end < available && cut(end) {
+        end += 1;
+    }
+    (start, end - start)
 }
 
 #[cfg(test)]
@@ -627,23 +642,22 @@ mod tests {
         }
         assert!(pairs_turned >= 10, "{pairs_turned} degenerate pairs");
         let again = match_modes(&p.a, &turned, &p.b, &modes_b, &params).unwrap();
-        // The circle looks the same turned, so the offset search's peaks near 0° tie to
-        // rounding and the two bases may settle a node or two apart; what must not change is
-        // the turn of the numbering beyond that slip.
-        let n = p.b.len();
-        let turn = |m: &Matches| {
-            let mut count = vec![0; n];
-            for &(i, j) in &m.pairs {
-                count[(j + n - i) % n] += 1;
-            }
-            (0..n).max_by_key(|&d| count[d]).unwrap_or(0)
-        };
-        let (t0, t1) = (turn(&found), turn(&again));
-        let apart = (t0 + n - t1) % n;
-        assert!(apart.min(n - apart) <= 3, "turns {t0} and {t1} of {n}");
-        for t in [t0, t1] {
-            assert!(t.min(n - t) <= 3, "turned by {t} nodes of {n}");
-        }
+        // Each cluster's scores and fits are invariant to orthogonal turns within it, so the
+        // pairs are the same to rounding. Before degenerate pairs were kept whole, in the band
+        // and in the clusters, the wasm build's basis moved the offset score's peaks by 45°
+        // and matched this pair with a turn of 8 nodes.
+        assert_eq!(again.pairs, found.pairs);
+    }
+
+    #[test]
+    fn the_band_takes_degenerate_runs_whole() {
+        let w = [0.0, 0.0, 1e-9, 2.0, 2.0, 3.0, 5.0, 5.0, 6.0];
+        let plain = [0.0, 0.1, 0.2, 1.9, 2.1, 3.0, 4.9, 5.1, 6.0];
+        // 3 .. 7 would hold one of the pair (5, 5): widened to take both.
+        assert_eq!(whole_runs(&w, &plain, 3, 4), (3, 5));
+        // 4 .. 6 starts inside the pair (2, 2), on either shape's side.
+        assert_eq!(whole_runs(&plain, &w, 4, 2), (3, 3));
+        assert_eq!(whole_runs(&plain, &plain, 4, 2), (4, 2));
     }
 
     #[test]

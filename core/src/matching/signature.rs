@@ -18,6 +18,13 @@ use super::MatchError;
 use crate::geometry::Point;
 use nalgebra::DMatrix;
 
+/// Relative ω² gap below which modes are degenerate to rounding, their basis within the
+/// eigenspace the eigensolver's arbitrary choice: a circle's pairs (cos kθ, sin kθ) are
+/// degenerate to ~1e-15, and the native and the wasm builds return them in different bases.
+/// The matching keeps such runs whole, in the band ([`super::modal_affinity`]) and in the
+/// alignment's clusters ([`super::gauge::clusters`]).
+pub const DEGENERATE: f64 = 1e-6;
+
 /// The modal signatures of one shape's nodes in a band of modes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Signatures {
