@@ -4,7 +4,9 @@
 //! tiny-skia draws no text. A vector font with a rasteriser would add about a hundred
 //! kilobytes to the wasm bundle for a few numbers and words; a bitmap font of printable ASCII
 //! is a kilobyte, crisp at integer scales, and identical on every platform, which keeps the
-//! reference-image tests exact. Characters outside printable ASCII are drawn as `?`.
+//! reference-image tests exact. The symbols our labels use are spelt in ASCII ([`ascii`]:
+//! `UᵀKU` as `U'KU`, `½` as `1/2`); any other character outside printable ASCII is drawn as
+//! `?`.
 
 use font8x8::legacy::BASIC_LEGACY;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
@@ -18,9 +20,43 @@ pub(crate) fn scale_for(width: u32, height: u32) -> u32 {
     (width.min(height) / 1000 + 1).min(8)
 }
 
+/// ASCII spellings of the non-ASCII symbols in our labels (the equations of the energy and
+/// load units), which the font lacks.
+fn spelling(ch: char) -> Option<&'static str> {
+    Some(match ch {
+        'ᵀ' => "'",
+        '½' => "1/2",
+        '²' => "^2",
+        '³' => "^3",
+        '·' => ".",
+        '×' => "x",
+        '−' | '–' | '—' => "-",
+        '≤' => "<=",
+        '≥' => ">=",
+        'σ' => "sigma",
+        'ω' => "w",
+        'Δ' => "d",
+        'Σ' => "sum ",
+        _ => return None,
+    })
+}
+
+/// `text` with the symbols of [`spelling`] spelt out; other characters are kept (and drawn
+/// as `?` when outside printable ASCII).
+pub(crate) fn ascii(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for ch in text.chars() {
+        match spelling(ch) {
+            Some(s) => out.push_str(s),
+            None => out.push(ch),
+        }
+    }
+    out
+}
+
 /// Width of `text` at `scale`, in pixels.
 pub(crate) fn width(text: &str, scale: u32) -> u32 {
-    text.chars().count() as u32 * CELL * scale
+    ascii(text).chars().count() as u32 * CELL * scale
 }
 
 /// Height of a line at `scale`, in pixels.
@@ -38,7 +74,7 @@ pub(crate) fn draw(pixmap: &mut Pixmap, x: i32, y: i32, text: &str, scale: u32, 
     };
     let s = scale.max(1) as i32;
     let pixels = pixmap.pixels_mut();
-    for (k, ch) in text.chars().enumerate() {
+    for (k, ch) in ascii(text).chars().enumerate() {
         let code = if (' '..='~').contains(&ch) {
             ch as usize
         } else {
@@ -66,6 +102,19 @@ pub(crate) fn draw(pixmap: &mut Pixmap, x: i32, y: i32, text: &str, scale: u32, 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn symbols_are_spelt_in_ascii_and_measured_as_drawn() {
+        let label = "E = UᵀKU (eq. 23, no factor ½), σ²";
+        assert_eq!(ascii(label), "E = U'KU (eq. 23, no factor 1/2), sigma^2");
+        assert_eq!(width(label, 1), width(&ascii(label), 1));
+        let mut spelt = Pixmap::new(400, 8).unwrap();
+        let mut plain = Pixmap::new(400, 8).unwrap();
+        draw(&mut spelt, 0, 0, label, 1, [0, 0, 0, 255]);
+        draw(&mut plain, 0, 0, &ascii(label), 1, [0, 0, 0, 255]);
+        assert_eq!(spelt.data(), plain.data());
+        assert!(!ascii(label).contains('?'));
+    }
 
     fn inked(p: &Pixmap) -> Vec<(u32, u32)> {
         let w = p.width();
