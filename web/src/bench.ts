@@ -74,14 +74,31 @@ async function run(): Promise<void> {
   // contour's minimum 0.5 px.
   const side = 512;
   const [ea, fb] = await Promise.all([picture('ellipse', side), picture('flower', side)]);
-  for (const nodes of counts) {
+  const wholeMorph = (nodes: number) => {
     const params = JSON.stringify({ nodes });
-    const [morph, ms] = time(() => {
+    return time(() => {
       const a = core.contourRgba(ea.rgba, side, side, 'ellipse', params);
       const b = core.contourRgba(fb.rgba, side, side, 'flower', params);
       return core.morph(a, b, '', '{}', () => true);
     });
-    print('whole morph', nodes, ms);
+  };
+  // Chromium first runs wasm in its baseline compiler and moves hot functions to the
+  // optimising one as they run: a first, unmeasured morph lets the figures be those a
+  // visitor's second and later morphs see (the first at 60 nodes took 10× longer).
+  wholeMorph(60)[0].free();
+  for (const nodes of counts) {
+    // The median of a few morphs (one at 1000 nodes and more, which take seconds).
+    const runs = nodes >= 1000 ? 1 : 5;
+    const times: number[] = [];
+    let [morph, ms] = wholeMorph(nodes);
+    times.push(ms);
+    for (let r = 1; r < runs; r++) {
+      morph.free();
+      [morph, ms] = wholeMorph(nodes);
+      times.push(ms);
+    }
+    times.sort((x, y) => x - y);
+    print('whole morph', nodes, times[Math.floor(times.length / 2)] ?? NaN);
     const last = morph.steps - 1;
     const { width, height } = FRAME;
     morph.frame(0, '{}', width, height);
