@@ -597,8 +597,13 @@ test('clicks and node numbers pair and unpair nodes in the matches view', async 
   assert.match((await page.textContent('#match-error')) ?? '', /node of A must be/);
   assert.equal(await pairCount(), paired - 1);
 
-  // By mouse: a node of A, then a node of B.
-  const before = await pairCount();
+  // By mouse: a node of A, then a node of B. Pairing two nodes that have partners already
+  // replaces their pairs, so the count may stay as it was: what must change is the pairs.
+  const savedPairs = () =>
+    page.evaluate(() =>
+      JSON.stringify(JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.pairs),
+    );
+  const before = await savedPairs();
   const a = await nodeAt([200, 45, 45]);
   const b = await nodeAt([30, 90, 200]);
   assert.ok(a && b, 'no node squares drawn');
@@ -608,7 +613,9 @@ test('clicks and node numbers pair and unpair nodes in the matches view', async 
   await page.click('#matches', { position: { x: a.x * scale, y: a.y * scale } });
   await page.click('#matches', { position: { x: b.x * scale, y: b.y * scale } });
   await page.waitForFunction(
-    (n) => !document.querySelector('#match-info')?.textContent?.startsWith(`${n} pairs`),
+    (old) =>
+      JSON.stringify(JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.pairs) !==
+      old,
     before,
   );
   await shot('13-matches-edited');
