@@ -110,14 +110,7 @@ fn turned_to(p: &Pair, degrees: f64) -> Pair {
 }
 
 fn score(p: &Pair, angle_deg: f64, seed: u64) -> Result<Row, Box<dyn std::error::Error>> {
-    let mut used = vec![false; p.b.len()];
-    let pairs: Vec<(usize, usize)> = p
-        .truth
-        .iter()
-        .enumerate()
-        .filter(|&(_, &j)| !std::mem::replace(&mut used[j], true))
-        .map(|(i, &j)| (i, j))
-        .collect();
+    let pairs = p.one_to_one_truth();
     let matches = Matches::given(pairs.clone(), p.a.len(), p.b.len())?;
     let mut quality = Vec::new();
     let mut steps = Vec::new();

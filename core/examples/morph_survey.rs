@@ -51,16 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut reached = Vec::new();
     for p in pairs(count, seed, &spec) {
         let given = if truth {
-            // The truth may send two nodes of A to one of B; keep the first of each.
-            let mut used = vec![false; p.b.len()];
-            let pairs: Vec<(usize, usize)> = p
-                .truth
-                .iter()
-                .enumerate()
-                .filter(|&(_, &j)| !std::mem::replace(&mut used[j], true))
-                .map(|(i, &j)| (i, j))
-                .collect();
-            Some(Matches::given(pairs, p.a.len(), p.b.len())?)
+            Some(Matches::given(p.one_to_one_truth(), p.a.len(), p.b.len())?)
         } else {
             None
         };

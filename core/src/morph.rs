@@ -772,15 +772,7 @@ mod tests {
     /// The true correspondence of a synthetic pair as matches, keeping the first node of A
     /// for each node of B (the truth may send two neighbours to one node).
     fn truth(p: &Pair) -> Matches {
-        let mut used = vec![false; p.b.len()];
-        let pairs = p
-            .truth
-            .iter()
-            .enumerate()
-            .filter(|&(_, &j)| !std::mem::replace(&mut used[j], true))
-            .map(|(i, &j)| (i, j))
-            .collect();
-        Matches::given(pairs, p.a.len(), p.b.len()).unwrap()
+        Matches::given(p.one_to_one_truth(), p.a.len(), p.b.len()).unwrap()
     }
 
     fn mild(count: usize, seed: u64) -> Vec<Pair> {

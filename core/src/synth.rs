@@ -80,6 +80,18 @@ pub struct Score {
 }
 
 impl Pair {
+    /// The truth as one-to-one pairs (node of A, node of B), ascending in A: the first node of
+    /// A for each node of B, since the truth may send two neighbours to one node.
+    pub fn one_to_one_truth(&self) -> Vec<(usize, usize)> {
+        let mut used = vec![false; self.b.len()];
+        self.truth
+            .iter()
+            .enumerate()
+            .filter(|&(_, &j)| j < used.len() && !std::mem::replace(&mut used[j], true))
+            .map(|(i, &j)| (i, j))
+            .collect()
+    }
+
     /// Scores `pairs` (node of A, node of B): a pair is correct when its B node is at most
     /// `tolerance` nodes, along B's closed contour, from the truth.
     pub fn score(&self, pairs: &[(usize, usize)], tolerance: usize) -> Score {
