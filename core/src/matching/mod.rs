@@ -566,6 +566,15 @@ mod tests {
         assert!(figures[0].1 >= 0.8 && figures[1].1 == 1.0 && figures[2].1 == 1.0);
     }
 
+    /// The built-in circle-to-ellipse pair and the modes of its shapes (default model).
+    fn circle_to_ellipse() -> (crate::examples::ExamplePair, Modes, Modes) {
+        let p = crate::examples::pair("circle-to-ellipse").unwrap();
+        let model = ModelParams::default();
+        let modes_a = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
+        let modes_b = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+        (p, modes_a, modes_b)
+    }
+
     /// A circle's modes come in exactly degenerate pairs whose basis the eigensolver picks
     /// arbitrarily; unaligned, they scramble eq. 9. Circle to ellipse: every criterion must
     /// give one coherent turn of the numbering, up to the slip that the ellipse's uneven
@@ -573,10 +582,7 @@ mod tests {
     /// turned, so any turn is a right answer.
     #[test]
     fn circle_like_shapes_do_not_scramble() {
-        let p = crate::examples::pair("circle-to-ellipse").unwrap();
-        let model = ModelParams::default();
-        let modes_a = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
-        let modes_b = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+        let (p, modes_a, modes_b) = circle_to_ellipse();
         // The circle really is degenerate: its first band modes pair up to rounding.
         let w = &modes_a.eigenvalues;
         assert!((w[4] - w[3]).abs() < 1e-9 * w[4] || (w[5] - w[4]).abs() < 1e-9 * w[5]);
@@ -614,10 +620,7 @@ mod tests {
     /// within its plane must leave the matches of circle-to-ellipse as they are.
     #[test]
     fn matches_do_not_depend_on_the_basis_of_degenerate_modes() {
-        let p = crate::examples::pair("circle-to-ellipse").unwrap();
-        let model = ModelParams::default();
-        let modes_a = Modes::of(&Model::build(&p.a, &model).unwrap()).unwrap();
-        let modes_b = Modes::of(&Model::build(&p.b, &model).unwrap()).unwrap();
+        let (p, modes_a, modes_b) = circle_to_ellipse();
         let params = MatchParams::default();
         let found = match_modes(&p.a, &modes_a, &p.b, &modes_b, &params).unwrap();
         let mut turned = modes_a.clone();
