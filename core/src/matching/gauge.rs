@@ -77,8 +77,9 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
     let searched = leading_clusters(&clusters, SEARCH_MODES);
     let offsets: Vec<f64> = if closed { b.arc.clone() } else { vec![0.0] };
     let mut scores = Vec::with_capacity(offsets.len());
+    let own = gather(a, searched, &search);
     for &offset in &offsets {
-        let cross = cross_correlations(a, b, searched, &search, offset, closed);
+        let cross = cross_correlations(a, b, &own, searched, &search, offset, closed);
         let mut score = 0.0;
         for m in &cross {
             score += nuclear_norm(m)?;
@@ -102,7 +103,8 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
         }
     }
     let all: Vec<usize> = (0..a.len()).collect();
-    let cross = cross_correlations(a, b, &clusters, &all, offset, closed);
+    let own = gather(a, &clusters, &all);
+    let cross = cross_correlations(a, b, &own, &clusters, &all, offset, closed);
     let mut rows = b.rows.clone();
     for (range, m) in clusters.iter().zip(&cross) {
         let q = procrustes(m)?;
@@ -153,12 +155,37 @@ fn leading_clusters(clusters: &[Range<usize>], modes: usize) -> &[Range<usize>] 
     &clusters[..within.max(1).min(clusters.len())]
 }
 
+/// A's rows at the chosen nodes for the modes of `clusters`: |nodes| × 2·width (width the
+/// last cluster's end), tangential columns then normal ones, each mode's column contiguous.
+/// It does not depend on the offset, so the search gathers it once.
+fn gather(a: &Signatures, clusters: &[Range<usize>], nodes: &[usize]) -> DMatrix<f64> {
+    let (c, width) = (a.modes(), clusters.last().map_or(0, |r| r.end));
+    DMatrix::from_fn(nodes.len(), 2 * width, |r, column| {
+        let block = if column < width { 0 } else { c - width };
+        a.rows[(nodes[r], block + column)]
+    })
+}
+
+/// The two nodes of B around where node i of A lies at `offset`, and the second's weight.
+fn place(
+    a: &Signatures,
+    b: &Signatures,
+    i: usize,
+    offset: f64,
+    closed: bool,
+) -> (usize, usize, f64) {
+    let f = a.arc[i] + offset;
+    locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed)
+}
+
 /// For each cluster, Σ_i b(fᵢ + offset)ᵀ aᵢ over the chosen nodes i of A, where b(f) is B's
 /// signature interpolated linearly at arc fraction f and both components (tangential, normal)
-/// are summed: a |cluster| × |cluster| matrix, rows B's modes, columns A's.
+/// are summed: a |cluster| × |cluster| matrix, rows B's modes, columns A's. `own` is
+/// [`gather`] of the same clusters and nodes.
 fn cross_correlations(
     a: &Signatures,
     b: &Signatures,
+    own: &DMatrix<f64>,
     clusters: &[Range<usize>],
     nodes: &[usize],
     offset: f64,
@@ -166,28 +193,18 @@ fn cross_correlations(
 ) -> Vec<DMatrix<f64>> {
     let c = a.modes();
     let width = clusters.last().map_or(0, |r| r.end);
-    // B read at A's chosen nodes and A's rows there, both |nodes| × 2·width with each mode's
-    // column contiguous, so that every cluster's sum is one small product of whole columns.
-    let mut read = DMatrix::zeros(nodes.len(), 2 * width);
-    let mut rows = DMatrix::zeros(nodes.len(), 2 * width);
+    // B read at A's chosen nodes, laid out as `own`, so that every cluster's sum is one small
+    // product of whole columns.
     let places: Vec<(usize, usize, f64)> = nodes
         .iter()
-        .map(|&i| {
-            let f = a.arc[i] + offset;
-            locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed)
-        })
+        .map(|&i| place(a, b, i, offset, closed))
         .collect();
+    let mut read = DMatrix::zeros(nodes.len(), 2 * width);
     for (half, block) in [0, c].into_iter().enumerate() {
         for k in 0..width {
-            let column = half * width + k;
             let from = b.rows.column(block + k);
-            let to = read.column_mut(column);
-            for (r, &(j0, j1, w)) in to.into_iter().zip(&places) {
+            for (r, &(j0, j1, w)) in read.column_mut(half * width + k).iter_mut().zip(&places) {
                 *r = (1.0 - w) * from[j0] + w * from[j1];
-            }
-            let own = a.rows.column(block + k);
-            for (r, &i) in rows.column_mut(column).into_iter().zip(nodes) {
-                *r = own[i];
             }
         }
     }
@@ -196,8 +213,8 @@ fn cross_correlations(
         .map(|range| {
             DMatrix::from_fn(range.len(), range.len(), |p, q| {
                 let (kb, ka) = (range.start + p, range.start + q);
-                read.column(kb).dot(&rows.column(ka))
-                    + read.column(width + kb).dot(&rows.column(width + ka))
+                read.column(kb).dot(&own.column(ka))
+                    + read.column(width + kb).dot(&own.column(width + ka))
             })
         })
         .collect()
@@ -208,8 +225,7 @@ fn cross_correlations(
 fn misfit(a: &Signatures, b: &Signatures, nodes: &[usize], offset: f64, closed: bool) -> f64 {
     let mut sum = 0.0;
     for &i in nodes {
-        let f = a.arc[i] + offset;
-        let (j0, j1, w) = locate(&b.arc, if closed { f.rem_euclid(1.0) } else { f }, closed);
+        let (j0, j1, w) = place(a, b, i, offset, closed);
         let p = b.positions[j0] * (1.0 - w) + b.positions[j1] * w;
         sum += (a.positions[i] - p).norm2();
     }

@@ -15,7 +15,7 @@
 //!   rotation, and identical to eq. 9 when the two shapes are not turned.
 
 use super::MatchError;
-use crate::geometry::Point;
+use crate::geometry::{Normalization, Point};
 use nalgebra::DMatrix;
 
 /// Relative ω² gap below which modes are degenerate to rounding, their basis within the
@@ -116,14 +116,20 @@ impl Signatures {
     }
 }
 
-/// `nodes` about their centroid, divided by their root-mean-square distance to it (left as
-/// they are when all coincide, which a valid shape never does).
+/// `nodes` in their normalised frame (method.md §0: about the centroid, in units of the RMS
+/// radius), or only about the centroid when all coincide, which a valid shape never does.
 fn standardised(nodes: &[Point]) -> Vec<Point> {
-    let m = nodes.len().max(1) as f64;
-    let c = nodes.iter().fold(Point::new(0.0, 0.0), |s, &p| s + p) * (1.0 / m);
-    let rms = (nodes.iter().map(|&p| (p - c).dot(p - c)).sum::<f64>() / m).sqrt();
-    let scale = if rms > 0.0 { 1.0 / rms } else { 1.0 };
-    nodes.iter().map(|&p| (p - c) * scale).collect()
+    let frame = Normalization::of(nodes);
+    nodes
+        .iter()
+        .map(|&p| {
+            if frame.scale > 0.0 {
+                frame.to_normalized(p)
+            } else {
+                p - frame.centroid
+            }
+        })
+        .collect()
 }
 
 /// Z_ij = |s_i − s'_j|² between the signature rows of two shapes (eq. 9): m × n, zero for
