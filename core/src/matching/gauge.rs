@@ -19,7 +19,7 @@
 //! the pairs are then read off Z by the chosen criterion, so nodes still find partners away from
 //! the arc-length guess.
 
-use super::signature::{Signatures, DEGENERATE};
+use super::signature::{twin_of_previous, Signatures};
 use super::MatchError;
 use nalgebra::{DMatrix, SVD};
 use std::ops::Range;
@@ -122,7 +122,7 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
 }
 
 /// Runs of consecutive band modes whose ω² stay within `tol` (relative) of the run's first on
-/// both shapes, or within [`DEGENERATE`] on either: one shape's degenerate pair (a circle's)
+/// both shapes, or degenerate ([`super::signature::DEGENERATE`]) on either: one shape's degenerate pair (a circle's)
 /// stays whole against the other's split, its basis being arbitrary. Eigenvalues near zero
 /// are measured against 1e-9 of the band's largest so that rigid-like modes do not all merge.
 pub fn clusters(wa: &[f64], wb: &[f64], tol: f64) -> Vec<Range<usize>> {
@@ -136,10 +136,11 @@ pub fn clusters(wa: &[f64], wb: &[f64], tol: f64) -> Vec<Range<usize>> {
         let near = |w: &[f64], floor: f64, end: usize| {
             w[end] - w[start] <= tol * w[start].abs().max(floor)
         };
-        // Degenerate with the mode before it, which the run already holds.
-        let twin = |w: &[f64], end: usize| w[end] - w[end - 1] <= DEGENERATE * w[end].abs();
+        // A twin of the mode before it, which the run already holds, joins it.
         while end < c
-            && ((near(wa, fa, end) && near(wb, fb, end)) || twin(wa, end) || twin(wb, end))
+            && ((near(wa, fa, end) && near(wb, fb, end))
+                || twin_of_previous(wa, end)
+                || twin_of_previous(wb, end))
         {
             end += 1;
         }

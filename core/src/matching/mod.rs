@@ -350,10 +350,7 @@ pub fn modal_affinity(
 /// inside its pair (cos 16θ, sin 16θ); turning that pair's basis moved the offset search's
 /// best turn of circle-to-ellipse.
 fn whole_runs(wa: &[f64], wb: &[f64], skip: usize, count: usize) -> (usize, usize) {
-    let twin = |w: &[f64], k: usize| {
-        k > 0 && k < w.len() && w[k] - w[k - 1] <= signature::DEGENERATE * w[k].abs()
-    };
-    let cut = |k: usize| twin(wa, k) || twin(wb, k);
+    let cut = |k: usize| signature::twin_of_previous(wa, k) || signature::twin_of_previous(wb, k);
     let available = wa.len().min(wb.len());
     let (mut start, mut end) = (skip, skip + count);
     while start > 0 && cut(start) {

@@ -25,6 +25,12 @@ use nalgebra::DMatrix;
 /// alignment's clusters ([`super::gauge::clusters`]).
 pub const DEGENERATE: f64 = 1e-6;
 
+/// Whether mode k (ω² ascending in `w`) is degenerate with mode k − 1 (false for k = 0 and
+/// past the end).
+pub fn twin_of_previous(w: &[f64], k: usize) -> bool {
+    k > 0 && k < w.len() && w[k] - w[k - 1] <= DEGENERATE * w[k].abs()
+}
+
 /// The modal signatures of one shape's nodes in a band of modes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Signatures {
