@@ -18,18 +18,4 @@ pub use shapes::{
     example_pairs, ExampleInfo,
 };
 
-use tiny_skia::Pixmap;
-
-/// The bytes of an opaque pixmap as straight-alpha RGBA. tiny-skia stores premultiplied alpha,
-/// which equals straight alpha where every pixel is opaque — as every core picture is — so
-/// this only demultiplies the rare translucent pixel.
-pub(crate) fn straight_rgba(pixmap: &Pixmap) -> Vec<u8> {
-    pixmap
-        .pixels()
-        .iter()
-        .flat_map(|p| {
-            let c = p.demultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect()
-}
+pub(crate) use physmorph::export::straight_rgba;

@@ -84,11 +84,7 @@ pub fn gif(frames: &[Pixmap], options: &GifOptions) -> Result<Vec<u8>, ExportErr
         }
         let last = frames.len() - 1;
         for (k, f) in frames.iter().enumerate() {
-            let mut rgba: Vec<u8> = Vec::with_capacity(f.data().len());
-            for c in f.pixels() {
-                let c = c.demultiply();
-                rgba.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
-            }
+            let mut rgba = super::straight_rgba(f);
             let mut frame = Frame::from_rgba_speed(gw, gh, &mut rgba, NEUQUANT_SPEED);
             let ms = if k == last {
                 options.last_delay_ms.unwrap_or(options.delay_ms)

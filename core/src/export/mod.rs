@@ -10,6 +10,21 @@ pub use self::png::{frame_file_name, png};
 pub use self::svg::svg;
 
 use crate::render::RenderError;
+use tiny_skia::Pixmap;
+
+/// The pixels of a pixmap as straight-alpha 8-bit RGBA, row by row: what PNG, GIF and a
+/// canvas's ImageData hold. tiny-skia stores premultiplied alpha, which equals straight alpha
+/// where a pixel is opaque, as every core picture is but for the rare translucent pixel.
+pub fn straight_rgba(pixmap: &Pixmap) -> Vec<u8> {
+    pixmap
+        .pixels()
+        .iter()
+        .flat_map(|p| {
+            let c = p.demultiply();
+            [c.red(), c.green(), c.blue(), c.alpha()]
+        })
+        .collect()
+}
 
 /// Why an export could not be written.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -9,14 +9,7 @@ use tiny_skia::Pixmap;
 
 /// The PNG file of a pixmap (8-bit RGBA, colours un-premultiplied as PNG stores them).
 pub fn png(pixmap: &Pixmap) -> Result<Vec<u8>, ExportError> {
-    let rgba: Vec<u8> = pixmap
-        .pixels()
-        .iter()
-        .flat_map(|p| {
-            let c = p.demultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect();
+    let rgba = super::straight_rgba(pixmap);
     let mut out = Vec::new();
     PngEncoder::new(&mut out)
         .write_image(
