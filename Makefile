@@ -31,9 +31,9 @@ WEB_DEPS := web/node_modules/.package-lock.json
 E2E_DEPS := tests/e2e/node_modules/.package-lock.json
 
 # The steps of `make test`, in order; tests/steps.sh runs each as `make STEP` and sums up.
-TEST_STEPS := fmt clippy test-rust wasm typecheck test-unit page test-e2e
+TEST_STEPS := fmt clippy test-rust test-lapack wasm typecheck test-unit page test-e2e
 
-.PHONY: help run test $(TEST_STEPS) format tools rust-tools wasm-tools node chromium clean
+.PHONY: help run test $(TEST_STEPS) format tools rust-tools wasm-tools node chromium openblas clean
 
 help:
 	@echo 'make run    build the page and serve it on http://127.0.0.1:$(PORT)/ (PORT= to change)'
@@ -61,6 +61,11 @@ clippy: rust-tools
 
 test-rust:
 	cargo test --workspace
+
+# The core's own tests again on the LAPACK backend (feature `lapack`, the system's OpenBLAS).
+test-lapack: rust-tools openblas
+	cargo clippy -p physmorph --all-targets --features lapack -- -D warnings
+	cargo test -p physmorph --features lapack --lib
 
 wasm: $(WASM)
 
@@ -102,7 +107,7 @@ $(PAGE): $(WASM) $(WEB_SOURCES) $(WEB_DEPS)
 
 # ---- installs, each skipped when already done ------------------------------------------------
 
-tools: rust-tools wasm-tools node $(WEB_DEPS) $(E2E_DEPS) chromium
+tools: rust-tools wasm-tools node $(WEB_DEPS) $(E2E_DEPS) chromium openblas
 
 rust-tools:
 	@command -v cargo >/dev/null || { echo 'error: cargo is missing (install Rust with rustup)'; exit 1; }
@@ -135,6 +140,11 @@ $(E2E_DEPS): tests/e2e/package.json tests/e2e/package-lock.json | node
 chromium:
 	@[[ -x '$(CHROMIUM)' ]] || { $(SUDO) apt-get update \
 		&& DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends chromium; }
+
+# OpenBLAS with its LAPACK, for the `lapack` feature of core (test-lapack, bench_eigen).
+openblas:
+	@[[ "$$(/sbin/ldconfig -p)" == *'libopenblas.so '* ]] || { $(SUDO) apt-get update \
+		&& DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends libopenblas-dev; }
 
 # Rewrites the sources in the formatting that `make fmt` checks.
 format: rust-tools $(WEB_DEPS)

@@ -8,7 +8,8 @@
 //! default, then prints a table with the ratios ours / scipy.
 //!
 //! Run: `cargo run -p physmorph --release --example bench_eigen [-- 200 500 1000]`, and with
-//! `--features parallel` for faer's multi-threaded kernels.
+//! `--features parallel` for multi-threaded kernels, `--features lapack` for the LAPACK backend
+//! (the system's OpenBLAS, see `modal::BACKEND`).
 
 use physmorph::examples;
 use physmorph::fem::{Model, ModelParams};
@@ -89,12 +90,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     fs::create_dir_all(&dir)?;
     let parallel = cfg!(feature = "parallel");
     println!(
-        "physmorph modal::solve (faer, {}) vs scipy.linalg.eigh(K, M)",
-        if parallel {
-            "rayon threads"
-        } else {
-            "one thread"
-        }
+        "physmorph modal::solve ({}, {}) vs scipy.linalg.eigh(K, M)",
+        modal::BACKEND,
+        if parallel { "threads" } else { "one thread" }
     );
 
     let mut ours = Vec::new();

@@ -8,6 +8,8 @@
 pub mod eigen;
 pub mod report;
 
+/// The dense kernels the solve runs on: "faer", or "LAPACK (OpenBLAS)" with the `lapack` feature.
+pub use crate::linalg::BACKEND;
 pub use report::{ModesReport, NormalizedNodes, MODES_FORMAT};
 
 use crate::fem::Model;

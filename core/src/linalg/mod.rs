@@ -1,20 +1,44 @@
-//! Dense linear-algebra kernels on nalgebra matrices, computed by faer.
+//! Dense linear-algebra kernels on nalgebra matrices.
 //!
 //! This is the one place the numerical backend is chosen. nalgebra stays the type at every
-//! public API; its `DMatrix` is column-major and contiguous like faer's `Mat`, so faer works on
-//! views of the same memory without copies. faer is used because its blocked, SIMD Cholesky,
-//! triangular solves, products and symmetric eigensolver are several times faster than
-//! nalgebra's at the orders of a contour model (2m = 400..2000), and it builds for
-//! `wasm32-unknown-unknown` without threads. With the crate feature `parallel` it spreads the
-//! work over rayon's global pool (native only).
+//! public API; its `DMatrix` is column-major and contiguous like faer's `Mat` and LAPACK's
+//! arrays, so the kernels work on the same memory without copies.
+//!
+//! - By default the kernels are faer's ([`faer`](self::faer) module): its blocked, SIMD
+//!   Cholesky, triangular solves, products and symmetric eigensolver are several times faster
+//!   than nalgebra's at the orders of a contour model (2m = 400..2000), and it builds for
+//!   `wasm32-unknown-unknown` without threads.
+//! - With the crate feature `lapack` (native only) the Cholesky factor, the triangular solves
+//!   and the symmetric eigensolver are LAPACK's dpotrf, dtrtrs and dsyevd from the system's
+//!   OpenBLAS (Debian: `libopenblas-dev`), which is what `scipy.linalg.eigh` runs: about 1.25×
+//!   faster than faer's eigensolver at order 1000 (`examples/bench_eigen.rs`). Products stay
+//!   faer's.
+//!
+//! With the crate feature `parallel` the kernels may use threads: rayon's global pool for faer,
+//! OpenBLAS's own threads for LAPACK; without it both run on the calling thread.
 
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::llt::factor as llt;
-use faer::linalg::evd;
-use faer::linalg::matmul::matmul;
-use faer::linalg::triangular_solve;
-use faer::reborrow::ReborrowMut;
-use faer::{Accum, MatMut, MatRef, Par};
+#[cfg(all(feature = "lapack", target_arch = "wasm32"))]
+compile_error!("the `lapack` feature links the system's OpenBLAS and is for native builds only");
+
+#[cfg(not(feature = "lapack"))]
+mod faer;
+#[cfg(feature = "lapack")]
+mod lapack;
+
+#[cfg(not(feature = "lapack"))]
+use self::faer as backend;
+#[cfg(feature = "lapack")]
+use self::lapack as backend;
+
+/// The name of the backend this build computes the kernels with.
+pub const BACKEND: &str = if cfg!(feature = "lapack") {
+    "LAPACK (OpenBLAS)"
+} else {
+    "faer"
+};
+
+use ::faer::linalg::matmul::matmul;
+use ::faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::DMatrix;
 
 /// The parallelism faer may use: rayon's global pool when the `parallel` feature is on.
@@ -29,10 +53,12 @@ fn par() -> Par {
     }
 }
 
+/// faer's view of a whole nalgebra matrix (same memory, column-major).
 fn view(a: &DMatrix<f64>) -> MatRef<'_, f64> {
     MatRef::from_column_major_slice(a.as_slice(), a.nrows(), a.ncols())
 }
 
+/// faer's mutable view of a whole nalgebra matrix.
 fn view_mut(a: &mut DMatrix<f64>) -> MatMut<'_, f64> {
     let (r, c) = a.shape();
     MatMut::from_column_major_slice_mut(a.as_mut_slice(), r, c)
@@ -61,20 +87,9 @@ impl Cholesky {
             return None;
         }
         let mut l = b.clone();
-        let n = l.nrows();
-        let mut mem = MemBuffer::new(llt::cholesky_in_place_scratch::<f64>(
-            n,
-            par(),
-            Default::default(),
-        ));
-        llt::cholesky_in_place(
-            view_mut(&mut l),
-            Default::default(),
-            par(),
-            MemStack::new(&mut mem),
-            Default::default(),
-        )
-        .ok()?;
+        if !backend::factor_lower(&mut l) {
+            return None;
+        }
         l.fill_upper_triangle(0.0, 1);
         Some(Cholesky { l, blocks })
     }
@@ -86,27 +101,19 @@ impl Cholesky {
 
     /// B ← L⁻¹ B.
     pub fn solve_l_in_place(&self, b: &mut DMatrix<f64>) {
-        let h = self.l.nrows();
-        let mut all = view_mut(b);
-        for k in 0..self.blocks {
-            triangular_solve::solve_lower_triangular_in_place(
-                view(&self.l),
-                all.rb_mut().subrows_mut(k * h, h),
-                par(),
-            );
-        }
+        self.solve_blocks(b, false);
     }
 
     /// B ← L⁻ᵀ B.
     pub fn solve_lt_in_place(&self, b: &mut DMatrix<f64>) {
+        self.solve_blocks(b, true);
+    }
+
+    /// Applies L_B⁻¹ (or L_B⁻ᵀ) to each block of rows of B.
+    fn solve_blocks(&self, b: &mut DMatrix<f64>, transpose: bool) {
         let h = self.l.nrows();
-        let mut all = view_mut(b);
         for k in 0..self.blocks {
-            triangular_solve::solve_upper_triangular_in_place(
-                view(&self.l).transpose(),
-                all.rb_mut().subrows_mut(k * h, h),
-                par(),
-            );
+            backend::solve_lower(&self.l, b, k * h, transpose);
         }
     }
 
@@ -141,31 +148,7 @@ fn symmetric_evd(a: &DMatrix<f64>, vectors: bool) -> Option<(Vec<f64>, Option<DM
     if !a.is_square() || a.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let n = a.nrows();
-    let compute = if vectors {
-        evd::ComputeEigenvectors::Yes
-    } else {
-        evd::ComputeEigenvectors::No
-    };
-    let mut s = faer::diag::Diag::<f64>::zeros(n);
-    let mut u = vectors.then(|| DMatrix::<f64>::zeros(n, n));
-    let mut mem = MemBuffer::new(evd::self_adjoint_evd_scratch::<f64>(
-        n,
-        compute,
-        par(),
-        Default::default(),
-    ));
-    evd::self_adjoint_evd(
-        view(a),
-        s.as_mut(),
-        u.as_mut().map(view_mut),
-        par(),
-        MemStack::new(&mut mem),
-        Default::default(),
-    )
-    .ok()?;
-    let values: Vec<f64> = s.column_vector().iter().copied().collect();
-    Some((values, u))
+    backend::symmetric_evd(a, vectors)
 }
 
 /// The product A B.
