@@ -253,9 +253,19 @@ fn locate(arc: &[f64], f: f64, closed: bool) -> (usize, usize, f64) {
     (k, next, w)
 }
 
-fn svd(m: &DMatrix<f64>) -> Result<SVD<f64, nalgebra::Dyn, nalgebra::Dyn>, MatchError> {
-    SVD::try_new(m.clone(), true, true, f64::EPSILON, 100 * (m.nrows() + 1))
-        .ok_or(MatchError::NoConvergence)
+/// The SVD of `m`, with U and Vᵀ only when `vectors` (the nuclear norm needs the values alone).
+fn svd(
+    m: &DMatrix<f64>,
+    vectors: bool,
+) -> Result<SVD<f64, nalgebra::Dyn, nalgebra::Dyn>, MatchError> {
+    SVD::try_new(
+        m.clone(),
+        vectors,
+        vectors,
+        f64::EPSILON,
+        100 * (m.nrows() + 1),
+    )
+    .ok_or(MatchError::NoConvergence)
 }
 
 /// Σ of singular values: max over orthogonal Q of trace(Qᵀ M).
@@ -264,7 +274,7 @@ fn nuclear_norm(m: &DMatrix<f64>) -> Result<f64, MatchError> {
         1 => m[(0, 0)].abs(),
         // (σ₁ + σ₂)² = ‖M‖²_F + 2 |det M| for 2 × 2.
         2 => (m.norm_squared() + 2.0 * m.determinant().abs()).sqrt(),
-        _ => svd(m)?.singular_values.sum(),
+        _ => svd(m, false)?.singular_values.sum(),
     })
 }
 
@@ -274,7 +284,7 @@ fn procrustes(m: &DMatrix<f64>) -> Result<DMatrix<f64>, MatchError> {
         let sign = if m[(0, 0)] < 0.0 { -1.0 } else { 1.0 };
         return Ok(DMatrix::from_element(1, 1, sign));
     }
-    let d = svd(m)?;
+    let d = svd(m, true)?;
     match (d.u, d.v_t) {
         (Some(u), Some(v_t)) => Ok(u * v_t),
         _ => Err(MatchError::NoConvergence),
@@ -387,7 +397,7 @@ mod tests {
     #[test]
     fn helpers_agree_with_the_svd() {
         let m = DMatrix::from_row_slice(2, 2, &[0.3, -1.2, 0.8, 0.5]);
-        let s = svd(&m).unwrap().singular_values.sum();
+        let s = svd(&m, true).unwrap().singular_values.sum();
         assert!((nuclear_norm(&m).unwrap() - s).abs() < 1e-12);
         let q = procrustes(&m).unwrap();
         assert!((q.transpose() * &q - DMatrix::identity(2, 2)).abs().max() < 1e-12);
