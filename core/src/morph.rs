@@ -33,7 +33,7 @@ use crate::dynamics::{
 };
 use crate::energy::{self, strain_energy};
 use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
-use crate::geometry::{centroid, Normalization, Point, Shape};
+use crate::geometry::{centroid, signed_area, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
@@ -71,7 +71,8 @@ pub enum RigidMode {
     /// `--rigid`). The trajectory starts from the aligned shape.
     Remove,
     /// Split the similarity off as for `Remove`, simulate the non-rigid part, and animate
-    /// the similarity alongside it (angle and area interpolated, translation linear),
+    /// the similarity alongside it (angle and area interpolated, translation linear; the
+    /// scale also makes up in between for the area the non-rigid part changes late),
     /// its progress that of a rigid body pulled by the same attraction and integrated with
     /// the same Newmark steps, so that step 0 is A itself and the last step lands where the
     /// dynamics does (`--rigid-animate`, issue #11). Energies and loads are the non-rigid
@@ -407,7 +408,14 @@ pub fn morph_with_progress(
     let mut sim = Integration::start(system, &settings, &initial, &goal, &matched)?;
     let mut turn = match (config.rigid, similarity) {
         (RigidMode::Animate, Some(s)) => {
-            Some(RigidPath::new(s, centroid(&from), &system, &settings))
+            let areas = (a.closed && b.closed).then(|| (a.area(), b.area()));
+            Some(RigidPath::new(
+                s,
+                centroid(&from),
+                areas,
+                &system,
+                &settings,
+            ))
         }
         _ => None,
     };
@@ -611,13 +619,16 @@ fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -
 /// it carries no strain, and swinging past the target's orientation would only be a detour.
 /// The shown shape at progress q is s_q ∘ s⁻¹ applied to the non-rigid dynamics' shape, s_q
 /// the similarity interpolated to q about the centroid of A's matched nodes, which moves on
-/// a straight line ([`Similarity::interpolate_about`]).
+/// a straight line ([`Similarity::interpolate_about`]), its scale corrected in between for
+/// the area the non-rigid part has yet to change ([`RigidPath::at`]).
 struct RigidPath {
     similarity: Similarity,
     inverse: Similarity,
     /// Centroid of A's matched nodes: the shape turns and scales about it while it moves
     /// on a straight line ([`Similarity::interpolate_about`]).
     pivot: Point,
+    /// The areas of A and B (px²) when both are closed: see [`RigidPath::at`].
+    areas: Option<(f64, f64)>,
     /// Progress q ∈ [0, 1] and its rate and acceleration, per unit of normalised time.
     progress: f64,
     rate: f64,
@@ -632,7 +643,13 @@ struct RigidPath {
 }
 
 impl RigidPath {
-    fn new(s: Similarity, pivot: Point, system: &System<'_>, settings: &Settings) -> Self {
+    fn new(
+        s: Similarity,
+        pivot: Point,
+        areas: Option<(f64, f64)>,
+        system: &System<'_>,
+        settings: &Settings,
+    ) -> Self {
         let rigid = 3.min(system.omega2.len());
         let mean = |f: &dyn Fn(usize) -> f64| (0..rigid).map(f).sum::<f64>() / rigid as f64;
         let spring = settings.k * mean(&|j| system.modes.column(j).norm_squared());
@@ -640,6 +657,7 @@ impl RigidPath {
             similarity: s,
             inverse: s.inverse(),
             pivot,
+            areas,
             progress: settings.cx.clamp(0.0, 1.0),
             rate: settings.cv * settings.cx,
             acceleration: 0.0,
@@ -670,6 +688,45 @@ impl RigidPath {
         }
     }
 
+    /// The similarity along s at the progress q, applied after s⁻¹ to the non-rigid state
+    /// `nodes` (px): s_q of [`Similarity::interpolate_about`], its scale corrected so that the
+    /// shown area follows the blend (1 − q) area(A) + q area(B) of the end areas.
+    ///
+    /// The non-rigid dynamics can change the area late (its loads pull nodes along before the
+    /// outline fills out or shrinks), and s_q alone then shows that lag: on 210 generated
+    /// moderate pairs (issue #11's script, seed 500) up to 1.045 of the mean end area
+    /// half-way, and 0.994-1.010 with the correction. The correction c = √(blend / area),
+    /// clamped to [½, 2] against an in-between whose area collapses, is applied with the
+    /// weight w = 4 q (1 − q): whole half-way, none at q = 1, where the shown state must be
+    /// the dynamics' own (it is the one the approach criterion accepted); at q = 0 the state
+    /// is s(A) and c = 1 anyway.
+    fn at(&self, nodes: &[Point]) -> Similarity {
+        let q = self.progress;
+        let along = self.similarity.interpolate_about(self.pivot, q);
+        let Some((from, to)) = self.areas else {
+            return along;
+        };
+        // s⁻¹ scales areas by 1 / s², and s_q by s_q²: the shown area is (s_q / s)² · here.
+        let here = signed_area(nodes).abs() / (self.similarity.scale * self.similarity.scale);
+        let blend = (1.0 - q) * from + q * to;
+        if !(here > 0.0 && blend > 0.0) {
+            return along;
+        }
+        let c = (blend / (here * along.scale * along.scale))
+            .sqrt()
+            .clamp(0.5, 2.0);
+        let w = 4.0 * q * (1.0 - q);
+        let scaled = Similarity {
+            scale: along.scale * (1.0 - w + w * c),
+            ..along
+        };
+        // Scaled about the pivot's place, which keeps its straight path.
+        Similarity {
+            translation: scaled.translation + (along.apply(self.pivot) - scaled.apply(self.pivot)),
+            ..scaled
+        }
+    }
+
     /// One Newmark step (eq. 15-16) of q̈ + c q̇ + K q = f; q stays at 1 once there.
     fn advance(&mut self) {
         if self.progress >= 1.0 {
@@ -693,7 +750,7 @@ fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target
     let Some(turn) = turn else {
         return step.clone();
     };
-    let along = turn.similarity.interpolate_about(turn.pivot, turn.progress);
+    let along = turn.at(&step.nodes);
     let nodes: Vec<Point> = step
         .nodes
         .iter()
@@ -1201,6 +1258,34 @@ mod tests {
         assert!(angles
             .windows(2)
             .all(|w| (w[1] - w[0]) * angles[angles.len() - 1].signum() >= -1e-3));
+    }
+
+    #[test]
+    fn the_animated_scale_makes_up_for_the_area_the_non_rigid_part_changes_late() {
+        // Generated moderate pair 520 (core/examples/inbetween_quality.rs, pairs=30 seed=500),
+        // not turned: its non-rigid dynamics (`Remove`) is half-way by path while its area is
+        // 4.4 % above the mean of the ends, and so was `Animate` (1.045) with the interpolated
+        // similarity alone, RigidPath::at without its area correction.
+        let spec = PairSpec {
+            severity: synth::Severity::Moderate,
+            ..PairSpec::default()
+        };
+        let base = synth::pair(520, &spec);
+        let p = turned(&base, -base.similarity.angle_rad.to_degrees());
+        let ratio = |rigid| {
+            let config = MorphConfig {
+                rigid,
+                ..MorphConfig::default()
+            };
+            let r = morph(&p.a, &p.b, Some(&truth(&p)), &config).unwrap();
+            assert_eq!(r.stop, Stop::Approach);
+            r.quality.unwrap().halfway_area_ratio
+        };
+        let plain = ratio(RigidMode::Remove);
+        assert!(plain > 1.04, "{plain}");
+        // 0.997 with the correction.
+        let animated = ratio(RigidMode::Animate);
+        assert!((animated - 1.0).abs() <= 0.01, "{animated}");
     }
 
     #[test]

@@ -97,19 +97,36 @@ impl Similarity {
     }
 
     /// The fraction `t` of the way from the identity (t = 0) to `self` (t = 1) turning and
-    /// scaling about `pivot`: the pivot moves on the straight line to its image, the angle
-    /// is interpolated linearly and the squared scale too, s_t² = 1 + t (s² − 1), so that
-    /// the area of the shape it carries is the linear blend of the two end areas (issue #11:
-    /// the half-way area against the mean of the ends). Log-scale, s_t = s^t, would give
-    /// their geometric mean instead: half-way, 2s / (1 + s²) of the mean, 0.93 for a shape
-    /// shrinking to 46 % of its area. About the shape's centroid this is the motion one sees
-    /// as "turning while moving"; [`Similarity::interpolate`] turns about the image origin,
-    /// which swings a shape far from it along an arc.
+    /// scaling about `pivot`: the pivot moves on the straight line to its image, and
+    ///
+    /// - the squared scale is interpolated linearly, s_t² = 1 + t (s² − 1), so that the area
+    ///   of the shape it carries is the linear blend of the two end areas (issue #11: the
+    ///   half-way area against the mean of the ends). Log-scale, s_t = s^t, would give their
+    ///   geometric mean instead: half-way, 2s / (1 + s²) of the mean, 0.93 for a shape
+    ///   shrinking to 46 % of its area;
+    /// - the angle turns in step with the scale, θ_t = θ (s_t − 1) / (s − 1) (θ t when
+    ///   s = 1). A node at r from the pivot sweeps s_t |r| dθ as the shape turns by dθ, and
+    ///   ds_t/dt ∝ 1 / s_t, so the turn sweeps the same distance in every dt: the nodes keep
+    ///   one speed and the shape has covered half its path when its area is half-way. Turned
+    ///   linearly in t, a shape turning by 90° while its area halves has covered half its
+    ///   path by t ≈ 0.46, where its area is still 2.5 % above the mean of the ends
+    ///   (quality.rs takes the half-way state by path travelled, as one sees it).
+    ///
+    /// About the shape's centroid this is the motion one sees as "turning while moving";
+    /// [`Similarity::interpolate`] turns about the image origin, which swings a shape far
+    /// from it along an arc.
     pub fn interpolate_about(&self, pivot: Point, t: f64) -> Similarity {
+        // s > 0, so 1 + t (s² − 1) lies between 1 and s² for t in [0, 1].
+        let scale = (1.0 + t * (self.scale * self.scale - 1.0)).max(0.0).sqrt();
+        // Below 1e-9 the quotient is rounding: s = 1 turns linearly, its limit.
+        let turned = if (self.scale - 1.0).abs() > 1e-9 {
+            (scale - 1.0) / (self.scale - 1.0)
+        } else {
+            t
+        };
         let linear = Similarity {
-            angle_rad: self.angle_rad * t,
-            // s > 0, so 1 + t (s² − 1) lies between 1 and s² for t in [0, 1].
-            scale: (1.0 + t * (self.scale * self.scale - 1.0)).max(0.0).sqrt(),
+            angle_rad: self.angle_rad * turned,
+            scale,
             translation: Point::default(),
         };
         let moved = pivot.lerp(self.apply(pivot), t);
@@ -277,6 +294,39 @@ mod tests {
     }
 
     #[test]
+    fn a_shape_turning_about_its_centre_is_half_way_by_path_when_its_area_is() {
+        // 90° while the area halves (and doubles), pivot fixed: measured as quality.rs does,
+        // half-way by the path travelled. Turning linearly in t it read 1.025 of the mean end
+        // area both ways; turning in step with the scale, 0.9987: the nodes keep one speed
+        // but for the scaling's own radial motion.
+        let a = examples::ellipse(Point::new(180.0, 200.0), 120.0, 60.0, 0.35, 48);
+        let c = crate::geometry::centroid(&a);
+        for area in [0.5, 2.0] {
+            let scale = f64::sqrt(area);
+            let turn = Similarity {
+                angle_rad: std::f64::consts::FRAC_PI_2,
+                scale,
+                translation: Point::default(),
+            };
+            // The translation that keeps the centroid in place.
+            let s = Similarity {
+                translation: c - turn.apply(c),
+                ..turn
+            };
+            let states: Vec<Vec<Point>> = (0..=400)
+                .map(|k| s.interpolate_about(c, k as f64 / 400.0).apply_all(&a))
+                .collect();
+            let progress = crate::quality::progress_by_path(&states);
+            let q = crate::quality::Quality::of_trajectory(&states, &progress, true).unwrap();
+            assert!(
+                (q.halfway_area_ratio - 1.0).abs() < 0.005,
+                "area × {area}: {}",
+                q.halfway_area_ratio
+            );
+        }
+    }
+
+    #[test]
     fn a_mirror_image_is_not_fitted_by_a_reflection() {
         let a = examples::ellipse(Point::new(180.0, 200.0), 120.0, 60.0, 0.35, 40);
         let mirrored: Vec<Point> = a.iter().map(|p| Point::new(400.0 - p.x, p.y)).collect();
@@ -317,7 +367,10 @@ mod tests {
         assert!((s.interpolate_about(c, 1.0).apply(p) - s.apply(p)).norm() < 1e-9);
         let about = s.interpolate_about(c, 0.5);
         assert!((about.apply(c) - c.lerp(s.apply(c), 0.5)).norm() < 1e-9);
-        assert_eq!(about.angle_rad, half.angle_rad);
+        // The turn keeps step with the scale: the same fraction of each.
+        assert!(
+            ((about.angle_rad / s.angle_rad) - (about.scale - 1.0) / (s.scale - 1.0)).abs() < 1e-12
+        );
         // About a pivot the area (∝ scale²) blends linearly: half-way, the mean of 1 and s².
         for t in [0.25, 0.5, 0.75] {
             let st = s.interpolate_about(c, t).scale;
