@@ -96,45 +96,35 @@ pub(super) fn symmetric_evd(
     let jobz = if vectors { c"V" } else { c"N" }.as_ptr();
     let mut u = a.clone();
     let mut values = vec![0.0; a.nrows()];
-    let mut info: c_int = 0;
-    let (mut lwork, mut liwork) = (0.0f64, 0 as c_int);
-    // SAFETY (both calls): `u` is n × n column-major with leading dimension n, `values` holds
-    // n values, and the work arrays have the sizes LAPACK asked for in the query (lwork = -1).
-    unsafe {
-        dsyevd_(
-            jobz,
-            c"L".as_ptr(),
-            &n,
-            u.as_mut_ptr(),
-            &n,
-            values.as_mut_ptr(),
-            &mut lwork,
-            &-1,
-            &mut liwork,
-            &-1,
-            &mut info,
-        )
+    // dsyevd on `u` with the work arrays given: first a query (lengths -1), then the solve.
+    let mut solve = |work: &mut [f64], lwork: c_int, iwork: &mut [c_int], liwork: c_int| {
+        let mut info: c_int = 0;
+        // SAFETY: `u` is n × n column-major with leading dimension n, `values` holds n values,
+        // and `work`, `iwork` hold at least lwork, liwork values (one each in the query).
+        unsafe {
+            dsyevd_(
+                jobz,
+                c"L".as_ptr(),
+                &n,
+                u.as_mut_ptr(),
+                &n,
+                values.as_mut_ptr(),
+                work.as_mut_ptr(),
+                &lwork,
+                iwork.as_mut_ptr(),
+                &liwork,
+                &mut info,
+            )
+        };
+        info
     };
-    if info != 0 {
+    let (mut lwork, mut liwork) = ([0.0f64], [0 as c_int]);
+    if solve(&mut lwork, -1, &mut liwork, -1) != 0 {
         return None;
     }
-    let mut work = vec![0.0; lwork as usize];
-    let mut iwork = vec![0 as c_int; liwork.max(1) as usize];
+    let mut work = vec![0.0; (lwork[0] as usize).max(1)];
+    let mut iwork = vec![0 as c_int; (liwork[0] as usize).max(1)];
     let (lw, liw) = (int(work.len())?, int(iwork.len())?);
-    unsafe {
-        dsyevd_(
-            jobz,
-            c"L".as_ptr(),
-            &n,
-            u.as_mut_ptr(),
-            &n,
-            values.as_mut_ptr(),
-            work.as_mut_ptr(),
-            &lw,
-            iwork.as_mut_ptr(),
-            &liw,
-            &mut info,
-        )
-    };
+    let info = solve(&mut work, lw, &mut iwork, liw);
     (info == 0).then(|| (values, vectors.then_some(u)))
 }
