@@ -8,6 +8,9 @@ use faer::linalg::triangular_solve;
 use faer::reborrow::ReborrowMut;
 use nalgebra::DMatrix;
 
+/// This backend's name, [`super::BACKEND`].
+pub(super) const NAME: &str = "faer";
+
 /// Overwrites the lower triangle of the symmetric `a` with its Cholesky factor L (A = L Lᵀ);
 /// `false` when a pivot is not positive. The upper triangle is left as it was.
 pub(super) fn factor_lower(a: &mut DMatrix<f64>) -> bool {

@@ -34,6 +34,9 @@ fn int(n: usize) -> Option<c_int> {
     c_int::try_from(n).ok()
 }
 
+/// This backend's name, [`super::BACKEND`].
+pub(super) const NAME: &str = "LAPACK (OpenBLAS)";
+
 /// Overwrites the lower triangle of the symmetric `a` with its Cholesky factor L (A = L Lᵀ);
 /// `false` when a pivot is not positive. The upper triangle is left as it was.
 pub(super) fn factor_lower(a: &mut DMatrix<f64>) -> bool {

@@ -30,16 +30,12 @@ use self::faer as backend;
 #[cfg(feature = "lapack")]
 use self::lapack as backend;
 
-/// The name of the backend this build computes the kernels with.
-pub const BACKEND: &str = if cfg!(feature = "lapack") {
-    "LAPACK (OpenBLAS)"
-} else {
-    "faer"
-};
-
 use ::faer::linalg::matmul::matmul;
 use ::faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::DMatrix;
+
+/// The name of the backend this build computes the kernels with.
+pub const BACKEND: &str = backend::NAME;
 
 /// The parallelism faer may use: rayon's global pool when the `parallel` feature is on.
 fn par() -> Par {
