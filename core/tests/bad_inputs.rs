@@ -49,6 +49,7 @@ fn png(img: &GrayImage) -> Vec<u8> {
     out.into_inner()
 }
 
+#[cfg(feature = "all-formats")]
 fn jpeg(img: &GrayImage) -> Vec<u8> {
     let mut out = Cursor::new(Vec::new());
     DynamicImage::ImageLuma8(img.clone())
@@ -115,7 +116,7 @@ fn image_empty_file() {
     says(
         decode(&[], &DecodeLimits::default()).unwrap_err(),
         &["empty"],
-        &["PNG", "JPEG"],
+        &["PNG", physmorph::io::image::FORMATS],
     );
 }
 
@@ -152,6 +153,7 @@ fn image_truncated_png() {
 }
 
 #[test]
+#[cfg(feature = "all-formats")]
 fn image_truncated_jpeg() {
     let bytes = jpeg(&disc(10.0));
     says(
@@ -358,6 +360,7 @@ fn rgba_buffer_without_pixels() {
 }
 
 #[test]
+#[cfg(feature = "all-formats")]
 fn shape_file_from_image_bytes_reports_the_decoder() {
     let e = contour::shape_file(
         b"GIF89a\x10\x00",

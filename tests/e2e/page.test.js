@@ -329,6 +329,53 @@ test('two image files morph, with the image-morph view', async () => {
   await shot('07-images-morph');
 });
 
+test('the browser decodes what the wasm does not: a WebP is traced, a JPEG cut short refused', async () => {
+  await page.goto(server.url);
+  await ready();
+  // A dark disc on white, encoded as WebP by this Chromium: the wasm decodes PNG only.
+  const webp = await page.evaluate(async () => {
+    const canvas = new OffscreenCanvas(160, 120);
+    const context = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
+    context.fillStyle = '#fff';
+    context.fillRect(0, 0, 160, 120);
+    context.fillStyle = '#222';
+    context.beginPath();
+    context.ellipse(80, 60, 50, 35, 0, 0, 2 * Math.PI);
+    context.fill();
+    const blob = await canvas.convertToBlob({ type: 'image/webp' });
+    return [...new Uint8Array(await blob.arrayBuffer())];
+  });
+  const before = await census('#preview-a');
+  await page.setInputFiles('#file-a', {
+    name: 'disc.webp',
+    mimeType: 'image/webp',
+    buffer: Buffer.from(webp),
+  });
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-a')).value === '',
+  );
+  assert.equal(await page.isVisible('#error-a'), false, (await page.textContent('#error-a')) ?? '');
+  assert.notEqual((await census('#preview-a')).hash, before.hash, 'the WebP was not traced');
+  assert.ok((await nodesOf('a')) > 0);
+
+  const nodes = await nodesOf('b');
+  const kept = await census('#preview-b');
+  const jpeg = readFileSync(`${FIXTURES}dark_blob_noisy.jpg`);
+  await page.setInputFiles('#file-b', {
+    name: 'cut.jpg',
+    mimeType: 'image/jpeg',
+    buffer: jpeg.subarray(0, jpeg.length - 100),
+  });
+  await page.waitForSelector('#error-b:not([hidden])');
+  assert.match(
+    (await page.textContent('#error-b')) ?? '',
+    /^the JPEG image cut\.jpg is damaged or truncated: .+ \(re-export or re-download it\)$/,
+  );
+  assert.equal(await nodesOf('b'), nodes);
+  assert.equal((await census('#preview-b')).hash, kept.hash, 'the preview changed');
+  await shot('07b-browser-decoded');
+});
+
 test('a GIF export decodes as an image, a JSON export is a result', async () => {
   await page.goto(server.url);
   await ready();

@@ -52,6 +52,7 @@ function survives(what, f) {
 }
 
 const png = () => new Uint8Array(readFileSync(new URL('star.png', FIXTURES)));
+const jpeg = () => new Uint8Array(readFileSync(new URL('dark_blob_noisy.jpg', FIXTURES)));
 const pair = () =>
   /** @type {{ a: object, b: object }} */ (JSON.parse(core.examplePair('circle-to-ellipse')));
 
@@ -59,6 +60,11 @@ test('shapes: unknown examples, broken images and bad contour settings are refus
   refused('unknown example', () => core.examplePair('no-such-pair'));
   refused('empty image', () => core.contourImage(new Uint8Array(0), 'x.png', '{}'));
   refused('truncated PNG', () => core.contourImage(png().subarray(0, 80), 'x.png', '{}'));
+  // The module decodes PNG only; the page has the browser decode the rest (web/src/image-file.ts).
+  refused('JPEG', () => core.contourImage(jpeg(), 'x.jpg', '{}'));
+  assert.throws(() => core.contourImage(jpeg(), 'x.jpg', '{}'), {
+    message: 'JPG images are not supported here (convert the image to PNG)',
+  });
   refused('parameters not JSON', () => core.contourImage(png(), 'x.png', '{nodes'));
   survives('unknown parameter', () => core.contourImage(png(), 'x.png', '{"noodles": 3}'));
   refused('too few nodes', () => core.contourImage(png(), 'x.png', '{"nodes": 1}'));

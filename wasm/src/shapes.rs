@@ -120,9 +120,10 @@ fn contour_params(json: &str) -> Result<ContourParams, BindingError> {
     Ok(params)
 }
 
-/// Traces the object of an encoded image (PNG, JPEG, GIF, BMP) into a physmorph-shape/1
-/// JSON value whose `source` names `image_name` and records the image size and threshold.
-/// `params` is the JSON of the core's `ContourParams`, e.g. `{"nodes": 60, "threshold":
+/// Traces the object of a PNG image into a physmorph-shape/1 JSON value whose `source` names
+/// `image_name` and records the image size and threshold. Other formats are the browser's to
+/// decode (into [`contour_rgba_js`]'s pixels, or re-encoded as PNG), which keeps their decoders
+/// out of the wasm. `params` is the JSON of the core's `ContourParams`, e.g. `{"nodes": 60, "threshold":
 /// "otsu", "object": {"at": [x, y]}}`; missing fields take their defaults.
 #[wasm_bindgen(js_name = contourImage)]
 pub fn contour_image_js(bytes: &[u8], image_name: &str, params: &str) -> Result<String, JsError> {

@@ -6,6 +6,7 @@
 import { Core } from './core';
 import { readEmbed } from './embed-config';
 import type { ShapeJson } from './formats';
+import { readImage } from './image-file';
 import type { MorphSummary } from './protocol';
 import { messageOf } from './service';
 import { spawnWorker } from './spawn';
@@ -47,10 +48,10 @@ async function shapesOf(
         throw new Error(
           `the session's image ${pane.input.name} is not stored in it (save the session with a smaller image)`,
         );
-      const bytes = bytesOfDataUrl(pane.input.dataUrl);
+      const { png } = await readImage(bytesOfDataUrl(pane.input.dataUrl), pane.input.name);
       return (
         await core.call('contour', {
-          image: { bytes },
+          image: { bytes: png },
           name: pane.input.name,
           params: pane.contour,
         })

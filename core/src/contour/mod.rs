@@ -784,8 +784,10 @@ mod tests {
     }
 
     /// A deterministic noise source (xorshift64*) for the photo-like test.
+    #[cfg(feature = "all-formats")]
     struct Noise(u64);
 
+    #[cfg(feature = "all-formats")]
     impl Noise {
         fn uniform(&mut self) -> f64 {
             self.0 ^= self.0 >> 12;
@@ -801,6 +803,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "all-formats")]
     fn noisy_jpeg_photo_of_a_dark_object() {
         // A dark ellipse (grey 60) on a light, unevenly lit background (190-235), Gaussian noise
         // σ = 12 levels, saved as JPEG quality 75 and decoded back.
@@ -1077,19 +1080,22 @@ mod tests {
         let area_err = (t.shape.area() / signed_area(&outline).abs() - 1.0).abs();
         assert!(area_err < 0.01, "star area error {area_err}");
 
-        let blob = read(include_bytes!(
-            "../../../tests/fixtures/dark_blob_noisy.jpg"
-        ));
-        let t = from_image(&blob, &params).unwrap();
-        check_conventions(&t, 60);
-        assert!(t.inverted);
-        let c = Point::new(100.5, 75.5);
-        for p in &t.shape.nodes {
-            assert!(
-                ellipse_radial_error(*p, c, 60.0, 42.0, 0.0).abs() < 0.5,
-                "{p:?}"
-            );
+        #[cfg(feature = "all-formats")]
+        {
+            let blob = read(include_bytes!(
+                "../../../tests/fixtures/dark_blob_noisy.jpg"
+            ));
+            let t = from_image(&blob, &params).unwrap();
+            check_conventions(&t, 60);
+            assert!(t.inverted);
+            let c = Point::new(100.5, 75.5);
+            for p in &t.shape.nodes {
+                assert!(
+                    ellipse_radial_error(*p, c, 60.0, 42.0, 0.0).abs() < 0.5,
+                    "{p:?}"
+                );
+            }
+            assert!((t.shape.area() / (PI * 60.0 * 42.0) - 1.0).abs() < 0.01);
         }
-        assert!((t.shape.area() / (PI * 60.0 * 42.0) - 1.0).abs() < 0.01);
     }
 }

@@ -1,4 +1,5 @@
-//! Decoding of image files (PNG, JPEG, GIF, BMP) under explicit limits.
+//! Decoding of image files (PNG; JPEG, GIF and BMP with the feature `all-formats`) under explicit
+//! limits.
 //!
 //! Decoding is delegated to the `image` crate. What this module adds is the policy: the header is
 //! read first and the pixel size checked against [`DecodeLimits`] before any pixel buffer is
@@ -11,6 +12,14 @@ use crate::error::one_line;
 use ::image::error::{ImageFormatHint, LimitErrorKind};
 use ::image::{DynamicImage, ImageDecoder, ImageFormat, ImageReader};
 use std::io::Cursor;
+
+/// The formats this build decodes, as the error messages name them.
+#[cfg(feature = "all-formats")]
+pub const FORMATS: &str = "PNG, JPEG, GIF or BMP";
+/// The formats this build decodes, as the error messages name them (PNG only: the wasm layer's
+/// callers decode other formats themselves and pass RGBA pixels or PNG).
+#[cfg(not(feature = "all-formats"))]
+pub const FORMATS: &str = "PNG";
 
 /// Largest accepted width and height by default, in pixels.
 pub const DEFAULT_MAX_SIDE: u32 = 8192;
@@ -44,13 +53,13 @@ impl Default for DecodeLimits {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ImageError {
     /// No bytes at all.
-    #[error("the image file is empty (give a PNG, JPEG, GIF or BMP file)")]
+    #[error("the image file is empty (give a {formats} file)", formats = FORMATS)]
     Empty,
     /// The bytes start like no format we know.
-    #[error("the file is not a PNG, JPEG, GIF or BMP image (convert it to one of these)")]
+    #[error("the file is not a {formats} image (convert it to one of these)", formats = FORMATS)]
     UnknownFormat,
     /// A known format that this build does not decode.
-    #[error("{0} images are not supported (convert the image to PNG, JPEG, GIF or BMP)")]
+    #[error("{0} images are not supported here (convert the image to {formats})", formats = FORMATS)]
     UnsupportedFormat(String),
     /// The header announces more pixels than the limits allow.
     #[error("the image is {width}×{height} pixels, more than the {max_width}×{max_height} allowed (scale it down)")]
@@ -206,15 +215,19 @@ mod tests {
         out.into_inner()
     }
 
+    /// The formats this build decodes.
+    fn accepted() -> Vec<ImageFormat> {
+        let mut formats = vec![ImageFormat::Png];
+        if cfg!(feature = "all-formats") {
+            formats.extend([ImageFormat::Jpeg, ImageFormat::Gif, ImageFormat::Bmp]);
+        }
+        formats
+    }
+
     #[test]
     fn decodes_every_accepted_format() {
         let img = sample();
-        for format in [
-            ImageFormat::Png,
-            ImageFormat::Jpeg,
-            ImageFormat::Gif,
-            ImageFormat::Bmp,
-        ] {
+        for format in accepted() {
             let bytes = encode(&img, format);
             let decoded = decode(&bytes, &DecodeLimits::default())
                 .unwrap_or_else(|e| panic!("{format:?}: {e}"));
@@ -264,12 +277,7 @@ mod tests {
     #[test]
     fn truncated_files_are_errors() {
         let img = sample();
-        for format in [
-            ImageFormat::Png,
-            ImageFormat::Jpeg,
-            ImageFormat::Gif,
-            ImageFormat::Bmp,
-        ] {
+        for format in accepted() {
             let bytes = encode(&img, format);
             // Cuts in the header, in the middle and in the last pixel data.
             for cut in [12, bytes.len() / 2, bytes.len() - 20] {
@@ -367,6 +375,7 @@ mod tests {
         }
     }
     #[test]
+    #[cfg(feature = "all-formats")]
     fn decoder_messages_over_several_lines_become_one() {
         // Fuzz finding image_contour/crash-88d21f01: a JPEG whose scan data runs out; the
         // decoder's message ends in a newline, which came through into ours.
@@ -382,6 +391,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "all-formats")]
     fn exif_orientation_is_applied() {
         // 40×30, white on its left quarter; Exif orientation 6 says "rotate 90° clockwise to
         // display", which puts the white part on top of a 30×40 picture.

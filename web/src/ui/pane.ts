@@ -8,6 +8,7 @@
 import type { Core } from '../core';
 import { css, SHAPE_A, SHAPE_B } from '../palette';
 import { isShapeJson, type ContourParams, type Point, type ShapeJson } from '../formats';
+import { readImage, type ReadImage } from '../image-file';
 import type { ImageInput } from '../protocol';
 import { messageOf } from '../service';
 import { MAX_STORED_IMAGE, type PaneInput, type PaneState, type Side } from '../state';
@@ -71,7 +72,7 @@ export class Pane {
         h('input', {
           id: id('file'),
           type: 'file',
-          accept: 'image/png,image/jpeg,image/gif,image/bmp,.json',
+          accept: 'image/*,.json',
           class: 'visually-hidden',
         }),
         h('button', { id: id('draw'), type: 'button', 'aria-pressed': 'false' }, 'Draw'),
@@ -177,11 +178,7 @@ export class Pane {
         this.traceable = null;
         this.commit(state, input.shape);
       } else if (input.dataUrl) {
-        const bytes = bytesOfDataUrl(input.dataUrl);
-        await this.trace(
-          { image: { bytes }, name: input.name, bitmap: await bitmapOf(bytes) },
-          state,
-        );
+        await this.traceFile(bytesOfDataUrl(input.dataUrl), input.name, state);
       } else {
         this.fail(
           `the image “${input.name}” was too large to keep across a reload (open it again)`,
@@ -215,10 +212,23 @@ export class Pane {
       return;
     }
     const dataUrl = bytes.length * 1.4 < MAX_STORED_IMAGE ? await dataUrlOf(file) : null;
-    await this.trace(
-      { image: { bytes }, name, bitmap: await bitmapOf(bytes) },
-      { ...this.state, input: { kind: 'image', name, dataUrl } },
-    );
+    await this.traceFile(bytes, name, { ...this.state, input: { kind: 'image', name, dataUrl } });
+  }
+
+  /** Traces an image file's bytes, read for the core by {@link readImage}. */
+  private async traceFile(
+    bytes: Uint8Array<ArrayBuffer>,
+    name: string,
+    state: PaneState,
+  ): Promise<boolean> {
+    let image: ReadImage;
+    try {
+      image = await readImage(bytes, name);
+    } catch (thrown) {
+      this.fail(messageOf(thrown));
+      return false;
+    }
+    return this.trace({ image: { bytes: image.png }, name, bitmap: image.bitmap }, state);
   }
 
   private async trace(source: Traceable, state: PaneState): Promise<boolean> {
@@ -480,15 +490,6 @@ export class Pane {
         contour: { ...this.state.contour, object: 'largest', threshold: 'otsu', invert: null },
       },
     );
-  }
-}
-
-async function bitmapOf(bytes: Uint8Array<ArrayBuffer>): Promise<ImageBitmap | null> {
-  try {
-    return await createImageBitmap(new Blob([bytes]));
-  } catch {
-    // The core decodes what the browser cannot show: the contour is still drawn.
-    return null;
   }
 }
 
