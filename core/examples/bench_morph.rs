@@ -5,14 +5,14 @@
 //! sampled at m = 60, 200, 1000 nodes (other counts may be given as arguments), default
 //! `MorphConfig`. For each m it prints the median, min and max time of a few runs of
 //! `morph(a, b, None, ..)` (the pipeline) and of `morph(a, b, Some(matches), ..)` (without the
-//! matching: one model, one modal solve, the integration), with the steps taken and why the
-//! morph stopped.
+//! matching: one model, one modal solve, the integration) and of the pipeline with the rigid
+//! part removed first (`rigid: remove`), each with the steps taken and why the morph stopped.
 //!
 //! Run: `cargo run -p physmorph --release --example bench_morph [-- 60 200 1000]`.
 
 use physmorph::examples;
 use physmorph::geometry::{Point, Shape};
-use physmorph::morph::{morph, MorphConfig};
+use physmorph::morph::{morph, MorphConfig, MorphResult, RigidMode};
 use std::time::Instant;
 
 fn time<T>(repeats: usize, mut f: impl FnMut() -> T) -> ([f64; 3], T) {
@@ -56,21 +56,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         let (t, r) = time(repeats, || morph(&a, &b, None, &config));
         let r = r?;
-        let steps = r.steps.len() - 1;
-        let stop = serde_json::to_value(r.stop)?;
-        let row = |stage: &str, t: [f64; 3]| {
+        let row = |stage: &str, t: [f64; 3], r: &MorphResult| -> serde_json::Result<()> {
+            let stop = serde_json::to_value(r.stop)?;
             println!(
-                "{m:5}  {stage:9} {:9.4} {:9.4} {:9.4} {repeats:6} {steps:7}  {}",
+                "{m:5}  {stage:9} {:9.4} {:9.4} {:9.4} {repeats:6} {:7}  {}",
                 t[0],
                 t[1],
                 t[2],
+                r.steps.len() - 1,
                 stop.as_str().unwrap_or("?")
             );
+            Ok(())
         };
-        row("pipeline", t);
+        row("pipeline", t, &r)?;
         let (t, given) = time(repeats, || morph(&a, &b, Some(&r.matches), &config));
-        given?;
-        row("no-match", t);
+        row("no-match", t, &given?)?;
+        let remove = MorphConfig {
+            rigid: RigidMode::Remove,
+            ..config.clone()
+        };
+        let (t, removed) = time(repeats, || morph(&a, &b, None, &remove));
+        row("rigid", t, &removed?)?;
     }
     Ok(())
 }

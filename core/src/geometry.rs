@@ -440,6 +440,32 @@ pub struct Normalization {
     pub scale: f64,
 }
 
+/// A turn of the plane about the origin by θ radians, counter-clockwise as the image shows it.
+/// In raw (y-down) coordinates that is the matrix [[cos θ, sin θ], [−sin θ, cos θ]].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Turn {
+    /// cos θ.
+    pub cos: f64,
+    /// sin θ.
+    pub sin: f64,
+}
+
+impl Turn {
+    /// The turn by `angle_rad` radians.
+    pub fn new(angle_rad: f64) -> Turn {
+        let (sin, cos) = angle_rad.sin_cos();
+        Turn { cos, sin }
+    }
+
+    /// The image of a point or vector.
+    pub fn apply(&self, p: Point) -> Point {
+        Point::new(
+            self.cos * p.x + self.sin * p.y,
+            -self.sin * p.x + self.cos * p.y,
+        )
+    }
+}
+
 impl Normalization {
     /// The frame of a set of points: centroid and RMS distance to it.
     pub fn of(points: &[Point]) -> Normalization {

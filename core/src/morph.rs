@@ -375,6 +375,14 @@ pub fn morph_with_progress(
 
     let (model, modes) = match (&similarity, model_a) {
         (None, Some(built)) => built,
+        // A similarity of A: its model and modes are A's turned, with no second eigensolve.
+        (Some(s), Some((ma, modes_a))) => {
+            let frame = Normalization {
+                centroid: s.apply(ma.frame.centroid),
+                scale: s.scale * ma.frame.scale,
+            };
+            (ma.turned(s.turn(), frame), modes_a.turned(s.turn()))
+        }
         _ => model_and_modes(&start, &params)?,
     };
     let kept = modes.band(0, config.kept_modes(modes.len())?);
@@ -824,6 +832,7 @@ mod shape_file {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::Turn;
     use crate::synth::{self, Pair, PairSpec};
 
     /// The true correspondence of a synthetic pair as matches, keeping the first node of A
@@ -869,6 +878,39 @@ mod tests {
             let last = r.steps.last().unwrap();
             if r.stop == Stop::Approach {
                 assert!(last.mean_distance <= 3.7);
+            }
+        }
+    }
+
+    #[test]
+    fn removing_the_rigid_part_turns_a_s_modes_into_the_morph_a_fresh_solve_gives() {
+        // With matches found, the morph of A's similar shape turns the model and modes the
+        // matching built for A; with the same matches given it builds and solves them afresh.
+        for (name, angle) in [("rotated-ellipse", 0.0), ("square-to-flower", 35.0)] {
+            let p = crate::examples::pair(name).unwrap();
+            let c = p.b.centroid();
+            let turn = Turn::new(f64::to_radians(angle));
+            let b = Shape::new(p.b.nodes.iter().map(|&q| turn.apply(q - c) + c).collect()).unwrap();
+            // The turned path is taken only when the matching models A with its own σ.
+            let (sigma_a, _) = common_sigma(&p.a, &b, &MorphConfig::default().model());
+            let own = MorphConfig::default().model().sigma.pixels(&p.a);
+            assert_eq!(sigma_a.sigma, Sigma::Absolute(own), "{name}");
+            let config = MorphConfig {
+                rigid: RigidMode::Remove,
+                ..MorphConfig::default()
+            };
+            let found = morph(&p.a, &b, None, &config).unwrap();
+            let given = morph(&p.a, &b, Some(&found.matches), &config).unwrap();
+            assert_eq!(found.steps.len(), given.steps.len(), "{name}");
+            // M, K and Φ agree to ~1e-13 relative (fem::model's test); over the few steps of
+            // the integration that stays far below 1e-6 px.
+            for (x, y) in found.steps.iter().zip(&given.steps) {
+                for (q, r) in x.nodes.iter().zip(&y.nodes) {
+                    assert!((*q - *r).norm() < 1e-6, "{name}: {q:?} {r:?}");
+                }
+                assert!(
+                    (x.energy_global - y.energy_global).abs() <= 1e-9 * y.energy_global.max(1.0)
+                );
             }
         }
     }

@@ -10,7 +10,7 @@
 //! Angles follow the image convention of method.md §0: positive turns counter-clockwise *as the
 //! image shows it* (y pointing down), as the angles of [`crate::examples`] do.
 
-use crate::geometry::{centroid, Point};
+use crate::geometry::{centroid, Point, Turn};
 use serde::{Deserialize, Serialize};
 
 /// Why no similarity could be estimated.
@@ -79,11 +79,14 @@ impl Similarity {
         points.iter().map(|&p| self.apply(p)).collect()
     }
 
-    /// s R(θ) p without the translation. In raw (y-down) coordinates a counter-clockwise turn
-    /// on screen is the matrix [[cos θ, sin θ], [−sin θ, cos θ]].
+    /// s R(θ) p without the translation.
     fn linear(&self, p: Point) -> Point {
-        let (sin, cos) = self.angle_rad.sin_cos();
-        Point::new(cos * p.x + sin * p.y, -sin * p.x + cos * p.y) * self.scale
+        self.turn().apply(p) * self.scale
+    }
+
+    /// Its rotation R(θ).
+    pub fn turn(&self) -> Turn {
+        Turn::new(self.angle_rad)
     }
 
     /// The fraction `t` of the way from the identity (t = 0) to `self` (t = 1): angle and
