@@ -374,6 +374,35 @@ test('the browser decodes what the wasm does not: a WebP is traced, a JPEG cut s
   assert.equal(await nodesOf('b'), nodes);
   assert.equal((await census('#preview-b')).hash, kept.hash, 'the preview changed');
   await shot('07b-browser-decoded');
+
+  // Past the core's 8192-pixel side, and no image at all: refused the same way.
+  const wide = await page.evaluate(async () => {
+    const canvas = new OffscreenCanvas(9000, 4);
+    const context = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
+    context.fillRect(0, 0, 9, 4);
+    const blob = await canvas.convertToBlob({ type: 'image/webp' });
+    return [...new Uint8Array(await blob.arrayBuffer())];
+  });
+  /** @type {[{ name: string, mimeType: string, buffer: Buffer }, RegExp][]} */
+  const refusals = [
+    [
+      { name: 'wide.webp', mimeType: 'image/webp', buffer: Buffer.from(wide) },
+      /^the image is 9000×4 pixels, more than the 8192×8192 allowed \(scale it down\)$/,
+    ],
+    [
+      { name: 'notes.jpg', mimeType: 'image/jpeg', buffer: Buffer.from('not an image at all') },
+      /^notes\.jpg is not an image this browser can read \(open a PNG, JPEG, GIF, BMP or WebP file\)$/,
+    ],
+  ];
+  for (const [file, message] of refusals) {
+    await page.setInputFiles('#file-b', file);
+    await page.waitForFunction(
+      (source) => new RegExp(source).test(document.querySelector('#error-b')?.textContent ?? ''),
+      message.source,
+    );
+    assert.equal(await nodesOf('b'), nodes);
+    assert.equal((await census('#preview-b')).hash, kept.hash, 'the preview changed');
+  }
 });
 
 test('a GIF export decodes as an image, a JSON export is a result', async () => {
