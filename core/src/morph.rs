@@ -376,13 +376,10 @@ pub fn morph_with_progress(
     let (model, modes) = match (&similarity, model_a) {
         (None, Some(built)) => built,
         // A similarity of A: its model and modes are A's turned, with no second eigensolve.
-        (Some(s), Some((ma, modes_a))) => {
-            let frame = Normalization {
-                centroid: s.apply(ma.frame.centroid),
-                scale: s.scale * ma.frame.scale,
-            };
-            (ma.turned(s.turn(), frame), modes_a.turned(s.turn()))
-        }
+        (Some(s), Some((ma, modes_a))) => (
+            ma.turned(s.turn(), start.normalization()),
+            modes_a.turned(s.turn()),
+        ),
         _ => model_and_modes(&start, &params)?,
     };
     let kept = modes.band(0, config.kept_modes(modes.len())?);

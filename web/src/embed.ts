@@ -48,7 +48,8 @@ async function shapesOf(
         throw new Error(
           `the session's image ${pane.input.name} is not stored in it (save the session with a smaller image)`,
         );
-      const { png } = await readImage(bytesOfDataUrl(pane.input.dataUrl), pane.input.name);
+      const { png, bitmap } = await readImage(bytesOfDataUrl(pane.input.dataUrl), pane.input.name);
+      bitmap?.close();
       return (
         await core.call('contour', {
           image: { bytes: png },

@@ -52,25 +52,22 @@ export function refusal(bytes: Uint8Array, name: string): string | null {
   return null;
 }
 
-/** An image file ready for the core: PNG bytes, and the bitmap the pane shows (null if none). */
+/** An image file ready for the core: PNG bytes, and the picture the browser decoded, if it did. */
 export interface ReadImage {
   readonly png: Uint8Array<ArrayBuffer>;
+  /** The decoded picture of a file that was not PNG (the caller owns it); null for a PNG. */
   readonly bitmap: ImageBitmap | null;
 }
 
 /**
- * Reads an image file's bytes for the core: a PNG as it is (the core reports its defects),
- * anything else decoded by the browser, checked against {@link MAX_SIDE} and re-encoded as PNG.
- * Rejects with a "what (what to do)" message when the browser cannot decode it.
+ * Reads an image file's bytes for the core: a PNG as it is (the core decodes it and reports its
+ * defects), anything else decoded by the browser, checked against {@link MAX_SIDE} and
+ * re-encoded as PNG. Rejects with a "what (what to do)" message when the browser cannot decode it.
  */
 export async function readImage(bytes: Uint8Array<ArrayBuffer>, name: string): Promise<ReadImage> {
   const refused = refusal(bytes, name);
   if (refused) throw new Error(refused);
-  if (isPng(bytes)) {
-    // The core decodes what the browser cannot show: the contour is still drawn.
-    const bitmap = await createImageBitmap(new Blob([bytes])).catch(() => null);
-    return { png: bytes, bitmap };
-  }
+  if (isPng(bytes)) return { png: bytes, bitmap: null };
   let bitmap: ImageBitmap;
   try {
     bitmap = await createImageBitmap(new Blob([bytes]));

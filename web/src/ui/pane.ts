@@ -228,7 +228,10 @@ export class Pane {
       this.fail(messageOf(thrown));
       return false;
     }
-    return this.trace({ image: { bytes: image.png }, name, bitmap: image.bitmap }, state);
+    // A PNG is the core's to decode; the browser's picture of it is only shown, if it has one.
+    const bitmap =
+      image.bitmap ?? (await createImageBitmap(new Blob([image.png])).catch(() => null));
+    return this.trace({ image: { bytes: image.png }, name, bitmap }, state);
   }
 
   private async trace(source: Traceable, state: PaneState): Promise<boolean> {
