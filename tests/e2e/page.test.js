@@ -853,6 +853,25 @@ test('controls are labelled, keyboard operable, readable; the CSP allows no remo
     return bad;
   });
   assert.deepEqual(faint, [], 'text below the WCAG AA contrast');
+  // Every option of every visible drop-down can be read whole: the box is at least as wide as
+  // its longest label in the box's own font, plus the padding and the arrow (about 1.2 em).
+  const clipped = await page.evaluate(() => {
+    const ctx = document.createElement('canvas').getContext('2d');
+    if (!ctx) return ['no 2D context'];
+    return [...document.querySelectorAll('select')]
+      .filter((s) => s.offsetParent)
+      .flatMap((s) => {
+        const style = getComputedStyle(s);
+        ctx.font = style.font;
+        const text = Math.max(...[...s.options].map((o) => ctx.measureText(o.text).width));
+        const needed = text + parseFloat(style.fontSize) * 1.2;
+        const width = s.getBoundingClientRect().width;
+        return width + 0.5 < needed
+          ? [`#${s.id} ${width.toFixed(0)} < ${needed.toFixed(0)} px`]
+          : [];
+      });
+  });
+  assert.deepEqual(clipped, [], 'drop-downs narrower than their options');
   // The policy names no origin but the page's own.
   const policy =
     (await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content')) ?? '';
