@@ -53,49 +53,113 @@ fn centiseconds(ms: u32) -> u16 {
 /// The GIF file of an animation of `frames`, all of the same size.
 pub fn gif(frames: &[Pixmap], options: &GifOptions) -> Result<Vec<u8>, ExportError> {
     let first = frames.first().ok_or(ExportError::NoFrames)?;
-    let (w, h) = (first.width(), first.height());
-    if let Some((index, f)) = frames
-        .iter()
-        .enumerate()
-        .find(|(_, f)| (f.width(), f.height()) != (w, h))
-    {
-        return Err(ExportError::FrameSize {
-            index,
-            width: f.width(),
-            height: f.height(),
-            first_width: w,
-            first_height: h,
-        });
+    let mut writer = GifWriter::new(first.width(), first.height(), frames.len(), options)?;
+    for f in frames {
+        writer.push(f)?;
     }
-    let (Ok(gw), Ok(gh)) = (u16::try_from(w), u16::try_from(h)) else {
-        return Err(ExportError::GifTooLarge {
-            width: w,
-            height: h,
-        });
-    };
-    let err = |e: ::gif::EncodingError| ExportError::Gif(crate::error::one_line(&e.to_string()));
-    let mut out = Vec::new();
-    {
-        let mut enc = Encoder::new(&mut out, gw, gh, &[]).map_err(err)?;
+    writer.finish()
+}
+
+/// An animated GIF encoded one frame at a time, so that a long animation (the warped images
+/// of a 200-step morph) never holds more than one frame in memory. The number of frames is
+/// fixed up front: the last one shows for [`GifOptions::last_delay_ms`].
+pub struct GifWriter {
+    encoder: Encoder<Vec<u8>>,
+    width: u32,
+    height: u32,
+    frames: usize,
+    written: usize,
+    options: GifOptions,
+}
+
+fn encoding(e: ::gif::EncodingError) -> ExportError {
+    ExportError::Gif(crate::error::one_line(&e.to_string()))
+}
+
+impl GifWriter {
+    /// A GIF of `frames` frames of `width` × `height` pixels, header written.
+    pub fn new(
+        width: u32,
+        height: u32,
+        frames: usize,
+        options: &GifOptions,
+    ) -> Result<GifWriter, ExportError> {
+        if frames == 0 {
+            return Err(ExportError::NoFrames);
+        }
+        let (Ok(gw), Ok(gh)) = (u16::try_from(width), u16::try_from(height)) else {
+            return Err(ExportError::GifTooLarge { width, height });
+        };
+        let mut encoder = Encoder::new(Vec::new(), gw, gh, &[]).map_err(encoding)?;
         match options.repeat {
-            GifLoop::Forever => enc.set_repeat(Repeat::Infinite).map_err(err)?,
-            GifLoop::Plays(n) if n > 1 => enc.set_repeat(Repeat::Finite(n - 1)).map_err(err)?,
+            GifLoop::Forever => encoder.set_repeat(Repeat::Infinite).map_err(encoding)?,
+            GifLoop::Plays(n) if n > 1 => encoder
+                .set_repeat(Repeat::Finite(n - 1))
+                .map_err(encoding)?,
             GifLoop::Plays(_) => {}
         }
-        let last = frames.len() - 1;
-        for (k, f) in frames.iter().enumerate() {
-            let mut rgba = super::straight_rgba(f);
-            let mut frame = Frame::from_rgba_speed(gw, gh, &mut rgba, NEUQUANT_SPEED);
-            let ms = if k == last {
-                options.last_delay_ms.unwrap_or(options.delay_ms)
-            } else {
-                options.delay_ms
-            };
-            frame.delay = centiseconds(ms);
-            enc.write_frame(&frame).map_err(err)?;
-        }
+        Ok(GifWriter {
+            encoder,
+            width,
+            height,
+            frames,
+            written: 0,
+            options: *options,
+        })
     }
-    Ok(out)
+
+    /// Number of frames the animation was begun with.
+    pub fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// Number of frames encoded so far.
+    pub fn written(&self) -> usize {
+        self.written
+    }
+
+    /// Encodes the next frame: its own palette, quantised with NeuQuant past 256 colours.
+    pub fn push(&mut self, frame: &Pixmap) -> Result<(), ExportError> {
+        if self.written == self.frames {
+            return Err(ExportError::FrameCount {
+                expected: self.frames,
+                given: self.written + 1,
+            });
+        }
+        if (frame.width(), frame.height()) != (self.width, self.height) {
+            return Err(ExportError::FrameSize {
+                index: self.written,
+                width: frame.width(),
+                height: frame.height(),
+                first_width: self.width,
+                first_height: self.height,
+            });
+        }
+        // Both sides fit u16: checked in `new`.
+        let (gw, gh) = (self.width as u16, self.height as u16);
+        let mut rgba = super::straight_rgba(frame);
+        let mut f = Frame::from_rgba_speed(gw, gh, &mut rgba, NEUQUANT_SPEED);
+        let ms = if self.written + 1 == self.frames {
+            self.options.last_delay_ms.unwrap_or(self.options.delay_ms)
+        } else {
+            self.options.delay_ms
+        };
+        f.delay = centiseconds(ms);
+        self.encoder.write_frame(&f).map_err(encoding)?;
+        self.written += 1;
+        Ok(())
+    }
+
+    /// The GIF file, once every frame is in.
+    pub fn finish(self) -> Result<Vec<u8>, ExportError> {
+        if self.written != self.frames {
+            return Err(ExportError::FrameCount {
+                expected: self.frames,
+                given: self.written,
+            });
+        }
+        self.encoder.into_inner().map_err(encoding)
+    }
 }
 
 #[cfg(test)]
@@ -156,7 +220,67 @@ mod tests {
             gif(&frames, &GifOptions::default()),
             Err(ExportError::FrameSize { index: 1, .. })
         ));
+        assert!(matches!(
+            GifWriter::new(70_000, 4, 1, &GifOptions::default()),
+            Err(ExportError::GifTooLarge { width: 70_000, .. })
+        ));
         assert_eq!(centiseconds(0), 2);
         assert_eq!(centiseconds(1000), 100);
+    }
+
+    #[test]
+    fn a_gif_written_frame_by_frame_holds_the_last_frame_longer_and_loops() {
+        let o = circle_to_flower(30, 5);
+        let frames = frame_sequence(
+            &o.trajectory(&o.steps()),
+            &FrameStyle::default(),
+            96,
+            72,
+            None,
+        )
+        .unwrap();
+        let mut writer = GifWriter::new(96, 72, frames.len(), &GifOptions::default()).unwrap();
+        for (k, f) in frames.iter().enumerate() {
+            assert_eq!(writer.written(), k);
+            writer.push(f).unwrap();
+        }
+        assert_eq!(writer.frames(), frames.len());
+        let bytes = writer.finish().unwrap();
+        let mut dec = ::gif::DecodeOptions::new()
+            .read_info(bytes.as_slice())
+            .unwrap();
+        let mut delays = Vec::new();
+        while let Some(f) = dec.read_next_frame().unwrap() {
+            delays.push(f.delay);
+        }
+        // The defaults: 200 ms a frame, one second on the final shape, looping forever.
+        assert_eq!(delays, [20, 20, 20, 20, 100]);
+        assert_eq!(dec.repeat(), Repeat::Infinite);
+    }
+
+    #[test]
+    fn a_frame_writer_refuses_a_frame_too_many_or_too_few() {
+        let frame = Pixmap::new(4, 4).unwrap();
+        let mut writer = GifWriter::new(4, 4, 1, &GifOptions::default()).unwrap();
+        writer.push(&frame).unwrap();
+        assert_eq!(
+            writer.push(&frame).unwrap_err(),
+            ExportError::FrameCount {
+                expected: 1,
+                given: 2
+            }
+        );
+        let short = GifWriter::new(4, 4, 2, &GifOptions::default()).unwrap();
+        assert_eq!(
+            short.finish().unwrap_err(),
+            ExportError::FrameCount {
+                expected: 2,
+                given: 0
+            }
+        );
+        assert_eq!(
+            GifWriter::new(4, 4, 0, &GifOptions::default()).err(),
+            Some(ExportError::NoFrames)
+        );
     }
 }

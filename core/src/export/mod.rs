@@ -5,7 +5,7 @@ mod gif;
 mod png;
 mod svg;
 
-pub use self::gif::{gif, GifLoop, GifOptions};
+pub use self::gif::{gif, GifLoop, GifOptions, GifWriter};
 pub use self::png::{frame_file_name, png};
 pub use self::svg::svg;
 
@@ -51,6 +51,14 @@ pub enum ExportError {
         first_width: u32,
         /// Height of frame 0.
         first_height: u32,
+    },
+    /// A frame-by-frame GIF given another number of frames than it was begun with.
+    #[error("the GIF was begun for {expected} frames and given {given} (add exactly {expected}, one per step)")]
+    FrameCount {
+        /// Frames announced to [`GifWriter::new`].
+        expected: usize,
+        /// Frames given.
+        given: usize,
     },
     /// A picture larger than the GIF format can describe.
     #[error("a GIF cannot be {width}×{height} (use at most 65535 pixels a side)")]
