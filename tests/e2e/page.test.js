@@ -327,6 +327,75 @@ test('two image files morph, with the image-morph view', async () => {
   assert.ok(warp.ink > 0.05 * warp.pixels, 'the warped image is blank');
   assert.equal(await page.isVisible('#warp-error'), false);
   await shot('07-images-morph');
+  // The image morph exports: a GIF of every step at the images' size, and the step shown.
+  const side = await page.evaluate(() => {
+    const c = /** @type {HTMLCanvasElement} */ (document.querySelector('#warp'));
+    return [c.width, c.height];
+  });
+  const steps = Number(await page.getAttribute('#scrub', 'max')) + 1;
+  const [gif] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="warp-gif"]'),
+  ]);
+  assert.equal(gif.suggestedFilename(), 'physmorph-images.gif');
+  const frames = await page.evaluate(
+    async (data) => {
+      // WebCodecs' decoder of this Chromium reads the frames.
+      const decoder = new ImageDecoder({ data: new Uint8Array(data), type: 'image/gif' });
+      await decoder.tracks.ready;
+      const track = decoder.tracks.selectedTrack;
+      const { image } = await decoder.decode({ frameIndex: 0 });
+      return [track?.frameCount ?? 0, image.displayWidth, image.displayHeight];
+    },
+    [...readFileSync(/** @type {string} */ (await gif.path()))],
+  );
+  assert.deepEqual(frames, [steps, ...side]);
+  assert.equal(await page.isHidden('#export-run'), true);
+  const [png] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="warp-png"]'),
+  ]);
+  assert.equal(png.suggestedFilename(), 'physmorph-images.png');
+  const frame = readFileSync(/** @type {string} */ (await png.path()));
+  assert.deepEqual([frame.readUInt32BE(16), frame.readUInt32BE(20)], side);
+});
+
+test('a long GIF export shows its progress and stops on request, keeping the morph', async () => {
+  await page.goto(server.url);
+  await ready();
+  // 200 steps of the default pair: 201 frames of 560 × 480, seconds of encoding.
+  for (const [id, value] of [
+    ['param-max_steps', '200'],
+    ['param-stop_mean', ''],
+    ['param-equilibrium', '0'],
+  ]) {
+    await page.fill(`#${id}`, value);
+    await page.dispatchEvent(`#${id}`, 'change');
+  }
+  await morph();
+  assert.equal(await page.isHidden('button[data-export="warp-gif"]'), true, 'no images here');
+  let downloads = 0;
+  page.on('download', () => downloads++);
+  await page.click('button[data-export="gif"]');
+  await page.waitForFunction(() =>
+    /^frame \d+ of 201$/.test(document.querySelector('#export-info')?.textContent ?? ''),
+  );
+  assert.equal(await page.isDisabled('button[data-export="gif"]'), true);
+  assert.equal(await page.isDisabled('#run'), true);
+  await shot('17-export-progress');
+  await page.click('#stop-export');
+  await page.waitForSelector('#export-run', { state: 'hidden' });
+  const info = await page.textContent('#run-info');
+  assert.match(info ?? '', /200 steps/, 'the morph is kept');
+  assert.equal(await page.isEnabled('button[data-export="gif"]'), true);
+  assert.equal(await page.textContent('#export-error'), '');
+  // The morph is still there to export from.
+  const [svg] = await Promise.all([
+    page.waitForEvent('download'),
+    page.click('button[data-export="svg"]'),
+  ]);
+  assert.match(readFileSync(/** @type {string} */ (await svg.path()), 'utf8'), /<\/svg>/);
+  assert.equal(downloads, 1, 'the stopped GIF was downloaded');
 });
 
 test('the browser decodes what the wasm does not: a WebP is traced, a JPEG cut short refused', async () => {

@@ -170,9 +170,22 @@ test('the morph: bad matches and parameters are refused; its frames and exports 
   refused('PNG of a step beyond the morph', () => run.png(999, '{}', 40, 40));
   refused('SVG style not JSON', () => run.svg('['));
   refused('warp before the images', () => run.warp(0));
+  refused('images GIF before the images', () => run.warpGifBegin(50));
+  refused('images PNG before the images', () => run.warpPng(0));
+  refused('GIF frame with no GIF begun', () => run.gifAdd());
+  refused('GIF end with no GIF begun', () => run.gifEnd());
+  refused('GIF begun with a bad style', () => run.gifBegin('{"color": 1}', 40, 40, 50));
+  run.gifBegin('{}', 40, 40, 50);
+  run.gifAdd();
+  refused('GIF ended before its last frame', () => run.gifEnd());
   refused('images not images', () => run.setImages(new Uint8Array(5), png()));
   run.setImages(png(), png());
   refused('warp of a step beyond the morph', () => run.warp(999));
+  refused('images PNG of a step beyond the morph', () => run.warpPng(999));
+  const frames = run.warpGifBegin(50);
+  for (let k = 0; k < frames; k++) run.gifAdd();
+  refused('GIF frame past the last', () => run.gifAdd());
+  assert.equal(new TextDecoder().decode(run.warpGif(50).subarray(0, 6)), 'GIF89a');
   // The module still works after all of the above.
   run.frame(run.steps - 1, '{}', 40, 40);
   assert.equal(run.pixels().length, 40 * 40 * 4);

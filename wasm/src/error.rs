@@ -41,6 +41,9 @@ pub enum BindingError {
     /// Image warping asked for before the images were given.
     #[error("the morph has no images to warp (give both images first)")]
     NoImages,
+    /// A GIF frame or end asked for with no GIF begun.
+    #[error("no GIF is being encoded (begin one with gifBegin or warpGifBegin)")]
+    NoGif,
     /// The core refused the request.
     #[error(transparent)]
     Core(#[from] physmorph::Error),

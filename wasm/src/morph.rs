@@ -5,7 +5,7 @@ use crate::analysis::shape;
 use crate::error::{js, BindingError};
 use crate::straight_rgba;
 use physmorph::dynamics::Stop;
-use physmorph::export::{self, GifOptions};
+use physmorph::export::{self, GifOptions, GifWriter};
 use physmorph::io::image::{decode, DecodeLimits};
 use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
@@ -28,6 +28,23 @@ pub struct Morph {
     renderer: Option<(String, u32, u32, FrameRenderer)>,
     pixmap: Option<Pixmap>,
     images: Option<ImageMorph>,
+    gif: Option<GifInProgress>,
+}
+
+/// An animated GIF being encoded frame by frame ([`Morph::gif_begin`]), and what its frames
+/// are: the shapes drawn with a style at a size, or the warped images.
+struct GifInProgress {
+    writer: GifWriter,
+    frames: GifFrames,
+}
+
+enum GifFrames {
+    Shapes {
+        style: String,
+        width: u32,
+        height: u32,
+    },
+    Images,
 }
 
 /// What the page needs to play a morph: step count, why it stopped, per-step curves, and the
@@ -99,6 +116,7 @@ pub fn run(
         renderer: None,
         pixmap: None,
         images: None,
+        gif: None,
     })
 }
 
@@ -140,7 +158,8 @@ impl Morph {
         width: u32,
         height: u32,
     ) -> Result<(), JsError> {
-        self.draw(step, style, width, height).map_err(js)
+        self.draw(step, style, width, height).map_err(js)?;
+        Ok(())
     }
 
     /// The pixmap last drawn by [`Morph::frame`], straight RGBA (frames are opaque), as a view
@@ -164,15 +183,57 @@ impl Morph {
             .map_err(|e| js(e.into()))
     }
 
-    /// An animated GIF of every step, `delay_ms` between frames.
+    /// An animated GIF of every step drawn with `style` at `width` × `height`, `delay_ms`
+    /// between frames.
     pub fn gif(
-        &self,
+        &mut self,
         style: &str,
         width: u32,
         height: u32,
         delay_ms: u32,
     ) -> Result<Vec<u8>, JsError> {
-        self.gif_bytes(style, width, height, delay_ms).map_err(js)
+        self.gif_bytes(Some((style, width, height)), delay_ms)
+            .map_err(js)
+    }
+
+    /// An animated GIF of the warped, cross-dissolved images (method.md §9) at every step,
+    /// of the images' size ([`Morph::warp_size`]), `delay_ms` between frames.
+    #[wasm_bindgen(js_name = warpGif)]
+    pub fn warp_gif(&mut self, delay_ms: u32) -> Result<Vec<u8>, JsError> {
+        self.gif_bytes(None, delay_ms).map_err(js)
+    }
+
+    /// Begins the GIF of [`Morph::gif`] to be encoded one frame at a time, so that a caller
+    /// can report progress and stop between frames: then [`Morph::gif_add`] once per step and
+    /// [`Morph::gif_end`]. Returns the number of frames.
+    #[wasm_bindgen(js_name = gifBegin)]
+    pub fn gif_begin(
+        &mut self,
+        style: &str,
+        width: u32,
+        height: u32,
+        delay_ms: u32,
+    ) -> Result<usize, JsError> {
+        self.begin_gif(Some((style, width, height)), delay_ms)
+            .map_err(js)
+    }
+
+    /// Begins the GIF of [`Morph::warp_gif`] frame by frame, as [`Morph::gif_begin`] does.
+    #[wasm_bindgen(js_name = warpGifBegin)]
+    pub fn warp_gif_begin(&mut self, delay_ms: u32) -> Result<usize, JsError> {
+        self.begin_gif(None, delay_ms).map_err(js)
+    }
+
+    /// Draws or warps the next step into the GIF begun; returns the frames encoded so far.
+    #[wasm_bindgen(js_name = gifAdd)]
+    pub fn gif_add(&mut self) -> Result<usize, JsError> {
+        self.add_gif_frame().map_err(js)
+    }
+
+    /// The GIF begun, once every frame is in.
+    #[wasm_bindgen(js_name = gifEnd)]
+    pub fn gif_end(&mut self) -> Result<Vec<u8>, JsError> {
+        self.end_gif().map_err(js)
     }
 
     /// A PNG of step `step`.
@@ -183,11 +244,7 @@ impl Morph {
         width: u32,
         height: u32,
     ) -> Result<Vec<u8>, JsError> {
-        self.draw(step, style, width, height).map_err(js)?;
-        let pixmap = self
-            .pixmap
-            .as_ref()
-            .ok_or_else(|| JsError::new("no frame was drawn"))?;
+        let pixmap = self.draw(step, style, width, height).map_err(js)?;
         export::png(pixmap).map_err(|e| js(e.into()))
     }
 
@@ -202,6 +259,13 @@ impl Morph {
     /// [`Morph::warp_size`].
     pub fn warp(&self, step: usize) -> Result<Clamped<Vec<u8>>, JsError> {
         self.warp_frame(step).map(Clamped).map_err(js)
+    }
+
+    /// A PNG of the warped, cross-dissolved images at step `step`.
+    #[wasm_bindgen(js_name = warpPng)]
+    pub fn warp_png(&self, step: usize) -> Result<Vec<u8>, JsError> {
+        let frame = self.warped(step).map_err(js)?;
+        export::png(&frame).map_err(|e| js(e.into()))
     }
 
     /// Width and height of the warped frames, `[0, 0]` before [`Morph::set_images`].
@@ -257,39 +321,35 @@ impl Morph {
         &self.result
     }
 
-    /// Draws into the pixmap, preparing a renderer when the style or size changed.
+    /// Draws into the pixmap, preparing a renderer when the style or size changed; returns
+    /// the pixmap drawn.
     pub fn draw(
         &mut self,
         step: usize,
         style_json: &str,
         width: u32,
         height: u32,
-    ) -> Result<(), BindingError> {
-        let fresh = !matches!(&self.renderer, Some((s, w, h, _)) if s == style_json && *w == width && *h == height);
-        if fresh {
-            let style = frame_style(style_json)?;
-            let steps = self.result.step_data();
-            let r = FrameRenderer::new(
-                &self
+    ) -> Result<&Pixmap, BindingError> {
+        let renderer = match self.renderer.take() {
+            Some(r) if r.0 == style_json && (r.1, r.2) == (width, height) => r,
+            _ => {
+                let style = frame_style(style_json)?;
+                let steps = self.result.step_data();
+                let traj = self
                     .result
-                    .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT),
-                &style,
-                width,
-                height,
-                None,
-            )?;
-            self.renderer = Some((style_json.to_owned(), width, height, r));
-        }
-        let Some((_, _, _, renderer)) = &self.renderer else {
-            return Ok(());
+                    .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
+                let r = FrameRenderer::new(&traj, &style, width, height, None)?;
+                (style_json.to_owned(), width, height, r)
+            }
         };
         let mut pixmap = match self.pixmap.take() {
             Some(p) if (p.width(), p.height()) == (width, height) => p,
             _ => Pixmap::new(width, height).ok_or(RenderError::BadSize { width, height })?,
         };
-        renderer.draw(&mut pixmap, ViewMode::Step(step))?;
-        self.pixmap = Some(pixmap);
-        Ok(())
+        let drawn = renderer.3.draw(&mut pixmap, ViewMode::Step(step));
+        self.renderer = Some(renderer);
+        drawn?;
+        Ok(self.pixmap.insert(pixmap))
     }
 
     /// [`Morph::set_images`] with the binding's error.
@@ -305,6 +365,11 @@ impl Morph {
 
     /// The pixels of [`Morph::warp`].
     pub fn warp_frame(&self, step: usize) -> Result<Vec<u8>, BindingError> {
+        Ok(straight_rgba(&self.warped(step)?))
+    }
+
+    /// The warped images at step `step`, dissolved by the step's share of the morph.
+    fn warped(&self, step: usize) -> Result<Pixmap, BindingError> {
         let images = self.images.as_ref().ok_or(BindingError::NoImages)?;
         let count = self.result.steps.len();
         let s = self
@@ -313,34 +378,77 @@ impl Morph {
             .get(step)
             .ok_or(RenderError::StepOutOfRange { step, count })?;
         let t = step as f64 / (count - 1).max(1) as f64;
-        let frame = images.frame(&s.nodes, t).map_err(physmorph::Error::from)?;
-        Ok(straight_rgba(&frame))
+        Ok(images.frame(&s.nodes, t).map_err(physmorph::Error::from)?)
     }
 
-    /// The bytes of [`Morph::gif`].
+    /// The bytes of [`Morph::gif`] (`shapes`: style JSON, width, height) or, with `None`, of
+    /// [`Morph::warp_gif`].
     pub fn gif_bytes(
-        &self,
-        style_json: &str,
-        width: u32,
-        height: u32,
+        &mut self,
+        shapes: Option<(&str, u32, u32)>,
         delay_ms: u32,
     ) -> Result<Vec<u8>, BindingError> {
-        let style = frame_style(style_json)?;
-        let steps = self.result.step_data();
-        let frames = render::frame_sequence(
-            &self
-                .result
-                .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT),
-            &style,
-            width,
-            height,
-            None,
-        )?;
+        let frames = self.begin_gif(shapes, delay_ms)?;
+        for _ in 0..frames {
+            self.add_gif_frame()?;
+        }
+        self.end_gif()
+    }
+
+    /// [`Morph::gif_begin`] (`shapes`: style JSON, width, height) or, with `None`,
+    /// [`Morph::warp_gif_begin`]. A GIF begun before and not ended is dropped.
+    pub fn begin_gif(
+        &mut self,
+        shapes: Option<(&str, u32, u32)>,
+        delay_ms: u32,
+    ) -> Result<usize, BindingError> {
+        self.gif = None;
+        let (frames, (width, height)) = match shapes {
+            Some((style, width, height)) => {
+                frame_style(style)?;
+                let frames = GifFrames::Shapes {
+                    style: style.to_owned(),
+                    width,
+                    height,
+                };
+                (frames, (width, height))
+            }
+            None => {
+                let images = self.images.as_ref().ok_or(BindingError::NoImages)?;
+                (GifFrames::Images, images.size())
+            }
+        };
         let options = GifOptions {
             delay_ms,
             ..GifOptions::default()
         };
-        Ok(export::gif(&frames, &options)?)
+        let count = self.result.steps.len();
+        let writer = GifWriter::new(width, height, count, &options)?;
+        self.gif = Some(GifInProgress { writer, frames });
+        Ok(count)
+    }
+
+    /// [`Morph::gif_add`]. An error ends the GIF: it has to be begun again.
+    pub fn add_gif_frame(&mut self) -> Result<usize, BindingError> {
+        let mut gif = self.gif.take().ok_or(BindingError::NoGif)?;
+        let step = gif.writer.written();
+        match &gif.frames {
+            GifFrames::Shapes {
+                style,
+                width,
+                height,
+            } => gif.writer.push(self.draw(step, style, *width, *height)?)?,
+            GifFrames::Images => gif.writer.push(&self.warped(step)?)?,
+        }
+        let written = gif.writer.written();
+        self.gif = Some(gif);
+        Ok(written)
+    }
+
+    /// [`Morph::gif_end`].
+    pub fn end_gif(&mut self) -> Result<Vec<u8>, BindingError> {
+        let gif = self.gif.take().ok_or(BindingError::NoGif)?;
+        Ok(gif.writer.finish()?)
     }
 }
 
@@ -395,7 +503,9 @@ mod tests {
         m.draw(m.steps() - 1, "{}", 120, 100).unwrap();
         assert_eq!(first.len(), 120 * 100 * 4);
         assert_ne!(first, m.pixmap.as_ref().unwrap().data());
-        let gif = m.gif_bytes(r#"{"color": "charges"}"#, 80, 60, 50).unwrap();
+        let gif = m
+            .gif_bytes(Some((r#"{"color": "charges"}"#, 80, 60)), 50)
+            .unwrap();
         assert_eq!(&gif[..6], b"GIF89a");
         let bad = m.draw(m.steps(), "{}", 120, 100).unwrap_err();
         assert!(bad.to_string().contains("does not exist"), "{bad}");
@@ -428,6 +538,97 @@ mod tests {
         assert_eq!(first.len(), 160 * 120 * 4);
         assert_ne!(first, last);
         assert!(m.prepare_images(b"not an image", &sb).is_err());
+    }
+
+    /// Every frame of a GIF: (width, height, delay in centiseconds, RGBA).
+    fn gif_frames(bytes: &[u8]) -> Vec<(u16, u16, u16, Vec<u8>)> {
+        let mut options = gif::DecodeOptions::new();
+        options.set_color_output(gif::ColorOutput::RGBA);
+        let mut decoder = options.read_info(bytes).unwrap();
+        let mut frames = Vec::new();
+        while let Some(f) = decoder.read_next_frame().unwrap() {
+            frames.push((f.width, f.height, f.delay, f.buffer.to_vec()));
+        }
+        frames
+    }
+
+    #[test]
+    fn the_warped_images_export_as_a_gif_of_every_step_and_a_png_of_one() {
+        let read = |n: &str| {
+            std::fs::read(format!(
+                "{}/../tests/fixtures/{n}",
+                env!("CARGO_MANIFEST_DIR")
+            ))
+            .unwrap()
+        };
+        let (ea, sb) = (read("ellipse.png"), read("star.png"));
+        let a = crate::shapes::contour_image(&ea, "ellipse.png", r#"{"nodes": 30}"#).unwrap();
+        let b = crate::shapes::contour_image(&sb, "star.png", r#"{"nodes": 30}"#).unwrap();
+        let mut m = run(&a, &b, "", r#"{"max_steps": 6}"#, &mut |_, _| true).unwrap();
+        assert!(matches!(
+            m.begin_gif(None, 100),
+            Err(BindingError::NoImages)
+        ));
+        m.prepare_images(&ea, &sb).unwrap();
+        let frames = gif_frames(&m.gif_bytes(None, 100).unwrap());
+        assert_eq!(frames.len(), m.steps());
+        assert!(frames.iter().all(|f| (f.0, f.1) == (160, 120)));
+        assert_eq!(frames[0].2, 10);
+        // NeuQuant keeps a photograph within a few levels per channel: the first and last
+        // frames are the warped images themselves, which differ far more than that.
+        let mean_diff = |x: &[u8], y: &[u8]| {
+            x.iter()
+                .zip(y)
+                .map(|(p, q)| p.abs_diff(*q) as f64)
+                .sum::<f64>()
+                / x.len() as f64
+        };
+        let (first, last) = (
+            m.warp_frame(0).unwrap(),
+            m.warp_frame(m.steps() - 1).unwrap(),
+        );
+        assert!(mean_diff(&frames[0].3, &first) < 4.0);
+        assert!(mean_diff(&frames[m.steps() - 1].3, &last) < 4.0);
+        assert!(
+            mean_diff(&first, &last) > 8.0,
+            "{}",
+            mean_diff(&first, &last)
+        );
+        let png = image::load_from_memory(&m.warp_png(m.steps() - 1).unwrap()).unwrap();
+        assert_eq!(png.to_rgba8().into_raw(), last);
+    }
+
+    #[test]
+    fn a_gif_encoded_frame_by_frame_refuses_a_frame_too_many_or_an_early_end() {
+        let (a, b) = pair();
+        let mut m = run(&a, &b, "", r#"{"max_steps": 5}"#, &mut |_, _| true).unwrap();
+        let style = r#"{"color": "energy-local"}"#;
+        let whole = m.gif_bytes(Some((style, 64, 48)), 80).unwrap();
+        let count = m.begin_gif(Some((style, 64, 48)), 80).unwrap();
+        assert_eq!(count, m.steps());
+        for k in 1..=count {
+            assert_eq!(m.add_gif_frame().unwrap(), k);
+        }
+        // A frame past the last is refused, and the GIF that refused it is gone.
+        assert!(m.add_gif_frame().is_err());
+        assert!(matches!(m.end_gif(), Err(BindingError::NoGif)));
+        m.begin_gif(Some((style, 64, 48)), 80).unwrap();
+        for _ in 0..count {
+            m.add_gif_frame().unwrap();
+        }
+        assert_eq!(m.end_gif().unwrap(), whole);
+        let frames = gif_frames(&whole);
+        assert_eq!(frames.len(), count);
+        assert!(frames.iter().all(|f| (f.0, f.1) == (64, 48)));
+        // Ended early, the GIF says how many frames it lacks.
+        m.begin_gif(Some((style, 64, 48)), 80).unwrap();
+        m.add_gif_frame().unwrap();
+        let short = m.end_gif().unwrap_err().to_string();
+        assert!(
+            short.contains(&format!("begun for {count} frames and given 1")),
+            "{short}"
+        );
+        assert!(m.begin_gif(Some(("{\"color\": 1}", 64, 48)), 80).is_err());
     }
 
     #[test]

@@ -35,6 +35,17 @@ describe('isRequest', () => {
     expect(isRequest({ ...draw, name: 3 })).toBe(false);
     expect(isRequest({ ...draw, colors: [[0, 0, 0]] })).toBe(false);
     expect(isRequest({ ...draw, colors: [[0, 0, 0, 256]] })).toBe(false);
+    const gif = {
+      id: 2,
+      kind: 'export',
+      what: 'warp-gif',
+      step: 0,
+      style: {},
+      width: 4,
+      height: 3,
+    };
+    expect(isRequest(gif)).toBe(true);
+    expect(isRequest({ ...gif, what: 'mp4' })).toBe(false);
   });
 });
 
@@ -71,6 +82,15 @@ describe('isReply', () => {
     expect(isReply({ kind: 'error', message: 'no' })).toBe(false);
     expect(isReply({ id: 4, kind: 'progress', step: 3, meanDistance: 2, maxSteps: 9 })).toBe(true);
     expect(isReply({ id: 4, kind: 'progress', step: '3' })).toBe(false);
+    // An export's progress has no distance.
+    expect(isReply({ id: 4, kind: 'progress', step: 3, meanDistance: null, maxSteps: 9 })).toBe(
+      true,
+    );
+    const gif = { id: 6, kind: 'export', bytes: new Uint8Array(3), mime: 'image/gif' };
+    expect(isReply({ ...gif, stopped: false })).toBe(true);
+    expect(isReply(gif)).toBe(false);
+    expect(isReply({ id: 7, kind: 'stopExport', stopping: true })).toBe(true);
+    expect(isReply({ id: 7, kind: 'stopExport' })).toBe(false);
     expect(isReply({ id: 5, kind: 'heatmap', picture: picture(2, 2) })).toBe(true);
     expect(isReply({ id: 5, kind: 'contour', shape: null })).toBe(false);
   });

@@ -64,7 +64,21 @@ export interface MorphSummary {
   readonly quality: Quality | null;
 }
 
-export type ExportKind = 'gif' | 'png' | 'svg' | 'json';
+export type ExportKind = 'gif' | 'png' | 'svg' | 'json' | 'warp-gif' | 'warp-png';
+
+export const EXPORT_KINDS: readonly ExportKind[] = [
+  'gif',
+  'png',
+  'svg',
+  'json',
+  'warp-gif',
+  'warp-png',
+];
+
+/** The exports encoded frame by frame, with progress, which a `stopExport` request stops. */
+export function isAnimation(what: ExportKind): boolean {
+  return what === 'gif' || what === 'warp-gif';
+}
 
 /** The core's defaults, read from the wasm so that the page never repeats them. */
 export interface Defaults {
@@ -182,7 +196,18 @@ export interface Calls {
       readonly width: number;
       readonly height: number;
     };
-    readonly result: { readonly bytes: Uint8Array<ArrayBuffer>; readonly mime: string };
+    /** `stopped`: a `stopExport` request ended the animation first; `bytes` is then empty. */
+    readonly result: {
+      readonly bytes: Uint8Array<ArrayBuffer>;
+      readonly mime: string;
+      readonly stopped: boolean;
+    };
+  };
+  /** Stops the animation being exported after its current frame. */
+  stopExport: {
+    readonly args: Record<string, never>;
+    /** Whether an animation was being exported. */
+    readonly result: { readonly stopping: boolean };
   };
 }
 
@@ -203,6 +228,7 @@ export const KINDS: readonly Kind[] = [
   'chart',
   'warp',
   'export',
+  'stopExport',
 ];
 
 export type Request<K extends Kind = Kind> = K extends Kind
@@ -219,12 +245,16 @@ export interface ErrorReply {
   readonly message: string;
 }
 
-/** Sent during a morph, after each recorded step. */
+/** Sent during a morph after each recorded step, and during an animated export after each
+ * frame. */
 export interface ProgressReply {
   readonly id: number;
   readonly kind: 'progress';
+  /** Steps recorded, or frames encoded. */
   readonly step: number;
-  readonly meanDistance: number;
+  /** The morph's mean distance to the partners (px); `null` for an export. */
+  readonly meanDistance: number | null;
+  /** The step limit, or the number of frames. */
   readonly maxSteps: number;
 }
 
@@ -288,8 +318,13 @@ export function isRequest(x: unknown): x is Request {
     case 'chart':
     case 'heatmap':
     case 'modeView':
-    case 'export':
       return isSide(x['width']) && isSide(x['height']);
+    case 'export':
+      return (
+        (EXPORT_KINDS as readonly unknown[]).includes(x['what']) &&
+        isSide(x['width']) &&
+        isSide(x['height'])
+      );
     default:
       return true;
   }
@@ -302,7 +337,10 @@ export function isReply(x: unknown): x is Reply {
     case 'error':
       return typeof x['message'] === 'string';
     case 'progress':
-      return typeof x['step'] === 'number' && typeof x['meanDistance'] === 'number';
+      return (
+        typeof x['step'] === 'number' &&
+        (typeof x['meanDistance'] === 'number' || x['meanDistance'] === null)
+      );
     case 'examples':
       return (
         Array.isArray(x['examples']) && x['examples'].every(isExampleSummary) && isSide(x['side'])
@@ -328,7 +366,13 @@ export function isReply(x: unknown): x is Reply {
         isObject(x['summary']) && (x['warpError'] === null || typeof x['warpError'] === 'string')
       );
     case 'export':
-      return x['bytes'] instanceof Uint8Array && typeof x['mime'] === 'string';
+      return (
+        x['bytes'] instanceof Uint8Array &&
+        typeof x['mime'] === 'string' &&
+        typeof x['stopped'] === 'boolean'
+      );
+    case 'stopExport':
+      return typeof x['stopping'] === 'boolean';
     default:
       return false;
   }

@@ -50,8 +50,9 @@ function fake(overrides: Partial<Engine> = {}): Engine {
         },
         pixels: () => pixmap,
         chart: (w, h) => new Uint8ClampedArray(w * h * 4),
-        gif: () => new Uint8Array([71, 73, 70]),
+        ...gifEncoder(3),
         png: () => new Uint8Array([137, 80]),
+        warpPng: () => new Uint8Array([137, 80, 78]),
         svg: () => '<svg/>',
         setImages: () => {},
         warp: () => new Uint8ClampedArray(16),
@@ -63,22 +64,41 @@ function fake(overrides: Partial<Engine> = {}): Engine {
   };
 }
 
+/** A fake of the core's frame-by-frame GIF encoder over `frames` frames. */
+function gifEncoder(frames: number) {
+  let added = -1;
+  const open = () => {
+    if (added < 0) throw new Error('no GIF is being encoded');
+  };
+  return {
+    gifBegin: () => ((added = 0), frames),
+    warpGifBegin: () => ((added = 0), frames),
+    gifAdd: () => (open(), ++added),
+    gifEnd: () => {
+      open();
+      if (added !== frames) throw new Error(`begun for ${frames} frames and given ${added}`);
+      added = -1;
+      return new Uint8Array([71, 73, 70]);
+    },
+  };
+}
+
 describe('answer', () => {
-  it('answers each request with a valid reply of the same id and kind', () => {
+  it('answers each request with a valid reply of the same id and kind', async () => {
     const session = new Session(fake());
     const replies = [
-      answer({ id: 4, kind: 'examples' }, session),
-      answer(
+      await answer({ id: 4, kind: 'examples' }, session),
+      await answer(
         { id: 5, kind: 'drawExample', name: 'circle', width: 3, height: 2, colors: [] },
         session,
       ),
-      answer({ id: 6, kind: 'examplePair', name: 'circle' }, session),
-      answer(
+      await answer({ id: 6, kind: 'examplePair', name: 'circle' }, session),
+      await answer(
         { id: 7, kind: 'contour', image: { bytes: new Uint8Array(3) }, name: 'x', params: {} },
         session,
       ),
-      answer({ id: 8, kind: 'givenMatches', pairs: [[1, 2]], m: 3, n: 3 }, session),
-      answer(
+      await answer({ id: 8, kind: 'givenMatches', pairs: [[1, 2]], m: 3, n: 3 }, session),
+      await answer(
         {
           id: 9,
           kind: 'modeView',
@@ -92,7 +112,7 @@ describe('answer', () => {
         },
         session,
       ),
-      answer({ id: 10, kind: 'defaults' }, session),
+      await answer({ id: 10, kind: 'defaults' }, session),
     ];
     replies.forEach((r, i) => {
       expect(isReply(r), JSON.stringify(r)).toBe(true);
@@ -102,8 +122,8 @@ describe('answer', () => {
     expect(replies[4]).toMatchObject({ matches: { pairs: [[1, 2]] } });
   });
 
-  it('turns what the core throws into an error reply carrying its message', () => {
-    const reply = answer(
+  it('turns what the core throws into an error reply carrying its message', async () => {
+    const reply = await answer(
       {
         id: 6,
         kind: 'contour',
@@ -116,16 +136,16 @@ describe('answer', () => {
     expect(reply).toEqual({ id: 6, kind: 'error', message: 'rgba refused (fix it)' });
   });
 
-  it('answers a malformed request that has an id, and throws for one without', () => {
+  it('answers a malformed request that has an id, and throws for one without', async () => {
     const session = new Session(fake());
-    expect(answer({ id: 8, kind: 'drawExample', name: 'circle' }, session)).toMatchObject({
+    expect(await answer({ id: 8, kind: 'drawExample', name: 'circle' }, session)).toMatchObject({
       id: 8,
       kind: 'error',
     });
     expect(() => answer('hello', session)).toThrow(/without a request id/);
   });
 
-  it('solves the modes of a shape once for many frames of its animation', () => {
+  it('solves the modes of a shape once for many frames of its animation', async () => {
     let built = 0;
     let freed = 0;
     const session = new Session(
@@ -164,45 +184,96 @@ describe('answer', () => {
 });
 
 describe('the morph', () => {
-  it('reports progress, then draws frames and exports from the morph it keeps', () => {
+  it('reports progress, then draws frames and exports from the morph it keeps', async () => {
     const session = new Session(fake());
     const progress: number[] = [];
     const config = { max_steps: 3 } as never;
-    const run = answer(
+    const run = await answer(
       { id: 1, kind: 'morph', a: shape, b: shape, matches: null, config, images: null },
       session,
       (p) => progress.push(p.step),
     );
     expect(run).toMatchObject({ kind: 'morph', summary: { steps: 3 } });
     expect(progress).toEqual([0, 1, 2]);
-    const frame = answer(
+    const frame = await answer(
       { id: 2, kind: 'frame', step: 2, style: {}, width: 2, height: 1 },
       session,
     );
     expect(frame).toMatchObject({ kind: 'frame', picture: { width: 2, height: 1 } });
     expect(frame.kind === 'frame' && [...frame.picture.rgba]).toEqual([2, 2, 2, 2, 2, 2, 2, 2]);
     expect(
-      answer({ id: 3, kind: 'frame', step: 3, style: {}, width: 2, height: 1 }, session),
+      await answer({ id: 3, kind: 'frame', step: 3, style: {}, width: 2, height: 1 }, session),
     ).toMatchObject({
       kind: 'error',
       message: 'step 3 does not exist (pick another)',
     });
-    const gif = answer(
+    const gif = await answer(
       { id: 4, kind: 'export', what: 'gif', step: 0, style: {}, width: 2, height: 2 },
       session,
     );
     expect(gif).toMatchObject({ kind: 'export', mime: 'image/gif' });
-    const svg = answer(
+    const svg = await answer(
       { id: 5, kind: 'export', what: 'svg', step: 0, style: {}, width: 2, height: 2 },
       session,
     );
     expect(svg.kind === 'export' && new TextDecoder().decode(svg.bytes)).toBe('<svg/>');
-    expect(answer({ id: 6, kind: 'warp', step: 1 }, session)).toMatchObject({
+    expect(await answer({ id: 6, kind: 'warp', step: 1 }, session)).toMatchObject({
       picture: { width: 2, height: 2 },
     });
   });
 
-  it('keeps the morph when its images cannot be warped, and says why', () => {
+  it('encodes an animation frame by frame with progress; a stop request ends it', async () => {
+    const session = new Session(fake());
+    const morph = {
+      kind: 'morph',
+      a: shape,
+      b: shape,
+      matches: null,
+      config: { max_steps: 3 } as never,
+      images: null,
+    } as const;
+    await answer({ id: 1, ...morph }, session);
+    const frames: (readonly [number, number, number | null])[] = [];
+    const request = { kind: 'export', step: 0, style: {}, width: 2, height: 2 } as const;
+    const whole = await answer({ id: 2, what: 'warp-gif', ...request }, session, (p) =>
+      frames.push([p.step, p.maxSteps, p.meanDistance]),
+    );
+    expect(isReply(whole)).toBe(true);
+    expect(whole).toMatchObject({ kind: 'export', mime: 'image/gif', stopped: false });
+    expect(whole.kind === 'export' && [...whole.bytes]).toEqual([71, 73, 70]);
+    expect(frames).toEqual([
+      [1, 3, null],
+      [2, 3, null],
+      [3, 3, null],
+    ]);
+    expect(session.exporting).toBeNull();
+    // Stopped after its first frame: the worker reads the stop between two frames.
+    const stopped = answer({ id: 3, what: 'gif', ...request }, session, () => {
+      void answer({ id: 4, kind: 'stopExport' }, session);
+    });
+    expect(await stopped).toMatchObject({ kind: 'export', stopped: true, bytes: new Uint8Array() });
+    expect(await answer({ id: 5, kind: 'stopExport' }, session)).toEqual({
+      id: 5,
+      kind: 'stopExport',
+      stopping: false,
+    });
+    // A morph run meanwhile replaces the one being exported, which then stops.
+    const replaced = answer({ id: 6, what: 'gif', ...request }, session, () => {
+      void answer({ id: 7, ...morph }, session);
+    });
+    expect(await replaced).toMatchObject({ kind: 'export', stopped: true });
+    expect(await answer({ id: 8, what: 'warp-png', ...request }, session)).toMatchObject({
+      kind: 'export',
+      mime: 'image/png',
+      bytes: new Uint8Array([137, 80, 78]),
+    });
+    expect(await answer({ id: 9, what: 'mp4', ...request } as never, session)).toMatchObject({
+      kind: 'error',
+      message: /malformed/,
+    });
+  });
+
+  it('keeps the morph when its images cannot be warped, and says why', async () => {
     const plain = fake().morph;
     const session = new Session(
       fake({
@@ -213,7 +284,7 @@ describe('the morph', () => {
       }),
     );
     const bytes = new Uint8Array(4);
-    const run = answer(
+    const run = await answer(
       {
         id: 1,
         kind: 'morph',
@@ -228,11 +299,11 @@ describe('the morph', () => {
     expect(isReply(run)).toBe(true);
     expect(run).toMatchObject({ kind: 'morph', warpError: 'warp refused (fix it)' });
     expect(
-      answer({ id: 2, kind: 'frame', step: 1, style: {}, width: 1, height: 1 }, session),
+      await answer({ id: 2, kind: 'frame', step: 1, style: {}, width: 1, height: 1 }, session),
     ).toMatchObject({ kind: 'frame' });
   });
 
-  it('says a trap of the wasm is an internal failure, not the reader’s', () => {
+  it('says a trap of the wasm is an internal failure, not the reader’s', async () => {
     const session = new Session(
       fake({
         examplePair: () => {
@@ -240,15 +311,15 @@ describe('the morph', () => {
         },
       }),
     );
-    const reply = answer({ id: 1, kind: 'examplePair', name: 'circle' }, session);
+    const reply = await answer({ id: 1, kind: 'examplePair', name: 'circle' }, session);
     expect(reply).toMatchObject({ kind: 'error' });
     expect(reply.kind === 'error' && reply.message).toMatch(
       /^the physics core failed internally: unreachable \(reload the page/,
     );
   });
 
-  it('says to run the morph before asking for frames', () => {
-    const reply = answer({ id: 1, kind: 'chart', width: 2, height: 2 }, new Session(fake()));
+  it('says to run the morph before asking for frames', async () => {
+    const reply = await answer({ id: 1, kind: 'chart', width: 2, height: 2 }, new Session(fake()));
     expect(reply).toMatchObject({
       kind: 'error',
       message: 'there is no morph yet (run the morph first)',
@@ -257,7 +328,7 @@ describe('the morph', () => {
 });
 
 describe('wasmEngine', () => {
-  it('copies and frees the wasm objects, and packs colours as bytes', () => {
+  it('copies and frees the wasm objects, and packs colours as bytes', async () => {
     const freed: string[] = [];
     let packed: Uint8Array | undefined;
     const core = {

@@ -1,12 +1,15 @@
 /**
  * The worker's side of the protocol: turns one request into one reply by calling the core.
- * Kept apart from `worker.ts` so that it runs in tests against a fake core.
+ * Kept apart from `worker.ts` so that it runs in tests against a fake core. An animated
+ * export is encoded a frame at a time, the worker reading its messages between frames, so
+ * that a `stopExport` request can end it.
  */
 
 import type { MatchesJson, ShapeJson } from './formats';
 import type { MorphSummary } from './protocol';
 import { pack } from './palette';
 import {
+  isAnimation,
   isRequest,
   type Defaults,
   type ExportKind,
@@ -35,8 +38,13 @@ export interface MorphHandle {
   /** A view of wasm memory, valid until the next call into the core. */
   pixels(): Uint8ClampedArray;
   chart(width: number, height: number): Uint8ClampedArray;
-  gif(style: string, width: number, height: number, delayMs: number): Uint8Array;
+  gifBegin(style: string, width: number, height: number, delayMs: number): number;
+  warpGifBegin(delayMs: number): number;
+  /** Draws or warps the next frame into the GIF begun; returns the frames encoded so far. */
+  gifAdd(): number;
+  gifEnd(): Uint8Array;
   png(step: number, style: string, width: number, height: number): Uint8Array;
+  warpPng(step: number): Uint8Array;
   svg(style: string): string;
   setImages(a: Uint8Array, b: Uint8Array): void;
   warp(step: number): Uint8ClampedArray;
@@ -82,6 +90,8 @@ export function messageOf(thrown: unknown): string {
 export class Session {
   private modal: { key: string; shape: ModalShape } | null = null;
   morph: MorphHandle | null = null;
+  /** The animation being exported, and whether it was asked to stop. */
+  exporting: { stop: boolean } | null = null;
 
   constructor(readonly engine: Engine) {}
 
@@ -106,7 +116,7 @@ export function answer(
   message: unknown,
   session: Session,
   progress: (p: ProgressReply) => void = () => {},
-): Reply {
+): Reply | Promise<Reply> {
   if (!isRequest(message)) {
     const id = (message as { id?: unknown } | null)?.id;
     if (Number.isSafeInteger(id) && (id as number) >= 0) {
@@ -218,8 +228,15 @@ export function answer(
         return { id, kind: 'warp', picture: { width, height, rgba } };
       }
       case 'export': {
-        const { bytes, mime } = exported(ready(session), message.what, message);
-        return { id, kind: 'export', bytes, mime };
+        const run = ready(session);
+        if (isAnimation(message.what)) return animation(id, session, run, message, progress);
+        const { bytes, mime } = exported(run, message.what, message);
+        return { id, kind: 'export', bytes, mime, stopped: false };
+      }
+      case 'stopExport': {
+        const running = session.exporting;
+        if (running) running.stop = true;
+        return { id, kind: 'stopExport', stopping: running !== null };
       }
     }
   } catch (thrown) {
@@ -248,7 +265,51 @@ const MIME: Record<ExportKind, string> = {
   png: 'image/png',
   svg: 'image/svg+xml',
   json: 'application/json',
+  'warp-gif': 'image/gif',
+  'warp-png': 'image/png',
 };
+
+/** Time each frame of an exported animation shows, ms (the last one shows for a second). */
+const FRAME_MS = 70;
+
+/** Lets the worker read the messages that came in meanwhile (a `stopExport`). */
+const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+
+/**
+ * The GIF of the drawn shapes (`gif`) or of the warped images (`warp-gif`), one frame per
+ * step. It stops, with nothing to download, when asked to or when another morph replaced
+ * this one meanwhile.
+ */
+async function animation(
+  id: number,
+  session: Session,
+  run: MorphHandle,
+  at: { what: ExportKind; style: object; width: number; height: number },
+  progress: (p: ProgressReply) => void,
+): Promise<Reply> {
+  const mime = MIME[at.what];
+  const frames =
+    at.what === 'gif'
+      ? run.gifBegin(JSON.stringify(at.style), at.width, at.height, FRAME_MS)
+      : run.warpGifBegin(FRAME_MS);
+  const running = { stop: false };
+  session.exporting = running;
+  try {
+    for (let done = 0; done < frames;) {
+      done = run.gifAdd();
+      progress({ id, kind: 'progress', step: done, meanDistance: null, maxSteps: frames });
+      await nextTask();
+      if (running.stop || session.morph !== run) {
+        return { id, kind: 'export', bytes: new Uint8Array(0), mime, stopped: true };
+      }
+    }
+    return { id, kind: 'export', bytes: new Uint8Array(run.gifEnd()), mime, stopped: false };
+  } catch (thrown) {
+    return { id, kind: 'error', message: refusal(thrown) };
+  } finally {
+    if (session.exporting === running) session.exporting = null;
+  }
+}
 
 function exported(
   run: MorphHandle,
@@ -258,10 +319,10 @@ function exported(
   const style = JSON.stringify(at.style);
   const text = (s: string) => new TextEncoder().encode(s);
   const bytes =
-    what === 'gif'
-      ? run.gif(style, at.width, at.height, 70)
-      : what === 'png'
-        ? run.png(at.step, style, at.width, at.height)
+    what === 'png'
+      ? run.png(at.step, style, at.width, at.height)
+      : what === 'warp-png'
+        ? run.warpPng(at.step)
         : what === 'svg'
           ? text(run.svg(style))
           : text(run.toJson());

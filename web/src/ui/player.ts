@@ -6,7 +6,7 @@
 
 import { CancelledError, type Core } from '../core';
 import type { MorphConfig, ShapeJson } from '../formats';
-import type { ExportKind, FrameStyle, MorphSummary } from '../protocol';
+import { isAnimation, type ExportKind, type FrameStyle, type MorphSummary } from '../protocol';
 import { describeQuality } from '../quality';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
@@ -21,7 +21,17 @@ export interface PlayerHost {
   restore(session: unknown): Promise<void>;
 }
 
-const EXTENSIONS: Record<ExportKind, string> = { gif: 'gif', png: 'png', svg: 'svg', json: 'json' };
+const FILE_NAMES: Record<ExportKind, string> = {
+  gif: 'physmorph.gif',
+  png: 'physmorph.png',
+  svg: 'physmorph.svg',
+  json: 'physmorph.json',
+  'warp-gif': 'physmorph-images.gif',
+  'warp-png': 'physmorph-images.png',
+};
+
+/** The exports of the image morph, offered when both panes held images. */
+const isImageExport = (what: ExportKind): boolean => what === 'warp-gif' || what === 'warp-png';
 
 export class Player {
   private summary: MorphSummary | null = null;
@@ -31,6 +41,7 @@ export class Player {
   private last = 0;
   private drawing = false;
   private pending = false;
+  private exporting = false;
   private host: PlayerHost | null = null;
   private readonly ui = {
     run: element('#run', HTMLButtonElement),
@@ -51,6 +62,10 @@ export class Player {
     speed: element('#speed', HTMLSelectElement),
     color: element('#color', HTMLSelectElement),
     exportError: element('#export-error', HTMLParagraphElement),
+    exportRun: element('#export-run', HTMLDivElement),
+    exportProgress: element('#export-progress', HTMLProgressElement),
+    exportInfo: element('#export-info', HTMLSpanElement),
+    stopExport: element('#stop-export', HTMLButtonElement),
     exports: [...document.querySelectorAll<HTMLButtonElement>('button[data-export]')],
     save: element('#save-session', HTMLButtonElement),
     open: element('#open-session', HTMLInputElement),
@@ -81,6 +96,7 @@ export class Player {
     });
     for (const b of ui.exports)
       b.addEventListener('click', () => void this.export(b.dataset['export'] as ExportKind));
+    ui.stopExport.addEventListener('click', () => void this.core.call('stopExport', {}));
     ui.save.addEventListener('click', () => {
       download(
         JSON.stringify(host.session(), null, 2),
@@ -118,7 +134,12 @@ export class Player {
 
   private enable(on: boolean): void {
     const ui = this.ui;
-    for (const c of [ui.play, ui.back, ui.forward, ui.scrub, ...ui.exports]) c.disabled = !on;
+    for (const c of [ui.play, ui.back, ui.forward, ui.scrub]) c.disabled = !on;
+    for (const b of ui.exports) {
+      b.disabled = !on || this.exporting;
+      if (isImageExport(b.dataset['export'] as ExportKind)) b.hidden = !this.warped;
+    }
+    ui.run.disabled = this.exporting;
     ui.play.textContent = this.playing ? 'Pause' : 'Play';
     ui.play.setAttribute('aria-pressed', String(this.playing));
   }
@@ -156,7 +177,7 @@ export class Player {
         { a: shapes[0], b: shapes[1], matches, config, images: copies },
         (p) => {
           ui.progress.value = Math.min(1, p.step / Math.max(1, p.maxSteps));
-          ui.runInfo.textContent = `step ${p.step}, mean distance ${p.meanDistance.toFixed(1)} px`;
+          ui.runInfo.textContent = `step ${p.step}, mean distance ${(p.meanDistance ?? 0).toFixed(1)} px`;
         },
       );
       this.summary = summary;
@@ -261,19 +282,43 @@ export class Player {
     paint(this.ui.chart, picture);
   }
 
+  /** Exports; an animation is encoded frame by frame in the worker, with its progress shown
+   * and a button that stops it (the morph stays). */
   private async export(what: ExportKind): Promise<void> {
+    const ui = this.ui;
+    const animated = isAnimation(what);
+    if (animated) {
+      this.exporting = true;
+      this.enable(true);
+      ui.exportProgress.value = 0;
+      ui.exportInfo.textContent = 'encoding the GIF…';
+      ui.exportRun.hidden = false;
+    }
     try {
-      const { bytes, mime } = await this.core.call('export', {
-        what,
-        step: Math.floor(this.step),
-        style: this.style(),
-        width: this.ui.view.width,
-        height: this.ui.view.height,
-      });
-      say(this.ui.exportError, '');
-      download(bytes, `physmorph.${EXTENSIONS[what]}`, mime);
+      const { bytes, mime, stopped } = await this.core.call(
+        'export',
+        {
+          what,
+          step: Math.floor(this.step),
+          style: this.style(),
+          width: ui.view.width,
+          height: ui.view.height,
+        },
+        (p) => {
+          ui.exportProgress.value = p.step / Math.max(1, p.maxSteps);
+          ui.exportInfo.textContent = `frame ${p.step} of ${p.maxSteps}`;
+        },
+      );
+      say(ui.exportError, '');
+      if (!stopped) download(bytes, FILE_NAMES[what], mime);
     } catch (thrown) {
-      say(this.ui.exportError, messageOf(thrown));
+      if (!(thrown instanceof CancelledError)) say(ui.exportError, messageOf(thrown));
+    } finally {
+      if (animated) {
+        this.exporting = false;
+        ui.exportRun.hidden = true;
+        this.enable(this.summary !== null);
+      }
     }
   }
 
