@@ -656,7 +656,18 @@ fn morph_examples_to_standard_output_and_warp_of_images() {
         2 * r.steps.len(),
         "a shape frame and a warped frame per step"
     );
-    assert_eq!(&std::fs::read(&warp_gif).unwrap()[..6], b"GIF89a");
+    // The warped GIF: one frame per step at the images' size.
+    use image::AnimationDecoder;
+    let file = std::io::BufReader::new(std::fs::File::open(&warp_gif).unwrap());
+    let gif_frames = image::codecs::gif::GifDecoder::new(file)
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    assert_eq!(gif_frames.len(), r.steps.len());
+    assert!(gif_frames
+        .iter()
+        .all(|f| f.buffer().dimensions() == (160, 120)));
 
     let line = fails(
         &[
@@ -738,16 +749,17 @@ fn malformed_result_files_are_named_with_advice() {
 }
 
 #[test]
-fn pictures_past_the_frame_memory_limit_are_refused() {
+fn a_gif_past_the_memory_limit_is_refused_before_drawing() {
     let dir = Scratch::new("frame-limit");
     let (a, b) = small_pair(&dir);
     let result = dir.path("result.json");
     ok(&["morph", &a, &b, "--max-steps", "3", "-o", &result]);
-    // 20 frames of 4096×4096 RGBA take 1280 MiB, past the 1024 MiB allowed.
+    // 70 frames of 4096×4096 make a GIF of about 1120 MiB, past the 1024 MiB allowed; the
+    // refusal comes before any frame is drawn, so this test is quick.
     let mut v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&result).unwrap()).unwrap();
     let first = v["steps"][0].clone();
-    v["steps"] = serde_json::Value::Array(vec![first; 20]);
+    v["steps"] = serde_json::Value::Array(vec![first; 70]);
     std::fs::write(&result, v.to_string()).unwrap();
     let gif = dir.path("m.gif");
     let line = fails(
@@ -755,7 +767,7 @@ fn pictures_past_the_frame_memory_limit_are_refused() {
         1,
     );
     assert!(
-        line.contains("20 frames of 4096×4096") && line.contains("1280 MiB"),
+        line.contains("70 frames of 4096×4096") && line.contains("1120 MiB"),
         "{line}"
     );
     assert!(

@@ -4,34 +4,18 @@
 use crate::args::{ExportArgs, PictureArgs};
 use crate::failure::Failure;
 use crate::output;
-use physmorph::export::{self, GifOptions};
+use physmorph::export::{self, GifOptions, GifWriter};
 use physmorph::morph::MorphResult;
 use physmorph::render::{pixmap_from_rgba, FrameRenderer, FrameStyle, ViewMode};
 use physmorph::warp::WarpOptions;
 use std::path::Path;
 use tiny_skia::Pixmap;
 
-/// Largest memory the frames of one export may take, bytes: every frame is drawn (RGBA, 4 bytes
-/// a pixel) before the GIF is encoded or the PNGs written. 1 GiB holds 873 frames of the default
-/// 640×480, 16 of the largest --size 4096×4096.
-pub const MAX_FRAME_BYTES: u64 = 1 << 30;
-
-/// Refuses to draw `count` frames of `width`×`height` pixels past [`MAX_FRAME_BYTES`];
-/// `advice` says what to make smaller.
-fn check_frames(count: usize, width: u32, height: u32, advice: &str) -> Result<(), Failure> {
-    let bytes = (count as u64)
-        .saturating_mul(u64::from(width) * u64::from(height))
-        .saturating_mul(4);
-    if bytes > MAX_FRAME_BYTES {
-        return Err(Failure::new(format!(
-            "{count} frames of {width}×{height} pixels need {} MiB, more than the {} MiB allowed \
-             ({advice})",
-            bytes.div_ceil(1 << 20),
-            MAX_FRAME_BYTES >> 20
-        )));
-    }
-    Ok(())
-}
+/// Largest GIF an export may encode, in pixels over all its frames: the file is built in
+/// memory, about a byte a pixel (palette indices before LZW). 2³⁰ holds 3495 frames of the
+/// default 640×480, 64 of the largest --size 4096×4096. Frames themselves are drawn one at a
+/// time, so PNG frame folders have no such limit.
+pub const MAX_GIF_PIXELS: u64 = 1 << 30;
 
 /// Unit printed in the legends. The result file states the energy's definition in full
 /// (`energy_unit`); a colour bar has room for a word.
@@ -57,31 +41,99 @@ pub fn wanted(e: &ExportArgs) -> bool {
     e.gif.is_some() || e.frames.is_some() || e.svg.is_some()
 }
 
-/// One frame per step.
-pub fn frames(result: &MorphResult, picture: &PictureArgs) -> Result<Vec<Pixmap>, Failure> {
+/// The frames of an animation, drawn one at a time as they are consumed: a GIF or a folder
+/// of PNGs then holds one frame in memory, whatever the size and the number of steps.
+pub struct Frames<'a> {
+    count: usize,
+    size: (u32, u32),
+    /// What to make smaller when the GIF would be too large.
+    advice: &'static str,
+    draw: Box<dyn Fn(usize) -> Result<Pixmap, Failure> + 'a>,
+}
+
+impl Frames<'_> {
+    /// Hands frame 0, 1, ... to `take`, each drawn just before.
+    pub fn each(
+        &self,
+        mut take: impl FnMut(usize, &Pixmap) -> Result<(), Failure>,
+    ) -> Result<(), Failure> {
+        (0..self.count).try_for_each(|k| take(k, &(self.draw)(k)?))
+    }
+
+    /// The GIF's encoder, refused past [`MAX_GIF_PIXELS`].
+    fn gif_writer(&self, picture: &PictureArgs) -> Result<GifWriter, Failure> {
+        let (w, h) = self.size;
+        let pixels = (self.count as u64).saturating_mul(u64::from(w) * u64::from(h));
+        if pixels > MAX_GIF_PIXELS {
+            return Err(Failure::new(format!(
+                "a GIF of {} frames of {w}×{h} pixels would take about {} MiB, more than the {} \
+                 MiB allowed ({})",
+                self.count,
+                pixels.div_ceil(1 << 20),
+                MAX_GIF_PIXELS >> 20,
+                self.advice
+            )));
+        }
+        GifWriter::new(w, h, self.count, &gif_options(picture)).map_err(failure)
+    }
+
+    /// The animated GIF of the frames.
+    pub fn gif(&self, picture: &PictureArgs) -> Result<Vec<u8>, Failure> {
+        let mut writer = self.gif_writer(picture)?;
+        self.each(|_, f| writer.push(f).map_err(failure))?;
+        writer.finish().map_err(failure)
+    }
+
+    /// Writes the GIF to `gif` and each frame to `frames` as `DIR/<prefix>_NNN.png`, in one
+    /// pass over the frames.
+    pub fn write(
+        &self,
+        gif: Option<&Path>,
+        frames: Option<(&Path, &str)>,
+        picture: &PictureArgs,
+    ) -> Result<(), Failure> {
+        let mut writer = gif.map(|_| self.gif_writer(picture)).transpose()?;
+        if let Some((dir, _)) = frames {
+            output::create_dir(dir)?;
+        }
+        self.each(|k, f| {
+            if let Some(w) = &mut writer {
+                w.push(f).map_err(failure)?;
+            }
+            if let Some((dir, prefix)) = frames {
+                let name = export::frame_file_name(k, self.count);
+                let name = match name.strip_prefix("frame") {
+                    Some(rest) => format!("{prefix}{rest}"),
+                    None => name,
+                };
+                output::write_file(&dir.join(name), &export::png(f).map_err(failure)?)?;
+            }
+            Ok(())
+        })?;
+        if let (Some(path), Some(w)) = (gif, writer) {
+            output::write_file(path, &w.finish().map_err(failure)?)?;
+        }
+        Ok(())
+    }
+}
+
+fn failure(e: impl std::fmt::Display) -> Failure {
+    Failure::new(e.to_string())
+}
+
+/// One frame per step, the moving shape over the onion skin of the others.
+pub fn frames(result: &MorphResult, picture: &PictureArgs) -> Result<Frames<'static>, Failure> {
     let (w, h) = picture.size;
-    check_frames(
-        result.steps.len(),
-        w,
-        h,
-        "give a smaller --size, or fewer steps with --max-steps",
-    )?;
     let steps = result.step_data();
     let traj = result.trajectory(&steps, UNIT, UNIT);
     let renderer = FrameRenderer::new(&traj, &style(picture, ViewMode::OnionSkin), w, h, None)
-        .map_err(|e| Failure::new(e.to_string()))?;
-    (0..renderer.len())
-        .map(|k| {
-            renderer
-                .render(ViewMode::Step(k))
-                .map_err(|e| Failure::new(e.to_string()))
-        })
-        .collect()
-}
-
-/// The animated GIF of frames.
-pub fn gif(frames: &[Pixmap], picture: &PictureArgs) -> Result<Vec<u8>, Failure> {
-    export::gif(frames, &gif_options(picture)).map_err(|e| Failure::new(e.to_string()))
+        .map_err(failure)?;
+    Ok(Frames {
+        count: renderer.len(),
+        size: (w, h),
+        advice: "give a smaller --size, or fewer steps with --max-steps",
+        draw: Box::new(move |k| renderer.render(ViewMode::Step(k)).map_err(failure)),
+    })
 }
 
 /// The SVG of every step at once over both shapes.
@@ -92,31 +144,14 @@ pub fn svg(result: &MorphResult, picture: &PictureArgs) -> Result<String, Failur
         .map_err(|e| Failure::new(e.to_string()))
 }
 
-/// Writes each frame as `DIR/<prefix>_NNN.png`.
-pub fn write_frames(dir: &Path, prefix: &str, frames: &[Pixmap]) -> Result<(), Failure> {
-    output::create_dir(dir)?;
-    for (k, f) in frames.iter().enumerate() {
-        let name = export::frame_file_name(k, frames.len());
-        let name = match name.strip_prefix("frame") {
-            Some(rest) => format!("{prefix}{rest}"),
-            None => name,
-        };
-        let png = export::png(f).map_err(|e| Failure::new(e.to_string()))?;
-        output::write_file(&dir.join(name), &png)?;
-    }
-    Ok(())
-}
-
 /// Writes what `export` asks for: the GIF, the PNG frames and the SVG.
 pub fn write_exports(result: &MorphResult, export: &ExportArgs) -> Result<(), Failure> {
     if export.gif.is_some() || export.frames.is_some() {
-        let frames = frames(result, &export.picture)?;
-        if let Some(path) = &export.gif {
-            output::write_file(path, &gif(&frames, &export.picture)?)?;
-        }
-        if let Some(dir) = &export.frames {
-            write_frames(dir, "frame", &frames)?;
-        }
+        frames(result, &export.picture)?.write(
+            export.gif.as_deref(),
+            export.frames.as_deref().map(|d| (d, "frame")),
+            &export.picture,
+        )?;
     }
     if let Some(path) = &export.svg {
         output::write_file(path, svg(result, &export.picture)?.as_bytes())?;
@@ -126,29 +161,28 @@ pub fn write_exports(result: &MorphResult, export: &ExportArgs) -> Result<(), Fa
 
 /// The warped, cross-dissolved image frames of a morph (method.md §9): image A warped to
 /// each intermediate shape, image B warped back from the final shape, blended by the step's
-/// share of the morph.
-pub fn warped_frames(
-    result: &MorphResult,
+/// share of the morph (step k at t = k / (steps − 1)).
+pub fn warped_frames<'a>(
+    result: &'a MorphResult,
     a: &image::DynamicImage,
     b: &image::DynamicImage,
-) -> Result<Vec<Pixmap>, Failure> {
+) -> Result<Frames<'a>, Failure> {
     let pixmap = |img: &image::DynamicImage| {
         let rgba = img.to_rgba8();
-        pixmap_from_rgba(rgba.as_raw(), rgba.width(), rgba.height())
-            .map_err(|e| Failure::new(e.to_string()))
+        pixmap_from_rgba(rgba.as_raw(), rgba.width(), rgba.height()).map_err(failure)
     };
-    check_frames(
-        result.steps.len(),
-        a.width(),
-        a.height(),
-        "scale image A down, or give fewer steps with --max-steps",
-    )?;
     let (pa, pb) = (pixmap(a)?, pixmap(b)?);
     let morph = result
         .image_morph(pa.as_ref(), pb.as_ref(), WarpOptions::default())
-        .map_err(|e| Failure::new(e.to_string()))?;
-    let steps = result.step_data();
-    morph
-        .frames(&result.trajectory(&steps, UNIT, UNIT))
-        .map_err(|e| Failure::new(e.to_string()))
+        .map_err(failure)?;
+    let count = result.steps.len();
+    Ok(Frames {
+        count,
+        size: morph.size(),
+        advice: "scale the images down, or give fewer steps with --max-steps",
+        draw: Box::new(move |k| {
+            let t = k as f64 / (count - 1).max(1) as f64;
+            morph.frame(&result.steps[k].nodes, t).map_err(failure)
+        }),
+    })
 }

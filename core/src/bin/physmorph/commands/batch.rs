@@ -184,8 +184,10 @@ fn morph_job(
     let text = export::json(&result).map_err(|e| Failure::new(e.to_string()))?;
     write("json", text.as_bytes())?;
     if cmd.gif {
-        let frames = pictures::frames(&result, &cmd.picture)?;
-        write("gif", &pictures::gif(&frames, &cmd.picture)?)?;
+        write(
+            "gif",
+            &pictures::frames(&result, &cmd.picture)?.gif(&cmd.picture)?,
+        )?;
     }
     if cmd.svg {
         write("svg", pictures::svg(&result, &cmd.picture)?.as_bytes())?;

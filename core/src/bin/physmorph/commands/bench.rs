@@ -248,13 +248,16 @@ fn stages(
         delay: 200,
     };
     timer.stage("render", steps, || {
-        pictures::frames(&result, &picture).and_then(|f| pictures::gif(&f, &picture))
+        pictures::frames(&result, &picture).and_then(|f| f.gif(&picture))
     })?;
     let (ia, ib) = (
         shape_image(&a, [40, 90, 200]),
         shape_image(&b, [200, 60, 40]),
     );
-    timer.stage("warp", steps, || pictures::warped_frames(&result, &ia, &ib))?;
+    // Warping alone: each frame is dropped once drawn.
+    timer.stage("warp", steps, || {
+        pictures::warped_frames(&result, &ia, &ib).and_then(|f| f.each(|_, _| Ok(())))
+    })?;
     let (pa, pb) = (png(&ia)?, png(&ib)?);
     timer.stage("pipeline", None, || {
         pipeline(&pa, &pb, m, &config, &picture)
@@ -333,7 +336,7 @@ fn pipeline(
     };
     let (sa, sb) = (trace(a)?, trace(b)?);
     let result = morph::morph(&sa, &sb, None, config).map_err(|e| Failure::new(e.to_string()))?;
-    pictures::gif(&pictures::frames(&result, picture)?, picture)
+    pictures::frames(&result, picture)?.gif(picture)
 }
 
 /// A 400×400 picture of a shape: the shape filled in `color` on a light grey gradient.

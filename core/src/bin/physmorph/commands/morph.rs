@@ -41,13 +41,12 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
     pictures::write_exports(&result, &cmd.export)?;
     if let Some((ia, ib)) = &images {
         drawing.message(format!("warping {} steps", result.steps.len()));
-        let frames = pictures::warped_frames(&result, ia, ib)?;
-        if let (true, Some(dir)) = (cmd.warp, &cmd.export.frames) {
-            pictures::write_frames(dir, "warp", &frames)?;
-        }
-        if let Some(path) = &cmd.warp_gif {
-            output::write_file(path, &pictures::gif(&frames, &cmd.export.picture)?)?;
-        }
+        let pngs = cmd.export.frames.as_deref().filter(|_| cmd.warp);
+        pictures::warped_frames(&result, ia, ib)?.write(
+            cmd.warp_gif.as_deref(),
+            pngs.map(|dir| (dir, "warp")),
+            &cmd.export.picture,
+        )?;
     }
     drop(drawing);
     if !quiet {
