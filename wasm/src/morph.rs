@@ -17,6 +17,11 @@ use tiny_skia::{ColorU8, IntSize, Pixmap};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
 
+/// Largest GIF the module encodes, pixels over all frames (about as many bytes): a quarter of
+/// the core's default, since a tab's wasm memory ends at 4 GiB and the GIF's buffer doubles
+/// as it grows. 201 frames of 560×480 or 256 of 1024×1024 fit.
+const MAX_GIF_PIXELS: u64 = 1 << 28;
+
 /// Unit of the load magnitudes the legend prints (eq. 20-21 in normalised units).
 const LOAD_UNIT: &str = "normalised force";
 
@@ -420,6 +425,7 @@ impl Morph {
         };
         let options = GifOptions {
             delay_ms,
+            max_pixels: MAX_GIF_PIXELS,
             ..GifOptions::default()
         };
         let count = self.result.steps.len();
@@ -629,6 +635,12 @@ mod tests {
             "{short}"
         );
         assert!(m.begin_gif(Some(("{\"color\": 1}", 64, 48)), 80).is_err());
+        // Past 2²⁸ pixels in all (at least 5 frames of 8000 × 8000), refused before drawing.
+        let long = m.begin_gif(Some((style, 8000, 8000)), 80).unwrap_err();
+        assert!(
+            long.to_string().contains("more than the 256 MiB allowed"),
+            "{long}"
+        );
     }
 
     #[test]

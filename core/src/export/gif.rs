@@ -29,7 +29,14 @@ pub struct GifOptions {
     pub last_delay_ms: Option<u32>,
     /// How often the animation plays.
     pub repeat: GifLoop,
+    /// Largest animation encoded, in pixels over all its frames (frames × width × height):
+    /// the file is built in memory at about a byte a pixel. [`MAX_GIF_PIXELS`] by default.
+    pub max_pixels: u64,
 }
+
+/// Default of [`GifOptions::max_pixels`]: 2³⁰ pixels, a GIF of about 1 GiB (3495 frames of
+/// 640×480, 64 of 4096×4096).
+pub const MAX_GIF_PIXELS: u64 = 1 << 30;
 
 impl Default for GifOptions {
     /// 200 ms a frame, so the paper's 7-10 step morphs last about two seconds, with a one
@@ -39,6 +46,7 @@ impl Default for GifOptions {
             delay_ms: 200,
             last_delay_ms: Some(1000),
             repeat: GifLoop::Forever,
+            max_pixels: MAX_GIF_PIXELS,
         }
     }
 }
@@ -90,6 +98,16 @@ impl GifWriter {
         let (Ok(gw), Ok(gh)) = (u16::try_from(width), u16::try_from(height)) else {
             return Err(ExportError::GifTooLarge { width, height });
         };
+        let pixels = (frames as u64).saturating_mul(u64::from(width) * u64::from(height));
+        if pixels > options.max_pixels {
+            return Err(ExportError::GifTooLong {
+                frames,
+                width,
+                height,
+                mib: pixels.div_ceil(1 << 20),
+                max_mib: options.max_pixels >> 20,
+            });
+        }
         let mut encoder = Encoder::new(Vec::new(), gw, gh, &[]).map_err(encoding)?;
         match options.repeat {
             GifLoop::Forever => encoder.set_repeat(Repeat::Infinite).map_err(encoding)?,
@@ -184,6 +202,7 @@ mod tests {
             delay_ms: 150,
             last_delay_ms: None,
             repeat: GifLoop::Plays(3),
+            ..GifOptions::default()
         };
         let bytes = gif(&frames, &options).unwrap();
         let mut opts = ::gif::DecodeOptions::new();
@@ -224,6 +243,18 @@ mod tests {
             GifWriter::new(70_000, 4, 1, &GifOptions::default()),
             Err(ExportError::GifTooLarge { width: 70_000, .. })
         ));
+        // 65 frames of 4096×4096 are one frame past 2³⁰ pixels; 64 fit.
+        assert_eq!(
+            GifWriter::new(4096, 4096, 65, &GifOptions::default()).err(),
+            Some(ExportError::GifTooLong {
+                frames: 65,
+                width: 4096,
+                height: 4096,
+                mib: 1040,
+                max_mib: 1024
+            })
+        );
+        assert!(GifWriter::new(4096, 4096, 64, &GifOptions::default()).is_ok());
         assert_eq!(centiseconds(0), 2);
         assert_eq!(centiseconds(1000), 100);
     }

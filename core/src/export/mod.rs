@@ -5,7 +5,7 @@ mod gif;
 mod png;
 mod svg;
 
-pub use self::gif::{gif, GifLoop, GifOptions, GifWriter};
+pub use self::gif::{gif, GifLoop, GifOptions, GifWriter, MAX_GIF_PIXELS};
 pub use self::png::{frame_file_name, png};
 pub use self::svg::svg;
 
@@ -67,6 +67,20 @@ pub enum ExportError {
         width: u32,
         /// Height asked for.
         height: u32,
+    },
+    /// An animation past [`GifOptions::max_pixels`].
+    #[error("a GIF of {frames} frames of {width}×{height} pixels would take about {mib} MiB, more than the {max_mib} MiB allowed (draw the frames smaller, or stop the morph in fewer steps)")]
+    GifTooLong {
+        /// Frames asked for.
+        frames: usize,
+        /// Their width.
+        width: u32,
+        /// Their height.
+        height: u32,
+        /// The GIF's size at a byte a pixel, MiB.
+        mib: u64,
+        /// The limit, MiB.
+        max_mib: u64,
     },
     /// Serialisation to JSON failed.
     #[error("could not write the JSON: {0} (report this as a bug)")]

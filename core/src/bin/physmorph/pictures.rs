@@ -4,18 +4,12 @@
 use crate::args::{ExportArgs, PictureArgs};
 use crate::failure::Failure;
 use crate::output;
-use physmorph::export::{self, GifOptions, GifWriter};
+use physmorph::export::{self, ExportError, GifOptions, GifWriter};
 use physmorph::morph::MorphResult;
 use physmorph::render::{pixmap_from_rgba, FrameRenderer, FrameStyle, ViewMode};
 use physmorph::warp::WarpOptions;
 use std::path::Path;
 use tiny_skia::Pixmap;
-
-/// Largest GIF an export may encode, in pixels over all its frames: the file is built in
-/// memory, about a byte a pixel (palette indices before LZW). 2³⁰ holds 3495 frames of the
-/// default 640×480, 64 of the largest --size 4096×4096. Frames themselves are drawn one at a
-/// time, so PNG frame folders have no such limit.
-pub const MAX_GIF_PIXELS: u64 = 1 << 30;
 
 /// Unit printed in the legends. The result file states the energy's definition in full
 /// (`energy_unit`); a colour bar has room for a word.
@@ -60,21 +54,23 @@ impl Frames<'_> {
         (0..self.count).try_for_each(|k| take(k, &(self.draw)(k)?))
     }
 
-    /// The GIF's encoder, refused past [`MAX_GIF_PIXELS`].
+    /// The GIF's encoder; past the size limit the advice names the flags to change.
     fn gif_writer(&self, picture: &PictureArgs) -> Result<GifWriter, Failure> {
         let (w, h) = self.size;
-        let pixels = (self.count as u64).saturating_mul(u64::from(w) * u64::from(h));
-        if pixels > MAX_GIF_PIXELS {
-            return Err(Failure::new(format!(
-                "a GIF of {} frames of {w}×{h} pixels would take about {} MiB, more than the {} \
-                 MiB allowed ({})",
-                self.count,
-                pixels.div_ceil(1 << 20),
-                MAX_GIF_PIXELS >> 20,
+        GifWriter::new(w, h, self.count, &gif_options(picture)).map_err(|e| match e {
+            ExportError::GifTooLong {
+                frames,
+                width,
+                height,
+                mib,
+                max_mib,
+            } => Failure::new(format!(
+                "a GIF of {frames} frames of {width}×{height} pixels would take about {mib} MiB, \
+                 more than the {max_mib} MiB allowed ({})",
                 self.advice
-            )));
-        }
-        GifWriter::new(w, h, self.count, &gif_options(picture)).map_err(failure)
+            )),
+            e => failure(e),
+        })
     }
 
     /// The animated GIF of the frames.
