@@ -109,6 +109,17 @@ async function ready() {
 }
 
 /** Saves a screenshot of the page as a test artifact. */
+/**
+ * Types each value into its parameter field and commits it, as a reader does.
+ * @param {Record<string, string>} values field id → text
+ */
+async function setParams(values) {
+  for (const [id, value] of Object.entries(values)) {
+    await page.fill(`#${id}`, value);
+    await page.dispatchEvent(`#${id}`, 'change');
+  }
+}
+
 /** @param {string} name */
 async function shot(name) {
   mkdirSync(ARTIFACTS, { recursive: true });
@@ -364,14 +375,7 @@ test('a long GIF export shows its progress and stops on request, keeping the mor
   await page.goto(server.url);
   await ready();
   // 200 steps of the default pair: 201 frames of 560 × 480, seconds of encoding.
-  for (const [id, value] of [
-    ['param-max_steps', '200'],
-    ['param-stop_mean', ''],
-    ['param-equilibrium', '0'],
-  ]) {
-    await page.fill(`#${id}`, value);
-    await page.dispatchEvent(`#${id}`, 'change');
-  }
+  await setParams({ 'param-max_steps': '200', 'param-stop_mean': '', 'param-equilibrium': '0' });
   await morph();
   assert.equal(await page.isHidden('button[data-export="warp-gif"]'), true, 'no images here');
   let downloads = 0;
@@ -835,14 +839,11 @@ test('a long morph shows its progress and can be cancelled', async () => {
     undefined,
     { timeout: 60_000 },
   );
-  for (const [id, value] of [
-    ['param-max_steps', '10000'],
-    ['param-stop_mean', ''],
-    ['param-equilibrium', '0'],
-  ]) {
-    await page.fill(`#${id}`, value);
-    await page.dispatchEvent(`#${id}`, 'change');
-  }
+  await setParams({
+    'param-max_steps': '10000',
+    'param-stop_mean': '',
+    'param-equilibrium': '0',
+  });
   await page.click('#run');
   await page.waitForFunction(
     () => /** @type {HTMLProgressElement} */ (document.querySelector('#progress')).value > 0,

@@ -523,8 +523,8 @@ mod tests {
         assert!(k.to_string().starts_with("the morph parameters"), "{k}");
     }
 
-    #[test]
-    fn warps_the_fixture_images_along_the_morph() {
+    /// The 6-step morph of the traced fixtures ellipse.png → star.png, with their bytes.
+    fn fixture_morph() -> (Morph, Vec<u8>, Vec<u8>) {
         let read = |n: &str| {
             std::fs::read(format!(
                 "{}/../tests/fixtures/{n}",
@@ -535,7 +535,13 @@ mod tests {
         let (ea, sb) = (read("ellipse.png"), read("star.png"));
         let a = crate::shapes::contour_image(&ea, "ellipse.png", r#"{"nodes": 30}"#).unwrap();
         let b = crate::shapes::contour_image(&sb, "star.png", r#"{"nodes": 30}"#).unwrap();
-        let mut m = run(&a, &b, "", r#"{"max_steps": 6}"#, &mut |_, _| true).unwrap();
+        let m = run(&a, &b, "", r#"{"max_steps": 6}"#, &mut |_, _| true).unwrap();
+        (m, ea, sb)
+    }
+
+    #[test]
+    fn warps_the_fixture_images_along_the_morph() {
+        let (mut m, ea, sb) = fixture_morph();
         assert!(matches!(m.warp_frame(0), Err(BindingError::NoImages)));
         m.prepare_images(&ea, &sb).unwrap();
         assert_eq!(m.warp_size(), vec![160, 120]);
@@ -560,17 +566,7 @@ mod tests {
 
     #[test]
     fn the_warped_images_export_as_a_gif_of_every_step_and_a_png_of_one() {
-        let read = |n: &str| {
-            std::fs::read(format!(
-                "{}/../tests/fixtures/{n}",
-                env!("CARGO_MANIFEST_DIR")
-            ))
-            .unwrap()
-        };
-        let (ea, sb) = (read("ellipse.png"), read("star.png"));
-        let a = crate::shapes::contour_image(&ea, "ellipse.png", r#"{"nodes": 30}"#).unwrap();
-        let b = crate::shapes::contour_image(&sb, "star.png", r#"{"nodes": 30}"#).unwrap();
-        let mut m = run(&a, &b, "", r#"{"max_steps": 6}"#, &mut |_, _| true).unwrap();
+        let (mut m, ea, sb) = fixture_morph();
         assert!(matches!(
             m.begin_gif(None, 100),
             Err(BindingError::NoImages)
