@@ -241,6 +241,12 @@ impl Morph {
         self.end_gif().map_err(js)
     }
 
+    /// Drops the GIF begun, if any, and what of it was encoded.
+    #[wasm_bindgen(js_name = gifCancel)]
+    pub fn gif_cancel(&mut self) {
+        self.gif = None;
+    }
+
     /// A PNG of step `step`.
     pub fn png(
         &mut self,
@@ -622,6 +628,10 @@ mod tests {
         let frames = gif_frames(&whole);
         assert_eq!(frames.len(), count);
         assert!(frames.iter().all(|f| (f.0, f.1) == (64, 48)));
+        // A GIF cancelled is gone.
+        m.begin_gif(Some((style, 64, 48)), 80).unwrap();
+        m.gif_cancel();
+        assert!(matches!(m.add_gif_frame(), Err(BindingError::NoGif)));
         // Ended early, the GIF says how many frames it lacks.
         m.begin_gif(Some((style, 64, 48)), 80).unwrap();
         m.add_gif_frame().unwrap();

@@ -64,6 +64,9 @@ function fake(overrides: Partial<Engine> = {}): Engine {
   };
 }
 
+/** GIFs dropped by `gifCancel`, over every fake morph. */
+let gifCancels = 0;
+
 /** A fake of the core's frame-by-frame GIF encoder over `frames` frames. */
 function gifEncoder(frames: number) {
   let added = -1;
@@ -79,6 +82,10 @@ function gifEncoder(frames: number) {
       if (added !== frames) throw new Error(`begun for ${frames} frames and given ${added}`);
       added = -1;
       return new Uint8Array([71, 73, 70]);
+    },
+    gifCancel: () => {
+      added = -1;
+      gifCancels++;
     },
   };
 }
@@ -251,7 +258,9 @@ describe('the morph', () => {
     const stopped = answer({ id: 3, what: 'gif', ...request }, session, () => {
       void answer({ id: 4, kind: 'stopExport' }, session);
     });
+    const cancels = gifCancels;
     expect(await stopped).toMatchObject({ kind: 'export', stopped: true, bytes: new Uint8Array() });
+    expect(gifCancels).toBe(cancels + 1);
     expect(await answer({ id: 5, kind: 'stopExport' }, session)).toEqual({
       id: 5,
       kind: 'stopExport',
@@ -262,6 +271,8 @@ describe('the morph', () => {
       void answer({ id: 7, ...morph }, session);
     });
     expect(await replaced).toMatchObject({ kind: 'export', stopped: true });
+    // The replaced morph was freed: nothing is asked of it anymore.
+    expect(gifCancels).toBe(cancels + 1);
     expect(await answer({ id: 8, what: 'warp-png', ...request }, session)).toMatchObject({
       kind: 'export',
       mime: 'image/png',

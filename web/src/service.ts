@@ -43,6 +43,8 @@ export interface MorphHandle {
   /** Draws or warps the next frame into the GIF begun; returns the frames encoded so far. */
   gifAdd(): number;
   gifEnd(): Uint8Array;
+  /** Drops the GIF begun and what of it was encoded. */
+  gifCancel(): void;
   png(step: number, style: string, width: number, height: number): Uint8Array;
   warpPng(step: number): Uint8Array;
   svg(style: string): string;
@@ -299,7 +301,10 @@ async function animation(
       done = run.gifAdd();
       progress({ id, kind: 'progress', step: done, meanDistance: null, maxSteps: frames });
       await nextTask();
-      if (running.stop || session.morph !== run) {
+      if (session.morph !== run)
+        return { id, kind: 'export', bytes: new Uint8Array(0), mime, stopped: true };
+      if (running.stop) {
+        run.gifCancel();
         return { id, kind: 'export', bytes: new Uint8Array(0), mime, stopped: true };
       }
     }

@@ -139,7 +139,6 @@ export class Player {
       b.disabled = !on || this.exporting;
       if (isImageExport(b.dataset['export'] as ExportKind)) b.hidden = !this.warped;
     }
-    ui.run.disabled = this.exporting;
     ui.play.textContent = this.playing ? 'Pause' : 'Play';
     ui.play.setAttribute('aria-pressed', String(this.playing));
   }
@@ -290,6 +289,7 @@ export class Player {
     if (animated) {
       this.exporting = true;
       this.enable(true);
+      ui.run.disabled = true;
       ui.exportProgress.value = 0;
       ui.exportInfo.textContent = 'encoding the GIF…';
       ui.exportRun.hidden = false;
@@ -317,6 +317,7 @@ export class Player {
       if (animated) {
         this.exporting = false;
         ui.exportRun.hidden = true;
+        ui.run.disabled = false;
         this.enable(this.summary !== null);
       }
     }
