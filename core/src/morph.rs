@@ -43,7 +43,7 @@ use crate::warp::{ImageMorph, MorphImages, WarpOptions};
 use crate::Error;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
-use tiny_skia::PixmapRef;
+use tiny_skia::{Pixmap, PixmapRef};
 
 /// The `"format"` of a morph result.
 pub const FORMAT: &str = "physmorph-result/1";
@@ -287,6 +287,19 @@ impl MorphResult {
         };
         let sigma = self.parameters.sigma.pixels(&self.a);
         Ok(ImageMorph::new(images, sigma, options)?)
+    }
+
+    /// Step `step` of the image morph `images` (from [`MorphResult::image_morph`]): image A
+    /// warped to the step's shape and image B warped back from the last, cross-dissolved at
+    /// t = step / (steps − 1) (method.md §9).
+    pub fn warped_frame(&self, images: &ImageMorph, step: usize) -> Result<Pixmap, Error> {
+        let count = self.steps.len();
+        let s = self
+            .steps
+            .get(step)
+            .ok_or(RenderError::StepOutOfRange { step, count })?;
+        let t = step as f64 / (count - 1).max(1) as f64;
+        Ok(images.frame(&s.nodes, t)?)
     }
 
     /// The whole morph as the renderer takes it: `steps` from [`MorphResult::step_data`], and

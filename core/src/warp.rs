@@ -35,7 +35,7 @@
 
 use crate::fem::{Element, FemError};
 use crate::geometry::{Normalization, Point};
-use crate::render::{RenderError, Trajectory};
+use crate::render::RenderError;
 use nalgebra::DMatrix;
 use tiny_skia::{Pixmap, PixmapRef};
 
@@ -825,16 +825,6 @@ impl ImageMorph {
         ];
         render(&mut out, &layers, t, &self.options);
         Ok(out)
-    }
-
-    /// One frame per step of `traj`, step k at t = k / (steps − 1).
-    pub fn frames(&self, traj: &Trajectory) -> Result<Vec<Pixmap>, WarpError> {
-        let n = traj.steps.len();
-        traj.steps
-            .iter()
-            .enumerate()
-            .map(|(k, s)| self.frame(s.nodes, k as f64 / (n - 1).max(1) as f64))
-            .collect()
     }
 }
 

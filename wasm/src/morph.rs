@@ -382,14 +382,7 @@ impl Morph {
     /// The warped images at step `step`, dissolved by the step's share of the morph.
     fn warped(&self, step: usize) -> Result<Pixmap, BindingError> {
         let images = self.images.as_ref().ok_or(BindingError::NoImages)?;
-        let count = self.result.steps.len();
-        let s = self
-            .result
-            .steps
-            .get(step)
-            .ok_or(RenderError::StepOutOfRange { step, count })?;
-        let t = step as f64 / (count - 1).max(1) as f64;
-        Ok(images.frame(&s.nodes, t).map_err(physmorph::Error::from)?)
+        Ok(self.result.warped_frame(images, step)?)
     }
 
     /// The bytes of [`Morph::gif`] (`shapes`: style JSON, width, height) or, with `None`, of

@@ -157,7 +157,7 @@ pub fn write_exports(result: &MorphResult, export: &ExportArgs) -> Result<(), Fa
 
 /// The warped, cross-dissolved image frames of a morph (method.md §9): image A warped to
 /// each intermediate shape, image B warped back from the final shape, blended by the step's
-/// share of the morph (step k at t = k / (steps − 1)).
+/// share of the morph ([`MorphResult::warped_frame`]).
 pub fn warped_frames<'a>(
     result: &'a MorphResult,
     a: &image::DynamicImage,
@@ -171,14 +171,10 @@ pub fn warped_frames<'a>(
     let morph = result
         .image_morph(pa.as_ref(), pb.as_ref(), WarpOptions::default())
         .map_err(failure)?;
-    let count = result.steps.len();
     Ok(Frames {
-        count,
+        count: result.steps.len(),
         size: morph.size(),
         advice: "scale the images down, or give fewer steps with --max-steps",
-        draw: Box::new(move |k| {
-            let t = k as f64 / (count - 1).max(1) as f64;
-            morph.frame(&result.steps[k].nodes, t).map_err(failure)
-        }),
+        draw: Box::new(move |k| result.warped_frame(&morph, k).map_err(failure)),
     })
 }
