@@ -110,6 +110,19 @@ async function ready() {
 
 /** Saves a screenshot of the page as a test artifact. */
 /**
+ * Clicks `selector` and waits for the download it starts.
+ * @param {string} selector
+ * @returns {Promise<{ name: string, bytes: Buffer }>} the suggested file name and the bytes
+ */
+async function downloaded(selector) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  return {
+    name: download.suggestedFilename(),
+    bytes: readFileSync(/** @type {string} */ (await download.path())),
+  };
+}
+
+/**
  * Types each value into its parameter field and commits it, as a reader does.
  * @param {Record<string, string>} values field id → text
  */
@@ -344,11 +357,8 @@ test('two image files morph, with the image-morph view', async () => {
     return [c.width, c.height];
   });
   const steps = Number(await page.getAttribute('#scrub', 'max')) + 1;
-  const [gif] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="warp-gif"]'),
-  ]);
-  assert.equal(gif.suggestedFilename(), 'physmorph-images.gif');
+  const gif = await downloaded('button[data-export="warp-gif"]');
+  assert.equal(gif.name, 'physmorph-images.gif');
   const frames = await page.evaluate(
     async (data) => {
       // WebCodecs' decoder of this Chromium reads the frames.
@@ -358,16 +368,13 @@ test('two image files morph, with the image-morph view', async () => {
       const { image } = await decoder.decode({ frameIndex: 0 });
       return [track?.frameCount ?? 0, image.displayWidth, image.displayHeight];
     },
-    [...readFileSync(/** @type {string} */ (await gif.path()))],
+    [...gif.bytes],
   );
   assert.deepEqual(frames, [steps, ...side]);
   assert.equal(await page.isHidden('#export-run'), true);
-  const [png] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="warp-png"]'),
-  ]);
-  assert.equal(png.suggestedFilename(), 'physmorph-images.png');
-  const frame = readFileSync(/** @type {string} */ (await png.path()));
+  const png = await downloaded('button[data-export="warp-png"]');
+  assert.equal(png.name, 'physmorph-images.png');
+  const frame = png.bytes;
   assert.deepEqual([frame.readUInt32BE(16), frame.readUInt32BE(20)], side);
 });
 
@@ -379,7 +386,8 @@ test('a long GIF export shows its progress and stops on request, keeping the mor
   await morph();
   assert.equal(await page.isHidden('button[data-export="warp-gif"]'), true, 'no images here');
   let downloads = 0;
-  page.on('download', () => downloads++);
+  const count = () => downloads++;
+  page.on('download', count);
   await page.click('button[data-export="gif"]');
   await page.waitForFunction(() =>
     /^frame \d+ of 201$/.test(document.querySelector('#export-info')?.textContent ?? ''),
@@ -394,11 +402,9 @@ test('a long GIF export shows its progress and stops on request, keeping the mor
   assert.equal(await page.isEnabled('button[data-export="gif"]'), true);
   assert.equal(await page.textContent('#export-error'), '');
   // The morph is still there to export from.
-  const [svg] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="svg"]'),
-  ]);
-  assert.match(readFileSync(/** @type {string} */ (await svg.path()), 'utf8'), /<\/svg>/);
+  const svg = await downloaded('button[data-export="svg"]');
+  assert.match(svg.bytes.toString('utf8'), /<\/svg>/);
+  page.off('download', count);
   assert.equal(downloads, 1, 'the stopped GIF was downloaded');
 });
 
@@ -482,11 +488,8 @@ test('a GIF export decodes as an image, a JSON export is a result', async () => 
   await page.goto(server.url);
   await ready();
   await morph();
-  const [gif] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="gif"]'),
-  ]);
-  const bytes = readFileSync(/** @type {string} */ (await gif.path()));
+  const gif = await downloaded('button[data-export="gif"]');
+  const bytes = gif.bytes;
   assert.equal(bytes.subarray(0, 6).toString('latin1'), 'GIF89a');
   // Decoded by the browser's own GIF decoder.
   const size = await page.evaluate(
@@ -499,24 +502,15 @@ test('a GIF export decodes as an image, a JSON export is a result', async () => 
     [...bytes],
   );
   assert.deepEqual(size, [560, 480]);
-  const [json] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="json"]'),
-  ]);
-  const result = JSON.parse(readFileSync(/** @type {string} */ (await json.path()), 'utf8'));
+  const json = await downloaded('button[data-export="json"]');
+  const result = JSON.parse(json.bytes.toString('utf8'));
   assert.equal(result.format, 'physmorph-result/1');
   assert.ok(result.steps.length >= 2);
-  const [png] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="png"]'),
-  ]);
-  const frame = readFileSync(/** @type {string} */ (await png.path()));
+  const png = await downloaded('button[data-export="png"]');
+  const frame = png.bytes;
   assert.equal(frame.subarray(1, 4).toString('latin1'), 'PNG');
-  const [svg] = await Promise.all([
-    page.waitForEvent('download'),
-    page.click('button[data-export="svg"]'),
-  ]);
-  const drawing = readFileSync(/** @type {string} */ (await svg.path()), 'utf8');
+  const svg = await downloaded('button[data-export="svg"]');
+  const drawing = svg.bytes.toString('utf8');
   assert.match(drawing, /<svg[\s\S]*<\/svg>\s*$/);
 });
 
@@ -529,8 +523,8 @@ test('a saved session opened again restores the inputs and parameters', async ()
   await page.waitForFunction(
     () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-b')).value === '',
   );
-  const [saved] = await Promise.all([page.waitForEvent('download'), page.click('#save-session')]);
-  const session = readFileSync(/** @type {string} */ (await saved.path()), 'utf8');
+  const saved = await downloaded('#save-session');
+  const session = saved.bytes.toString('utf8');
   await page.evaluate(() => localStorage.clear());
   await page.reload();
   await ready();

@@ -85,8 +85,10 @@ export async function readImage(bytes: Uint8Array<ArrayBuffer>, name: string): P
   }
   const canvas = new OffscreenCanvas(width, height);
   const context = canvas.getContext('2d');
-  if (!context)
+  if (!context) {
+    bitmap.close();
     throw new Error('this browser gives no 2D canvas to decode images (try another browser)');
+  }
   context.drawImage(bitmap, 0, 0);
   const blob = await canvas.convertToBlob({ type: 'image/png' });
   return { png: new Uint8Array(await blob.arrayBuffer()), bitmap };

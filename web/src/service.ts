@@ -301,10 +301,10 @@ async function animation(
       done = run.gifAdd();
       progress({ id, kind: 'progress', step: done, meanDistance: null, maxSteps: frames });
       await nextTask();
-      if (session.morph !== run)
-        return { id, kind: 'export', bytes: new Uint8Array(0), mime, stopped: true };
-      if (running.stop) {
-        run.gifCancel();
+      // A morph run meanwhile has freed this one; a stopped one drops its GIF.
+      const replaced = session.morph !== run;
+      if (replaced || running.stop) {
+        if (!replaced) run.gifCancel();
         return { id, kind: 'export', bytes: new Uint8Array(0), mime, stopped: true };
       }
     }
