@@ -27,13 +27,16 @@
 //! leaves every normalised quantity unchanged, so the number of steps, the energies and the
 //! loads are the same and every intermediate shape is scaled by s.
 
+use crate::dynamics::arrival::Arrival;
+use crate::dynamics::rigid_path::RigidPath;
 use crate::dynamics::{
-    loads, Criteria, Distance, DynamicsError, Integration, LoadError, Monitor, Newmark, Settings,
-    Stop, System, Targets,
+    loads, Criteria, Distance, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark,
+    Settings, Stop, System, Targets,
 };
 use crate::energy::{self, strain_energy};
-use crate::fem::{FemError, Material, Model, ModelParams, Rayleigh, Sigma};
-use crate::geometry::{centroid, signed_area, Normalization, Point, Shape};
+use crate::fem::damping::DampingFit;
+use crate::fem::{Material, Model, ModelParams, RigidModes, Sigma};
+use crate::geometry::{centroid, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
@@ -134,6 +137,15 @@ pub struct MorphConfig {
     /// Treat the attraction implicitly, stable for any k (beyond the paper, see
     /// [`Integration`]); default false (the paper's explicit loads R^t, eq. 16).
     pub implicit_loads: bool,
+    /// How the attraction becomes forces (method.md §5); default consistent.
+    pub loads: Loads,
+    /// Whether the model's three lowest modes are made exactly rigid (method.md §1); default
+    /// exact.
+    pub rigid_modes: RigidModes,
+    /// Carry the shape onto its target by the settling phase when the free dynamics does not
+    /// arrive ([`crate::dynamics::arrival`], method.md §6); default true. Needs consistent
+    /// loads: with nodal ones the free dynamics runs alone.
+    pub settle: bool,
 }
 
 impl Default for MorphConfig {
@@ -156,6 +168,9 @@ impl Default for MorphConfig {
             max_steps: 200,
             divergence_steps: 5,
             implicit_loads: false,
+            loads: Loads::Consistent,
+            rigid_modes: RigidModes::Exact,
+            settle: true,
         }
     }
 }
@@ -181,6 +196,7 @@ impl MorphConfig {
             cx: self.cx,
             cv: self.cv,
             implicit_loads: self.implicit_loads,
+            loads: self.loads,
         }
     }
 
@@ -189,6 +205,7 @@ impl MorphConfig {
         ModelParams {
             sigma: self.sigma,
             material: self.material.clone(),
+            rigid_modes: self.rigid_modes,
         }
     }
 
@@ -253,6 +270,14 @@ pub struct MorphResult {
     /// distortion. Always given by [`morph`]; absent in results written before it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quality: Option<Quality>,
+    /// The Rayleigh damping used for the ratios asked (method.md §2): α̂, β̂, and whether the
+    /// two ratios are honoured exactly. Always given by [`morph`]; absent in older results.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping: Option<DampingFit>,
+    /// The step at which the settling phase began ([`crate::dynamics::arrival`]), or `null`
+    /// when the free dynamics stopped by itself.
+    #[serde(default)]
+    pub settled_from: Option<usize>,
 }
 
 impl MorphResult {
@@ -399,7 +424,8 @@ pub fn morph_with_progress(
     let n = kept.len();
     let omega = |j: usize| kept.eigenvalues[j].max(0.0).sqrt();
     // The lowest non-rigid mode is the 4th (method.md §3: the first three are rigid-like).
-    let rayleigh = damping_over_band(config.damping, omega(3.min(n - 2)), omega(n - 1))?;
+    let fit = DampingFit::over_band(config.damping, omega(3.min(n - 2)), omega(n - 1))?;
+    let rayleigh = fit.rayleigh;
     let damping: Vec<f64> = kept
         .eigenvalues
         .iter()
@@ -433,7 +459,7 @@ pub fn morph_with_progress(
                 areas,
                 &system,
                 &settings,
-            ))
+            )?)
         }
         _ => None,
     };
@@ -467,6 +493,8 @@ pub fn morph_with_progress(
     } else {
         None
     };
+    let mut arrival = (config.settle && config.loads == Loads::Consistent)
+        .then(|| Arrival::new(sim.spring(), config.dt, first.mean_distance));
     let mut steps = vec![first];
     while stop.is_none() {
         sim.advance();
@@ -487,7 +515,20 @@ pub fn morph_with_progress(
             .zip(&step.nodes)
             .map(|(p, q)| p.distance(*q))
             .fold(0.0, f64::max);
-        let verdict = monitor.observe(n, distance_of(&step), movement, true);
+        let mut verdict = monitor.observe(n, distance_of(&step), movement, true);
+        if let Some(arrival) = arrival.as_mut() {
+            // The free dynamics short of the target, at rest or swinging: settle instead.
+            let equilibrium = verdict == Some(Stop::Equilibrium);
+            if (verdict.is_none() || equilibrium)
+                && arrival.begins(n, step.mean_distance, equilibrium)
+            {
+                sim.begin_settling();
+                if let Some(t) = turn.as_mut() {
+                    t.begin_settling();
+                }
+                verdict = None;
+            }
+        }
         let keep_going = progress(n, step.mean_distance);
         steps.push(step);
         stop = verdict.or((!keep_going).then_some(Stop::Cancelled));
@@ -496,8 +537,8 @@ pub fn morph_with_progress(
 
     // The last step lands where the dynamics does, however the morph stopped.
     if let (Some(t), Some(last)) = (turn.as_mut(), steps.last_mut()) {
-        if t.progress < 1.0 && raw.t == last.t {
-            t.progress = 1.0;
+        if t.progress() < 1.0 && raw.t == last.t {
+            t.finish();
             *last = shown(&raw, Some(t), &matches.pairs, b);
         }
     }
@@ -513,6 +554,8 @@ pub fn morph_with_progress(
         steps,
         energy_unit: energy::UNIT.to_string(),
         quality,
+        damping: Some(fit),
+        settled_from: arrival.and_then(|a| a.begun()),
     })
 }
 
@@ -535,25 +578,6 @@ fn check_work(max_steps: usize, nodes: usize) -> Result<(), DynamicsError> {
         });
     }
     Ok(())
-}
-
-/// Rayleigh damping with ratio ξ₁ at ω₁ (lowest non-rigid kept mode) and ξ₂ at ω₂ (highest
-/// kept), method.md §2.
-///
-/// The Gaussian element's spectrum is narrow (K and M share the factor A, so
-/// ω_max/ω_min ≈ 6 on 60-node contours), and when ω₂/ω₁ < ξ₂/ξ₁ the exact two-point fit
-/// needs α̂ < 0, which would feed energy into the low modes. Then the stiffness-proportional
-/// damping α̂ = 0, β̂ = 2 √(ξ₁ξ₂ / (ω₁ω₂)) is used: its ratios β̂ω/2 run from
-/// √(ξ₁ξ₂ ω₁/ω₂) ≥ ξ₁ to √(ξ₁ξ₂ ω₂/ω₁) ≤ ξ₂, so every kept non-rigid mode is damped between
-/// ξ₁ and ξ₂ — the paper's "critical damping levels between 0.5 % and 3 %".
-fn damping_over_band(xi: [f64; 2], omega1: f64, omega2: f64) -> Result<Rayleigh, Error> {
-    match Rayleigh::from_ratios(xi[0], omega1, xi[1], omega2) {
-        Err(FemError::NegativeDamping { .. }) => Ok(Rayleigh {
-            alpha: 0.0,
-            beta: 2.0 * (xi[0] * xi[1] / (omega1 * omega2)).sqrt(),
-        }),
-        other => Ok(other?),
-    }
 }
 
 /// A shape's model and all its modes.
@@ -624,144 +648,6 @@ fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -
     }
 }
 
-/// [`RigidMode::Animate`]: how far along the similarity s (A → aligned A) the shown shape is.
-///
-/// The rigid part moves as a rigid body pulled by the same attraction as the nodes: in the
-/// dynamics of [`RigidMode::None`] the rigid-like modes (the lowest three, method.md §3) are
-/// oscillators of frequency² ω_j² + k |φ_j|² (φ_j mass-normalised: the spring of eq. 20-21
-/// as that mode sees it), damped by Rayleigh's α̂ + β̂ ω_j² and the attraction's dashpot
-/// β̂ k |φ_j|² (as [`Integration`] damps it). The progress q follows the mean of these three oscillators started at
-/// q = c_X (eq. 18-19: velocity c_V c_X), with the morph's Newmark rule, Δt and explicit or
-/// implicit loads, so that it takes the time the whole dynamics would take to turn the
-/// shape. Where that oscillator would overshoot (q > 1) the rigid part has arrived and stays:
-/// it carries no strain, and swinging past the target's orientation would only be a detour.
-/// The shown shape at progress q is s_q ∘ s⁻¹ applied to the non-rigid dynamics' shape, s_q
-/// the similarity interpolated to q about the centroid of A's matched nodes, which moves on
-/// a straight line ([`Similarity::interpolate_about`]), its scale corrected in between for
-/// the area the non-rigid part has yet to change ([`RigidPath::at`]).
-struct RigidPath {
-    similarity: Similarity,
-    inverse: Similarity,
-    /// Centroid of A's matched nodes: the shape turns and scales about it while it moves
-    /// on a straight line ([`Similarity::interpolate_about`]).
-    pivot: Point,
-    /// The areas of A and B (px²) when both are closed: see [`RigidPath::at`].
-    areas: Option<(f64, f64)>,
-    /// Progress q ∈ [0, 1] and its rate and acceleration, per unit of normalised time.
-    progress: f64,
-    rate: f64,
-    acceleration: f64,
-    /// ω_j² of the rigid-like modes, the attraction's spring k Σ φ_j², and the damping.
-    omega2: f64,
-    spring: f64,
-    damping: f64,
-    dt: f64,
-    newmark: Newmark,
-    implicit: bool,
-}
-
-impl RigidPath {
-    fn new(
-        s: Similarity,
-        pivot: Point,
-        areas: Option<(f64, f64)>,
-        system: &System<'_>,
-        settings: &Settings,
-    ) -> Self {
-        let rigid = 3.min(system.omega2.len());
-        let mean = |f: &dyn Fn(usize) -> f64| (0..rigid).map(f).sum::<f64>() / rigid as f64;
-        let spring = settings.k * mean(&|j| system.modes.column(j).norm_squared());
-        let mut path = RigidPath {
-            similarity: s,
-            inverse: s.inverse(),
-            pivot,
-            areas,
-            progress: settings.cx.clamp(0.0, 1.0),
-            rate: settings.cv * settings.cx,
-            acceleration: 0.0,
-            omega2: mean(&|j| system.omega2[j].max(0.0)),
-            spring,
-            damping: mean(&|j| system.damping[j]) + system.stiffness_damping * spring,
-            dt: settings.dt,
-            newmark: settings.newmark,
-            implicit: settings.implicit_loads,
-        };
-        path.acceleration =
-            path.load() - path.damping * path.rate - path.stiffness() * path.progress;
-        path
-    }
-
-    /// Stiffness acting on q: the modes' own, plus the attraction when it is implicit.
-    fn stiffness(&self) -> f64 {
-        self.omega2 + if self.implicit { self.spring } else { 0.0 }
-    }
-
-    /// The attraction towards q = 1: k Σ φ² (1 − q) evaluated now (R^t, eq. 16), or its
-    /// constant part when the spring is in the stiffness.
-    fn load(&self) -> f64 {
-        if self.implicit {
-            self.spring
-        } else {
-            self.spring * (1.0 - self.progress)
-        }
-    }
-
-    /// The similarity along s at the progress q, applied after s⁻¹ to the non-rigid state
-    /// `nodes` (px): s_q of [`Similarity::interpolate_about`], its scale corrected so that the
-    /// shown area follows the blend (1 − q) area(A) + q area(B) of the end areas.
-    ///
-    /// The non-rigid dynamics can change the area late (its loads pull nodes along before the
-    /// outline fills out or shrinks), and s_q alone then shows that lag: on 210 generated
-    /// moderate pairs (issue #11's script, seed 500) up to 1.045 of the mean end area
-    /// half-way, and 0.994-1.010 with the correction. The correction c = √(blend / area),
-    /// clamped to [½, 2] against an in-between whose area collapses, is applied with the
-    /// weight w = 4 q (1 − q): whole half-way, none at q = 1, where the shown state must be
-    /// the dynamics' own (it is the one the approach criterion accepted); at q = 0 the state
-    /// is s(A) and c = 1 anyway.
-    fn at(&self, nodes: &[Point]) -> Similarity {
-        let q = self.progress;
-        let along = self.similarity.interpolate_about(self.pivot, q);
-        let Some((from, to)) = self.areas else {
-            return along;
-        };
-        // s⁻¹ scales areas by 1 / s², and s_q by s_q²: the shown area is (s_q / s)² · here.
-        let here = signed_area(nodes).abs() / (self.similarity.scale * self.similarity.scale);
-        let blend = (1.0 - q) * from + q * to;
-        if !(here > 0.0 && blend > 0.0) {
-            return along;
-        }
-        let c = (blend / (here * along.scale * along.scale))
-            .sqrt()
-            .clamp(0.5, 2.0);
-        let w = 4.0 * q * (1.0 - q);
-        let scaled = Similarity {
-            scale: along.scale * (1.0 - w + w * c),
-            ..along
-        };
-        // Scaled about the pivot's place, which keeps its straight path.
-        Similarity {
-            translation: scaled.translation + (along.apply(self.pivot) - scaled.apply(self.pivot)),
-            ..scaled
-        }
-    }
-
-    /// One Newmark step (eq. 15-16) of q̈ + c q̇ + K q = f; q stays at 1 once there.
-    fn advance(&mut self) {
-        if self.progress >= 1.0 {
-            return;
-        }
-        let (a, d, h) = (self.newmark.alpha(), self.newmark.delta(), self.dt);
-        let q = self.progress + h * self.rate + h * h * (0.5 - a) * self.acceleration;
-        let v = self.rate + h * (1.0 - d) * self.acceleration;
-        let k = self.stiffness();
-        let next =
-            (self.load() - self.damping * v - k * q) / (1.0 + self.damping * d * h + k * a * h * h);
-        self.progress = (q + a * h * h * next).min(1.0);
-        self.rate = v + d * h * next;
-        self.acceleration = next;
-    }
-}
-
 /// The recorded step as shown: the dynamics' own, or with [`RigidMode::Animate`] moved back
 /// by s⁻¹ and along s to the rigid path's progress, its distances to the target recomputed.
 fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target: &Shape) -> Step {
@@ -772,7 +658,7 @@ fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target
     let nodes: Vec<Point> = step
         .nodes
         .iter()
-        .map(|&q| along.apply(turn.inverse.apply(q)))
+        .map(|&q| along.apply(turn.inverse().apply(q)))
         .collect();
     let d = matched_distance(&nodes, pairs, target);
     Step {
@@ -976,8 +862,12 @@ mod tests {
     #[test]
     fn explicit_loads_past_the_limit_diverge_with_finite_output_and_implicit_ones_converge() {
         let p = &mild(1, 5)[0];
+        // Consistent loads put the spring κ = k / μ̄ on every mode (μ̄ = 55, the rule's mean
+        // mass per node); explicit loads are stable while κΔt² < 4, i.e. k < 220.
+        // The free dynamics alone (no settling phase) shows the paper's divergence.
         let explicit = MorphConfig {
-            k: 200.0,
+            k: 400.0,
+            settle: false,
             ..MorphConfig::default()
         };
         let r = run(p, &explicit);
@@ -989,11 +879,23 @@ mod tests {
 
         let implicit = MorphConfig {
             implicit_loads: true,
-            ..explicit
+            ..explicit.clone()
         };
         let r = run(p, &implicit);
         assert_eq!(r.stop, Stop::Approach);
         assert!(steps(&r) <= 10);
+        // With the settling phase (the default) the growing distance of the first step hands
+        // the morph to the implicit, critically damped attraction, which arrives.
+        let settled = run(
+            p,
+            &MorphConfig {
+                settle: true,
+                ..explicit
+            },
+        );
+        assert_eq!(settled.stop, Stop::Approach);
+        assert_eq!(settled.settled_from, Some(1));
+        assert!(settled.steps.iter().all(Step::is_finite));
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use crate::error::{js, BindingError};
 use crate::straight_rgba;
-use physmorph::fem::{Material, Model, ModelParams, Sigma};
+use physmorph::fem::{Material, Model, ModelParams, RigidModes, Sigma};
 use physmorph::io::shape_json;
 use physmorph::matching::{self, MatchParams, Matches};
 use physmorph::modal::{Modes, ModesReport};
@@ -24,12 +24,21 @@ pub(crate) fn shape(json: &str) -> Result<Shape, BindingError> {
 struct ModelArgs {
     sigma: Sigma,
     material: Material,
+    rigid_modes: RigidModes,
 }
 
 impl Default for ModelArgs {
     fn default() -> ModelArgs {
-        let ModelParams { sigma, material } = ModelParams::default();
-        ModelArgs { sigma, material }
+        let ModelParams {
+            sigma,
+            material,
+            rigid_modes,
+        } = ModelParams::default();
+        ModelArgs {
+            sigma,
+            material,
+            rigid_modes,
+        }
     }
 }
 
@@ -40,6 +49,7 @@ pub(crate) fn model_params(json: &str) -> Result<ModelParams, BindingError> {
     Ok(ModelParams {
         sigma: args.sigma,
         material: args.material,
+        rigid_modes: args.rigid_modes,
     })
 }
 

@@ -25,6 +25,35 @@
 
 use crate::geometry::{Point, Shape};
 use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+
+/// How the attraction towards the targets becomes forces on the body (method.md §5,
+/// `--loads`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Loads {
+    /// The attraction k (T − X) read as a body force interpolated like the displacement
+    /// (method.md §1: u(X) = Σ h_i(X) u_i): its consistent nodal load vector is
+    /// R = k M̂ (T − X) with M̂ = M / μ̄, μ̄ the mean diagonal of M, so that k keeps its
+    /// meaning. A uniform pull then gives a uniform acceleration, and in modal coordinates the
+    /// attraction is diagonal (Φᵀ M̂ Φ = I / μ̄).
+    #[default]
+    Consistent,
+    /// The paper's literal reading of eq. 20: R_i = k (T_i − X_i) as a force on node i. With
+    /// the element's consistent (far from diagonal) mass, a uniform pull gives non-uniform
+    /// accelerations that excite the zig-zag modes, and the modes are coupled by k ΦᵀΦ.
+    Nodal,
+}
+
+impl Loads {
+    /// The lowercase name used on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Loads::Consistent => "consistent",
+            Loads::Nodal => "nodal",
+        }
+    }
+}
 
 /// Why the node pairs cannot drive a morph.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -197,9 +226,11 @@ fn weighted(node: Point, candidates: &[Point]) -> Option<Point> {
     }
 }
 
-/// Loads R = k (T − X) on every node (eq. 20, and eq. 21 as read in the module
-/// documentation), as a vector in the layout [R_x,1..R_x,m, R_y,1..R_y,m] (method.md §0).
-/// `targets` and `current` are stacked the same way.
+/// The attraction's nodal intensity k (T − X) on every node (eq. 20, and eq. 21 as read in the
+/// module documentation): the nodal loads themselves with [`Loads::Nodal`], the body force
+/// at the nodes whose consistent load vector is M̂ times this with [`Loads::Consistent`]. A
+/// vector in the layout [R_x,1..R_x,m, R_y,1..R_y,m] (method.md §0); `targets` and `current`
+/// are stacked the same way.
 pub fn attraction(k: f64, targets: &DVector<f64>, current: &DVector<f64>) -> DVector<f64> {
     (targets - current) * k
 }

@@ -1,9 +1,12 @@
 //! Dynamic equilibrium by mode superposition and Newmark integration (eq. 10-22,
 //! method.md §4-6, issue #5).
 
+pub mod arrival;
 pub mod initial;
 pub mod loads;
+pub mod mode;
 pub mod newmark;
+pub mod rigid_path;
 pub mod stop;
 
 pub use loads::{LoadError, Targets};
@@ -60,6 +63,9 @@ pub enum DynamicsError {
 use nalgebra::{DMatrix, DVector};
 use newmark::Motion;
 
+pub use loads::Loads;
+pub use mode::ModalEquation;
+
 /// The model the dynamics integrates, in normalised units (method.md §0-4): mass, the kept
 /// band of mass-normalised modes and their damping.
 #[derive(Clone, Copy, Debug)]
@@ -72,15 +78,21 @@ pub struct System<'a> {
     pub omega2: &'a [f64],
     /// Modal damping coefficient α̂ + β̂ ω² of each kept mode (eq. 5, 13, method.md §2).
     pub damping: &'a [f64],
-    /// β̂ of C = α̂ M + β̂ K (eq. 5), which also damps the attraction k I (see
-    /// [`Integration`]).
+    /// β̂ of C = α̂ M + β̂ K (eq. 5), which also damps the attraction (see [`Integration`]).
     pub stiffness_damping: f64,
+}
+
+impl System<'_> {
+    /// μ̄, the mean diagonal entry of M: the consistent loads' M̂ = M / μ̄ (method.md §5).
+    pub fn mean_mass(&self) -> f64 {
+        self.mass.diagonal().mean()
+    }
 }
 
 /// The integration settings (method.md §4-5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {
-    /// Global stiffness constant k of the loads R = k (T − X) (eq. 20-21), ≥ 0.
+    /// Global stiffness constant k of the loads (eq. 20-21), ≥ 0.
     pub k: f64,
     /// Time step Δt (> 0).
     pub dt: f64,
@@ -90,49 +102,44 @@ pub struct Settings {
     pub cx: f64,
     /// c_V of the initial velocity Ẋ⁰ = c_V X⁰ (eq. 19).
     pub cv: f64,
-    /// Treat the attraction implicitly (beyond the paper, see [`Integration`]).
+    /// Treat the attraction implicitly (R^{t+Δt}) instead of the paper's R^t (see
+    /// [`Integration`]).
     pub implicit_loads: bool,
+    /// How the attraction becomes nodal forces (method.md §5).
+    pub loads: Loads,
 }
 
 /// Mode superposition integrated by Newmark (eq. 12-16), stepping the modal coordinates of
-/// the kept modes and giving back the nodal displacement U = Φ X and the loads R.
+/// the kept modes and giving back the nodal displacement U = Φ X and the loads.
 ///
-/// Both treatments integrate the same equation,
+/// The equation integrated is
 ///
 /// ```text
-/// M Ü + (α̂ M + β̂ (K + k I)) U̇ + K U = R,   R = k (T − X₁ − U)   (eq. 10, 20-21)
+/// M Ü + (α̂ M + β̂ (K + k W)) U̇ + K U = R,   R = k W (T − X₁ − U)   (eq. 10, 20-21)
 /// ```
 ///
-/// Every node has a target (method.md §5), so the attraction is a spring k I on every DOF.
-/// Beyond the paper, it is damped by the same stiffness-proportional Rayleigh term as the
-/// structure (β̂ k I). Without it, the motion of the shape towards its target — the
-/// rigid-like modes on the attraction spring, at ω ≈ √(k / mass per node), below or at the
-/// bottom of the elastic band — has only α̂, which the narrow Gaussian spectrum drives to
-/// about 0 (see `morph`'s damping fit): the shape swings about the target for ever, the
-/// approach is hit only if the first pass lands within the threshold, and the equilibrium the
-/// paper describes (§7, "the method will only stop if the forces equilibrium is achieved")
-/// never comes. With it, the swing has the ratio β̂ω/2 (≈ 4 % at the defaults), in the
-/// paper's range.
+/// with W = M̂ = M / μ̄ for [`Loads::Consistent`] (the attraction read as a body force
+/// interpolated like the displacement, μ̄ the mean diagonal of M so that k keeps its meaning)
+/// and W = I for [`Loads::Nodal`] (the paper's literal nodal forces). Every node has a target
+/// (method.md §5). Beyond the paper, the attraction is damped by the same
+/// stiffness-proportional Rayleigh term as the structure (β̂ k W): without it the motion of
+/// the shape towards its target, the rigid modes on the attraction's spring, has only α̂,
+/// which the narrow Gaussian spectrum drives to about 0 (see `fem::damping`'s fit), and the
+/// shape would swing about its target for ever.
 ///
-/// *Explicit loads* (the paper's eq. 16): the displacement at t + Δt is solved with the load
-/// of the current state, so the modal equations stay decoupled and a step costs three
-/// products with Φ. The step is then completed, as eq. 13 demands, by the equation of motion
-/// at t + Δt with the load of the new shape (which is also the next step's load) and the
-/// velocity of eq. 15; the attraction's damping uses the velocity predicted from the
-/// acceleration at t. For the undamped attraction this is the velocity-Verlet scheme, stable
-/// while κΔt² < 4 for its modal stiffness κ (up to k / λ_min(M)); the lagged damping narrows
-/// that to about β̂κΔt < 0.8. Past the limit the motion diverges within a few steps: the
-/// divergence the paper reports for large k. (Completing the step by eq. 15's displacement
-/// relation instead, the textbook Newmark update, makes the lagged load act as a negative
-/// damping ≈ κΔt that destabilises even small k within a few oscillations.)
+/// *Consistent loads.* Φᵀ M̂ Φ = I / μ̄, so the modal load is κ (g − X) with κ = k / μ̄ and
+/// g = Φᵀ M (T − X₁): every mode is its own oscillator pulled towards its own target, and the
+/// paper's Newmark applies to each exactly ([`ModalEquation`]), explicit (R^t, eq. 16; stable
+/// while κΔt² < 4) or implicit (unconditionally stable). A step costs O(n) plus the
+/// reconstruction U = Φ X.
 ///
-/// *Implicit loads* (beyond the paper): R^{t+Δt} enters the step, which becomes Newmark on a
-/// linear system with stiffness K + k I and damping α̂ M + β̂ (K + k I): unconditionally
-/// stable, and the swing's ratio β̂ω/2 grows with k, so the slowest decay rate tends to 1/β̂
-/// and the morph settles in a few steps whatever k. In modal coordinates the attraction is
-/// k ΦᵀΦ, dense, coupling the modes. The effective matrix diag(k̂_j) + k (1 + β̂ δ/(αΔt)) ΦᵀΦ
-/// (k̂_j of eq. 16) is symmetric positive definite; it is factored once (Cholesky, n × n for
-/// n kept modes) and reused every step.
+/// *Nodal loads.* The modal load is k Φᵀ (T − X₁ − Φ X), which couples the modes through
+/// k ΦᵀΦ. Explicitly (the paper's eq. 16) the displacement at t + Δt is solved with the load of
+/// the current state, and the step is completed by the equation of motion at t + Δt with the
+/// load of the new shape (the velocity-Verlet completion of [`ModalEquation`]'s explicit
+/// step, applied to the coupled load): stable while κΔt² < 4 for the modal stiffness κ of the
+/// attraction (up to k / λ_min(M)). Implicitly the effective matrix
+/// diag(k̂_j) + k (1 + β̂ δ/(αΔt)) ΦᵀΦ is factored once (Cholesky, n × n) and reused.
 #[derive(Clone, Debug)]
 pub struct Integration<'a> {
     system: System<'a>,
@@ -140,15 +147,31 @@ pub struct Integration<'a> {
     k: f64,
     /// T − X₁: the displacement that brings every node onto its target.
     pull: DVector<f64>,
+    kind: Kind,
+    implicit_loads: bool,
+    /// In the settling phase ([`arrival`]).
+    settling: bool,
+    time: f64,
+    dt: f64,
+    displacement: DVector<f64>,
+    loads: DVector<f64>,
+}
+
+/// The modal equations: uncoupled (consistent loads) or coupled by k ΦᵀΦ (nodal loads).
+#[derive(Clone, Debug)]
+enum Kind {
+    Uncoupled(Vec<ModalEquation>),
+    Coupled(Coupled),
+}
+
+/// The nodal loads' coupled modal equations.
+#[derive(Clone, Debug)]
+struct Coupled {
     keff: Vec<f64>,
     implicit: Option<Implicit>,
     motion: Vec<Motion>,
     /// The modal load felt at t: Φᵀ (R^t − β̂ k U̇^t).
     force: DVector<f64>,
-    time: f64,
-    dt: f64,
-    displacement: DVector<f64>,
-    loads: DVector<f64>,
 }
 
 /// The implicit option's factored effective system, its constant load k Φᵀ (T − X₁) and
@@ -202,58 +225,46 @@ impl<'a> Integration<'a> {
         check("cx", settings.cx, true, "a finite number")?;
         check("cv", settings.cv, true, "a finite number")?;
         let step = settings.newmark.step(settings.dt)?;
-        let keff: Vec<f64> = (0..n)
-            .map(|j| step.effective_stiffness(system.damping[j], system.omega2[j]))
-            .collect();
         let pull = targets - initial;
         let beta = system.stiffness_damping;
         check("stiffness_damping", beta, beta >= 0.0, "a finite β̂ ≥ 0")?;
-        let implicit = if settings.implicit_loads {
-            let phi = system.modes;
-            let coupling = phi.tr_mul(phi) * settings.k;
-            let mut s = &coupling * (1.0 + beta * step.damping_weight());
-            for (j, kj) in keff.iter().enumerate() {
-                s[(j, j)] += kj;
-            }
-            let factor = s.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
-            Some(Implicit {
-                factor,
-                force: phi.tr_mul(&pull) * settings.k,
-                damping: coupling * beta,
-            })
-        } else {
-            None
-        };
 
         let u0 = initial::displacement(settings.cx, settings.k, targets, initial, matched);
         let (x0, v0) = initial::modal(system.modes, system.mass, &u0, settings.cv);
-        let displacement = system.modes * &x0;
-        let loads = loads::attraction(settings.k, &pull, &displacement);
-        // The modal load felt at t = 0: the attraction and its damping β̂ k U̇⁰.
-        let force = match &implicit {
-            Some(imp) => system.modes.tr_mul(&loads) - &imp.damping * &v0,
-            None => {
-                let dashpot = system.modes * &v0 * (beta * settings.k);
-                system.modes.tr_mul(&(&loads - dashpot))
+        let kind = match settings.loads {
+            Loads::Consistent => {
+                let kappa = settings.k / system.mean_mass();
+                let goal = system.modes.tr_mul(&(system.mass * &pull));
+                Kind::Uncoupled(
+                    (0..n)
+                        .map(|j| {
+                            ModalEquation::start(
+                                system.damping[j],
+                                system.omega2[j],
+                                kappa,
+                                beta * kappa,
+                                goal[j],
+                                x0[j],
+                                v0[j],
+                            )
+                        })
+                        .collect(),
+                )
+            }
+            Loads::Nodal => {
+                Kind::Coupled(Coupled::start(&system, settings, &step, &pull, &x0, &v0)?)
             }
         };
-        let a0 = initial::acceleration(&force, system.damping, system.omega2, &x0, &v0);
-        let motion = (0..n)
-            .map(|j| Motion {
-                x: x0[j],
-                v: v0[j],
-                a: a0[j],
-            })
-            .collect();
+        let displacement = system.modes * &x0;
+        let loads = loads::attraction(settings.k, &pull, &displacement);
         Ok(Integration {
             system,
             step,
             k: settings.k,
             pull,
-            keff,
-            implicit,
-            motion,
-            force,
+            kind,
+            implicit_loads: settings.implicit_loads,
+            settling: false,
             time: 0.0,
             dt: settings.dt,
             displacement,
@@ -271,26 +282,147 @@ impl<'a> Integration<'a> {
         &self.displacement
     }
 
-    /// Current loads R^t = k (T − X₁ − U^t), the attraction's spring part (the "charges" of
-    /// eq. 20-21; normalised units, layout [u..., v...]).
+    /// The attraction's nodal intensity k (T − X₁ − U^t) (the "charges" of eq. 20-21;
+    /// normalised force per unit mass density with consistent loads, normalised force with
+    /// nodal ones; layout [u..., v...]).
     pub fn loads(&self) -> &DVector<f64> {
         &self.loads
     }
 
     /// Current modal coordinates X^t.
     pub fn modal_displacement(&self) -> DVector<f64> {
-        DVector::from_iterator(self.motion.len(), self.motion.iter().map(|m| m.x))
+        match &self.kind {
+            Kind::Uncoupled(eqs) => {
+                DVector::from_iterator(eqs.len(), eqs.iter().map(|e| e.motion.x))
+            }
+            Kind::Coupled(c) => {
+                DVector::from_iterator(c.motion.len(), c.motion.iter().map(|m| m.x))
+            }
+        }
+    }
+
+    /// The attraction's current k (the loads' stiffness constant, raised while settling,
+    /// [`arrival`]).
+    pub fn k(&self) -> f64 {
+        self.k
+    }
+
+    /// The attraction's spring κ = k / μ̄ as the modes feel it with consistent loads (the
+    /// current one, raised while settling).
+    pub fn spring(&self) -> f64 {
+        self.k / self.system.mean_mass()
+    }
+
+    /// Begins the settling phase ([`arrival`]): from the next step on, the attraction is
+    /// raised and critically damped, and treated implicitly. Only the uncoupled equations of
+    /// consistent loads settle; with nodal loads this returns false and changes nothing.
+    pub fn begin_settling(&mut self) -> bool {
+        if !matches!(self.kind, Kind::Uncoupled(_)) {
+            return false;
+        }
+        self.settling = true;
+        self.implicit_loads = true;
+        true
     }
 
     /// Advances one time step Δt (eq. 16), explicitly or implicitly in the loads.
     pub fn advance(&mut self) {
+        let modes = self.system.modes;
+        let next = match &mut self.kind {
+            Kind::Uncoupled(eqs) => {
+                if self.settling {
+                    let (cap, beta) = (arrival::cap(self.dt), self.system.stiffness_damping);
+                    for e in eqs.iter_mut() {
+                        e.stiffen_critically(arrival::GROWTH, cap, beta);
+                    }
+                    if let Some(e) = eqs.first() {
+                        self.k = e.spring * self.system.mean_mass();
+                    }
+                }
+                for e in eqs.iter_mut() {
+                    e.advance(&self.step, self.dt, self.implicit_loads);
+                }
+                DVector::from_iterator(eqs.len(), eqs.iter().map(|e| e.motion.x))
+            }
+            Kind::Coupled(c) => c.advance(&self.system, &self.step, self.k, self.dt, &self.pull),
+        };
+        self.displacement = modes * &next;
+        self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
+        self.time += self.dt;
+    }
+}
+
+impl Coupled {
+    fn start(
+        system: &System<'_>,
+        settings: &Settings,
+        step: &newmark::Step,
+        pull: &DVector<f64>,
+        x0: &DVector<f64>,
+        v0: &DVector<f64>,
+    ) -> Result<Coupled, DynamicsError> {
+        let n = system.modes.ncols();
+        let beta = system.stiffness_damping;
+        let keff: Vec<f64> = (0..n)
+            .map(|j| step.effective_stiffness(system.damping[j], system.omega2[j]))
+            .collect();
+        let implicit = if settings.implicit_loads {
+            let phi = system.modes;
+            let coupling = phi.tr_mul(phi) * settings.k;
+            let mut s = &coupling * (1.0 + beta * step.damping_weight());
+            for (j, kj) in keff.iter().enumerate() {
+                s[(j, j)] += kj;
+            }
+            let factor = s.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
+            Some(Implicit {
+                factor,
+                force: phi.tr_mul(pull) * settings.k,
+                damping: coupling * beta,
+            })
+        } else {
+            None
+        };
+        let displacement = system.modes * x0;
+        let loads = loads::attraction(settings.k, pull, &displacement);
+        // The modal load felt at t = 0: the attraction and its damping β̂ k U̇⁰.
+        let force = match &implicit {
+            Some(imp) => system.modes.tr_mul(&loads) - &imp.damping * v0,
+            None => {
+                let dashpot = system.modes * v0 * (beta * settings.k);
+                system.modes.tr_mul(&(&loads - dashpot))
+            }
+        };
+        let a0 = initial::acceleration(&force, system.damping, system.omega2, x0, v0);
+        let motion = (0..n)
+            .map(|j| Motion {
+                x: x0[j],
+                v: v0[j],
+                a: a0[j],
+            })
+            .collect();
+        Ok(Coupled {
+            keff,
+            implicit,
+            motion,
+            force,
+        })
+    }
+
+    /// One step of the coupled modal equations; returns the modal displacement at t + Δt.
+    fn advance(
+        &mut self,
+        system: &System<'_>,
+        step: &newmark::Step,
+        k: f64,
+        dt: f64,
+        pull: &DVector<f64>,
+    ) -> DVector<f64> {
         let System {
             modes,
             damping,
             omega2,
             ..
-        } = self.system;
-        let step = self.step;
+        } = *system;
         let history: Vec<f64> = (0..self.motion.len())
             .map(|j| step.history(damping[j], self.motion[j]))
             .collect();
@@ -305,24 +437,22 @@ impl<'a> Integration<'a> {
                 for (j, m) in self.motion.iter_mut().enumerate() {
                     *m = step.complete(*m, next[j]);
                 }
-                self.displacement = modes * &next;
-                self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
+                next
             }
             None => {
                 let next: DVector<f64> = DVector::from_iterator(
                     history.len(),
                     (0..history.len()).map(|j| (self.force[j] + history[j]) / self.keff[j]),
                 );
-                self.displacement = modes * &next;
-                self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
+                let loads = loads::attraction(k, pull, &(modes * &next));
                 // The attraction's damping −β̂ k U̇ at t + Δt, from the velocity predicted
                 // with the acceleration at t (the new acceleration is not known yet).
                 let predicted = DVector::from_iterator(
                     self.motion.len(),
-                    self.motion.iter().map(|m| m.v + self.dt * m.a),
+                    self.motion.iter().map(|m| m.v + dt * m.a),
                 );
-                let dashpot = modes * predicted * (self.system.stiffness_damping * self.k);
-                self.force = modes.tr_mul(&(&self.loads - dashpot));
+                let dashpot = modes * predicted * (system.stiffness_damping * k);
+                self.force = modes.tr_mul(&(&loads - dashpot));
                 for (j, m) in self.motion.iter_mut().enumerate() {
                     *m = step.complete_in_equilibrium(
                         damping[j],
@@ -332,9 +462,9 @@ impl<'a> Integration<'a> {
                         self.force[j],
                     );
                 }
+                next
             }
         }
-        self.time += self.dt;
     }
 }
 
@@ -398,6 +528,7 @@ mod tests {
             cx: 0.2,
             cv: 0.1,
             implicit_loads,
+            loads: Loads::Nodal,
         }
     }
 

@@ -70,6 +70,61 @@ impl Rayleigh {
     }
 }
 
+/// The Rayleigh damping a morph uses for the critical damping ratios it was given, and whether
+/// it honours them exactly (method.md §2; the `"damping"` of physmorph-result/1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DampingFit {
+    /// The ratios asked for, [ξ₁, ξ₂].
+    pub ratios: [f64; 2],
+    /// ω₁ (lowest non-rigid kept mode) and ω₂ (highest kept mode), rad per unit time.
+    pub omegas: [f64; 2],
+    /// α̂ and β̂ as used.
+    pub rayleigh: Rayleigh,
+    /// True when ξ(ω₁) = ξ₁ and ξ(ω₂) = ξ₂ exactly; false when the fit would need α̂ < 0 and
+    /// the stiffness-proportional substitute was used ([`DampingFit::over_band`]).
+    pub exact: bool,
+}
+
+impl DampingFit {
+    /// Rayleigh damping with ratio ξ₁ at ω₁ (lowest non-rigid kept mode) and ξ₂ at ω₂
+    /// (highest kept), method.md §2.
+    ///
+    /// The Gaussian element's spectrum is narrow (K and M share the factor A, so ω_max/ω_min
+    /// ≈ 6 on 60-node contours), and when ω₂/ω₁ < ξ₂/ξ₁ the exact two-point fit needs α̂ < 0,
+    /// which would feed energy into the low modes ([`FemError::NegativeDamping`] of
+    /// [`Rayleigh::from_ratios`]). Then the stiffness-proportional damping α̂ = 0,
+    /// β̂ = 2 √(ξ₁ξ₂ / (ω₁ω₂)) is used, and `exact` says so: its ratios β̂ω/2 run from
+    /// √(ξ₁ξ₂ ω₁/ω₂) ≥ ξ₁ to √(ξ₁ξ₂ ω₂/ω₁) ≤ ξ₂, so every kept non-rigid mode is damped between
+    /// ξ₁ and ξ₂ — the paper's "critical damping levels between 0.5 % and 3 %". Every other
+    /// error of the fit is returned.
+    pub fn over_band(xi: [f64; 2], omega1: f64, omega2: f64) -> Result<DampingFit, FemError> {
+        let (rayleigh, exact) = match Rayleigh::from_ratios(xi[0], omega1, xi[1], omega2) {
+            Err(FemError::NegativeDamping { .. }) => (
+                Rayleigh {
+                    alpha: 0.0,
+                    beta: 2.0 * (xi[0] * xi[1] / (omega1 * omega2)).sqrt(),
+                },
+                false,
+            ),
+            other => (other?, true),
+        };
+        Ok(DampingFit {
+            ratios: xi,
+            omegas: [omega1, omega2],
+            rayleigh,
+            exact,
+        })
+    }
+
+    /// The critical damping ratios the fit actually gives at ω₁ and ω₂.
+    pub fn ratios_used(&self) -> [f64; 2] {
+        [
+            self.rayleigh.ratio(self.omegas[0]),
+            self.rayleigh.ratio(self.omegas[1]),
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

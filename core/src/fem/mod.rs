@@ -10,11 +10,13 @@ pub mod damping;
 pub mod element;
 pub mod material;
 pub mod model;
+pub mod rigid_modes;
 
 pub use damping::Rayleigh;
 pub use element::{Element, GradientIntegrals, MAX_CONDITION};
 pub use material::{Material, NormalizationRule, PlaneStress, RULE};
 pub use model::{Model, ModelParams, Sigma, DEFAULT_SIGMA_FACTOR};
+pub use rigid_modes::RigidModes;
 
 use crate::geometry::ShapeError;
 

@@ -3,6 +3,7 @@
 
 use super::element::Element;
 use super::material::{Material, RULE};
+use super::rigid_modes::{project_stiffness, RigidModes};
 use super::FemError;
 use crate::geometry::{Normalization, Point, Shape, Turn};
 use crate::linalg::Cholesky;
@@ -53,6 +54,10 @@ pub struct ModelParams {
     pub sigma: Sigma,
     /// The virtual material in SI units; default polyethylene (the paper's).
     pub material: Material,
+    /// Whether K is projected off the nodal rigid motions (method.md §1,
+    /// [`super::rigid_modes`]); default exact.
+    #[serde(default)]
+    pub rigid_modes: RigidModes,
 }
 
 /// One shape's finite-element model, everything in normalised units (method.md §0).
@@ -69,11 +74,13 @@ pub struct Model {
     /// The material as the model uses it: [`Material::normalized`] scaled per model by part 2
     /// of [`crate::fem::material::NormalizationRule`], so that
     /// `mass == element.mass(material.density)` and `stiffness == element.stiffness(&material)`
-    /// (to rounding).
+    /// (to rounding) with [`RigidModes::Element`], or that stiffness projected off the rigid
+    /// motions with [`RigidModes::Exact`].
     pub material: Material,
     /// Mass matrix M, 2m × 2m, layout [u…, v…].
     pub mass: DMatrix<f64>,
-    /// Stiffness matrix K, 2m × 2m, layout [u…, v…].
+    /// Stiffness matrix K, 2m × 2m, layout [u…, v…] (projected off the rigid motions with
+    /// [`RigidModes::Exact`]).
     pub stiffness: DMatrix<f64>,
 }
 
@@ -123,7 +130,13 @@ impl Model {
             ..relative
         };
         let mass = unit_mass * material.density;
-        let stiffness = unit_stiffness * material.young;
+        let mut stiffness = unit_stiffness * material.young;
+        if params.rigid_modes == RigidModes::Exact {
+            // The rule above is calibrated on the element's K; the projection only takes the
+            // rigid motions' strain out (method.md §1).
+            stiffness = project_stiffness(&mass, &stiffness, &nodes)
+                .ok_or(FemError::MassNotPositive { sigma })?;
+        }
         Ok(Model {
             frame,
             nodes,
@@ -255,7 +268,11 @@ mod tests {
     #[test]
     fn builds_in_normalised_units_with_the_rule_s_per_node_scales() {
         let shape = circle(60);
-        let model = Model::build(&shape, &ModelParams::default()).unwrap();
+        let params = ModelParams {
+            rigid_modes: RigidModes::Element,
+            ..ModelParams::default()
+        };
+        let model = Model::build(&shape, &params).unwrap();
         assert_eq!(model.dof(), 120);
         assert!((model.frame.scale - 110.0).abs() < 1e-9);
         let rms = (model.nodes.iter().map(|p| p.norm2()).sum::<f64>() / 60.0).sqrt();
@@ -285,6 +302,7 @@ mod tests {
             let p = ModelParams {
                 sigma: Sigma::Factor(f),
                 material: steel.clone(),
+                rigid_modes: RigidModes::Element,
             };
             let model = Model::build(&circle(m), &p).unwrap();
             assert!((model.mass.diagonal().mean() - want_m).abs() < 1e-9 * want_m);

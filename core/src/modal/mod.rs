@@ -120,7 +120,7 @@ impl Modes {
 mod tests {
     use super::*;
     use crate::examples;
-    use crate::fem::{Material, ModelParams, Sigma};
+    use crate::fem::{Material, ModelParams, RigidModes};
     use crate::geometry::{Point, Shape};
 
     fn model(nodes: Vec<Point>) -> Model {
@@ -195,12 +195,17 @@ mod tests {
 
     #[test]
     fn translation_is_not_strain_free_on_the_infinite_plane() {
-        // method.md §1: the field Σ h_i(X) of a unit translation decays off the contour, so
-        // translating costs strain energy. With contour nodes and σ ≈ one spacing that decay
+        // method.md §1: with the element's own K (RigidModes::Element), the field Σ h_i(X) of
+        // a unit translation decays off the contour, so translating costs strain energy
+        // (RigidModes::Exact projects that away, fem::rigid_modes). With contour nodes and σ ≈ one spacing that decay
         // dominates every mode's energy: the translation's Rayleigh quotient is comparable
         // to the lowest deformation eigenvalues, not far below them. By Courant-Fischer it
         // lies within the spectrum.
-        let model = model(flower(60));
+        let params = ModelParams {
+            rigid_modes: RigidModes::Element,
+            ..ModelParams::default()
+        };
+        let model = Model::build(&Shape::new(flower(60)).unwrap(), &params).unwrap();
         let modes = Modes::of(&model).unwrap();
         let w = &modes.eigenvalues;
         let m = model.len();
@@ -255,9 +260,12 @@ mod tests {
             (i > 0 && close(w[i], w[i - 1])) || (i + 1 < w.len() && close(w[i], w[i + 1]))
         };
         // For m even the dihedral group D_m has four 1-D representations (breathing,
-        // rotation and the two wave-number-m/2 modes); every other mode has a twin.
+        // rotation and the two wave-number-m/2 modes); every other mode has a twin. With
+        // exact rigid modes (the default) the rotation's ω² is 0, as are the translations',
+        // so it is no longer alone: three singles remain.
         let single = (0..w.len()).filter(|&i| !paired(i)).count();
-        assert_eq!(single, 4, "{w:?}");
+        assert_eq!(single, 3, "{w:?}");
+        assert!(w[..3].iter().all(|&x| x.abs() <= 1e-12 * top));
     }
 
     #[test]
@@ -277,8 +285,8 @@ mod tests {
         let shape = Shape::new(flower(40)).unwrap();
         let build = |name: &str| {
             let p = ModelParams {
-                sigma: Sigma::default(),
                 material: Material::preset(name).unwrap(),
+                ..ModelParams::default()
             };
             Modes::of(&Model::build(&shape, &p).unwrap()).unwrap()
         };

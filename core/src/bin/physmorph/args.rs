@@ -6,8 +6,8 @@ use crate::failure::Failure;
 use clap::builder::TypedValueParser;
 use clap::{Args, Parser, Subcommand};
 use physmorph::contour::{ContourParams, ObjectPick, Threshold, DEFAULT_NODES, MAX_NODES};
-use physmorph::dynamics::Newmark;
-use physmorph::fem::{Material, ModelParams, Sigma, DEFAULT_SIGMA_FACTOR};
+use physmorph::dynamics::{Loads, Newmark};
+use physmorph::fem::{Material, ModelParams, RigidModes, Sigma, DEFAULT_SIGMA_FACTOR};
 use physmorph::matching::{MatchParams, Method, DEFAULT_SKIP_LOW};
 use physmorph::morph::{MorphConfig, RigidMode, MAX_STEPS};
 use physmorph::render::ColorMode;
@@ -136,6 +136,13 @@ pub struct ModelArgs {
     /// (method.md §1), whose modes are K Φ = M Φ Ω (eq. 6).
     #[arg(long, value_name = "NAME", default_value = "polyethylene", value_parser = parse_material)]
     pub material: Material,
+
+    /// Rigid-body modes: `exact` projects K off the nodal translations and rotation, so the
+    /// lowest three modes have ω² = 0 and a rigid motion costs no strain energy; `element`
+    /// keeps the element's K as the paper builds it, whose three lowest modes are only
+    /// rigid-like (method.md §1).
+    #[arg(long, value_name = "MODE", default_value = "exact", value_parser = parse_rigid_modes)]
+    pub rigid_modes: RigidModes,
 }
 
 impl ModelArgs {
@@ -146,6 +153,7 @@ impl ModelArgs {
                 .sigma
                 .map_or(Sigma::Factor(self.sigma_factor), Sigma::Absolute),
             material: self.material.clone(),
+            rigid_modes: self.rigid_modes,
         }
     }
 }
@@ -308,6 +316,28 @@ pub struct DynamicsArgs {
     /// Treat the attraction implicitly (beyond the paper): stable for any k.
     #[arg(long)]
     pub implicit_loads: bool,
+
+    /// How the attraction of eq. 20-21 becomes forces: `consistent` reads k (X₂ − X) as a
+    /// body force interpolated like the displacement, R = k M̂ (X₂ − X) with M̂ = M / mean
+    /// diag(M), so a uniform pull moves the body uniformly and the modes stay uncoupled;
+    /// `nodal` applies k (X₂ − X) as a force on each node, the paper's literal reading
+    /// (method.md §5).
+    #[arg(long, value_name = "KIND", default_value = "consistent", value_parser = parse_loads)]
+    pub loads: Loads,
+
+    /// No settling phase: stop where the free dynamics stops, even short of the target. By
+    /// default, when the free motion has had its first swing without arriving, the attraction
+    /// is raised and critically damped until the shape lands on B (method.md §6; consistent
+    /// loads only).
+    #[arg(long)]
+    pub no_settle: bool,
+
+    /// `paper-literal`: the paper's setting as printed, to reproduce its figures: nodal
+    /// loads, the element's rigid-like modes, explicit loads, no settling phase (the same as
+    /// --loads nodal --rigid-modes element --no-settle).
+    #[arg(long, value_name = "NAME", value_parser = ["paper-literal"],
+          conflicts_with_all = ["loads", "no_settle", "implicit_loads"])]
+    pub preset: Option<String>,
 }
 
 /// When the morph stops (§7 of the paper, method.md §6).
@@ -391,6 +421,7 @@ impl MorphArgs {
             MatchSource::File(_) => Method::default(),
         };
         let model = self.model.params();
+        let literal = d.preset.is_some();
         Ok(MorphConfig {
             sigma: model.sigma,
             material: model.material,
@@ -415,6 +446,13 @@ impl MorphArgs {
             max_steps: self.stop.max_steps,
             divergence_steps: self.stop.divergence_steps,
             implicit_loads: d.implicit_loads,
+            loads: if literal { Loads::Nodal } else { d.loads },
+            rigid_modes: if literal {
+                RigidModes::Element
+            } else {
+                model.rigid_modes
+            },
+            settle: !(literal || d.no_settle),
         })
     }
 }
@@ -726,6 +764,26 @@ fn parse_material(s: &str) -> Result<Material, String> {
     s.parse::<Material>().map_err(|e| e.to_string())
 }
 
+fn parse_loads(s: &str) -> Result<Loads, String> {
+    match s.trim() {
+        "consistent" => Ok(Loads::Consistent),
+        "nodal" => Ok(Loads::Nodal),
+        other => Err(format!(
+            "'{other}' is not a kind of loads (give consistent or nodal)"
+        )),
+    }
+}
+
+fn parse_rigid_modes(s: &str) -> Result<RigidModes, String> {
+    match s.trim() {
+        "exact" => Ok(RigidModes::Exact),
+        "element" => Ok(RigidModes::Element),
+        other => Err(format!(
+            "'{other}' is not a rigid-modes setting (give exact or element)"
+        )),
+    }
+}
+
 fn parse_method(s: &str) -> Result<Method, String> {
     Method::parse(s).map_err(|e| e.to_string())
 }
@@ -812,6 +870,11 @@ mod tests {
             "--divergence-steps",
             "7",
             "--implicit-loads",
+            "--loads",
+            "nodal",
+            "--rigid-modes",
+            "element",
+            "--no-settle",
         ])
         .unwrap();
         let Command::Morph(m) = cli.command else {
@@ -840,8 +903,28 @@ mod tests {
             max_steps: 30,
             divergence_steps: 7,
             implicit_loads: true,
+            loads: Loads::Nodal,
+            rigid_modes: RigidModes::Element,
+            settle: false,
         };
         assert_eq!(c, expected);
+        let literal = Cli::try_parse_from([
+            "physmorph",
+            "morph",
+            "a.json",
+            "b.json",
+            "--preset",
+            "paper-literal",
+        ])
+        .unwrap();
+        let Command::Morph(m) = literal.command else {
+            panic!("parsed as another command");
+        };
+        let c = m.morph.config().unwrap();
+        assert_eq!(
+            (c.loads, c.rigid_modes, c.settle, c.implicit_loads),
+            (Loads::Nodal, RigidModes::Element, false, false)
+        );
         let bad = Cli::try_parse_from([
             "physmorph",
             "morph",

@@ -142,8 +142,22 @@ pub fn summary(result: &MorphResult) -> String {
         Stop::Diverged => " (lower --k or --dt, or use --implicit-loads)",
         Stop::Cancelled => "",
     };
+    let settled = result
+        .settled_from
+        .map_or(String::new(), |s| format!(", settled from step {s}"));
+    // Say when the damping ratios could not be honoured exactly, and what was used.
+    let damping = match result.damping {
+        Some(fit) if !fit.exact => {
+            let [x1, x2] = fit.ratios_used();
+            format!(
+                "; damping ξ = {:.4},{:.4} needs α̂ < 0 on this spectrum, used α̂ = 0, β̂ = {:.4} (ξ = {x1:.4} to {x2:.4})",
+                fit.ratios[0], fit.ratios[1], fit.rayleigh.beta
+            )
+        }
+        _ => String::new(),
+    };
     format!(
-        "{steps} steps, stop: {}, mean distance {mean:.2} px, {} of {m} nodes matched ({}){advice}",
+        "{steps} steps, stop: {}{settled}, mean distance {mean:.2} px, {} of {m} nodes matched ({}){advice}{damping}",
         stop_name(result.stop),
         result.matches.pairs.len(),
         result.matches.method,

@@ -1,0 +1,114 @@
+//! The settling phase that carries a morph onto its target when the free dynamics does not
+//! (method.md §6, issue #19).
+//!
+//! The free dynamics of the paper (eq. 10-22) arrives when the shape passes within the
+//! approach threshold of its target on its first swing. It misses when the modes that carry
+//! the change swing out of phase (different ω² under the same attraction), when the swing
+//! samples the target too coarsely for a threshold in pixels (a large move: the first pass
+//! lands a fraction of the move away), or when the elastic stiffness holds part of the change
+//! back: the equilibrium (K + k M̂) U = k M̂ (T − X₁) lies short of the target by
+//! (K + k M̂)⁻¹ K (T − X₁). Light damping (0.5-3 %) then leaves it swinging for hundreds of
+//! steps.
+//!
+//! The settling phase begins at the first sign that the free motion has had its chance: the
+//! mean distance to the targets grows (the first pass is over), the shape stops moving
+//! (equilibrium short of the target), or two quarter periods of the attraction,
+//! π / √κ, have passed without arriving. From then on every modal equation
+//! ([`super::ModalEquation`]) has its attraction raised, the spring κ doubled each step up
+//! to 4/Δt², and its dashpot made critical, c + d = 2 √(ω² + κ). The attraction is treated
+//! implicitly, as the explicit step would be at its stability limit κΔt² = 4 there. This is
+//! the servo a control engineer would put on the target: a critically damped spring closes
+//! the remaining gap without overshoot, and at 4/Δt² the average-acceleration rule lands a
+//! critically damped coordinate on its equilibrium in two steps (its amplification is
+//! (1 − ΩΔt/2)/(1 + ΩΔt/2) = 0). That equilibrium misses the target by ω²/(ω² + κ) of each
+//! mode's share, under 1 % for the normalised spectra of the material rule
+//! (ω² ≤ 0.04 ≪ 4). The strain energy and loads of these steps are reported as for any
+//! other.
+//!
+//! Settling needs uncoupled modal equations, i.e. consistent loads; with the paper's nodal
+//! loads the free dynamics runs alone.
+
+/// Growth of the attraction's spring per settling step.
+pub const GROWTH: f64 = 2.0;
+
+/// The spring κ at which settling stops raising the attraction, for the time step `dt`:
+/// 4/Δt², where a critically damped coordinate is deadbeat under the average-acceleration
+/// rule (module docs).
+pub fn cap(dt: f64) -> f64 {
+    4.0 / (dt * dt)
+}
+
+/// Decides when the settling phase begins (module docs).
+#[derive(Clone, Debug)]
+pub struct Arrival {
+    /// Steps after which the free dynamics has had two quarter periods of the attraction.
+    patience: usize,
+    previous: f64,
+    begun: Option<usize>,
+}
+
+impl Arrival {
+    /// A watcher for free dynamics whose attraction spring is `kappa` (κ = k / μ̄), with time
+    /// step `dt`, starting at mean distance `start` (px).
+    pub fn new(kappa: f64, dt: f64, start: f64) -> Arrival {
+        // Two quarter periods π/√κ of the attraction alone, in steps; at least one step.
+        let patience = if kappa > 0.0 {
+            (std::f64::consts::PI / kappa.sqrt() / dt)
+                .ceil()
+                .clamp(1.0, 1e6) as usize
+        } else {
+            1
+        };
+        Arrival {
+            patience,
+            previous: start,
+            begun: None,
+        }
+    }
+
+    /// The step at which settling began, if it has.
+    pub fn begun(&self) -> Option<usize> {
+        self.begun
+    }
+
+    /// Judges free step `step` (1-based) with its mean distance `mean` (px) and whether it is
+    /// an equilibrium (the shape stopped moving); true when settling begins at this step.
+    pub fn begins(&mut self, step: usize, mean: f64, equilibrium: bool) -> bool {
+        if self.begun.is_some() {
+            return false;
+        }
+        let growing = mean > self.previous;
+        self.previous = mean;
+        if growing || equilibrium || step >= self.patience {
+            self.begun = Some(step);
+            return true;
+        }
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn begins_when_the_distance_grows_or_patience_runs_out() {
+        let mut a = Arrival::new(1.0 / 55.0, 1.0, 100.0);
+        // π √55 ≈ 23.3: patience 24 steps.
+        assert_eq!(a.patience, 24);
+        assert!(!a.begins(1, 90.0, false));
+        assert!(!a.begins(2, 50.0, false));
+        assert!(a.begins(3, 51.0, false));
+        assert_eq!(a.begun(), Some(3));
+        assert!(!a.begins(4, 60.0, false));
+
+        let mut b = Arrival::new(1.0 / 55.0, 1.0, 100.0);
+        for step in 1..24 {
+            assert!(!b.begins(step, 100.0 - step as f64, false));
+        }
+        assert!(b.begins(24, 70.0, false));
+
+        let mut c = Arrival::new(0.5, 1.0, 100.0);
+        assert!(c.begins(1, 10.0, true));
+    }
+}
