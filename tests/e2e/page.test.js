@@ -260,6 +260,46 @@ test('a parameter out of range is refused beside its field', async () => {
   await shot('04-bad-parameter');
 });
 
+test('the method presets set four parameters in one click, by keyboard too, and go back', async () => {
+  await page.goto(server.url);
+  await ready();
+  const saved = () =>
+    page.evaluate(() => {
+      const c = JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.config;
+      return [c?.loads, c?.rigid_modes, c?.settle, c?.implicit_loads];
+    });
+  const pressed = (/** @type {string} */ id) => page.getAttribute(`#method-${id}`, 'aria-pressed');
+  assert.equal(await pressed('physmorph'), 'true');
+  assert.equal(await pressed('paper-literal'), 'false');
+  // One setting changed by hand: neither preset is in force.
+  await page.check('#param-implicit_loads');
+  await page.waitForFunction(
+    () => document.querySelector('#method-physmorph')?.getAttribute('aria-pressed') === 'false',
+  );
+  assert.deepEqual(await saved(), ['consistent', 'exact', true, true]);
+  // By keyboard: the paper as printed.
+  await page.focus('#method-paper-literal');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(
+    () => document.querySelector('#method-paper-literal')?.getAttribute('aria-pressed') === 'true',
+  );
+  assert.deepEqual(await saved(), ['nodal', 'element', false, false]);
+  assert.equal(await page.inputValue('#param-loads'), 'nodal');
+  assert.equal(await page.inputValue('#param-rigid_modes'), 'element');
+  assert.equal(await page.isChecked('#param-settle'), false);
+  assert.equal(await page.isDisabled('#param-settle'), true, 'settling needs consistent loads');
+  assert.equal(await page.isChecked('#param-implicit_loads'), false);
+  assert.match((await page.getAttribute('#param-loads', 'title')) ?? '', /method\.md §5/);
+  await page.reload();
+  await ready();
+  assert.equal(await pressed('paper-literal'), 'true');
+  await shot('05-paper-literal');
+  await page.click('#method-physmorph');
+  assert.deepEqual(await saved(), ['consistent', 'exact', true, false]);
+  assert.equal(await page.isChecked('#param-settle'), true);
+  assert.equal(await page.isDisabled('#param-settle'), false);
+});
+
 test('inputs and parameters survive a reload', async () => {
   await page.goto(server.url);
   await ready();
@@ -328,6 +368,28 @@ test('running the default example draws the morph; scrub, step and colour change
   const global = await census('#view');
   assert.notEqual(charges.hash, global.hash, 'the colour mode did not change the frame');
   await shot('06-morph');
+});
+
+test('the run status says when the settling phase was used and what damping replaced the ratios', async () => {
+  await page.goto(server.url);
+  await ready();
+  // Explicit loads this stiff swing past B at once: the settling phase takes over.
+  await setParams({ 'param-k': '400', 'param-damping-0': '0.001', 'param-damping-1': '0.5' });
+  await morph();
+  const info = (await page.textContent('#run-info')) ?? '';
+  assert.match(info, /, settled from step \d+$/);
+  // ξ₂/ξ₁ = 500 is wider than any spectrum: the exact fit would need α̂ < 0.
+  const damping = (await page.textContent('#damping-info')) ?? '';
+  assert.match(damping, /ξ₁ = 0\.001 at ω₁ = .+ and ξ₂ = 0\.5 at ω₂ = /);
+  assert.match(damping, /would need α̂ < 0 on this spectrum \(ω₂\/ω₁ = .+ < ξ₂\/ξ₁ = 500\)/);
+  assert.match(damping, /used α̂ = 0, β̂ = [\d.e-]+ instead/);
+  await shot('06b-settled');
+  // The paper as printed: no settling phase; ratios it can honour: nothing said of the damping.
+  await page.click('#method-paper-literal');
+  await setParams({ 'param-k': '1', 'param-damping-0': '0.005', 'param-damping-1': '0.006' });
+  await morph();
+  assert.doesNotMatch((await page.textContent('#run-info')) ?? '', /settled/);
+  assert.equal(await page.textContent('#damping-info'), '');
 });
 
 test('two image files morph, with the image-morph view', async () => {
@@ -559,6 +621,15 @@ test('the embed page plays the example its URL names', async () => {
   await page.goto(`${server.url}embed.html?example=circle-to-ellipse&k=-1`);
   await page.waitForSelector('main[data-state="error"]');
   assert.match((await page.textContent('#status')) ?? '', /k/);
+  // The paper as printed, by its three method settings (implicit loads are off by default).
+  await page.goto(
+    `${server.url}embed.html?example=circle-to-ellipse&loads=nodal&rigid_modes=element&settle=0`,
+  );
+  await ready();
+  assert.match((await page.textContent('#status')) ?? '', /^\d+ steps, stopped by [a-z ]+$/);
+  await page.goto(`${server.url}embed.html?example=circle-to-ellipse&settle=maybe`);
+  await page.waitForSelector('main[data-state="error"]');
+  assert.match((await page.textContent('#status')) ?? '', /Settle onto B cannot be “maybe”/);
 });
 
 test('the demo page shows the iframe and the custom element', async () => {

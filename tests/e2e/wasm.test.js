@@ -119,6 +119,7 @@ test('modes and matching: bad shapes, parameters, indices and pairs are refused'
     () => new core.ModalShape(sa, '{"material": {"name": "x", "E": 1, "nu": 0.5, "rho": 1}}'),
   );
   refused('sigma of 0', () => new core.ModalShape(sa, '{"sigma": {"factor": 0}}'));
+  refused('unknown rigid modes', () => new core.ModalShape(sa, '{"rigid_modes": "loose"}'));
   const modal = new core.ModalShape(sa, '{}');
   refused('mode out of range', () => modal.view(modal.count, 0, 10, 50, 50));
   refused('mode view of zero size', () => modal.view(0, 0, 10, 0, 0));
@@ -153,6 +154,8 @@ test('the morph: bad matches and parameters are refused; its frames and exports 
   refused('damping of three values', () => core.morph(sa, sb, '', '{"damping": [1, 2, 3]}', go));
   refused('modes fraction above 1', () => core.morph(sa, sb, '', '{"modes_fraction": 2}', go));
   refused('unknown parameter', () => core.morph(sa, sb, '', '{"speed": 2}', go));
+  refused('unknown loads', () => core.morph(sa, sb, '', '{"loads": "magnetic"}', go));
+  refused('settle not a switch', () => core.morph(sa, sb, '', '{"settle": 1}', go));
   // A progress callback that throws stops the morph; it does not break the module.
   survives('throwing progress', () =>
     core.morph(sa, sb, '', '{}', () => {
@@ -160,6 +163,11 @@ test('the morph: bad matches and parameters are refused; its frames and exports 
     }),
   );
   const run = core.morph(sa, sb, '', '{"max_steps": 4}', go);
+  // The summary the page plays from says whether the settling phase was used, and the damping.
+  const summary = JSON.parse(run.summary());
+  assert.ok(summary.settledFrom === null || Number.isInteger(summary.settledFrom));
+  assert.equal(typeof summary.damping?.exact, 'boolean');
+  assert.equal(summary.damping.ratios.length, 2);
   refused('step beyond the morph', () => run.frame(run.steps, '{}', 40, 40));
   refused('style not JSON', () => run.frame(0, 'red', 40, 40));
   refused('unknown colour mode', () => run.frame(0, '{"color": "rainbow"}', 40, 40));

@@ -8,21 +8,11 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { isShapeJson, type ContourParams, type MorphConfig, type ShapeJson } from './formats';
+import { isShapeJson, type ContourParams, type MorphConfig, type ResultJson } from './formats';
 import { crossCheck, get, PARAMS, parseNumber } from './params';
 import { initialState, readSession, SESSION_FORMAT } from './state';
 
-interface ResultFile {
-  readonly format: string;
-  readonly parameters: MorphConfig;
-  readonly a: ShapeJson;
-  readonly b: ShapeJson;
-  readonly matches: {
-    readonly format: string;
-    readonly pairs: readonly (readonly [number, number])[];
-    readonly unmatched_a: readonly number[];
-    readonly unmatched_b: readonly number[];
-  };
+interface ResultFile extends ResultJson {
   readonly steps: readonly {
     readonly nodes: readonly (readonly [number, number])[];
     readonly energy_local: readonly number[];
@@ -61,7 +51,20 @@ const other: MorphConfig = {
   max_steps: 3,
   divergence_steps: 2,
   implicit_loads: true,
+  loads: 'nodal',
+  rigid_modes: 'element',
+  settle: false,
 };
+/** The core's defaults of the parameters added after the first results were written. */
+const later = { loads: 'consistent', rigid_modes: 'exact', settle: true } as const;
+
+/** The result's parameters as the page reads them, over page defaults `base`. */
+const read = (parameters: unknown, base: MorphConfig) =>
+  readSession(
+    { format: SESSION_FORMAT, config: JSON.parse(JSON.stringify(parameters)) },
+    initialState('circle', contour, base),
+    ['circle'],
+  )?.config;
 
 describe('a result written by the command line', () => {
   it('has shapes the panes accept', () => {
@@ -86,8 +89,10 @@ describe('a result written by the command line', () => {
   });
 
   it('has every parameter the panel shows, each within its range', () => {
+    // A result written before the method settings takes the core's defaults for them.
+    const parameters = { ...later, ...result.parameters };
     for (const p of PARAMS) {
-      const v = get(result.parameters, p.path);
+      const v = get(parameters, p.path);
       expect(v, p.path).not.toBeUndefined();
       if (p.kind === 'number') {
         expect(parseNumber(p, v === null ? '' : String(v)), p.path).toEqual({ value: v });
@@ -101,6 +106,11 @@ describe('a result written by the command line', () => {
       }
     }
     expect(crossCheck(result.parameters)).toBeNull();
+  });
+
+  it('read as written before the method settings, takes the core’s defaults for them', () => {
+    const { loads: _l, rigid_modes: _r, settle: _s, ...older } = result.parameters;
+    expect(read(older, { ...other, ...later })).toEqual({ ...result.parameters, ...later });
   });
 
   it('restores as a session with every parameter, shape and match kept', () => {
@@ -118,7 +128,8 @@ describe('a result written by the command line', () => {
       ['circle'],
     );
     expect(back).not.toBeNull();
-    expect(back?.config).toEqual(result.parameters);
+    // A result written before the method settings keeps the page's own for them.
+    expect(back?.config).toEqual({ ...other, ...result.parameters });
     expect(back?.a.input).toEqual(session.a.input);
     expect(back?.b.input).toEqual(session.b.input);
     expect(back?.pairs).toEqual(result.matches.pairs);

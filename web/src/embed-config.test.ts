@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { readEmbed } from './embed-config';
 import type { MorphConfig } from './formats';
+import { get, PARAMS } from './params';
 
 const defaults = {
   k: 1,
@@ -9,6 +10,30 @@ const defaults = {
   implicit_loads: false,
   max_steps: 200,
 } as unknown as MorphConfig;
+
+/** The core's defaults, every field. */
+const full: MorphConfig = {
+  sigma: { factor: 1 },
+  material: { name: 'polyethylene', E: 1e9, nu: 0.4, rho: 950 },
+  k: 1,
+  dt: 1,
+  damping: [0.005, 0.03],
+  newmark: { alpha: 0.25, delta: 0.5 },
+  modes_fraction: 1,
+  cx: 0,
+  cv: 0,
+  rigid: 'none',
+  matching: { method: 'mutual', skip_low: 3, count: null },
+  stop_total: null,
+  stop_mean: 3.7,
+  equilibrium: 0.01,
+  max_steps: 200,
+  divergence_steps: 5,
+  implicit_loads: false,
+  loads: 'consistent',
+  rigid_modes: 'exact',
+  settle: true,
+};
 
 describe('readEmbed', () => {
   it('reads the example, the switches and the parameters from the query', () => {
@@ -42,5 +67,47 @@ describe('readEmbed', () => {
     });
     expect(e.config.k).toBe(1);
     expect(e.problems).toHaveLength(2);
+  });
+
+  it('reads the method settings, and refuses a choice or a switch it does not know', () => {
+    const e = readEmbed('?loads=nodal&rigid_modes=element&settle=0', full);
+    expect(e.problems).toEqual([]);
+    expect(e.config).toEqual({ ...full, loads: 'nodal', rigid_modes: 'element', settle: false });
+    expect(readEmbed('?settle=1', { ...full, settle: false }).config.settle).toBe(true);
+    const bad = readEmbed('?loads=magnetic&settle=maybe', full);
+    expect(bad.config).toEqual(full);
+    expect(bad.problems).toEqual([
+      'Loads cannot be “magnetic” (use consistent, nodal)',
+      'Settle onto B cannot be “maybe” (use 1 or 0)',
+    ]);
+  });
+
+  it('reads back every parameter written into a URL as it names them', () => {
+    const config: MorphConfig = {
+      ...full,
+      sigma: { factor: 1.5 },
+      material: { ...full.material, E: 2e9, nu: 0.3, rho: 1200 },
+      k: 2,
+      damping: [0.01, 0.02],
+      rigid: 'animate',
+      matching: { method: 'ordered', skip_low: 4, count: 12 },
+      stop_mean: null,
+      stop_total: 50,
+      implicit_loads: true,
+      loads: 'nodal',
+      rigid_modes: 'element',
+      settle: false,
+    };
+    const query = new URLSearchParams();
+    for (const p of PARAMS) {
+      const v = get(config, p.path);
+      query.set(p.path, p.kind === 'flag' ? (v ? '1' : '0') : v === null ? '' : String(v));
+    }
+    expect(query.toString()).toMatch(/(^|&)loads=nodal&/);
+    expect(query.toString()).toMatch(/(^|&)rigid_modes=element&/);
+    expect(query.toString()).toMatch(/(^|&)settle=0(&|$)/);
+    const back = readEmbed(`?${query}`, full);
+    expect(back.problems).toEqual([]);
+    expect(back.config).toEqual(config);
   });
 });

@@ -1,7 +1,8 @@
 /**
  * What the embed page shows, read from its URL: `example=NAME` or `data=URL` (a same-origin
- * physmorph-session/1 file), `color`, `autoplay=1`, `controls=0|1`, and any numeric morph
- * parameter by its `MorphConfig` name (`k=2`, `max_steps=80`, `damping.0=0.01`).
+ * physmorph-session/1 file), `color`, `autoplay=1`, `controls=0|1`, and any morph parameter
+ * by its `MorphConfig` name: numbers (`k=2`, `max_steps=80`, `damping.0=0.01`), choices
+ * (`loads=nodal`, `rigid_modes=element`) and switches as 1 or 0 (`settle=0`).
  */
 
 import type { MorphConfig } from './formats';
@@ -19,6 +20,13 @@ export interface EmbedConfig {
   readonly problems: readonly string[];
 }
 
+const FLAG_TEXTS = new Map([
+  ['1', true],
+  ['true', true],
+  ['0', false],
+  ['false', false],
+]);
+
 export function readEmbed(search: string, defaults: MorphConfig): EmbedConfig {
   const q = new URLSearchParams(search);
   const color = q.get('color');
@@ -32,7 +40,8 @@ export function readEmbed(search: string, defaults: MorphConfig): EmbedConfig {
       if ('error' in read) problems.push(read.error);
       else config = set(config, p.path, read.value);
     } else if (p.kind === 'flag') {
-      config = set(config, p.path, text === '1' || text === 'true');
+      if (FLAG_TEXTS.has(text)) config = set(config, p.path, FLAG_TEXTS.get(text));
+      else problems.push(`${p.label} cannot be “${text}” (use 1 or 0)`);
     } else if (p.options.some(([v]) => v === text)) {
       config = set(config, p.path, text);
     } else {

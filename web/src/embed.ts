@@ -8,6 +8,7 @@ import { readEmbed } from './embed-config';
 import type { ShapeJson } from './formats';
 import { readImage } from './image-file';
 import type { MorphSummary } from './protocol';
+import { describeRun } from './run-status';
 import { messageOf } from './service';
 import { spawnWorker } from './spawn';
 import { advance, readSession, initialState, COLOR_MODES, type ColorMode } from './state';
@@ -153,7 +154,7 @@ function play(
     void draw();
   });
   label();
-  ui.status.textContent = `${summary.steps - 1} steps, stopped by ${summary.stop.replace('_', ' ')}`;
+  ui.status.textContent = describeRun(summary);
   ui.main.dataset['state'] = 'ready';
   void draw();
   if (playing) requestAnimationFrame(tick);

@@ -48,10 +48,18 @@ export interface Material {
 
 export type Sigma = { readonly factor: number } | { readonly absolute: number };
 
+/** How the attraction of eq. 20–21 becomes forces (the core's `Loads`, method.md §5). */
+export type Loads = 'consistent' | 'nodal';
+
+/** Whether the model's three lowest modes are made exactly rigid (the core's `RigidModes`,
+ * method.md §1). */
+export type RigidModes = 'exact' | 'element';
+
 /** The core's `ModelParams`. */
 export interface ModelParams {
   readonly sigma: Sigma;
   readonly material: Material;
+  readonly rigid_modes: RigidModes;
 }
 
 /** The core's `MorphConfig` (the `"parameters"` of physmorph-result/1). */
@@ -77,6 +85,35 @@ export interface MorphConfig {
   readonly max_steps: number;
   readonly divergence_steps: number;
   readonly implicit_loads: boolean;
+  readonly loads: Loads;
+  readonly rigid_modes: RigidModes;
+  readonly settle: boolean;
+}
+
+/** The Rayleigh damping a morph used for the ratios asked (the core's `DampingFit`, method.md §2). */
+export interface DampingFit {
+  /** The ratios asked for, [ξ₁, ξ₂]. */
+  readonly ratios: readonly [number, number];
+  /** ω₁ (lowest non-rigid kept mode) and ω₂ (highest kept mode). */
+  readonly omegas: readonly [number, number];
+  /** α̂ and β̂ as used: C = α̂M + β̂K (eq. 5). */
+  readonly rayleigh: { readonly alpha: number; readonly beta: number };
+  /** False when the exact two-ratio fit would need a negative coefficient, and the
+   * stiffness-proportional α̂ = 0, β̂ = 2 √(ξ₁ξ₂ / (ω₁ω₂)) was used instead. */
+  readonly exact: boolean;
+}
+
+/** physmorph-result/1, the fields the page reads; `damping` and `settled_from` are absent in
+ * files written before them. */
+export interface ResultJson {
+  readonly format: 'physmorph-result/1';
+  readonly parameters: MorphConfig;
+  readonly a: ShapeJson;
+  readonly b: ShapeJson;
+  readonly matches: MatchesJson;
+  readonly damping?: DampingFit;
+  /** The step at which the settling phase began (method.md §6), `null` when it was not used. */
+  readonly settled_from?: number | null;
 }
 
 /** The core's `Quality` of a morph's in-betweens (core/src/quality.rs). */

@@ -41,11 +41,19 @@ const ui = {
   modeError: element('#mode-error', HTMLSpanElement),
   form: element('#param-form', HTMLFormElement),
   preset: element('#preset', HTMLSelectElement),
+  methods: element('#methods', HTMLDivElement),
   resetParams: element('#reset-params', HTMLButtonElement),
   paramError: element('#param-error', HTMLParagraphElement),
 };
 
 const core = new Core(spawnWorker);
+
+/** The model a morph with `config` builds: matched and shown as its modes. */
+const modelOf = (config: MorphConfig): ModelParams => ({
+  sigma: config.sigma,
+  material: config.material,
+  rigid_modes: config.rigid_modes,
+});
 
 function report(thrown: unknown): void {
   if (thrown instanceof CancelledError) return;
@@ -142,12 +150,11 @@ async function start(): Promise<void> {
     const s = shapes();
     if (!s) return;
     const run = ++matchRun;
-    const model = { sigma: state.config.sigma, material: state.config.material };
     try {
       const { matches } = await core.call('match', {
         a: s[0],
         b: s[1],
-        model,
+        model: modelOf(state.config),
         params: state.config.matching,
       });
       if (run !== matchRun) return;
@@ -186,7 +193,7 @@ async function start(): Promise<void> {
 
   const modeView = new ModeAnimation(
     () => panes.a.shape,
-    () => ({ sigma: state.config.sigma, material: state.config.material }),
+    () => modelOf(state.config),
   );
   const host = {
     core,
@@ -216,7 +223,9 @@ async function start(): Promise<void> {
     ui.form,
     ui.preset,
     defaults.materials,
+    ui.methods,
     ui.paramError,
+    fresh.config,
     state.config,
     (config: MorphConfig) => {
       update({ config });
@@ -230,6 +239,7 @@ async function start(): Promise<void> {
     update({ config: fresh.config });
     player.invalidate();
     void rematch();
+    modeView.restart();
   });
   ui.pairAdd.addEventListener('click', () => {
     const s = shapes();

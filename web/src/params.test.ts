@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { crossCheck, get, PARAMS, parseNumber, set, type NumberParam } from './params';
+import { crossCheck, get, GROUPS, PARAMS, parseNumber, set, type NumberParam } from './params';
 import type { MorphConfig } from './formats';
 
 const k = PARAMS.find((p) => p.path === 'k') as NumberParam;
@@ -11,6 +11,19 @@ describe('parameters', () => {
   it('each names an equation or a section in its tooltip and has a unique path', () => {
     for (const p of PARAMS) expect(p.help, p.path).toMatch(/eq\.|§|paper|stop|Stop|modes|beyond/i);
     expect(new Set(PARAMS.map((p) => p.path)).size).toBe(PARAMS.length);
+  });
+
+  it('list the method settings in their groups, a switch depending on a choice it offers', () => {
+    const group = (path: string) => GROUPS.find((g) => g.params.some((p) => p.path === path));
+    expect(group('rigid_modes')?.title).toBe('Material and element');
+    expect(group('loads')?.title).toBe('Loads and dynamics');
+    expect(group('settle')?.title).toBe('Loads and dynamics');
+    for (const p of PARAMS) {
+      if (p.kind !== 'flag' || !p.needs) continue;
+      const { path, value } = p.needs;
+      const on = PARAMS.find((q) => q.path === path);
+      expect(on?.kind === 'choice' && on.options.some(([v]) => v === value), p.path).toBe(true);
+    }
   });
 
   it('read numbers in range and say what is wrong otherwise', () => {

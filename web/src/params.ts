@@ -35,6 +35,8 @@ export interface FlagParam {
   readonly path: string;
   readonly label: string;
   readonly help: string;
+  /** The flag acts only while the choice at `path` is `value`; its box is disabled otherwise. */
+  readonly needs?: { readonly path: string; readonly value: string };
 }
 
 export type Param = NumberParam | ChoiceParam | FlagParam;
@@ -87,6 +89,16 @@ export const GROUPS: readonly Group[] = [
         max: 20,
         step: 0.1,
       },
+      {
+        kind: 'choice',
+        path: 'rigid_modes',
+        label: 'Rigid modes',
+        help: 'Exact: K projected off the nodal translations and rotation, so the lowest three modes have ω² = 0 and a rigid motion costs no strain energy; element: the paper’s, only rigid-like (method.md §1).',
+        options: [
+          ['exact', 'exact (ω² = 0)'],
+          ['element', 'the element’s own'],
+        ],
+      },
     ],
   },
   {
@@ -96,10 +108,20 @@ export const GROUPS: readonly Group[] = [
         kind: 'number',
         path: 'k',
         label: 'Load stiffness k',
-        help: 'Spring constant of the loads R = k (X₂ − X) pulling matched nodes to their partners (eq. 20–21).',
+        help: 'Spring constant of the attraction pulling matched nodes to their partners (eq. 20–21): R = k M̂ (X₂ − X) with consistent loads, k (X₂ − X) with nodal ones.',
         min: 0,
         max: 1000,
         step: 0.1,
+      },
+      {
+        kind: 'choice',
+        path: 'loads',
+        label: 'Loads',
+        help: 'Consistent: the attraction of eq. 20–21 read as a body force interpolated like the displacement, M̂ = M / mean diag(M); nodal: the paper’s literal force on each node (method.md §5).',
+        options: [
+          ['consistent', 'consistent (body force)'],
+          ['nodal', 'nodal (the paper’s)'],
+        ],
       },
       {
         kind: 'number',
@@ -180,6 +202,13 @@ export const GROUPS: readonly Group[] = [
         path: 'implicit_loads',
         label: 'Implicit loads',
         help: 'Treat the attraction implicitly, stable for any k (beyond the paper; the paper uses explicit loads R^t, eq. 16).',
+      },
+      {
+        kind: 'flag',
+        path: 'settle',
+        label: 'Settle onto B',
+        help: 'When the free dynamics has had its first swing without arriving, raise and critically damp the attraction until the shape lands on B (method.md §6; consistent loads only).',
+        needs: { path: 'loads', value: 'consistent' },
       },
       {
         kind: 'choice',

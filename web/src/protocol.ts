@@ -9,6 +9,7 @@
 
 import type {
   ContourParams,
+  DampingFit,
   MatchesJson,
   Material,
   ModelParams,
@@ -62,6 +63,9 @@ export interface MorphSummary {
   readonly energyUnit: string;
   readonly pairs: readonly (readonly [number, number])[];
   readonly quality: Quality | null;
+  /** The step at which the settling phase began (method.md §6), `null` when it was not used. */
+  readonly settledFrom: number | null;
+  readonly damping: DampingFit | null;
 }
 
 export type ExportKind = 'gif' | 'png' | 'svg' | 'json' | 'warp-gif' | 'warp-png';

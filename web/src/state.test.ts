@@ -36,6 +36,9 @@ const config = {
   max_steps: 200,
   divergence_steps: 5,
   implicit_loads: false,
+  loads: 'consistent',
+  rigid_modes: 'exact',
+  settle: true,
 } as const satisfies MorphConfig;
 const fresh = initialState('circle', contour, config);
 const names = ['circle', 'star'];
@@ -78,6 +81,40 @@ describe('sessions', () => {
     expect(odd?.config.matching).toEqual({ method: 'mutual', skip_low: 3, count: 12 });
     expect(odd?.pairs).toBeNull();
     expect(odd?.color).toBe('energy-local');
+  });
+
+  it('keep the method settings through a round trip', () => {
+    const s = {
+      ...fresh,
+      config: {
+        ...config,
+        loads: 'nodal' as const,
+        rigid_modes: 'element' as const,
+        settle: false,
+        implicit_loads: true,
+      },
+    };
+    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names);
+    expect(back?.config).toEqual(s.config);
+  });
+
+  it('give a session saved before the method settings their defaults, and refuse unknown choices', () => {
+    const { loads: _l, rigid_modes: _r, settle: _s, ...older } = { ...config, k: 2 };
+    const back = readSession(
+      { format: 'physmorph-session/1', config: older, color: 'charges' },
+      fresh,
+      names,
+    );
+    expect(back?.config).toEqual({ ...config, k: 2 });
+    const odd = readSession(
+      {
+        format: 'physmorph-session/1',
+        config: { ...config, loads: 'magnetic', rigid_modes: 'element', rigid: 'sideways' },
+      },
+      fresh,
+      names,
+    );
+    expect(odd?.config).toEqual({ ...config, rigid_modes: 'element' });
   });
 
   it('leave large images out of storage', () => {

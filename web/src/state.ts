@@ -6,6 +6,7 @@
  */
 
 import { isShapeJson, type ContourParams, type MorphConfig, type ShapeJson } from './formats';
+import { get, PARAMS, set } from './params';
 
 export type Side = 'a' | 'b';
 
@@ -108,7 +109,9 @@ export function merged<T>(base: T, value: unknown): T {
 
 /**
  * Reads a saved session against the defaults: the panes and pairs only when valid, every
- * parameter merged over the defaults. Returns `null` when `x` is not a session at all.
+ * parameter merged over the defaults (a parameter missing, as in a session saved before it
+ * existed, or a choice the panel does not offer takes its default). Returns `null` when `x` is
+ * not a session at all.
  */
 export function readSession(
   x: unknown,
@@ -120,7 +123,13 @@ export function readSession(
     isObject(p) && isInput(p['input'], examples)
       ? { input: p['input'], contour: merged(d.contour, p['contour']) }
       : d;
-  const config = merged(defaults.config, x['config']);
+  const config = PARAMS.reduce(
+    (c, p) =>
+      p.kind === 'choice' && !p.options.some(([v]) => v === get(c, p.path))
+        ? set(c, p.path, get(defaults.config, p.path))
+        : c,
+    merged(defaults.config, x['config']),
+  );
   // Nullable parameters take a number or null whatever their default.
   const nullable = (k: 'stop_mean' | 'stop_total'): number | null => {
     const v = isObject(x['config']) ? x['config'][k] : undefined;

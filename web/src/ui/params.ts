@@ -1,10 +1,12 @@
 /**
  * The parameters form: one labelled field per morph parameter, its tooltip naming the
- * equation, a message beside a field whose value is refused (the previous value stays).
+ * equation, a message beside a field whose value is refused (the previous value stays), and
+ * the method presets as buttons, the one in force pressed.
  */
 
 import type { Material, MorphConfig } from '../formats';
 import { crossCheck, get, GROUPS, parseNumber, set, type Param } from '../params';
+import { METHODS, methodOf, withMethod } from '../presets';
 import { h, say } from './dom';
 
 export class ParamsForm {
@@ -13,16 +15,32 @@ export class ParamsForm {
     string,
     { input: HTMLInputElement | HTMLSelectElement; error: HTMLElement; param: Param }
   >();
+  private readonly methods: { button: HTMLButtonElement; id: string }[] = [];
 
   constructor(
     form: HTMLFormElement,
     private readonly preset: HTMLSelectElement,
     private readonly materials: readonly Material[],
+    methods: HTMLElement,
     private readonly summary: HTMLElement,
+    private readonly defaults: MorphConfig,
     config: MorphConfig,
     private readonly changed: (config: MorphConfig) => void,
   ) {
     this.config = config;
+    for (const method of METHODS) {
+      const button = h(
+        'button',
+        { type: 'button', id: `method-${method.id}`, title: method.help, 'aria-pressed': 'false' },
+        method.label,
+      );
+      button.addEventListener('click', () => {
+        for (const f of this.fields.values()) say(f.error, '');
+        this.apply(withMethod(this.config, method, defaults));
+      });
+      methods.append(button);
+      this.methods.push({ button, id: method.id });
+    }
     for (const group of GROUPS) {
       const fieldset = h('fieldset', {}, h('legend', {}, group.title));
       for (const param of group.params) fieldset.append(this.field(param));
@@ -126,10 +144,17 @@ export class ParamsForm {
   private show(): void {
     for (const { input, param } of this.fields.values()) {
       const v = get(this.config, param.path);
-      if (param.kind === 'flag') (input as HTMLInputElement).checked = v === true;
-      else input.value = v === null || v === undefined ? '' : String(v);
+      if (param.kind === 'flag') {
+        (input as HTMLInputElement).checked = v === true;
+        if (param.needs) input.disabled = get(this.config, param.needs.path) !== param.needs.value;
+      } else {
+        input.value = v === null || v === undefined ? '' : String(v);
+      }
     }
     const name = this.config.material.name;
     this.preset.value = this.materials.some((m) => m.name === name) ? name : 'custom';
+    const method = methodOf(this.config, this.defaults)?.id;
+    for (const { button, id } of this.methods)
+      button.setAttribute('aria-pressed', String(id === method));
   }
 }

@@ -8,6 +8,7 @@ import { CancelledError, type Core } from '../core';
 import type { MorphConfig, ShapeJson } from '../formats';
 import { isAnimation, type ExportKind, type FrameStyle, type MorphSummary } from '../protocol';
 import { describeQuality } from '../quality';
+import { describeDamping, describeRun } from '../run-status';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
 import { download, element, paint, say } from './dom';
@@ -48,6 +49,7 @@ export class Player {
     cancel: element('#cancel', HTMLButtonElement),
     progress: element('#progress', HTMLProgressElement),
     runInfo: element('#run-info', HTMLSpanElement),
+    dampingInfo: element('#damping-info', HTMLParagraphElement),
     quality: element('#quality', HTMLParagraphElement),
     runError: element('#run-error', HTMLParagraphElement),
     view: element('#view', HTMLCanvasElement),
@@ -125,6 +127,7 @@ export class Player {
     this.playing = false;
     this.enable(false);
     this.ui.runInfo.textContent = '';
+    this.ui.dampingInfo.textContent = '';
     this.ui.quality.textContent = '';
   }
 
@@ -157,6 +160,7 @@ export class Player {
     ui.cancel.disabled = false;
     ui.progress.value = 0;
     say(ui.runError, '');
+    ui.dampingInfo.textContent = '';
     ui.runInfo.textContent = 'matching and solving the modes…';
     try {
       const matches = pairs
@@ -184,7 +188,8 @@ export class Player {
       ui.warp.hidden = !this.warped;
       say(ui.warpError, warpError === null ? '' : `The images cannot be morphed: ${warpError}`);
       ui.progress.value = 1;
-      ui.runInfo.textContent = `${summary.steps - 1} steps, stopped by ${summary.stop.replace('_', ' ')}`;
+      ui.runInfo.textContent = describeRun(summary);
+      ui.dampingInfo.textContent = describeDamping(summary.damping);
       ui.quality.textContent = describeQuality(summary.quality);
       ui.scrub.max = String(summary.steps - 1);
       this.step = 0;
