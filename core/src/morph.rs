@@ -767,9 +767,11 @@ mod tests {
             .filter(|r| r.stop == Stop::Approach)
             .map(steps)
             .collect();
-        assert!(reached.len() >= 18, "{} of 20 reached", reached.len());
-        let m = median(reached);
-        assert!(m <= 30, "median {m} steps");
+        // Every morph arrives (the settling phase carries those that would not), and in a
+        // handful of steps: the paper reports 7 to 10.
+        assert_eq!(reached.len(), 20, "{} of 20 reached", reached.len());
+        let most = *reached.iter().max().unwrap();
+        assert!(most <= 15, "{reached:?} steps");
         for r in &results {
             let last = r.steps.last().unwrap();
             if r.stop == Stop::Approach {
@@ -896,6 +898,95 @@ mod tests {
         assert_eq!(settled.stop, Stop::Approach);
         assert_eq!(settled.settled_from, Some(1));
         assert!(settled.steps.iter().all(Step::is_finite));
+    }
+
+    /// The default morph of an elementary move, node i matched to node i.
+    fn elementary(case: &synth::ElementaryMove, config: &MorphConfig) -> MorphResult {
+        let pairs: Vec<(usize, usize)> = (0..case.a.len()).map(|i| (i, i)).collect();
+        let m = Matches::given(pairs, case.a.len(), case.b.len()).unwrap();
+        morph(&case.a, &case.b, Some(&m), config).unwrap()
+    }
+
+    #[test]
+    fn elementary_moves_arrive_undeformed_within_30_steps() {
+        // Issue #19: translations by 2 to 7 sizes in four directions, scalings 0.5-2, turns up
+        // to 30°, on polygons with corners and smooth shapes, at 30 and 300 px (the approach
+        // threshold is 3.7 px, so the large size asks for a precise landing).
+        for size in [30.0, 300.0] {
+            for case in synth::elementary_moves(size) {
+                let r = elementary(&case, &MorphConfig::default());
+                let label = format!("{} {} at {size} px", case.shape, case.motion);
+                assert_eq!(r.stop, Stop::Approach, "{label}");
+                assert!(steps(&r) <= 30, "{label}: {} steps", steps(&r));
+                let worst = r
+                    .steps
+                    .iter()
+                    .map(|st| synth::shape_error(&case.a.nodes, &st.nodes))
+                    .fold(0.0, f64::max);
+                // The survey (examples/elementary_survey.rs) sees at most 0.6 %: scalings
+                // excite the deformation modes a little, since they have ω² > 0.
+                assert!(
+                    worst <= 0.01,
+                    "{label}: in-between {:.3} % off",
+                    100.0 * worst
+                );
+                if case.motion.starts_with("shift") {
+                    // A translation lies in the span of the exact rigid modes, M-orthogonal to
+                    // every deformation mode: only rounding deforms it, and it costs no
+                    // strain energy (eq. 23).
+                    assert!(worst <= 1e-9, "{label}: {worst:e}");
+                    let top = r
+                        .steps
+                        .iter()
+                        .map(|st| st.energy_global.abs())
+                        .fold(0.0, f64::max);
+                    assert!(top <= 1e-12, "{label}: energy {top:e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_paper_s_literal_setting_does_not_carry_a_square_across_its_own_side() {
+        // The first case of flubber's test suite, a square moved right by its own side, with
+        // the paper's nodal loads on the element's rigid-like modes and no settling: it
+        // swings without arriving in 200 steps (issue #19). The defaults arrive.
+        let case = synth::elementary_moves(100.0)
+            .into_iter()
+            .find(|c| c.shape == "square" && c.motion == "shift 1,0 sizes")
+            .unwrap();
+        let literal = MorphConfig {
+            loads: Loads::Nodal,
+            rigid_modes: RigidModes::Element,
+            settle: false,
+            ..MorphConfig::default()
+        };
+        let r = elementary(&case, &literal);
+        assert_ne!(r.stop, Stop::Approach);
+        let r = elementary(&case, &MorphConfig::default());
+        assert_eq!(r.stop, Stop::Approach);
+        assert!(steps(&r) <= 15, "{}", steps(&r));
+    }
+
+    #[test]
+    fn keeping_two_thirds_of_the_modes_changes_the_trajectory() {
+        let p = &mild(1, 23)[0];
+        let all = run(p, &MorphConfig::default());
+        let part = run(
+            p,
+            &MorphConfig {
+                modes_fraction: 2.0 / 3.0,
+                ..MorphConfig::default()
+            },
+        );
+        // Step 3 of each: the high modes carry a visible share of the non-rigid change.
+        let gap = all.steps[3]
+            .nodes
+            .iter()
+            .zip(&part.steps[3].nodes)
+            .map(|(p, q)| p.distance(*q))
+            .fold(0.0, f64::max);
+        assert!(gap > 0.1, "{gap} px");
     }
 
     #[test]

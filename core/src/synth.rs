@@ -9,7 +9,8 @@
 //! image of A's node i. Everything is drawn from a seeded generator, so a seed always gives
 //! the same pairs on every platform.
 
-use crate::geometry::{Point, Shape};
+use crate::examples::{ellipse, flower, polar};
+use crate::geometry::{centroid, Point, Shape};
 use crate::rigid::Similarity;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -307,6 +308,118 @@ fn locate(arc: &[f64], s: f64) -> (usize, f64) {
 
 fn sample(points: &[Point], (k, w): (usize, f64)) -> Point {
     points[k].lerp(points[(k + 1) % points.len()], w)
+}
+
+/// An elementary move of a shape (issue #19): B is A moved by a similarity, node i of B the
+/// image of node i of A.
+#[derive(Clone, Debug)]
+pub struct ElementaryMove {
+    /// The shape's name: `square`, `triangle` (polygons with corners), `ellipse`, `blob`,
+    /// `flower` (smooth).
+    pub shape: &'static str,
+    /// What the move is, e.g. `shift 1,0 sizes`, `scale 1.5`, `turn 30°`.
+    pub motion: String,
+    /// The shape.
+    pub a: Shape,
+    /// The shape moved.
+    pub b: Shape,
+    /// The move.
+    pub similarity: Similarity,
+}
+
+/// Elementary moves of five shapes of radius `size` px (a 40-node square, a 48-node
+/// triangle, a 60-node ellipse and blob, an 80-node flower): translations by 2, 2, 7.2 and
+/// 5.7 sizes in four directions, uniform scalings by 0.5, 0.8, 1.5 and 2 about the centroid,
+/// and turns by −30°, −10°, 15° and 30° about it.
+pub fn elementary_moves(size: f64) -> Vec<ElementaryMove> {
+    let c = Point::new(4.0 * size, 4.0 * size);
+    let polygon = |corners: &[Point], per_side: usize| -> Vec<Point> {
+        let k = corners.len();
+        (0..k)
+            .flat_map(|i| {
+                (0..per_side)
+                    .map(move |s| corners[i].lerp(corners[(i + 1) % k], s as f64 / per_side as f64))
+            })
+            .collect()
+    };
+    let corner = |k: usize, of: usize, phase: f64| {
+        let a = TAU * k as f64 / of as f64 + phase;
+        c + Point::new(a.cos(), a.sin()) * size
+    };
+    let square: Vec<Point> = (0..4).map(|k| corner(k, 4, TAU / 8.0)).collect();
+    let triangle: Vec<Point> = (0..3).map(|k| corner(k, 3, 0.0)).collect();
+    let shapes = [
+        ("square", polygon(&square, 10)),
+        ("triangle", polygon(&triangle, 16)),
+        ("ellipse", ellipse(c, size, 0.6 * size, 0.3, 60)),
+        (
+            "blob",
+            polar(c, 60, |t| {
+                size * (1.0 + 0.15 * (2.0 * t).cos() + 0.1 * (3.0 * t + 1.0).sin())
+            }),
+        ),
+        ("flower", flower(c, size, 5, 0.25, 80)),
+    ];
+    let mut out = Vec::new();
+    for (name, nodes) in shapes {
+        let a = Shape::new(nodes)
+            .expect("distinct nodes")
+            .to_counter_clockwise();
+        let centre = centroid(&a.nodes);
+        let mut moves: Vec<(String, Similarity)> = Vec::new();
+        for (dx, dy) in [(1.0, 0.0), (0.0, -1.0), (-3.0, 2.0), (2.0, 2.0)] {
+            let shift = Similarity {
+                angle_rad: 0.0,
+                scale: 1.0,
+                translation: Point::new(dx, dy) * (2.0 * size),
+            };
+            moves.push((format!("shift {dx},{dy} sizes"), shift));
+        }
+        for f in [0.5, 0.8, 1.5, 2.0] {
+            moves.push((format!("scale {f}"), about(centre, 0.0, f)));
+        }
+        for deg in [-30.0, -10.0, 15.0, 30.0] {
+            let turn = about(centre, f64::to_radians(deg), 1.0);
+            moves.push((format!("turn {deg}°"), turn));
+        }
+        for (motion, similarity) in moves {
+            let b =
+                Shape::new(similarity.apply_all(&a.nodes)).expect("a similarity keeps nodes apart");
+            out.push(ElementaryMove {
+                shape: name,
+                motion,
+                a: a.clone(),
+                b,
+                similarity,
+            });
+        }
+    }
+    out
+}
+
+/// The similarity turning by `angle` (rad) and scaling by `scale` about `c`.
+fn about(c: Point, angle: f64, scale: f64) -> Similarity {
+    let s = Similarity {
+        angle_rad: angle,
+        scale,
+        translation: Point::default(),
+    };
+    Similarity {
+        translation: c - s.apply(c),
+        ..s
+    }
+}
+
+/// How far `nodes` are from `start`'s shape: the RMS distance of `nodes` from `start` moved by
+/// the best similarity ([`crate::rigid::estimate`]), over the RMS radius of `nodes` about their
+/// centroid. 0 for any similar copy.
+pub fn shape_error(start: &[Point], nodes: &[Point]) -> f64 {
+    let Ok(s) = crate::rigid::estimate(start, nodes) else {
+        return f64::INFINITY;
+    };
+    let c = centroid(nodes);
+    let radius = (nodes.iter().map(|p| (*p - c).norm2()).sum::<f64>() / nodes.len() as f64).sqrt();
+    s.rms_error(start, nodes) / radius
 }
 
 #[cfg(test)]

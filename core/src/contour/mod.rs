@@ -25,7 +25,7 @@
 mod components;
 mod grey;
 mod interior;
-mod resample;
+pub mod resample;
 mod threshold;
 mod trace;
 

@@ -1,0 +1,185 @@
+//! Morphs between different objects (issue #19): every ordered pair of eight outlines, block
+//! letters (L, T, C, E drawn as polygons), a cardioid, a blob, a superellipse and a star,
+//! resampled evenly to N nodes, matched by modal matching, morphed with the defaults.
+//!
+//! ```text
+//! cargo run --release -p physmorph --example different_objects_survey -- [nodes=60] \
+//!     [method=mutual|optimal|ordered] [CONFIG_FIELD=JSON_VALUE ...]
+//! ```
+//!
+//! For each pair: steps, stop, whether every in-between is simple (fold-free), and the same
+//! for the node-wise linear blend (1 − t) a_i + t T_i of the same matches (T_i the target of
+//! node i, method.md §5) at t = 0, 1/20, …, 1. The last lines count the pairs that arrive
+//! within 60 steps, and the fold-free pairs of each.
+
+use physmorph::contour::resample::resample;
+use physmorph::dynamics::Targets;
+use physmorph::examples::polar;
+use physmorph::matching::Method;
+use physmorph::morph::{morph, MorphConfig, MorphResult};
+use physmorph::quality::{linear_blend, Quality};
+use physmorph::{Point, Shape};
+use serde_json::{Map, Value};
+use std::f64::consts::TAU;
+
+fn letter(outline: &[(f64, f64)]) -> Vec<Point> {
+    outline
+        .iter()
+        .map(|&(x, y)| Point::new(200.0 + 20.0 * x, 200.0 + 20.0 * y))
+        .collect()
+}
+
+fn objects(n: usize) -> Vec<(&'static str, Shape)> {
+    let c = Point::new(200.0, 200.0);
+    // Block letters on a 10 × 10 grid (units of 20 px), counter-clockwise on screen.
+    let l = letter(&[
+        (-4.0, -5.0),
+        (-4.0, 5.0),
+        (4.0, 5.0),
+        (4.0, 2.0),
+        (-1.0, 2.0),
+        (-1.0, -5.0),
+    ]);
+    let t = letter(&[
+        (-5.0, -5.0),
+        (-5.0, -2.0),
+        (-1.5, -2.0),
+        (-1.5, 5.0),
+        (1.5, 5.0),
+        (1.5, -2.0),
+        (5.0, -2.0),
+        (5.0, -5.0),
+    ]);
+    let arc = |r0: f64, r1: f64, from: f64, to: f64, k: usize| -> Vec<Point> {
+        // An annular sector from angle `from` to `to` (outer edge forward, inner back).
+        let outer = (0..=k).map(|i| from + (to - from) * i as f64 / k as f64);
+        let inner = (0..=k)
+            .rev()
+            .map(|i| from + (to - from) * i as f64 / k as f64);
+        outer
+            .map(|a| c + Point::new(a.cos(), a.sin()) * r1)
+            .chain(inner.map(|a| c + Point::new(a.cos(), a.sin()) * r0))
+            .collect()
+    };
+    let c_letter = arc(55.0, 100.0, 0.9, TAU - 0.9, 40);
+    let e_letter = letter(&[
+        (-4.0, -5.0),
+        (-4.0, 5.0),
+        (4.0, 5.0),
+        (4.0, 3.0),
+        (-1.0, 3.0),
+        (-1.0, 1.0),
+        (3.0, 1.0),
+        (3.0, -1.0),
+        (-1.0, -1.0),
+        (-1.0, -3.0),
+        (4.0, -3.0),
+        (4.0, -5.0),
+    ]);
+    let shapes: Vec<(&'static str, Vec<Point>)> = vec![
+        ("L", l),
+        ("T", t),
+        ("C", c_letter),
+        ("E", e_letter),
+        (
+            "cardioid",
+            polar(c, 240, |a| 50.0 * (1.0 - (a + TAU / 4.0).sin()) + 20.0),
+        ),
+        (
+            "blob",
+            polar(c, 240, |a| {
+                90.0 * (1.0 + 0.2 * (2.0 * a).cos() + 0.12 * (3.0 * a + 1.0).sin())
+            }),
+        ),
+        (
+            "superellipse",
+            (0..240)
+                .map(|i| {
+                    let a = TAU * i as f64 / 240.0;
+                    let f = |v: f64| v.signum() * v.abs().powf(0.25);
+                    c + Point::new(110.0 * f(a.cos()), 70.0 * f(a.sin()))
+                })
+                .collect(),
+        ),
+        (
+            "star",
+            polar(c, 240, |a| 100.0 * (0.7 + 0.3 * (5.0 * a).cos())),
+        ),
+    ];
+    shapes
+        .into_iter()
+        .filter_map(|(name, outline)| {
+            let s = Shape::new(resample(&outline, n))
+                .ok()?
+                .to_counter_clockwise();
+            (!s.self_intersects()).then_some((name, s))
+        })
+        .collect()
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut nodes = 60;
+    let mut fields = Map::new();
+    let mut method = Method::Mutual;
+    for arg in std::env::args().skip(1) {
+        let (key, value) = arg.split_once('=').ok_or("arguments are key=value")?;
+        match key {
+            "nodes" => nodes = value.parse()?,
+            "method" => method = Method::parse(value)?,
+            _ => {
+                fields.insert(key.into(), serde_json::from_str(value)?);
+            }
+        }
+    }
+    let mut config: MorphConfig = serde_json::from_value(Value::Object(fields))?;
+    config.matching.method = method;
+    let shapes = objects(nodes);
+    println!(
+        "{} objects at {nodes} nodes, matching {}: {}",
+        shapes.len(),
+        method.name(),
+        shapes.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
+    );
+    println!(
+        "{:<26} {:>5} {:<12} {:>8} {:>9} {:>8}",
+        "pair", "steps", "stop", "settled", "fold-free", "blend"
+    );
+    let (mut total, mut arrived, mut free, mut blend_free) = (0, 0, 0, 0);
+    for (na, a) in &shapes {
+        for (nb, b) in &shapes {
+            if na == nb {
+                continue;
+            }
+            total += 1;
+            let r: MorphResult = match morph(a, b, None, &config) {
+                Ok(r) => r,
+                Err(e) => {
+                    println!("{:<26} failed: {e}", format!("{na} -> {nb}"));
+                    continue;
+                }
+            };
+            let steps = r.steps.len() - 1;
+            let ok = format!("{:?}", r.stop) == "Approach" && steps <= 60;
+            arrived += usize::from(ok);
+            let q = r.quality.ok_or("a morph without quality")?;
+            let fold_free = q.first_self_intersection.is_none();
+            free += usize::from(fold_free);
+            let targets = Targets::new(a, b, &r.matches.pairs)?;
+            let (states, t) = linear_blend(&a.nodes, &targets.points, 20);
+            let bq = Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?;
+            let blend_ok = bq.first_self_intersection.is_none();
+            blend_free += usize::from(blend_ok);
+            println!(
+                "{:<26} {steps:>5} {:<12} {:>8} {:>9} {:>8}",
+                format!("{na} -> {nb}"),
+                format!("{:?}", r.stop),
+                r.settled_from.map_or("-".to_string(), |s| s.to_string()),
+                if fold_free { "yes" } else { "no" },
+                if blend_ok { "yes" } else { "no" },
+            );
+        }
+    }
+    println!("arrive within 60 steps: {arrived} of {total}");
+    println!("fold-free: physmorph {free} of {total}, node-wise linear blend of the same matches {blend_free} of {total}");
+    Ok(())
+}
