@@ -443,8 +443,10 @@ test('two image files morph, with the image-morph view', async () => {
 test('a long GIF export shows its progress and stops on request, keeping the morph', async () => {
   await page.goto(server.url);
   await ready();
-  // 200 steps of the default pair: 201 frames of 560 × 480, seconds of encoding.
+  // 200 steps of the default pair: 201 frames of 560 × 480, seconds of encoding. Without the
+  // settling phase, which would land the shape on B and at rest in under 30.
   await setParams({ 'param-max_steps': '200', 'param-stop_mean': '', 'param-equilibrium': '0' });
+  await page.uncheck('#param-settle');
   await morph();
   assert.equal(await page.isHidden('button[data-export="warp-gif"]'), true, 'no images here');
   let downloads = 0;
@@ -882,8 +884,9 @@ test('parameters out of range are refused beside their field and change nothing'
 test('a long morph shows its progress and can be cancelled', async () => {
   await page.goto(server.url);
   await ready();
-  // Images traced at 300 nodes and the step limit at its maximum: each of the 10 000 steps
-  // superposes 600 modes, so the morph outlasts the cancel by far on any machine.
+  // Images traced at 300 nodes and the step limit at its maximum, no settling phase to land
+  // the shape early: each of the 10 000 steps superposes 600 modes, so the morph outlasts the
+  // cancel by far on any machine.
   await page.setInputFiles('#file-a', `${FIXTURES}ellipse.png`);
   await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
   for (const side of ['a', 'b']) {
@@ -909,6 +912,7 @@ test('a long morph shows its progress and can be cancelled', async () => {
     'param-stop_mean': '',
     'param-equilibrium': '0',
   });
+  await page.uncheck('#param-settle');
   await page.click('#run');
   await page.waitForFunction(
     () => /** @type {HTMLProgressElement} */ (document.querySelector('#progress')).value > 0,

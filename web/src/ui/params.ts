@@ -16,6 +16,7 @@ export class ParamsForm {
     { input: HTMLInputElement | HTMLSelectElement; error: HTMLElement; param: Param }
   >();
   private readonly methods: { button: HTMLButtonElement; id: string }[] = [];
+  private readonly methodHelp = h('span', { class: 'help', id: 'methods-help' });
 
   constructor(
     form: HTMLFormElement,
@@ -31,7 +32,13 @@ export class ParamsForm {
     for (const method of METHODS) {
       const button = h(
         'button',
-        { type: 'button', id: `method-${method.id}`, title: method.help, 'aria-pressed': 'false' },
+        {
+          type: 'button',
+          id: `method-${method.id}`,
+          title: method.help,
+          'aria-pressed': 'false',
+          'aria-describedby': 'methods-help',
+        },
         method.label,
       );
       button.addEventListener('click', () => {
@@ -41,6 +48,7 @@ export class ParamsForm {
       methods.append(button);
       this.methods.push({ button, id: method.id });
     }
+    methods.append(this.methodHelp);
     for (const group of GROUPS) {
       const fieldset = h('fieldset', {}, h('legend', {}, group.title));
       for (const param of group.params) fieldset.append(this.field(param));
@@ -153,8 +161,10 @@ export class ParamsForm {
     }
     const name = this.config.material.name;
     this.preset.value = this.materials.some((m) => m.name === name) ? name : 'custom';
-    const method = methodOf(this.config, this.defaults)?.id;
+    const method = methodOf(this.config, this.defaults);
     for (const { button, id } of this.methods)
-      button.setAttribute('aria-pressed', String(id === method));
+      button.setAttribute('aria-pressed', String(id === method?.id));
+    this.methodHelp.textContent =
+      method?.help ?? 'Custom: loads, rigid modes, settling and implicit loads as set below.';
   }
 }
