@@ -12,110 +12,12 @@
 //! node i, method.md §5) at t = 0, 1/20, …, 1. The last lines count the pairs that arrive
 //! within 60 steps, and the fold-free pairs of each.
 
-use physmorph::contour::resample::resample;
 use physmorph::dynamics::Targets;
-use physmorph::examples::polar;
 use physmorph::matching::Method;
 use physmorph::morph::{morph, MorphConfig, MorphResult};
 use physmorph::quality::{linear_blend, Quality};
-use physmorph::{Point, Shape};
+use physmorph::synth::outlines;
 use serde_json::{Map, Value};
-use std::f64::consts::TAU;
-
-fn letter(outline: &[(f64, f64)]) -> Vec<Point> {
-    outline
-        .iter()
-        .map(|&(x, y)| Point::new(200.0 + 20.0 * x, 200.0 + 20.0 * y))
-        .collect()
-}
-
-fn objects(n: usize) -> Vec<(&'static str, Shape)> {
-    let c = Point::new(200.0, 200.0);
-    // Block letters on a 10 × 10 grid (units of 20 px), counter-clockwise on screen.
-    let l = letter(&[
-        (-4.0, -5.0),
-        (-4.0, 5.0),
-        (4.0, 5.0),
-        (4.0, 2.0),
-        (-1.0, 2.0),
-        (-1.0, -5.0),
-    ]);
-    let t = letter(&[
-        (-5.0, -5.0),
-        (-5.0, -2.0),
-        (-1.5, -2.0),
-        (-1.5, 5.0),
-        (1.5, 5.0),
-        (1.5, -2.0),
-        (5.0, -2.0),
-        (5.0, -5.0),
-    ]);
-    let arc = |r0: f64, r1: f64, from: f64, to: f64, k: usize| -> Vec<Point> {
-        // An annular sector from angle `from` to `to` (outer edge forward, inner back).
-        let outer = (0..=k).map(|i| from + (to - from) * i as f64 / k as f64);
-        let inner = (0..=k)
-            .rev()
-            .map(|i| from + (to - from) * i as f64 / k as f64);
-        outer
-            .map(|a| c + Point::new(a.cos(), a.sin()) * r1)
-            .chain(inner.map(|a| c + Point::new(a.cos(), a.sin()) * r0))
-            .collect()
-    };
-    let c_letter = arc(55.0, 100.0, 0.9, TAU - 0.9, 40);
-    let e_letter = letter(&[
-        (-4.0, -5.0),
-        (-4.0, 5.0),
-        (4.0, 5.0),
-        (4.0, 3.0),
-        (-1.0, 3.0),
-        (-1.0, 1.0),
-        (3.0, 1.0),
-        (3.0, -1.0),
-        (-1.0, -1.0),
-        (-1.0, -3.0),
-        (4.0, -3.0),
-        (4.0, -5.0),
-    ]);
-    let shapes: Vec<(&'static str, Vec<Point>)> = vec![
-        ("L", l),
-        ("T", t),
-        ("C", c_letter),
-        ("E", e_letter),
-        (
-            "cardioid",
-            polar(c, 240, |a| 50.0 * (1.0 - (a + TAU / 4.0).sin()) + 20.0),
-        ),
-        (
-            "blob",
-            polar(c, 240, |a| {
-                90.0 * (1.0 + 0.2 * (2.0 * a).cos() + 0.12 * (3.0 * a + 1.0).sin())
-            }),
-        ),
-        (
-            "superellipse",
-            (0..240)
-                .map(|i| {
-                    let a = TAU * i as f64 / 240.0;
-                    let f = |v: f64| v.signum() * v.abs().powf(0.25);
-                    c + Point::new(110.0 * f(a.cos()), 70.0 * f(a.sin()))
-                })
-                .collect(),
-        ),
-        (
-            "star",
-            polar(c, 240, |a| 100.0 * (0.7 + 0.3 * (5.0 * a).cos())),
-        ),
-    ];
-    shapes
-        .into_iter()
-        .filter_map(|(name, outline)| {
-            let s = Shape::new(resample(&outline, n))
-                .ok()?
-                .to_counter_clockwise();
-            (!s.self_intersects()).then_some((name, s))
-        })
-        .collect()
-}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut nodes = 60;
@@ -133,7 +35,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut config: MorphConfig = serde_json::from_value(Value::Object(fields))?;
     config.matching.method = method;
-    let shapes = objects(nodes);
+    let shapes = outlines(nodes);
     println!(
         "{} objects at {nodes} nodes, matching {}: {}",
         shapes.len(),

@@ -29,6 +29,7 @@
 
 use crate::dynamics::arrival::Arrival;
 use crate::dynamics::rigid_path::RigidPath;
+use crate::dynamics::{contact, ContactSettings};
 use crate::dynamics::{
     loads, Criteria, Distance, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark,
     Settings, Stop, System, Targets,
@@ -146,6 +147,10 @@ pub struct MorphConfig {
     /// arrive ([`crate::dynamics::arrival`], method.md §6); default true. Needs consistent
     /// loads: with nodal ones the free dynamics runs alone.
     pub settle: bool,
+    /// Keep the in-betweens from crossing themselves by self-contact, a barrier between
+    /// non-adjacent parts of the contour and a step limit ([`crate::dynamics::contact`]);
+    /// default true. Acts with consistent loads.
+    pub self_contact: bool,
 }
 
 impl Default for MorphConfig {
@@ -171,6 +176,7 @@ impl Default for MorphConfig {
             loads: Loads::Consistent,
             rigid_modes: RigidModes::Exact,
             settle: true,
+            self_contact: true,
         }
     }
 }
@@ -197,6 +203,7 @@ impl MorphConfig {
             cv: self.cv,
             implicit_loads: self.implicit_loads,
             loads: self.loads,
+            contact: None,
         }
     }
 
@@ -278,6 +285,10 @@ pub struct MorphResult {
     /// when the free dynamics stopped by itself.
     #[serde(default)]
     pub settled_from: Option<usize>,
+    /// The step after which the self-contact was released because it held the settling
+    /// shape short of its target ([`crate::dynamics::contact`]), or `null`.
+    #[serde(default)]
+    pub contact_released: Option<usize>,
 }
 
 impl MorphResult {
@@ -449,6 +460,16 @@ pub fn morph_with_progress(
         damping: &damping,
         stiffness_damping: rayleigh.beta,
     };
+    // Self-contact acts on the uncoupled equations of consistent loads.
+    let contact =
+        (config.self_contact && config.loads == Loads::Consistent).then(|| ContactSettings {
+            reach: contact::reach(start.mean_spacing() / frame.scale),
+            closed: start.closed,
+        });
+    let settings = Settings {
+        contact,
+        ..settings
+    };
     let mut sim = Integration::start(system, &settings, &initial, &goal, &matched)?;
     let mut turn = match (config.rigid, similarity) {
         (RigidMode::Animate, Some(s)) => {
@@ -495,6 +516,7 @@ pub fn morph_with_progress(
     };
     let mut arrival = (config.settle && config.loads == Loads::Consistent)
         .then(|| Arrival::new(sim.spring(), config.dt, first.mean_distance));
+    let mut contact_released = None;
     let mut steps = vec![first];
     while stop.is_none() {
         sim.advance();
@@ -527,6 +549,16 @@ pub fn morph_with_progress(
                     t.begin_settling();
                 }
                 verdict = None;
+            } else if arrival.begun().is_some() && sim.has_contact() {
+                // Settling held short of the target by the self-contact (the matches ask for
+                // a path the contact cannot find): arriving comes first, and the folds that
+                // follow are reported in `quality`.
+                let held = verdict == Some(Stop::Equilibrium);
+                if (verdict.is_none() || held) && arrival.stalled(step.mean_distance) || held {
+                    sim.release_contact();
+                    contact_released = Some(n);
+                    verdict = None;
+                }
             }
         }
         let keep_going = progress(n, step.mean_distance);
@@ -556,6 +588,7 @@ pub fn morph_with_progress(
         quality,
         damping: Some(fit),
         settled_from: arrival.and_then(|a| a.begun()),
+        contact_released,
     })
 }
 
@@ -866,10 +899,12 @@ mod tests {
         let p = &mild(1, 5)[0];
         // Consistent loads put the spring κ = k / μ̄ on every mode (μ̄ = 55, the rule's mean
         // mass per node); explicit loads are stable while κΔt² < 4, i.e. k < 220.
-        // The free dynamics alone (no settling phase) shows the paper's divergence.
+        // The free dynamics alone (no settling phase, no self-contact, whose step limit
+        // would cut the blown-up steps) shows the paper's divergence.
         let explicit = MorphConfig {
             k: 400.0,
             settle: false,
+            self_contact: false,
             ..MorphConfig::default()
         };
         let r = run(p, &explicit);
@@ -966,6 +1001,49 @@ mod tests {
         let r = elementary(&case, &MorphConfig::default());
         assert_eq!(r.stop, Stop::Approach);
         assert!(steps(&r) <= 15, "{}", steps(&r));
+    }
+
+    #[test]
+    fn self_contact_keeps_a_morph_between_different_objects_simple_where_the_blend_folds() {
+        // The letter E into a blob (issue #19's survey, examples/different_objects_survey.rs),
+        // ordered matches: the node-wise blend of those matches crosses itself, and so does
+        // the dynamics without self-contact; with it (the default) no in-between does, and it
+        // still arrives.
+        let shapes = synth::outlines(60);
+        let get = |name: &str| shapes.iter().find(|s| s.0 == name).unwrap().1.clone();
+        let (a, b) = (get("E"), get("blob"));
+        let config = MorphConfig {
+            matching: MatchParams {
+                method: crate::matching::Method::Ordered,
+                ..MatchParams::default()
+            },
+            ..MorphConfig::default()
+        };
+        let with = morph(&a, &b, None, &config).unwrap();
+        assert_eq!(with.stop, Stop::Approach);
+        assert!(steps(&with) <= 60);
+        assert_eq!(with.contact_released, None);
+        assert!(with
+            .steps
+            .iter()
+            .all(|s| !crate::geometry::polyline_self_intersects(&s.nodes, true)));
+
+        let without = morph(
+            &a,
+            &b,
+            Some(&with.matches),
+            &MorphConfig {
+                self_contact: false,
+                ..config.clone()
+            },
+        )
+        .unwrap();
+        let q = without.quality.unwrap();
+        assert!(q.first_self_intersection.is_some(), "{q:?}");
+        let targets = Targets::new(&a, &b, &with.matches.pairs).unwrap();
+        let (states, t) = crate::quality::linear_blend(&a.nodes, &targets.points, 20);
+        let blend = Quality::of_trajectory(&states, &t, true).unwrap();
+        assert!(blend.first_self_intersection.is_some());
     }
 
     #[test]

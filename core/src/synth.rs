@@ -9,6 +9,7 @@
 //! image of A's node i. Everything is drawn from a seeded generator, so a seed always gives
 //! the same pairs on every platform.
 
+use crate::contour::resample::resample;
 use crate::examples::{ellipse, flower, polar};
 use crate::geometry::{centroid, Point, Shape};
 use crate::rigid::Similarity;
@@ -420,6 +421,106 @@ pub fn shape_error(start: &[Point], nodes: &[Point]) -> f64 {
     let c = centroid(nodes);
     let radius = (nodes.iter().map(|p| (*p - c).norm2()).sum::<f64>() / nodes.len() as f64).sqrt();
     s.rms_error(start, nodes) / radius
+}
+
+/// A polygon on a grid of 20 px units about (200, 200).
+fn letter(outline: &[(f64, f64)]) -> Vec<Point> {
+    outline
+        .iter()
+        .map(|&(x, y)| Point::new(200.0 + 20.0 * x, 200.0 + 20.0 * y))
+        .collect()
+}
+
+/// Eight different objects (issue #19's survey of morphs between them): block letters L, T,
+/// C, E drawn as polygons, a cardioid, a blob, a superellipse and a five-pointed star, each
+/// about 200 px across, resampled evenly to `n` nodes, counter-clockwise. An outline that
+/// `n` is too few nodes for (one whose resampling crosses itself) is left out.
+pub fn outlines(n: usize) -> Vec<(&'static str, Shape)> {
+    let c = Point::new(200.0, 200.0);
+    // Block letters on a 10 × 10 grid (units of 20 px), counter-clockwise on screen.
+    let l = letter(&[
+        (-4.0, -5.0),
+        (-4.0, 5.0),
+        (4.0, 5.0),
+        (4.0, 2.0),
+        (-1.0, 2.0),
+        (-1.0, -5.0),
+    ]);
+    let t = letter(&[
+        (-5.0, -5.0),
+        (-5.0, -2.0),
+        (-1.5, -2.0),
+        (-1.5, 5.0),
+        (1.5, 5.0),
+        (1.5, -2.0),
+        (5.0, -2.0),
+        (5.0, -5.0),
+    ]);
+    let arc = |r0: f64, r1: f64, from: f64, to: f64, k: usize| -> Vec<Point> {
+        // An annular sector from angle `from` to `to` (outer edge forward, inner back).
+        let outer = (0..=k).map(|i| from + (to - from) * i as f64 / k as f64);
+        let inner = (0..=k)
+            .rev()
+            .map(|i| from + (to - from) * i as f64 / k as f64);
+        outer
+            .map(|a| c + Point::new(a.cos(), a.sin()) * r1)
+            .chain(inner.map(|a| c + Point::new(a.cos(), a.sin()) * r0))
+            .collect()
+    };
+    let c_letter = arc(55.0, 100.0, 0.9, TAU - 0.9, 40);
+    let e_letter = letter(&[
+        (-4.0, -5.0),
+        (-4.0, 5.0),
+        (4.0, 5.0),
+        (4.0, 3.0),
+        (-1.0, 3.0),
+        (-1.0, 1.0),
+        (3.0, 1.0),
+        (3.0, -1.0),
+        (-1.0, -1.0),
+        (-1.0, -3.0),
+        (4.0, -3.0),
+        (4.0, -5.0),
+    ]);
+    let shapes: Vec<(&'static str, Vec<Point>)> = vec![
+        ("L", l),
+        ("T", t),
+        ("C", c_letter),
+        ("E", e_letter),
+        (
+            "cardioid",
+            polar(c, 240, |a| 50.0 * (1.0 - (a + TAU / 4.0).sin()) + 20.0),
+        ),
+        (
+            "blob",
+            polar(c, 240, |a| {
+                90.0 * (1.0 + 0.2 * (2.0 * a).cos() + 0.12 * (3.0 * a + 1.0).sin())
+            }),
+        ),
+        (
+            "superellipse",
+            (0..240)
+                .map(|i| {
+                    let a = TAU * i as f64 / 240.0;
+                    let f = |v: f64| v.signum() * v.abs().powf(0.25);
+                    c + Point::new(110.0 * f(a.cos()), 70.0 * f(a.sin()))
+                })
+                .collect(),
+        ),
+        (
+            "star",
+            polar(c, 240, |a| 100.0 * (0.7 + 0.3 * (5.0 * a).cos())),
+        ),
+    ];
+    shapes
+        .into_iter()
+        .filter_map(|(name, outline)| {
+            let s = Shape::new(resample(&outline, n))
+                .ok()?
+                .to_counter_clockwise();
+            (!s.self_intersects()).then_some((name, s))
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -38,13 +38,20 @@ pub fn cap(dt: f64) -> f64 {
     4.0 / (dt * dt)
 }
 
-/// Decides when the settling phase begins (module docs).
+/// Steps without a 1 % gain on the best mean distance after which a settling morph counts as
+/// stalled ([`Arrival::stalled`]).
+pub const STALL_STEPS: usize = 5;
+
+/// Decides when the settling phase begins (module docs), and when it has stalled.
 #[derive(Clone, Debug)]
 pub struct Arrival {
     /// Steps after which the free dynamics has had two quarter periods of the attraction.
     patience: usize,
     previous: f64,
     begun: Option<usize>,
+    /// The best mean distance while settling, and the steps since it last improved by 1 %.
+    best: f64,
+    since_best: usize,
 }
 
 impl Arrival {
@@ -63,7 +70,28 @@ impl Arrival {
             patience,
             previous: start,
             begun: None,
+            best: f64::INFINITY,
+            since_best: 0,
         }
+    }
+
+    /// Judges a settling step's mean distance `mean` (px): true when the last
+    /// [`STALL_STEPS`] steps brought no 1 % gain on the best so far, i.e. something other than
+    /// the attraction holds the shape (the self-contact, [`super::contact`]); the count then
+    /// starts again.
+    pub fn stalled(&mut self, mean: f64) -> bool {
+        if mean < 0.99 * self.best {
+            self.best = mean;
+            self.since_best = 0;
+            return false;
+        }
+        self.since_best += 1;
+        if self.since_best >= STALL_STEPS {
+            self.since_best = 0;
+            self.best = mean;
+            return true;
+        }
+        false
     }
 
     /// The step at which settling began, if it has.
@@ -110,5 +138,18 @@ mod tests {
 
         let mut c = Arrival::new(0.5, 1.0, 100.0);
         assert!(c.begins(1, 10.0, true));
+    }
+
+    #[test]
+    fn a_settling_morph_stalls_after_five_steps_without_a_one_percent_gain() {
+        let mut a = Arrival::new(0.5, 1.0, 100.0);
+        assert!(!a.stalled(50.0));
+        assert!(!a.stalled(40.0));
+        for _ in 0..4 {
+            assert!(!a.stalled(39.9));
+        }
+        assert!(a.stalled(39.8));
+        // The count starts again.
+        assert!(!a.stalled(39.8));
     }
 }

@@ -2,6 +2,7 @@
 //! method.md §4-6, issue #5).
 
 pub mod arrival;
+pub mod contact;
 pub mod initial;
 pub mod loads;
 pub mod mode;
@@ -107,6 +108,17 @@ pub struct Settings {
     pub implicit_loads: bool,
     /// How the attraction becomes nodal forces (method.md §5).
     pub loads: Loads,
+    /// Self-contact ([`contact`]), or none. Acts with consistent loads.
+    pub contact: Option<ContactSettings>,
+}
+
+/// What the self-contact needs to know of the shape ([`contact`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSettings {
+    /// The barrier's reach d̂ (normalised units, [`contact::reach`]).
+    pub reach: f64,
+    /// Whether the contour is closed.
+    pub closed: bool,
 }
 
 /// Mode superposition integrated by Newmark (eq. 12-16), stepping the modal coordinates of
@@ -151,6 +163,11 @@ pub struct Integration<'a> {
     implicit_loads: bool,
     /// In the settling phase ([`arrival`]).
     settling: bool,
+    /// X₁, the initial nodes (stacked), and the self-contact, for the contact forces.
+    initial: DVector<f64>,
+    contact: Option<ContactSettings>,
+    /// Whether the current outline is simple (the step limit keeps it so, [`contact`]).
+    simple: bool,
     time: f64,
     dt: f64,
     displacement: DVector<f64>,
@@ -257,7 +274,7 @@ impl<'a> Integration<'a> {
         };
         let displacement = system.modes * &x0;
         let loads = loads::attraction(settings.k, &pull, &displacement);
-        Ok(Integration {
+        let mut integration = Integration {
             system,
             step,
             k: settings.k,
@@ -265,10 +282,23 @@ impl<'a> Integration<'a> {
             kind,
             implicit_loads: settings.implicit_loads,
             settling: false,
+            initial: initial.clone(),
+            contact: settings.contact,
+            simple: false,
             time: 0.0,
             dt: settings.dt,
             displacement,
             loads,
+        };
+        integration.simple = integration.outline_simple(&integration.displacement);
+        Ok(integration)
+    }
+
+    /// Whether the outline X₁ + U is simple (always false without self-contact, which is the
+    /// only one to ask).
+    fn outline_simple(&self, u: &DVector<f64>) -> bool {
+        self.contact.is_some_and(|c| {
+            !crate::geometry::polyline_self_intersects(&points(&(&self.initial + u)), c.closed)
         })
     }
 
@@ -313,6 +343,17 @@ impl<'a> Integration<'a> {
         self.k / self.system.mean_mass()
     }
 
+    /// Whether the self-contact acts.
+    pub fn has_contact(&self) -> bool {
+        self.contact.is_some()
+    }
+
+    /// Ends the self-contact from the next step on ([`contact`]: when it holds the shape
+    /// short of its target, arriving comes first).
+    pub fn release_contact(&mut self) {
+        self.contact = None;
+    }
+
     /// Begins the settling phase ([`arrival`]): from the next step on, the attraction is
     /// raised and critically damped, and treated implicitly. Only the uncoupled equations of
     /// consistent loads settle; with nodal loads this returns false and changes nothing.
@@ -339,8 +380,35 @@ impl<'a> Integration<'a> {
                         self.k = e.spring * self.system.mean_mass();
                     }
                 }
-                for e in eqs.iter_mut() {
-                    e.advance(&self.step, self.dt, self.implicit_loads);
+                let before: Vec<Motion> = eqs.iter().map(|e| e.motion).collect();
+                // The self-contact's modal loads from the current state, held over the step.
+                let pushes = self.contact.map(|c| {
+                    let x = &self.initial + &self.displacement;
+                    let kappa = self.k / self.system.mean_mass();
+                    modes.tr_mul(&contact::forces(&x, c.closed, kappa, c.reach))
+                });
+                for (j, e) in eqs.iter_mut().enumerate() {
+                    let extra = pushes.as_ref().map_or(0.0, |f| f[j]);
+                    e.advance_with(&self.step, self.dt, self.implicit_loads, extra);
+                }
+                if let Some(c) = self.contact {
+                    let (initial, from_simple) = (&self.initial, self.simple);
+                    let modal = |alpha: f64| {
+                        DVector::from_iterator(
+                            eqs.len(),
+                            eqs.iter()
+                                .zip(&before)
+                                .map(|(e, b)| b.x + alpha * (e.motion.x - b.x)),
+                        )
+                    };
+                    let alpha = contact::limit_step(from_simple, c.closed, |alpha| {
+                        points(&(initial + modes * modal(alpha)))
+                    });
+                    if alpha < 1.0 {
+                        for (e, b) in eqs.iter_mut().zip(&before) {
+                            e.cut_back(*b, alpha);
+                        }
+                    }
                 }
                 DVector::from_iterator(eqs.len(), eqs.iter().map(|e| e.motion.x))
             }
@@ -348,8 +416,19 @@ impl<'a> Integration<'a> {
         };
         self.displacement = modes * &next;
         self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
+        if self.contact.is_some() {
+            self.simple = self.outline_simple(&self.displacement);
+        }
         self.time += self.dt;
     }
+}
+
+/// The stacked [x…, y…] vector as points.
+fn points(x: &DVector<f64>) -> Vec<crate::geometry::Point> {
+    let m = x.len() / 2;
+    (0..m)
+        .map(|i| crate::geometry::Point::new(x[i], x[m + i]))
+        .collect()
 }
 
 impl Coupled {
@@ -529,6 +608,7 @@ mod tests {
             cv: 0.1,
             implicit_loads,
             loads: Loads::Nodal,
+            contact: None,
         }
     }
 

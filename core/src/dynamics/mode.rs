@@ -73,22 +73,39 @@ impl ModalEquation {
     /// Advances one step Δt (eq. 15-16) with the load explicit (R^t) or implicit (module
     /// docs).
     pub fn advance(&mut self, step: &Step, dt: f64, implicit: bool) {
+        self.advance_with(step, dt, implicit, 0.0);
+    }
+
+    /// [`ModalEquation::advance`] with a further load `extra` held over the step (the
+    /// self-contact's, [`super::contact`]).
+    pub fn advance_with(&mut self, step: &Step, dt: f64, implicit: bool, extra: f64) {
         let now = self.motion;
         self.motion = if implicit {
             step.advance(
                 self.damping + self.dashpot,
                 self.omega2 + self.spring,
                 now,
-                self.spring * self.goal,
+                self.spring * self.goal + extra,
             )
         } else {
-            let felt = self.load(now.x, now.v);
+            let felt = self.load(now.x, now.v) + extra;
             let x = (felt + step.history(self.damping, now))
                 / step.effective_stiffness(self.damping, self.omega2);
             // The dashpot's velocity at t + Δt predicted from the acceleration at t (the new
             // acceleration is what is being solved for).
-            let next = self.load(x, now.v + dt * now.a);
+            let next = self.load(x, now.v + dt * now.a) + extra;
             step.complete_in_equilibrium(self.damping, self.omega2, now, x, next)
+        };
+    }
+
+    /// Takes back all but the fraction `alpha` of the step from `before` (the state at its
+    /// start): position, velocity and acceleration blended as (1 − α) before + α now.
+    pub fn cut_back(&mut self, before: Motion, alpha: f64) {
+        let now = self.motion;
+        self.motion = Motion {
+            x: before.x + alpha * (now.x - before.x),
+            v: before.v + alpha * (now.v - before.v),
+            a: before.a + alpha * (now.a - before.a),
         };
     }
 

@@ -332,11 +332,18 @@ pub struct DynamicsArgs {
     #[arg(long)]
     pub no_settle: bool,
 
+    /// No self-contact: let the in-betweens cross themselves. By default a barrier between
+    /// non-adjacent parts of the contour and a step limit keep every in-between simple
+    /// (consistent loads only).
+    #[arg(long)]
+    pub no_self_contact: bool,
+
     /// `paper-literal`: the paper's setting as printed, to reproduce its figures: nodal
-    /// loads, the element's rigid-like modes, explicit loads, no settling phase (the same as
-    /// --loads nodal --rigid-modes element --no-settle).
+    /// loads, the element's rigid-like modes, explicit loads, no settling phase, no
+    /// self-contact (the same as --loads nodal --rigid-modes element --no-settle
+    /// --no-self-contact).
     #[arg(long, value_name = "NAME", value_parser = ["paper-literal"],
-          conflicts_with_all = ["loads", "no_settle", "implicit_loads"])]
+          conflicts_with_all = ["loads", "no_settle", "no_self_contact", "implicit_loads"])]
     pub preset: Option<String>,
 }
 
@@ -453,6 +460,7 @@ impl MorphArgs {
                 model.rigid_modes
             },
             settle: !(literal || d.no_settle),
+            self_contact: !(literal || d.no_self_contact),
         })
     }
 }
@@ -875,6 +883,7 @@ mod tests {
             "--rigid-modes",
             "element",
             "--no-settle",
+            "--no-self-contact",
         ])
         .unwrap();
         let Command::Morph(m) = cli.command else {
@@ -906,6 +915,7 @@ mod tests {
             loads: Loads::Nodal,
             rigid_modes: RigidModes::Element,
             settle: false,
+            self_contact: false,
         };
         assert_eq!(c, expected);
         let literal = Cli::try_parse_from([
@@ -922,8 +932,14 @@ mod tests {
         };
         let c = m.morph.config().unwrap();
         assert_eq!(
-            (c.loads, c.rigid_modes, c.settle, c.implicit_loads),
-            (Loads::Nodal, RigidModes::Element, false, false)
+            (
+                c.loads,
+                c.rigid_modes,
+                c.settle,
+                c.self_contact,
+                c.implicit_loads
+            ),
+            (Loads::Nodal, RigidModes::Element, false, false, false)
         );
         let bad = Cli::try_parse_from([
             "physmorph",
