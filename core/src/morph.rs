@@ -554,7 +554,7 @@ pub fn morph_with_progress(
                 // a path the contact cannot find): arriving comes first, and the folds that
                 // follow are reported in `quality`.
                 let held = verdict == Some(Stop::Equilibrium);
-                if (verdict.is_none() || held) && arrival.stalled(step.mean_distance) || held {
+                if held || (verdict.is_none() && arrival.stalled(step.mean_distance)) {
                     sim.release_contact();
                     contact_released = Some(n);
                     verdict = None;
