@@ -260,13 +260,13 @@ test('a parameter out of range is refused beside its field', async () => {
   await shot('04-bad-parameter');
 });
 
-test('the method presets set four parameters in one click, by keyboard too, and go back', async () => {
+test('the method presets set their parameters in one click, by keyboard too, and go back', async () => {
   await page.goto(server.url);
   await ready();
   const saved = () =>
     page.evaluate(() => {
       const c = JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.config;
-      return [c?.loads, c?.rigid_modes, c?.settle, c?.implicit_loads];
+      return [c?.loads, c?.rigid_modes, c?.settle, c?.self_contact, c?.implicit_loads];
     });
   const pressed = (/** @type {string} */ id) => page.getAttribute(`#method-${id}`, 'aria-pressed');
   assert.equal(await pressed('physmorph'), 'true');
@@ -276,18 +276,19 @@ test('the method presets set four parameters in one click, by keyboard too, and 
   await page.waitForFunction(
     () => document.querySelector('#method-physmorph')?.getAttribute('aria-pressed') === 'false',
   );
-  assert.deepEqual(await saved(), ['consistent', 'exact', true, true]);
+  assert.deepEqual(await saved(), ['consistent', 'exact', true, true, true]);
   // By keyboard: the paper as printed.
   await page.focus('#method-paper-literal');
   await page.keyboard.press('Enter');
   await page.waitForFunction(
     () => document.querySelector('#method-paper-literal')?.getAttribute('aria-pressed') === 'true',
   );
-  assert.deepEqual(await saved(), ['nodal', 'element', false, false]);
+  assert.deepEqual(await saved(), ['nodal', 'element', false, false, false]);
   assert.equal(await page.inputValue('#param-loads'), 'nodal');
   assert.equal(await page.inputValue('#param-rigid_modes'), 'element');
   assert.equal(await page.isChecked('#param-settle'), false);
   assert.equal(await page.isDisabled('#param-settle'), true, 'settling needs consistent loads');
+  assert.equal(await page.isChecked('#param-self_contact'), false);
   assert.equal(await page.isChecked('#param-implicit_loads'), false);
   assert.match((await page.getAttribute('#param-loads', 'title')) ?? '', /method\.md §5/);
   await page.reload();
@@ -295,7 +296,7 @@ test('the method presets set four parameters in one click, by keyboard too, and 
   assert.equal(await pressed('paper-literal'), 'true');
   await shot('05-paper-literal');
   await page.click('#method-physmorph');
-  assert.deepEqual(await saved(), ['consistent', 'exact', true, false]);
+  assert.deepEqual(await saved(), ['consistent', 'exact', true, true, false]);
   assert.equal(await page.isChecked('#param-settle'), true);
   assert.equal(await page.isDisabled('#param-settle'), false);
 });
@@ -623,9 +624,9 @@ test('the embed page plays the example its URL names', async () => {
   await page.goto(`${server.url}embed.html?example=circle-to-ellipse&k=-1`);
   await page.waitForSelector('main[data-state="error"]');
   assert.match((await page.textContent('#status')) ?? '', /k/);
-  // The paper as printed, by its three method settings (implicit loads are off by default).
+  // The paper as printed, by its method settings (implicit loads are off by default).
   await page.goto(
-    `${server.url}embed.html?example=circle-to-ellipse&loads=nodal&rigid_modes=element&settle=0`,
+    `${server.url}embed.html?example=circle-to-ellipse&loads=nodal&rigid_modes=element&settle=0&self_contact=0`,
   );
   await ready();
   assert.match((await page.textContent('#status')) ?? '', /^\d+ steps, stopped by [a-z ]+$/);

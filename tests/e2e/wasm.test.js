@@ -163,9 +163,11 @@ test('the morph: bad matches and parameters are refused; its frames and exports 
     }),
   );
   const run = core.morph(sa, sb, '', '{"max_steps": 4}', go);
-  // The summary the page plays from says whether the settling phase was used, and the damping.
+  // The summary the page plays from says whether the settling phase was used, whether the
+  // self-contact was released, and the damping.
   const summary = JSON.parse(run.summary());
   assert.ok(summary.settledFrom === null || Number.isInteger(summary.settledFrom));
+  assert.ok(summary.contactReleased === null || Number.isInteger(summary.contactReleased));
   assert.equal(typeof summary.damping?.exact, 'boolean');
   assert.equal(summary.damping.ratios.length, 2);
   refused('step beyond the morph', () => run.frame(run.steps, '{}', 40, 40));

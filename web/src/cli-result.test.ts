@@ -54,9 +54,15 @@ const other: MorphConfig = {
   loads: 'nodal',
   rigid_modes: 'element',
   settle: false,
+  self_contact: false,
 };
 /** The core's defaults of the parameters added after the first results were written. */
-const later = { loads: 'consistent', rigid_modes: 'exact', settle: true } as const;
+const later = {
+  loads: 'consistent',
+  rigid_modes: 'exact',
+  settle: true,
+  self_contact: true,
+} as const;
 
 /** The result's parameters as the page reads them, over page defaults `base`. */
 const read = (parameters: unknown, base: MorphConfig) =>
@@ -109,7 +115,13 @@ describe('a result written by the command line', () => {
   });
 
   it('read as written before the method settings, takes the core’s defaults for them', () => {
-    const { loads: _l, rigid_modes: _r, settle: _s, ...older } = result.parameters;
+    const {
+      loads: _l,
+      rigid_modes: _r,
+      settle: _s,
+      self_contact: _c,
+      ...older
+    } = result.parameters;
     expect(read(older, { ...other, ...later })).toEqual({ ...result.parameters, ...later });
   });
 

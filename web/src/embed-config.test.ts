@@ -33,6 +33,7 @@ const full: MorphConfig = {
   loads: 'consistent',
   rigid_modes: 'exact',
   settle: true,
+  self_contact: true,
 };
 
 describe('readEmbed', () => {
@@ -70,9 +71,15 @@ describe('readEmbed', () => {
   });
 
   it('reads the method settings, and refuses a choice or a switch it does not know', () => {
-    const e = readEmbed('?loads=nodal&rigid_modes=element&settle=0', full);
+    const e = readEmbed('?loads=nodal&rigid_modes=element&settle=0&self_contact=0', full);
     expect(e.problems).toEqual([]);
-    expect(e.config).toEqual({ ...full, loads: 'nodal', rigid_modes: 'element', settle: false });
+    expect(e.config).toEqual({
+      ...full,
+      loads: 'nodal',
+      rigid_modes: 'element',
+      settle: false,
+      self_contact: false,
+    });
     expect(readEmbed('?settle=1', { ...full, settle: false }).config.settle).toBe(true);
     const bad = readEmbed('?loads=magnetic&settle=maybe', full);
     expect(bad.config).toEqual(full);
@@ -97,6 +104,7 @@ describe('readEmbed', () => {
       loads: 'nodal',
       rigid_modes: 'element',
       settle: false,
+      self_contact: false,
     };
     const query = new URLSearchParams();
     for (const p of PARAMS) {
@@ -105,7 +113,8 @@ describe('readEmbed', () => {
     }
     expect(query.toString()).toMatch(/(^|&)loads=nodal&/);
     expect(query.toString()).toMatch(/(^|&)rigid_modes=element&/);
-    expect(query.toString()).toMatch(/(^|&)settle=0(&|$)/);
+    expect(query.toString()).toMatch(/(^|&)settle=0&/);
+    expect(query.toString()).toMatch(/(^|&)self_contact=0(&|$)/);
     const back = readEmbed(`?${query}`, full);
     expect(back.problems).toEqual([]);
     expect(back.config).toEqual(config);

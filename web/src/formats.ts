@@ -88,6 +88,7 @@ export interface MorphConfig {
   readonly loads: Loads;
   readonly rigid_modes: RigidModes;
   readonly settle: boolean;
+  readonly self_contact: boolean;
 }
 
 /** The Rayleigh damping a morph used for the ratios asked (the core's `DampingFit`, method.md §2). */
@@ -103,8 +104,8 @@ export interface DampingFit {
   readonly exact: boolean;
 }
 
-/** physmorph-result/1, the fields the page reads; `damping` and `settled_from` are absent in
- * files written before them. */
+/** physmorph-result/1, the fields the page reads; `damping`, `settled_from` and
+ * `contact_released` are absent in files written before them. */
 export interface ResultJson {
   readonly format: 'physmorph-result/1';
   readonly parameters: MorphConfig;
@@ -114,6 +115,8 @@ export interface ResultJson {
   readonly damping?: DampingFit;
   /** The step at which the settling phase began (method.md §6), `null` when it was not used. */
   readonly settled_from?: number | null;
+  /** The step after which the self-contact was released (method.md §6), or `null`. */
+  readonly contact_released?: number | null;
 }
 
 /** The core's `Quality` of a morph's in-betweens (core/src/quality.rs). */

@@ -211,6 +211,13 @@ export const GROUPS: readonly Group[] = [
         needs: { path: 'loads', value: 'consistent' },
       },
       {
+        kind: 'flag',
+        path: 'self_contact',
+        label: 'Self-contact',
+        help: 'Keep the in-betweens from crossing themselves: a barrier between non-adjacent parts of the contour and a step limit, released if it holds the shape short of B (method.md §6; consistent loads only).',
+        needs: { path: 'loads', value: 'consistent' },
+      },
+      {
         kind: 'choice',
         path: 'rigid',
         label: 'Rigid part',

@@ -10,6 +10,7 @@ const defaults = {
   loads: 'consistent',
   rigid_modes: 'exact',
   settle: true,
+  self_contact: true,
 } as unknown as MorphConfig;
 const byId = (id: string) => {
   const m = METHODS.find((x) => x.id === id);
@@ -20,7 +21,7 @@ const physmorph = byId('physmorph');
 const paper = byId('paper-literal');
 
 describe('method presets', () => {
-  it('“paper, literal” sets the four settings of the CLI’s paper-literal, and nothing else', () => {
+  it('“paper, literal” sets the settings of the CLI’s paper-literal, and nothing else', () => {
     expect(paper.label).toBe('paper, literal');
     const edited = { ...defaults, k: 3, implicit_loads: true };
     const literal = withMethod(edited, paper, defaults);
@@ -29,14 +30,22 @@ describe('method presets', () => {
       loads: 'nodal',
       rigid_modes: 'element',
       settle: false,
+      self_contact: false,
       implicit_loads: false,
     });
     expect(methodOf(literal, defaults)).toBe(paper);
   });
 
-  it('“physmorph defaults” takes the four back to the core’s defaults', () => {
+  it('“physmorph defaults” takes them back to the core’s defaults', () => {
     expect(physmorph.label).toBe('physmorph defaults');
-    const literal = { ...defaults, k: 3, loads: 'nodal', rigid_modes: 'element', settle: false };
+    const literal = {
+      ...defaults,
+      k: 3,
+      loads: 'nodal',
+      rigid_modes: 'element',
+      settle: false,
+      self_contact: false,
+    };
     const back = withMethod(literal as MorphConfig, physmorph, defaults);
     expect(back).toEqual({ ...defaults, k: 3 });
     expect(methodOf(back, defaults)).toBe(physmorph);

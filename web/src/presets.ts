@@ -1,29 +1,30 @@
 /**
- * Method presets: the four settings that choose between physmorph's dynamics (consistent
- * loads, exact rigid modes, the settling phase) and the paper's as printed, which the command
- * line calls `--preset paper-literal`. The physmorph settings are the core's defaults.
+ * Method presets: the settings that choose between physmorph's dynamics (consistent loads,
+ * exact rigid modes, the settling phase, self-contact) and the paper's as printed, which the
+ * command line calls `--preset paper-literal`. The physmorph settings are the core's defaults.
  */
 
 import type { MorphConfig } from './formats';
 
 export type MethodSettings = Pick<
   MorphConfig,
-  'loads' | 'rigid_modes' | 'settle' | 'implicit_loads'
+  'loads' | 'rigid_modes' | 'settle' | 'self_contact' | 'implicit_loads'
 >;
 
 export interface Method {
   readonly id: 'physmorph' | 'paper-literal';
   readonly label: string;
   readonly help: string;
-  /** The four settings, given the core's defaults. */
+  /** The settings, given the core's defaults. */
   settings(defaults: MorphConfig): MethodSettings;
 }
 
-/** The four settings of `config`, in one order. */
+/** The method settings of `config`, in one order. */
 const settingsOf = (config: MethodSettings): MethodSettings => ({
   loads: config.loads,
   rigid_modes: config.rigid_modes,
   settle: config.settle,
+  self_contact: config.self_contact,
   implicit_loads: config.implicit_loads,
 });
 
@@ -31,23 +32,24 @@ export const METHODS: readonly Method[] = [
   {
     id: 'physmorph',
     label: 'physmorph defaults',
-    help: 'The core’s defaults: consistent loads, exact rigid modes and the settling phase, so that the shape lands on B (method.md §1, §5, §6).',
+    help: 'The core’s defaults: consistent loads, exact rigid modes, the settling phase and self-contact, so that the shape lands on B without crossing itself (method.md §1, §5, §6).',
     settings: settingsOf,
   },
   {
     id: 'paper-literal',
     label: 'paper, literal',
-    help: 'The paper as printed, to reproduce its figures: nodal loads, the element’s rigid-like modes, explicit loads (eq. 16), no settling phase.',
+    help: 'The paper as printed, to reproduce its figures: nodal loads, the element’s rigid-like modes, explicit loads (eq. 16), no settling phase, no self-contact.',
     settings: () => ({
       loads: 'nodal',
       rigid_modes: 'element',
       settle: false,
+      self_contact: false,
       implicit_loads: false,
     }),
   },
 ];
 
-/** `config` with the four settings of `method`. */
+/** `config` with the settings of `method`. */
 export function withMethod(
   config: MorphConfig,
   method: Method,
@@ -56,7 +58,7 @@ export function withMethod(
   return { ...config, ...method.settings(defaults) };
 }
 
-/** The method whose four settings `config` has, if any. */
+/** The method whose settings `config` has, if any. */
 export function methodOf(config: MorphConfig, defaults: MorphConfig): Method | undefined {
   const own = JSON.stringify(settingsOf(config));
   return METHODS.find((m) => JSON.stringify(settingsOf(m.settings(defaults))) === own);

@@ -65,6 +65,8 @@ export interface MorphSummary {
   readonly quality: Quality | null;
   /** The step at which the settling phase began (method.md §6), `null` when it was not used. */
   readonly settledFrom: number | null;
+  /** The step after which the self-contact was released (method.md §6), or `null`. */
+  readonly contactReleased: number | null;
   readonly damping: DampingFit | null;
 }
 

@@ -6,15 +6,17 @@ import { describeDamping, describeRun } from './run-status';
 const ratio = (d: DampingFit, w: number) => d.rayleigh.alpha / (2 * w) + (d.rayleigh.beta * w) / 2;
 
 describe('the run status', () => {
-  it('says the steps, the stop and the step the settling phase began at', () => {
-    expect(describeRun({ steps: 13, stop: 'approach', settledFrom: null })).toBe(
-      '12 steps, stopped by approach',
-    );
-    expect(describeRun({ steps: 13, stop: 'approach', settledFrom: 4 })).toBe(
+  it('says the steps, the stop, the step the settling phase began at and the contact’s release', () => {
+    const run = { steps: 13, stop: 'approach', settledFrom: null, contactReleased: null };
+    expect(describeRun(run)).toBe('12 steps, stopped by approach');
+    expect(describeRun({ ...run, settledFrom: 4 })).toBe(
       '12 steps, stopped by approach, settled from step 4',
     );
-    expect(describeRun({ steps: 201, stop: 'max_steps', settledFrom: 0 })).toBe(
+    expect(describeRun({ ...run, steps: 201, stop: 'max_steps', settledFrom: 0 })).toBe(
       '200 steps, stopped by max steps, settled from step 0',
+    );
+    expect(describeRun({ ...run, settledFrom: 4, contactReleased: 9 })).toBe(
+      '12 steps, stopped by approach, settled from step 4, self-contact released after step 9',
     );
   });
 

@@ -1,7 +1,7 @@
 /**
  * What the page says of a finished morph: its steps and why it stopped, the step from which the
- * settling phase carried it (method.md §6), and the damping used when the two ratios asked
- * could not be honoured exactly (method.md §2).
+ * settling phase carried it and the one after which the self-contact let go (method.md §6), and
+ * the damping used when the two ratios asked could not be honoured exactly (method.md §2).
  */
 
 import type { DampingFit } from './formats';
@@ -10,10 +10,17 @@ import type { MorphSummary } from './protocol';
 /** Three significant digits, ∞ for a ratio over zero. */
 const short = (x: number): string => (Number.isFinite(x) ? String(Number(x.toPrecision(3))) : '∞');
 
-/** Steps, stop and, when it was used, the settling phase's first step. */
-export function describeRun(s: Pick<MorphSummary, 'steps' | 'stop' | 'settledFrom'>): string {
+/** Steps, stop and, when they happened, the settling phase's first step and the contact's
+ * release. */
+export function describeRun(
+  s: Pick<MorphSummary, 'steps' | 'stop' | 'settledFrom' | 'contactReleased'>,
+): string {
   const settled = typeof s.settledFrom === 'number' ? `, settled from step ${s.settledFrom}` : '';
-  return `${s.steps - 1} steps, stopped by ${s.stop.replace('_', ' ')}${settled}`;
+  const released =
+    typeof s.contactReleased === 'number'
+      ? `, self-contact released after step ${s.contactReleased}`
+      : '';
+  return `${s.steps - 1} steps, stopped by ${s.stop.replace('_', ' ')}${settled}${released}`;
 }
 
 /**

@@ -39,6 +39,7 @@ const config = {
   loads: 'consistent',
   rigid_modes: 'exact',
   settle: true,
+  self_contact: true,
 } as const satisfies MorphConfig;
 const fresh = initialState('circle', contour, config);
 const names = ['circle', 'star'];
@@ -91,6 +92,7 @@ describe('sessions', () => {
         loads: 'nodal' as const,
         rigid_modes: 'element' as const,
         settle: false,
+        self_contact: false,
         implicit_loads: true,
       },
     };
@@ -99,7 +101,16 @@ describe('sessions', () => {
   });
 
   it('give a session saved before the method settings their defaults, and refuse unknown choices', () => {
-    const { loads: _l, rigid_modes: _r, settle: _s, ...older } = { ...config, k: 2 };
+    const {
+      loads: _l,
+      rigid_modes: _r,
+      settle: _s,
+      self_contact: _c,
+      ...older
+    } = {
+      ...config,
+      k: 2,
+    };
     const back = readSession(
       { format: 'physmorph-session/1', config: older, color: 'charges' },
       fresh,
