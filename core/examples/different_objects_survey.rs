@@ -47,6 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "pair", "steps", "stop", "settled", "fold-free", "blend"
     );
     let (mut total, mut arrived, mut free, mut blend_free) = (0, 0, 0, 0);
+    let mut all_steps = Vec::new();
     for (na, a) in &shapes {
         for (nb, b) in &shapes {
             if na == nb {
@@ -61,6 +62,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
             };
             let steps = r.steps.len() - 1;
+            all_steps.push(steps);
             let ok = format!("{:?}", r.stop) == "Approach" && steps <= 60;
             arrived += usize::from(ok);
             let q = r.quality.ok_or("a morph without quality")?;
@@ -81,6 +83,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
     }
+    all_steps.sort_unstable();
+    let median = all_steps.get(all_steps.len() / 2).copied().unwrap_or(0);
+    println!(
+        "steps: total {}, median {median}",
+        all_steps.iter().sum::<usize>()
+    );
     println!("arrive within 60 steps: {arrived} of {total}");
     println!("fold-free: physmorph {free} of {total}, node-wise linear blend of the same matches {blend_free} of {total}");
     Ok(())

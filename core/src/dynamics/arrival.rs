@@ -14,7 +14,7 @@
 //! mean distance to the targets grows (the first pass is over), the shape stops moving
 //! (equilibrium short of the target), or two quarter periods of the attraction,
 //! π / √κ, have passed without arriving. From then on every modal equation
-//! ([`super::ModalEquation`]) has its attraction raised, the spring κ doubled each step up
+//! ([`super::ModalEquation`]) has its attraction raised, the spring κ quadrupled each step up
 //! to 4/Δt², and its dashpot made critical, c + d = 2 √(ω² + κ). The attraction is treated
 //! implicitly, as the explicit step would be at its stability limit κΔt² = 4 there. This is
 //! the servo a control engineer would put on the target: a critically damped spring closes
@@ -28,8 +28,12 @@
 //! Settling needs uncoupled modal equations, i.e. consistent loads; with the paper's nodal
 //! loads the free dynamics runs alone.
 
-/// Growth of the attraction's spring per settling step.
-pub const GROWTH: f64 = 2.0;
+/// Growth of the attraction's spring per settling step. From the default κ = 1/55 the ramp
+/// reaches 4/Δt² in four steps. Measured on the 56 different-object pairs of
+/// `examples/different_objects_survey.rs` (ordered matches, 60 nodes), total steps at
+/// k = 0.5, 1, 2, 4: growth 2 gives 985, 776, 838, 393 (k = 2 slower than k = 1, against the
+/// paper's claim that a larger k needs fewer steps); growth 4 gives 985, 749, 735, 388.
+pub const GROWTH: f64 = 4.0;
 
 /// The spring κ at which settling stops raising the attraction, for the time step `dt`:
 /// 4/Δt², where a critically damped coordinate is deadbeat under the average-acceleration
