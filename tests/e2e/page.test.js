@@ -326,7 +326,7 @@ async function morph() {
   await page.click('#run');
   await page.waitForSelector('#view[data-step]', { timeout: 120_000 });
   await page.waitForFunction(() =>
-    /steps, stopped by/.test(document.querySelector('#run-info')?.textContent ?? ''),
+    /steps?, stopped by/.test(document.querySelector('#run-info')?.textContent ?? ''),
   );
 }
 
@@ -375,7 +375,7 @@ test('the run status says when the settling phase was used and what damping repl
   await page.goto(server.url);
   await ready();
   // Explicit loads this stiff swing past B at once: the settling phase takes over.
-  await setParams({ 'param-k': '400', 'param-damping-0': '0.001', 'param-damping-1': '0.5' });
+  await setParams({ 'param-k': '1000', 'param-damping-0': '0.001', 'param-damping-1': '0.5' });
   await morph();
   const info = (await page.textContent('#run-info')) ?? '';
   assert.match(info, /, settled from step \d+$/);
@@ -629,7 +629,7 @@ test('the embed page plays the example its URL names', async () => {
     `${server.url}embed.html?example=circle-to-ellipse&loads=nodal&rigid_modes=element&settle=0&self_contact=0`,
   );
   await ready();
-  assert.match((await page.textContent('#status')) ?? '', /^\d+ steps, stopped by [a-z ]+$/);
+  assert.match((await page.textContent('#status')) ?? '', /^\d+ steps?, stopped by [a-z ]+$/);
   await page.goto(`${server.url}embed.html?example=circle-to-ellipse&settle=maybe`);
   await page.waitForSelector('main[data-state="error"]');
   assert.match((await page.textContent('#status')) ?? '', /Settle onto B cannot be “maybe”/);

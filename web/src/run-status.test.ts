@@ -15,6 +15,7 @@ describe('the run status', () => {
     expect(describeRun({ ...run, steps: 201, stop: 'max_steps', settledFrom: 0 })).toBe(
       '200 steps, stopped by max steps, settled from step 0',
     );
+    expect(describeRun({ ...run, steps: 2 })).toBe('1 step, stopped by approach');
     expect(describeRun({ ...run, settledFrom: 4, contactReleased: 9 })).toBe(
       '12 steps, stopped by approach, settled from step 4, self-contact released after step 9',
     );

@@ -20,7 +20,8 @@ export function describeRun(
     typeof s.contactReleased === 'number'
       ? `, self-contact released after step ${s.contactReleased}`
       : '';
-  return `${s.steps - 1} steps, stopped by ${s.stop.replace('_', ' ')}${settled}${released}`;
+  const steps = s.steps - 1;
+  return `${steps} step${steps === 1 ? '' : 's'}, stopped by ${s.stop.replace('_', ' ')}${settled}${released}`;
 }
 
 /**
