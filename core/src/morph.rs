@@ -379,10 +379,35 @@ pub fn morph_with_progress(
     config: &MorphConfig,
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Result<MorphResult, Error> {
-    let criteria = config.criteria();
-    criteria.validate()?;
+    integrate(&prepare(a, b, matches, config)?, config, progress)
+}
+
+/// A morph made ready to integrate (stages 1-4 of the module docs): the matches, the rigid
+/// part, the initial shape with its model and all its modes, and the targets.
+#[derive(Clone, Debug)]
+pub struct Prepared {
+    a: Shape,
+    b: Shape,
+    matches: Matches,
+    similarity: Option<Similarity>,
+    /// A's matched nodes (the rigid path turns about their centroid).
+    from: Vec<Point>,
+    start: Shape,
+    targets: Targets,
+    model: Model,
+    modes: Modes,
+}
+
+/// Stages 1-4 of the module docs for `a` into `b` under `config`: `matches` given, or found
+/// by modal matching; the rigid part; the model and modes of the initial shape; the targets.
+pub fn prepare(
+    a: &Shape,
+    b: &Shape,
+    matches: Option<&Matches>,
+    config: &MorphConfig,
+) -> Result<Prepared, Error> {
+    config.criteria().validate()?;
     check_work(config.max_steps, a.len())?;
-    let settings = config.settings();
     let params = config.model();
     // A's model and modes, kept when the matching builds them with the σ the dynamics uses.
     let mut model_a = None;
@@ -431,6 +456,41 @@ pub fn morph_with_progress(
         ),
         _ => model_and_modes(&start, &params)?,
     };
+    Ok(Prepared {
+        a: a.clone(),
+        b: b.clone(),
+        matches,
+        similarity,
+        from,
+        start,
+        targets,
+        model,
+        modes,
+    })
+}
+
+/// Stages 5-6 of the module docs: the dynamics of a [`prepare`]d morph under `config` (the
+/// same configuration), step by step until a stop criterion, and the quality of its
+/// in-betweens; `progress` as for [`morph_with_progress`].
+pub fn integrate(
+    prepared: &Prepared,
+    config: &MorphConfig,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<MorphResult, Error> {
+    let Prepared {
+        a,
+        b,
+        matches,
+        similarity,
+        from,
+        start,
+        targets,
+        model,
+        modes,
+    } = prepared;
+    let (matches, similarity) = (matches.clone(), *similarity);
+    let criteria = config.criteria();
+    let settings = config.settings();
     let kept = modes.band(0, config.kept_modes(modes.len())?);
     let n = kept.len();
     let omega = |j: usize| kept.eigenvalues[j].max(0.0).sqrt();
@@ -476,7 +536,7 @@ pub fn morph_with_progress(
             let areas = (a.closed && b.closed).then(|| (a.area(), b.area()));
             Some(RigidPath::new(
                 s,
-                centroid(&from),
+                centroid(from),
                 areas,
                 &system,
                 &settings,
@@ -486,7 +546,7 @@ pub fn morph_with_progress(
     };
     let recorder = Recorder {
         frame,
-        model: &model,
+        model,
         initial: &initial,
         partners: &matches.pairs,
         target: b,

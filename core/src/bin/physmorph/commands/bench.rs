@@ -11,8 +11,9 @@
 //! - `modal_solve`: its 2m modes (K Φ = M Φ Ω);
 //! - `matching`: modal matching against the example's ellipse at m nodes, modes known
 //!   (eq. 6-9);
-//! - `integration`: the Newmark steps of the morph of the circle into the ellipse
-//!   (as many as the morph takes with the default parameters), each with its strain energy;
+//! - `integration`: the dynamics of the morph of the circle into the ellipse as the morph
+//!   runs it ([`physmorph::morph::integrate`]: every step with its strain energy, loads and
+//!   distances, the settling phase and self-contact included), model and modes prepared;
 //! - `render`: that morph's frames at 640×480 and their GIF;
 //! - `warp`: the warped, cross-dissolved 400×400 images of every step (method.md §9);
 //! - `pipeline`: what `physmorph morph A.png B.png --gif F` computes from the two 400×400
@@ -22,14 +23,11 @@ use crate::args::{BenchCommand, PictureArgs};
 use crate::failure::Failure;
 use crate::progress::Progress;
 use crate::{output, pictures};
-use nalgebra::DVector;
 use physmorph::contour::{self, ContourParams};
-use physmorph::dynamics::{DynamicsError, Integration, System, Targets};
-use physmorph::energy::strain_energy;
 use physmorph::examples;
 use physmorph::fem::{Model, ModelParams};
 use physmorph::io::image::DecodeLimits;
-use physmorph::matching::{self, Matches};
+use physmorph::matching;
 use physmorph::modal::Modes;
 use physmorph::morph::{self, MorphConfig};
 use physmorph::render::ColorMode;
@@ -227,20 +225,15 @@ fn stages(
         return Ok(timer.runs);
     }
 
-    // The morph itself, once, for its number of steps and its trajectory.
-    let result = morph::morph(&a, &b, Some(&matches), &config)
+    // The morph itself, once, for its number of steps and its trajectory; then its dynamics
+    // alone, as the morph runs it, on the model and modes prepared once.
+    let prepared = morph::prepare(&a, &b, Some(&matches), &config)
+        .map_err(|e| Failure::new(format!("bench at {m} nodes, morph: {e}")))?;
+    let result = morph::integrate(&prepared, &config, &mut |_, _| true)
         .map_err(|e| Failure::new(format!("bench at {m} nodes, morph: {e}")))?;
     let steps = Some(result.steps.len() - 1);
     timer.stage("integration", steps, || {
-        integrate(
-            &a,
-            &b,
-            &matches,
-            &model,
-            &modes_a,
-            &config,
-            result.steps.len() - 1,
-        )
+        morph::integrate(&prepared, &config, &mut |_, _| true)
     })?;
     let picture = PictureArgs {
         color: ColorMode::EnergyLocal,
@@ -263,57 +256,6 @@ fn stages(
         pipeline(&pa, &pb, m, &config, &picture)
     })?;
     Ok(timer.runs)
-}
-
-/// The Newmark stepping of a morph alone (method.md §4-5), as [`morph::morph`] does it on the
-/// model and modes of A already built: the kept band, the targets of eq. 20-21 in the model's
-/// frame, then `steps` steps each followed by the strain energy of the new state (eq. 23-26).
-/// The damping is stiffness-proportional: its values do not change what a step costs.
-fn integrate(
-    a: &Shape,
-    b: &Shape,
-    matches: &Matches,
-    model: &Model,
-    modes: &Modes,
-    config: &MorphConfig,
-    steps: usize,
-) -> Result<f64, physmorph::Error> {
-    let kept = modes.band(0, modes.len());
-    let damping: Vec<f64> = kept.eigenvalues.iter().map(|&w2| 1e-3 * w2).collect();
-    let targets = Targets::new(a, b, &matches.pairs).map_err(DynamicsError::from)?;
-    let stack = |points: &[Point]| {
-        let m = points.len();
-        DVector::from_fn(
-            2 * m,
-            |r, _| if r < m { points[r].x } else { points[r - m].y },
-        )
-    };
-    let normalized: Vec<Point> = targets
-        .points
-        .iter()
-        .map(|&p| model.frame.to_normalized(p))
-        .collect();
-    let matched: Vec<bool> = targets.partner.iter().map(Option::is_some).collect();
-    let system = System {
-        mass: &model.mass,
-        modes: &kept.vectors,
-        omega2: &kept.eigenvalues,
-        damping: &damping,
-        stiffness_damping: 1e-3,
-    };
-    let mut sim = Integration::start(
-        system,
-        &config.settings(),
-        &stack(&model.nodes),
-        &stack(&normalized),
-        &matched,
-    )?;
-    let mut energy = 0.0;
-    for _ in 0..steps {
-        sim.advance();
-        energy = strain_energy(&model.stiffness, sim.displacement())?.global;
-    }
-    Ok(energy)
 }
 
 /// What `physmorph morph A.png B.png --gif F` computes: both contours, the matching, the
