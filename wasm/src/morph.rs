@@ -6,6 +6,7 @@ use crate::error::{js, BindingError};
 use crate::straight_rgba;
 use physmorph::dynamics::Stop;
 use physmorph::export::{self, GifOptions, GifWriter};
+use physmorph::fem::damping::DampingFit;
 use physmorph::io::image::{decode, DecodeLimits};
 use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
@@ -52,8 +53,9 @@ enum GifFrames {
     Images,
 }
 
-/// What the page needs to play a morph: step count, why it stopped, per-step curves, and the
-/// quality of the in-betweens (physmorph::quality, as in the result JSON).
+/// What the page needs to play a morph: step count, why it stopped, per-step curves, the
+/// quality of the in-betweens (physmorph::quality), the step the settling phase began at, the
+/// one after which the self-contact was released, and the damping used, as in the result JSON.
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct Summary<'a> {
@@ -64,6 +66,9 @@ struct Summary<'a> {
     energy_unit: &'a str,
     pairs: &'a [(usize, usize)],
     quality: Option<&'a Quality>,
+    settled_from: Option<usize>,
+    contact_released: Option<usize>,
+    damping: Option<&'a DampingFit>,
 }
 
 fn config(json: &str) -> Result<MorphConfig, BindingError> {
@@ -144,6 +149,9 @@ impl Morph {
             energy_unit: &r.energy_unit,
             pairs: &r.matches.pairs,
             quality: r.quality.as_ref(),
+            settled_from: r.settled_from,
+            contact_released: r.contact_released,
+            damping: r.damping.as_ref(),
         };
         serde_json::to_string(&s).unwrap_or_default()
     }
