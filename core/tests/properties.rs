@@ -5,10 +5,12 @@
 //! Case counts are modest (32 per property) so that the suite stays fast in debug builds;
 //! `PROPTEST_CASES=1000 cargo test --release --test properties` runs a longer search.
 
+use physmorph::dynamics::Stop;
 use physmorph::fem::{Model, ModelParams};
 use physmorph::io::shape_json;
-use physmorph::matching::{self, MatchParams, Matches, Method};
+use physmorph::matching::{self, MatchError, MatchParams, Matches, Method};
 use physmorph::modal::Modes;
+use physmorph::morph::{morph, MorphConfig};
 use physmorph::{Point, Shape, ShapeError};
 use proptest::prelude::*;
 use std::f64::consts::TAU;
@@ -129,6 +131,33 @@ proptest! {
                 prop_assert!(found.costs.iter().all(|c| c.is_finite()));
             }
             Err(e) => prop_assert!(e.to_string().ends_with(')'), "{e}"),
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// The default morph of two random smooth shapes (issue #19) arrives: it stops by the
+    /// approach criterion, within the threshold, with finite steps only. The one error it may
+    /// give is the one named here: mutual-best matching finding fewer than two pairs.
+    #[test]
+    fn the_default_morph_of_random_smooth_shapes_arrives(
+        a in valid_shape(40),
+        b in valid_shape(40),
+    ) {
+        let config = MorphConfig::default();
+        match morph(&a, &b, None, &config) {
+            Ok(r) => {
+                prop_assert_eq!(r.stop, Stop::Approach, "{} steps", r.steps.len());
+                let last = r.steps.last().unwrap();
+                prop_assert!(last.mean_distance <= 3.7, "{}", last.mean_distance);
+                prop_assert!(r.steps.iter().all(|s| s.nodes.iter().all(|p| p.is_finite())));
+            }
+            Err(e) => prop_assert!(
+                matches!(e, physmorph::Error::Match(MatchError::TooFewMatched { .. })),
+                "{e:?}"
+            ),
         }
     }
 }

@@ -14,16 +14,18 @@
 //! mean distance to the targets grows (the first pass is over), the shape stops moving
 //! (equilibrium short of the target), or two quarter periods of the attraction,
 //! π / √κ, have passed without arriving. From then on every modal equation
-//! ([`super::ModalEquation`]) has its attraction raised, the spring κ quadrupled each step up
-//! to 4/Δt², and its dashpot made critical, c + d = 2 √(ω² + κ). The attraction is treated
-//! implicitly, as the explicit step would be at its stability limit κΔt² = 4 there. This is
+//! ([`super::ModalEquation`]) has its attraction raised, the spring κ quadrupled each step
+//! (through 4/Δt² up to [`cap`]), and its dashpot made critical, c + d = 2 √(ω² + κ). The
+//! attraction is treated implicitly, as the explicit step is unstable past κΔt² = 4. This is
 //! the servo a control engineer would put on the target: a critically damped spring closes
 //! the remaining gap without overshoot, and at 4/Δt² the average-acceleration rule lands a
 //! critically damped coordinate on its equilibrium in two steps (its amplification is
 //! (1 − ΩΔt/2)/(1 + ΩΔt/2) = 0). That equilibrium misses the target by ω²/(ω² + κ) of each
 //! mode's share, under 1 % for the normalised spectra of the material rule
-//! (ω² ≤ 0.04 ≪ 4). The strain energy and loads of these steps are reported as for any
-//! other.
+//! (ω² ≤ 0.04 ≪ 4); the spring keeps growing past it, so the miss shrinks fourfold a step
+//! until the approach criterion holds (large shapes, whose pixel threshold is a small
+//! fraction of their size, need those steps). The strain energy and loads of these steps are
+//! reported as for any other.
 //!
 //! Settling needs uncoupled modal equations, i.e. consistent loads; with the paper's nodal
 //! loads the free dynamics runs alone.
@@ -35,11 +37,21 @@
 /// paper's claim that a larger k needs fewer steps); growth 4 gives 985, 749, 735, 388.
 pub const GROWTH: f64 = 4.0;
 
-/// The spring κ at which settling stops raising the attraction, for the time step `dt`:
-/// 4/Δt², where a critically damped coordinate is deadbeat under the average-acceleration
-/// rule (module docs).
-pub fn cap(dt: f64) -> f64 {
+/// The spring κ = 4/Δt² at which a critically damped coordinate is deadbeat under the
+/// average-acceleration rule (module docs), for the time step `dt`. The self-contact's
+/// barrier stays at most this stiff, as it is explicit.
+pub fn deadbeat(dt: f64) -> f64 {
     4.0 / (dt * dt)
+}
+
+/// The spring at which settling stops raising the attraction: 10⁶ × [`deadbeat`]. Past the
+/// deadbeat spring the rule still damps a critically damped coordinate (its amplification
+/// (1 − ΩΔt/2)/(1 + ΩΔt/2) lies in (−1, 0)), and what it damps is only the step-to-step move
+/// of the equilibrium, four times smaller each step; the miss ω²/(ω² + κ) then falls below
+/// 10⁻⁸ of each mode's share, so that a large shape (a threshold in pixels is a smaller
+/// fraction of it) arrives too.
+pub fn cap(dt: f64) -> f64 {
+    1e6 * deadbeat(dt)
 }
 
 /// Steps without a 1 % gain on the best mean distance after which a settling morph counts as

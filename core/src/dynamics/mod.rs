@@ -384,7 +384,8 @@ impl<'a> Integration<'a> {
                 // The self-contact's modal loads from the current state, held over the step.
                 let pushes = self.contact.map(|c| {
                     let x = &self.initial + &self.displacement;
-                    let kappa = self.k / self.system.mean_mass();
+                    // Explicit, so no stiffer than the deadbeat spring (arrival::deadbeat).
+                    let kappa = (self.k / self.system.mean_mass()).min(arrival::deadbeat(self.dt));
                     modes.tr_mul(&contact::forces(&x, c.closed, kappa, c.reach))
                 });
                 for (j, e) in eqs.iter_mut().enumerate() {
