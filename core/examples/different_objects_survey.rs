@@ -4,30 +4,39 @@
 //!
 //! ```text
 //! cargo run --release -p physmorph --example different_objects_survey -- [nodes=60] \
-//!     [method=mutual|optimal|ordered] [CONFIG_FIELD=JSON_VALUE ...]
+//!     [method=mutual|optimal|ordered] [font=FILE.ttf] [CONFIG_FIELD=JSON_VALUE ...]
 //! ```
+//!
+//! With `font=FILE` (e.g. Debian's fonts-dejavu-core,
+//! `/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf`) the glyphs S, G, a, 3 and & of that
+//! font, rasterised at 240 px and traced as images are (Otsu's threshold, the outer contour),
+//! join the outlines.
 //!
 //! For each pair: steps, stop, whether every in-between is simple (fold-free), and the same
 //! for the node-wise linear blend (1 − t) a_i + t T_i of the same matches (T_i the target of
 //! node i, method.md §5) at t = 0, 1/20, …, 1. The last lines count the pairs that arrive
 //! within 60 steps, and the fold-free pairs of each.
 
+use physmorph::contour::{from_rgba, ContourParams};
 use physmorph::dynamics::Targets;
 use physmorph::matching::Method;
 use physmorph::morph::{morph, MorphConfig, MorphResult};
 use physmorph::quality::{linear_blend, Quality};
 use physmorph::synth::outlines;
+use physmorph::Shape;
 use serde_json::{Map, Value};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut nodes = 60;
     let mut fields = Map::new();
     let mut method = Method::Mutual;
+    let mut font = None;
     for arg in std::env::args().skip(1) {
         let (key, value) = arg.split_once('=').ok_or("arguments are key=value")?;
         match key {
             "nodes" => nodes = value.parse()?,
             "method" => method = Method::parse(value)?,
+            "font" => font = Some(value.to_string()),
             _ => {
                 fields.insert(key.into(), serde_json::from_str(value)?);
             }
@@ -35,7 +44,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut config: MorphConfig = serde_json::from_value(Value::Object(fields))?;
     config.matching.method = method;
-    let shapes = outlines(nodes);
+    let mut shapes = outlines(nodes);
+    if let Some(path) = font {
+        shapes.extend(glyphs(&path, nodes)?);
+    }
     println!(
         "{} objects at {nodes} nodes, matching {}: {}",
         shapes.len(),
@@ -92,4 +104,46 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("arrive within 60 steps: {arrived} of {total}");
     println!("fold-free: physmorph {free} of {total}, node-wise linear blend of the same matches {blend_free} of {total}");
     Ok(())
+}
+
+/// The glyphs S, G, a, 3 and & of the font at `path`, each rasterised at 240 px onto a
+/// black 320 × 320 canvas, white, and traced to `nodes` nodes as any image is.
+fn glyphs(
+    path: &str,
+    nodes: usize,
+) -> Result<Vec<(&'static str, Shape)>, Box<dyn std::error::Error>> {
+    let bytes = std::fs::read(path)?;
+    let font = fontdue::Font::from_bytes(bytes, fontdue::FontSettings::default())?;
+    let mut out = Vec::new();
+    for (name, c) in [
+        ("glyph S", 'S'),
+        ("glyph G", 'G'),
+        ("glyph a", 'a'),
+        ("glyph 3", '3'),
+        ("glyph &", '&'),
+    ] {
+        let (metrics, coverage) = font.rasterize(c, 240.0);
+        let (w, h) = (320usize, 320usize);
+        let (x0, y0) = ((w - metrics.width) / 2, (h - metrics.height) / 2);
+        let mut rgba = vec![0u8; 4 * w * h];
+        for y in 0..metrics.height {
+            for x in 0..metrics.width {
+                let v = coverage[y * metrics.width + x];
+                let i = 4 * ((y0 + y) * w + x0 + x);
+                rgba[i..i + 3].fill(v);
+            }
+        }
+        for px in rgba.chunks_mut(4) {
+            px[3] = 255;
+        }
+        let params = ContourParams {
+            nodes,
+            ..ContourParams::default()
+        };
+        let traced = from_rgba(&rgba, w as u32, h as u32, &params)?;
+        if !traced.shape.self_intersects() {
+            out.push((name, traced.shape));
+        }
+    }
+    Ok(out)
 }
