@@ -289,7 +289,7 @@ fn base_contour(rng: &mut Gen) -> Vec<Point> {
 }
 
 /// Cumulative arc length of a closed polyline: DENSE + 1 entries, the last the perimeter.
-fn cumulative_arc(points: &[Point]) -> Vec<f64> {
+pub(crate) fn cumulative_arc(points: &[Point]) -> Vec<f64> {
     let mut arc = Vec::with_capacity(points.len() + 1);
     arc.push(0.0);
     for i in 0..points.len() {
@@ -300,14 +300,14 @@ fn cumulative_arc(points: &[Point]) -> Vec<f64> {
 }
 
 /// Segment index and fraction along it of the arc position `s` (0 ≤ s < perimeter).
-fn locate(arc: &[f64], s: f64) -> (usize, f64) {
+pub(crate) fn locate(arc: &[f64], s: f64) -> (usize, f64) {
     let k = arc.partition_point(|&a| a <= s).clamp(1, arc.len() - 1) - 1;
     let len = arc[k + 1] - arc[k];
     let w = if len > 0.0 { (s - arc[k]) / len } else { 0.0 };
     (k, w.clamp(0.0, 1.0))
 }
 
-fn sample(points: &[Point], (k, w): (usize, f64)) -> Point {
+pub(crate) fn sample(points: &[Point], (k, w): (usize, f64)) -> Point {
     points[k].lerp(points[(k + 1) % points.len()], w)
 }
 
