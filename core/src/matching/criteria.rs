@@ -1,6 +1,7 @@
-//! The three ways of reading pairs off the affinity matrix Z (m × n, eq. 9; small is similar):
-//! the paper's mutual best, a globally optimal one-to-one assignment, and an order-preserving
-//! cyclic assignment (method.md §3).
+//! The ways of reading pairs off the affinity matrix Z (m × n, eq. 9; small is similar): the
+//! paper's mutual best, a globally optimal one-to-one assignment, an order-preserving cyclic
+//! assignment of every node of the smaller shape, and an order-preserving cyclic alignment that
+//! may leave nodes of either shape out (method.md §3).
 
 use super::{MatchError, Matches, Method};
 use nalgebra::DMatrix;
@@ -17,9 +18,10 @@ pub fn assign(z: &DMatrix<f64>, method: Method, closed: bool) -> Result<Matches,
         return Err(MatchError::NonFiniteAffinity);
     }
     let pairs = match method {
-        Method::Mutual => mutual(z),
+        Method::Paper | Method::Mutual => mutual(z),
         Method::Optimal => optimal(z)?,
         Method::Ordered => ordered(z, closed),
+        Method::Sequence => sequence(z, closed),
     };
     let scored = pairs.into_iter().map(|(i, j)| (i, j, z[(i, j)])).collect();
     Matches::computed(method.name(), scored, z.nrows(), z.ncols())
@@ -162,6 +164,110 @@ pub fn ordered(z: &DMatrix<f64>, closed: bool) -> Vec<(usize, usize)> {
         .enumerate()
         .map(|(r, c)| if transpose { (c, r) } else { (r, c) })
         .collect()
+}
+
+/// Cost of leaving a node out of the `sequence` alignment, relative to the mean of Z. Measured
+/// by `core/examples/match_survey.rs` on its stretched pairs (docs/bench/match_survey.txt) at
+/// the context weight of [`super::CONTEXT_WEIGHT`]: right 76.9 % of 88.8 % matched at 0.3,
+/// 76.5 % of 90.6 % at 0.5, 75.9 % of 90.7 % at 0.7, and one of the eight different-object
+/// morphs folding at 0.7; 0.2 left one pair with a single match.
+pub const GAP: f64 = 0.5;
+
+/// Candidate starts of the cyclic alignment: the best few cyclic shifts of the even diagonal,
+/// each tried with its neighbours within [`START_WINDOW`] of B's nodes.
+const STARTS: usize = 3;
+/// Half-width of the window of starts around each candidate, as a share of B's nodes: an
+/// uneven stretch moves the best cut by a few per cent of the contour.
+const START_WINDOW: f64 = 0.05;
+
+/// Order-preserving alignment of the two contours (Needleman–Wunsch on Z): pairs (i, j) in
+/// increasing order of both, each node in at most one pair, every node left out costing
+/// [`GAP`] × mean(Z), and the total of the pairs' Z and the gaps least. Unlike [`ordered`],
+/// nodes of either shape may be left out, so a stretch of B with more nodes than the same stretch
+/// of A (an uneven deformation, a different sampling) skips nodes where it has them. For closed
+/// contours B's numbering may start anywhere: the starts tried are those around the best cyclic
+/// shifts of the even diagonal Σ_i Z(i, ⌊i n / m⌋ + s), O(m n) each.
+pub fn sequence(z: &DMatrix<f64>, closed: bool) -> Vec<(usize, usize)> {
+    let (m, n) = z.shape();
+    let mean = z.iter().sum::<f64>() / (m * n) as f64;
+    let gap = GAP * mean.max(f64::MIN_POSITIVE);
+    let starts: Vec<usize> = if closed {
+        let diagonal: Vec<f64> = (0..n)
+            .map(|s| (0..m).map(|i| z[(i, (i * n / m + s) % n)]).sum())
+            .collect();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&p, &q| diagonal[p].total_cmp(&diagonal[q]));
+        let reach = (START_WINDOW * n as f64).ceil() as usize;
+        let mut starts = Vec::new();
+        for &centre in order.iter().take(STARTS) {
+            for d in 0..=2 * reach {
+                let s = (centre + n + d - reach) % n;
+                if !starts.contains(&s) {
+                    starts.push(s);
+                }
+            }
+        }
+        starts
+    } else {
+        vec![0]
+    };
+    let mut best: Option<(f64, Vec<(usize, usize)>)> = None;
+    for s in starts {
+        let (total, pairs) = align_from(z, s, gap);
+        if best.as_ref().is_none_or(|b| total < b.0) {
+            best = Some((total, pairs));
+        }
+    }
+    let mut pairs = best.map(|b| b.1).unwrap_or_default();
+    pairs.sort_unstable();
+    pairs
+}
+
+/// The least-cost alignment of A's nodes 0…m−1 with B's nodes s, s + 1, … (cyclically), and
+/// its cost.
+fn align_from(z: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usize)>) {
+    let (m, n) = z.shape();
+    let width = n + 1;
+    // acc[i * width + j]: least cost of aligning A's first i nodes with B's first j (from s);
+    // step: 0 pair, 1 A left out, 2 B left out.
+    let mut acc = vec![0.0; (m + 1) * width];
+    let mut step = vec![0u8; (m + 1) * width];
+    for j in 1..=n {
+        acc[j] = j as f64 * gap;
+        step[j] = 2;
+    }
+    for i in 1..=m {
+        acc[i * width] = i as f64 * gap;
+        step[i * width] = 1;
+        for j in 1..=n {
+            let pair = acc[(i - 1) * width + j - 1] + z[(i - 1, (s + j - 1) % n)];
+            let skip_a = acc[(i - 1) * width + j] + gap;
+            let skip_b = acc[i * width + j - 1] + gap;
+            let (cost, how) = if pair <= skip_a && pair <= skip_b {
+                (pair, 0)
+            } else if skip_a <= skip_b {
+                (skip_a, 1)
+            } else {
+                (skip_b, 2)
+            };
+            acc[i * width + j] = cost;
+            step[i * width + j] = how;
+        }
+    }
+    let mut pairs = Vec::new();
+    let (mut i, mut j) = (m, n);
+    while i > 0 || j > 0 {
+        match step[i * width + j] {
+            0 => {
+                pairs.push((i - 1, (s + j - 1) % n));
+                i -= 1;
+                j -= 1;
+            }
+            1 => i -= 1,
+            _ => j -= 1,
+        }
+    }
+    (acc[m * width + n], pairs)
 }
 
 #[cfg(test)]

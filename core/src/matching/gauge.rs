@@ -11,17 +11,21 @@
 //!
 //! Q is found by orthogonal Procrustes (Q = U Vᵀ for the SVD U Σ Vᵀ of the cross-correlation
 //! Bᵀ A of the cluster's signatures) given a rough correspondence, and the rough correspondence
-//! of two closed contours is one number: where along B node 0 of A lies. Every node of B is
-//! tried as that place, B's signatures are read at A's arc-length positions from there, and the
-//! offset is kept whose best Procrustes fit is closest — the sum over clusters of the nuclear
-//! norms ‖Bᵀ A‖_* (Σ of singular values), which is invariant to the very signs and rotations
-//! being sought. Open contours are read end to end (offset 0). The offset only fixes the basis;
-//! the pairs are then read off Z by the chosen criterion, so nodes still find partners away from
-//! the arc-length guess.
+//! of two closed contours is one number: where along B node 0 of A lies. Every offset is tried:
+//! both shapes' signatures are resampled at the same N = max(m, n) even steps of arc length,
+//! and the cross-correlation of every pair of a cluster's modes is a circular
+//! cross-correlation over the offset, computed for all N offsets at once by FFT ([`realfft`]).
+//! The offset is kept whose best Procrustes fit is closest — the sum over clusters of the
+//! nuclear norms ‖Bᵀ A‖_* (Σ of singular values), which is invariant to the very signs and
+//! rotations being sought — and then refined to the node of B nearest in score. Open contours
+//! are read end to end (offset 0). The offset only fixes the basis; the pairs are then read off
+//! Z by the chosen criterion, so nodes still find partners away from the arc-length guess.
 
 use super::signature::{twin_of_previous, Signatures};
 use super::MatchError;
 use nalgebra::{DMatrix, SVD};
+use realfft::num_complex::Complex;
+use realfft::RealFftPlanner;
 use std::ops::Range;
 
 /// Relative width of a cluster of near-degenerate modes: a mode joins the run of the mode k it
@@ -30,15 +34,11 @@ use std::ops::Range;
 /// nodes without a mutual partner; a circle's pairs, degenerate only to rounding, need > 0.
 pub const CLUSTER_TOLERANCE: f64 = 0.1;
 
-/// A's nodes used in the offset search at most: a subsample evenly spread along A keeps the
-/// search O(n · 256 · modes) for large shapes; the final Procrustes fit uses every node.
-const SEARCH_NODES: usize = 256;
-
 /// Band modes used in the offset search at most, whole clusters from the lowest: the offset is
 /// one number, which the smooth low modes fix as well as the whole band does, while high
-/// bands gather into large clusters whose |cluster|² cost per offset made the search dominate
-/// the morph (135 s of 172 s at 1000 nodes). Bands of up to 128 modes (shapes of up to 256
-/// nodes at the default band fraction) are searched whole, as before.
+/// bands gather into large clusters whose |cluster|³ nuclear norm per offset made the search
+/// dominate the morph (135 s of 172 s at 1000 nodes). Bands of up to 128 modes (shapes of up
+/// to 256 nodes at the default band fraction) are searched whole.
 const SEARCH_MODES: usize = 128;
 
 /// Peaks of the offset score within 2 % of the best are tied, and the one that lays B's nodes
@@ -57,55 +57,32 @@ pub struct Alignment {
     pub offset: f64,
     /// The clusters, as ranges of band indices.
     pub clusters: Vec<Range<usize>>,
+    /// Each cluster's turn Q (|cluster| × |cluster|, orthogonal): B's rows in A's basis are
+    /// B's rows times Q, in the tangential (or u) and the normal (or v) block alike.
+    pub turns: Vec<DMatrix<f64>>,
 }
 
-/// Turns B's mode basis onto A's (signs and near-degenerate clusters), see the module doc.
-pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
+/// Turns B's mode basis onto A's (signs and clusters of modes whose ω² lie within `tolerance`,
+/// relative, on both shapes), see the module doc. `tolerance` 0 keeps only the exactly
+/// degenerate runs together ([`super::signature::DEGENERATE`]): the sign fix and the
+/// degenerate-pair handling of method.md §3, nothing more.
+pub fn align(a: &Signatures, b: &Signatures, tolerance: f64) -> Result<Alignment, MatchError> {
     let c = a.modes();
     if b.modes() != c {
         return Err(MatchError::BandMismatch { a: c, b: b.modes() });
     }
-    let clusters = clusters(&a.eigenvalues, &b.eigenvalues, CLUSTER_TOLERANCE);
+    let clusters = clusters(&a.eigenvalues, &b.eigenvalues, tolerance);
     let closed = a.closed && b.closed;
-    let search: Vec<usize> = if a.len() <= SEARCH_NODES {
-        (0..a.len()).collect()
+    let offset = if closed {
+        best_offset(a, b, leading_clusters(&clusters, SEARCH_MODES))?
     } else {
-        (0..SEARCH_NODES)
-            .map(|k| k * a.len() / SEARCH_NODES)
-            .collect()
+        0.0
     };
-    let searched = leading_clusters(&clusters, SEARCH_MODES);
-    let offsets: Vec<f64> = if closed { b.arc.clone() } else { vec![0.0] };
-    let mut scores = Vec::with_capacity(offsets.len());
-    let own = gather(a, searched, &search);
-    for &offset in &offsets {
-        let cross = cross_correlations(a, b, &own, searched, &search, offset, closed);
-        let mut score = 0.0;
-        for m in &cross {
-            score += nuclear_norm(m)?;
-        }
-        scores.push(score);
-    }
-    let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let mut offset = 0.0;
-    let mut nearest = f64::INFINITY;
-    let n = scores.len();
-    for (k, (&o, &score)) in offsets.iter().zip(&scores).enumerate() {
-        // Only peaks compete: next to a peak its neighbours score nearly as well, and a
-        // slope's mirror-symmetric fit (a circle onto an ellipse at exactly 0°) leaves eq. 9
-        // with ties between a node and its mirror image.
-        let peak = score >= scores[(k + n - 1) % n] && score >= scores[(k + 1) % n];
-        if peak && score >= best * (1.0 - OFFSET_TIE) {
-            let d = misfit(a, b, &search, o, closed);
-            if d < nearest {
-                (nearest, offset) = (d, o);
-            }
-        }
-    }
     let all: Vec<usize> = (0..a.len()).collect();
     let own = gather(a, &clusters, &all);
     let cross = cross_correlations(a, b, &own, &clusters, &all, offset, closed);
     let mut rows = b.rows.clone();
+    let mut turns = Vec::with_capacity(clusters.len());
     for (range, m) in clusters.iter().zip(&cross) {
         let q = procrustes(m)?;
         for block in [0, c] {
@@ -113,12 +90,131 @@ pub fn align(a: &Signatures, b: &Signatures) -> Result<Alignment, MatchError> {
             let turned = b.rows.columns(cols.start, cols.len()) * &q;
             rows.columns_mut(cols.start, cols.len()).copy_from(&turned);
         }
+        turns.push(q);
     }
     Ok(Alignment {
         rows,
         offset,
         clusters,
+        turns,
     })
+}
+
+/// The offset of two closed contours (module docs): the score Σ_clusters ‖Bᵀ A‖_* at every one
+/// of N even offsets by FFT, its tied peaks each refined to the node of B scoring best within
+/// one step, and of those the one laying B nearest to A.
+fn best_offset(
+    a: &Signatures,
+    b: &Signatures,
+    searched: &[Range<usize>],
+) -> Result<f64, MatchError> {
+    let steps = a.len().max(b.len());
+    let scores = offset_scores(a, b, searched, steps)?;
+    let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let all: Vec<usize> = (0..a.len()).collect();
+    let own = gather(a, searched, &all);
+    let direct = |offset: f64| -> Result<f64, MatchError> {
+        let cross = cross_correlations(a, b, &own, searched, &all, offset, true);
+        cross.iter().map(nuclear_norm).sum()
+    };
+    let (mut offset, mut nearest) = (0.0, f64::INFINITY);
+    for (s, &score) in scores.iter().enumerate() {
+        // Only peaks compete: next to a peak its neighbours score nearly as well, and a
+        // slope's mirror-symmetric fit (a circle onto an ellipse at exactly 0°) leaves eq. 9
+        // with ties between a node and its mirror image.
+        let peak = score >= scores[(s + steps - 1) % steps] && score >= scores[(s + 1) % steps];
+        if !(peak && score >= best * (1.0 - OFFSET_TIE)) {
+            continue;
+        }
+        // The nodes of B within one step of the peak, and the peak itself.
+        let grid = s as f64 / steps as f64;
+        let step = 1.0 / steps as f64;
+        let mut refined = (grid, direct(grid)?);
+        for &f in &b.arc {
+            let d = (f - grid).rem_euclid(1.0);
+            if d.min(1.0 - d) <= step {
+                let score = direct(f)?;
+                if score > refined.1 {
+                    refined = (f, score);
+                }
+            }
+        }
+        let d = misfit(a, b, &all, refined.0, true);
+        if d < nearest {
+            (nearest, offset) = (d, refined.0);
+        }
+    }
+    Ok(offset)
+}
+
+/// Σ_clusters ‖Bᵀ A‖_* at each offset s / `steps` (s = 0 … steps − 1), both shapes' signatures
+/// resampled at `steps` even arc fractions: for a pair of modes (k_B, k_A),
+/// Σ_t b_k_B(t + s) a_k_A(t) is the circular cross-correlation IFFT(FFT(b) · conj FFT(a))(s).
+fn offset_scores(
+    a: &Signatures,
+    b: &Signatures,
+    searched: &[Range<usize>],
+    steps: usize,
+) -> Result<Vec<f64>, MatchError> {
+    let c = a.modes();
+    let width = searched.last().map_or(0, |r| r.end);
+    let mut planner = RealFftPlanner::<f64>::new();
+    let forward = planner.plan_fft_forward(steps);
+    let inverse = planner.plan_fft_inverse(steps);
+    // Spectra of each searched mode's two components on the even grid.
+    let spectra = |s: &Signatures| -> Vec<Vec<Complex<f64>>> {
+        [0, c]
+            .into_iter()
+            .flat_map(|block| (0..width).map(move |k| block + k))
+            .map(|column| {
+                let from = s.rows.column(column);
+                let mut samples: Vec<f64> = (0..steps)
+                    .map(|t| {
+                        let (j0, j1, w) = locate(&s.arc, t as f64 / steps as f64, true);
+                        (1.0 - w) * from[j0] + w * from[j1]
+                    })
+                    .collect();
+                let mut out = forward.make_output_vec();
+                // The lengths are the plan's own, so the transform cannot fail.
+                let _ = forward.process(&mut samples, &mut out);
+                out
+            })
+            .collect()
+    };
+    let (fa, fb) = (spectra(a), spectra(b));
+    // Rescale to the node sums of the direct evaluation: N samples stand for A's m nodes, and
+    // realfft's inverse is not normalised.
+    let norm = a.len() as f64 / (steps as f64 * steps as f64);
+    let mut scores = vec![0.0; steps];
+    for range in searched {
+        let size = range.len();
+        // corr[p * size + q][s] = Σ_t b_(start+p)(t + s) a_(start+q)(t), both halves summed.
+        let mut corr = vec![vec![0.0; steps]; size * size];
+        for p in 0..size {
+            for q in 0..size {
+                let (kb, ka) = (range.start + p, range.start + q);
+                let mut product: Vec<Complex<f64>> = (0..fa[0].len())
+                    .map(|f| {
+                        fb[kb][f] * fa[ka][f].conj() + fb[width + kb][f] * fa[width + ka][f].conj()
+                    })
+                    .collect();
+                // A real signal's DC and Nyquist terms are real; rounding leaves them ~1e-17
+                // imaginary, which realfft rejects.
+                product[0].im = 0.0;
+                if steps % 2 == 0 {
+                    product[steps / 2].im = 0.0;
+                }
+                let out = &mut corr[p * size + q];
+                let _ = inverse.process(&mut product, out);
+                out.iter_mut().for_each(|v| *v *= norm);
+            }
+        }
+        for (s, score) in scores.iter_mut().enumerate() {
+            let m = DMatrix::from_fn(size, size, |p, q| corr[p * size + q][s]);
+            *score += nuclear_norm(&m)?;
+        }
+    }
+    Ok(scores)
 }
 
 /// Runs of consecutive band modes whose ω² stay within `tol` (relative) of the run's first on
@@ -297,7 +393,7 @@ mod tests {
     use crate::examples;
     use crate::geometry::Point;
     use crate::matching::criteria;
-    use crate::matching::signature::affinity;
+    use crate::matching::signature::{affinity, Frame};
 
     /// Smooth, distinct "mode" fields over an irregular contour, with chosen eigenvalues.
     fn shape_and_modes(m: usize) -> (Vec<Point>, Vec<f64>, DMatrix<f64>) {
@@ -343,7 +439,7 @@ mod tests {
     fn undoes_signs_degenerate_rotations_and_renumbering() {
         let m = 40;
         let (nodes, w, phi) = shape_and_modes(m);
-        let a = Signatures::new(&nodes, true, &w, &phi, 0, 6).unwrap();
+        let a = Signatures::new(&nodes, true, &w, &phi, 0..6, Frame::Contour).unwrap();
         // B: the same shape numbered from node 13, mode 0 and 4 flipped, the degenerate pair
         // (modes 1, 2) turned by 50° within its plane.
         let shift = 13;
@@ -362,9 +458,9 @@ mod tests {
         phi_b.set_column(1, &(&c1 * co + &c2 * s));
         phi_b.set_column(2, &(&c2 * co - &c1 * s));
         let nodes_b: Vec<Point> = (0..m).map(|i| nodes[(i + shift) % m]).collect();
-        let b = Signatures::new(&nodes_b, true, &w, &phi_b, 0, 6).unwrap();
+        let b = Signatures::new(&nodes_b, true, &w, &phi_b, 0..6, Frame::Contour).unwrap();
 
-        let al = align(&a, &b).unwrap();
+        let al = align(&a, &b, CLUSTER_TOLERANCE).unwrap();
         assert!(al.clusters.contains(&(1..3)));
         // Node 0 of A is node m − shift of B, at that arc fraction of B.
         assert!((al.offset - b.arc[m - shift]).abs() < 1e-12);

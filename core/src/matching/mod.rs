@@ -8,6 +8,7 @@
 //! three criteria ([`criteria`]). Matches may also be given by the user ([`Matches::given`],
 //! [`Matches::from_json`]).
 
+pub mod context;
 pub mod criteria;
 pub mod gauge;
 mod matches;
@@ -32,39 +33,66 @@ pub const DEFAULT_SKIP_LOW: usize = 3;
 /// partner).
 pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 
-/// How pairs are read off the affinity matrix.
+/// Weight of the shape contexts in the `sequence` method's cost, (1 − w) Z / mean Z +
+/// w χ² / mean χ² ([`modal_affinity`]). Measured by `core/examples/match_survey.rs`
+/// (docs/bench/match_survey.txt, right % of the stretched pairs at the gap of
+/// [`criteria::GAP`]): 61.6 % with Z alone (w = 0), 72.8 % at w = 0.5, 76.5 % at 0.8, 62.8 %
+/// with the contexts alone (w = 1); at 0.9 two more of the eight different-object morphs fold.
+pub const CONTEXT_WEIGHT: f64 = 0.8;
+
+/// How the pairs are found: which affinity is built and how pairs are read off it (method.md
+/// §3, where every way the methods differ from the paper's is listed).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
-    /// The paper's criterion: Z_ij smallest in its row and its column. Some nodes stay
-    /// unmatched.
-    #[default]
+    /// Eq. 8-9 as written: Z_ij = ‖φ_i − φ_j‖² over the band of unit-length modes in image
+    /// axes ([`signature::Frame::Image`]), B's mode signs (and exactly degenerate runs) fixed to
+    /// A's, and (i, j) matched when Z_ij is smallest in its row and its column.
+    Paper,
+    /// The mutual best of Z in the contour frame, B's basis aligned with A's in clusters of
+    /// near-degenerate modes ([`gauge`]). Some nodes stay unmatched.
     Mutual,
-    /// The one-to-one assignment of min(m, n) pairs with the least total Z (Kuhn–Munkres).
+    /// The one-to-one assignment of min(m, n) pairs with the least total Z (Kuhn–Munkres), Z
+    /// as for `Mutual`.
     Optimal,
     /// The least-cost assignment that keeps the contour order, every node of the smaller shape
-    /// matched (closed contours: any starting point).
+    /// matched (closed contours: any starting point), Z as for `Mutual`.
     Ordered,
+    /// The least-cost order-preserving alignment of the two contours, nodes of either left out
+    /// where that costs less ([`criteria::sequence`]), on Z as for `Mutual` plus the χ²
+    /// distance of the nodes' shape contexts ([`context`]), each scaled to mean 1 and weighted by
+    /// [`CONTEXT_WEIGHT`].
+    #[default]
+    Sequence,
 }
 
 impl Method {
+    /// Every method, the paper's first.
+    pub const ALL: [Method; 5] = [
+        Method::Paper,
+        Method::Mutual,
+        Method::Optimal,
+        Method::Ordered,
+        Method::Sequence,
+    ];
+
     /// The lowercase name used on the command line and in files.
     pub fn name(self) -> &'static str {
         match self {
+            Method::Paper => "paper",
             Method::Mutual => "mutual",
             Method::Optimal => "optimal",
             Method::Ordered => "ordered",
+            Method::Sequence => "sequence",
         }
     }
 
-    /// The method named `name` ("mutual", "optimal" or "ordered").
+    /// The method named `name` ("paper", "mutual", "optimal", "ordered" or "sequence").
     pub fn parse(name: &str) -> Result<Method, MatchError> {
-        match name {
-            "mutual" => Ok(Method::Mutual),
-            "optimal" => Ok(Method::Optimal),
-            "ordered" => Ok(Method::Ordered),
-            other => Err(MatchError::UnknownMethod(crate::error::one_line(other))),
-        }
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| MatchError::UnknownMethod(crate::error::one_line(name)))
     }
 }
 
@@ -177,7 +205,7 @@ pub enum MatchError {
     #[error("matches file unreadable: {0} (see shared/cli.md for the physmorph-matches/1 format)")]
     Json(String),
     /// An unknown criterion name.
-    #[error("unknown matching method \"{0}\" (use mutual, optimal or ordered)")]
+    #[error("unknown matching method \"{0}\" (use paper, mutual, optimal, ordered or sequence)")]
     UnknownMethod(String),
     /// Z has no rows or columns.
     #[error("the affinity matrix is empty (both shapes need nodes)")]
@@ -323,25 +351,71 @@ pub fn match_modal(
     Ok(out)
 }
 
-/// The affinity matrix Z (m × n, eq. 9) of two shapes: the band of `params` on both,
-/// signatures in the contour frame ([`signature`]), B's basis aligned with A's ([`gauge`]).
-/// Any criterion can then read pairs off it ([`criteria::assign`]); `params.method` is not
-/// used here.
+/// The matrix (m × n, small is similar) that `params.method` reads its pairs off
+/// ([`criteria::assign`]): for `Paper`, eq. 9 on the band in image axes with B's signs and
+/// degenerate runs fixed to A's ([`gauge::align`] with tolerance 0); for `Mutual`, `Optimal`
+/// and `Ordered`, eq. 9 on signatures in the contour frame with B's basis aligned in clusters of
+/// near-degenerate modes ([`gauge::CLUSTER_TOLERANCE`]); for `Sequence`, that Z and the χ²
+/// distance of the shape contexts ([`context`]), each scaled to mean 1, weighted by
+/// [`CONTEXT_WEIGHT`].
 pub fn modal_affinity(
     a: ModalShape<'_>,
     b: ModalShape<'_>,
     params: &MatchParams,
 ) -> Result<DMatrix<f64>, MatchError> {
+    let (frame, tolerance) = match params.method {
+        Method::Paper => (signature::Frame::Image, 0.0),
+        _ => (signature::Frame::Contour, gauge::CLUSTER_TOLERANCE),
+    };
+    let z = eq_9(a, b, params, frame, tolerance)?;
+    Ok(match params.method {
+        Method::Sequence => {
+            let shape = context::chi_squared(
+                &context::contexts(a.nodes, a.closed),
+                &context::contexts(b.nodes, b.closed),
+            );
+            unit_mean(z) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT
+        }
+        _ => z,
+    })
+}
+
+/// Eq. 9 between the signatures in `frame` of the band of `params` on both shapes, B's basis
+/// aligned with A's in clusters of relative width `tolerance` ([`gauge::align`]).
+pub fn eq_9(
+    a: ModalShape<'_>,
+    b: ModalShape<'_>,
+    params: &MatchParams,
+    frame: signature::Frame,
+    tolerance: f64,
+) -> Result<DMatrix<f64>, MatchError> {
     let (m, n) = (a.nodes.len(), b.nodes.len());
     let available = a.vectors.ncols().min(b.vectors.ncols());
     let count = params.band(m, n, available)?;
-    let (skip, count) = whole_runs(a.eigenvalues, b.eigenvalues, params.skip_low, count);
+    let band = whole_runs(a.eigenvalues, b.eigenvalues, params.skip_low, count);
     let signatures = |s: ModalShape<'_>| {
-        signature::Signatures::new(s.nodes, s.closed, s.eigenvalues, s.vectors, skip, count)
+        signature::Signatures::new(
+            s.nodes,
+            s.closed,
+            s.eigenvalues,
+            s.vectors,
+            band.clone(),
+            frame,
+        )
     };
     let (sa, sb) = (signatures(a)?, signatures(b)?);
-    let aligned = gauge::align(&sa, &sb)?;
+    let aligned = gauge::align(&sa, &sb, tolerance)?;
     Ok(signature::affinity(&sa.rows, &aligned.rows))
+}
+
+/// `z` divided by the mean of its entries (unchanged when that is not positive).
+fn unit_mean(z: DMatrix<f64>) -> DMatrix<f64> {
+    let mean = z.mean();
+    if mean > 0.0 && mean.is_finite() {
+        z / mean
+    } else {
+        z
+    }
 }
 
 /// The band `skip .. skip + count` widened so that neither end cuts a degenerate run of
@@ -349,7 +423,7 @@ pub fn modal_affinity(
 /// band holding only part of it holds an arbitrary part. A circle's band of 30 modes ended
 /// inside its pair (cos 16θ, sin 16θ); turning that pair's basis moved the offset search's
 /// best turn of circle-to-ellipse.
-fn whole_runs(wa: &[f64], wb: &[f64], skip: usize, count: usize) -> (usize, usize) {
+fn whole_runs(wa: &[f64], wb: &[f64], skip: usize, count: usize) -> std::ops::Range<usize> {
     let cut = |k: usize| signature::twin_of_previous(wa, k) || signature::twin_of_previous(wb, k);
     let available = wa.len().min(wb.len());
     let (mut start, mut end) = (skip, skip + count);
@@ -359,7 +433,7 @@ fn whole_runs(wa: &[f64], wb: &[f64], skip: usize, count: usize) -> (usize, usiz
     while end < available && cut(end) {
         end += 1;
     }
-    (start, end - start)
+    start..end
 }
 
 #[cfg(test)]
@@ -448,20 +522,17 @@ mod tests {
     }
 
     /// Mean share of reported pairs within one node of the truth, mean share of A's nodes
-    /// matched, and the worst pair's share correct, per criterion (mutual, optimal, ordered),
-    /// over synthetic pairs whose modes are solved.
-    fn measure(cases: &[(synth::Pair, Modes, Modes)]) -> Vec<(f64, f64, f64)> {
-        let methods = [Method::Mutual, Method::Optimal, Method::Ordered];
-        let mut sums = vec![(0.0, 0.0, 1.0f64); 3];
+    /// matched, and the worst pair's share correct, per method of `methods`, over synthetic
+    /// pairs whose modes are solved.
+    fn measure(cases: &[(synth::Pair, Modes, Modes)], methods: &[Method]) -> Vec<(f64, f64, f64)> {
+        let mut sums = vec![(0.0, 0.0, 1.0f64); methods.len()];
         for (p, ma, mb) in cases {
-            let z = modal_affinity(
-                ModalShape::new(&p.a, ma),
-                ModalShape::new(&p.b, mb),
-                &MatchParams::default(),
-            )
-            .unwrap();
             for (k, &method) in methods.iter().enumerate() {
-                let found = criteria::assign(&z, method, true).unwrap();
+                let params = MatchParams {
+                    method,
+                    ..Default::default()
+                };
+                let found = match_modes(&p.a, ma, &p.b, mb, &params).unwrap();
                 let s = p.score(&found.pairs, 1);
                 sums[k].0 += s.correct;
                 sums[k].1 += s.matched;
@@ -492,7 +563,7 @@ mod tests {
     #[test]
     fn recovers_known_correspondences_on_mild_synthetic_pairs() {
         let cases = solved(&synth::PairSpec::default(), 20, 2024);
-        let figures = measure(&cases);
+        let figures = measure(&cases, &[Method::Mutual, Method::Optimal, Method::Ordered]);
         println!("criterion  correct(±1 node)  matched  worst pair");
         for (method, (c, m, w)) in ["mutual", "optimal", "ordered"].iter().zip(&figures) {
             println!(
@@ -555,7 +626,10 @@ mod tests {
             nodes_b: 60,
             severity: synth::Severity::Mild,
         };
-        let figures = measure(&solved(&spec, 20, 2024));
+        let figures = measure(
+            &solved(&spec, 20, 2024),
+            &[Method::Mutual, Method::Optimal, Method::Ordered],
+        );
         println!("48 → 60: {figures:?}");
         for (c, _, _) in &figures {
             assert!(*c >= 0.9, "{figures:?}");
@@ -583,16 +657,26 @@ mod tests {
         // The circle really is degenerate: its first band modes pair up to rounding.
         let w = &modes_a.eigenvalues;
         assert!((w[4] - w[3]).abs() < 1e-9 * w[4] || (w[5] - w[4]).abs() < 1e-9 * w[5]);
-        let z = modal_affinity(
-            ModalShape::new(&p.a, &modes_a),
-            ModalShape::new(&p.b, &modes_b),
-            &MatchParams::default(),
-        )
-        .unwrap();
         let n = p.b.len();
-        for method in [Method::Mutual, Method::Optimal, Method::Ordered] {
-            let found = criteria::assign(&z, method, true).unwrap();
-            assert!(found.pairs.len() >= n * 4 / 5, "{method:?}");
+        for method in Method::ALL {
+            let params = MatchParams {
+                method,
+                ..Default::default()
+            };
+            let found = match_modes(&p.a, &modes_a, &p.b, &modes_b, &params).unwrap();
+            // `sequence` leaves a third of the nodes out (measured 40 of 60): every node of a
+            // circle has the same shape context, so a pair there costs about what leaving both
+            // nodes out does (2 × GAP × mean = the mean).
+            let floor = if method == Method::Sequence {
+                3 * n / 5
+            } else {
+                4 * n / 5
+            };
+            assert!(
+                found.pairs.len() >= floor,
+                "{method:?} {}",
+                found.pairs.len()
+            );
             // The largest share of pairs that one turn of the numbering explains to ±3 nodes.
             let coherent = (0..n)
                 .map(|turn| {
@@ -654,16 +738,16 @@ mod tests {
         let w = [0.0, 0.0, 1e-9, 2.0, 2.0, 3.0, 5.0, 5.0, 6.0];
         let plain = [0.0, 0.1, 0.2, 1.9, 2.1, 3.0, 4.9, 5.1, 6.0];
         // 3 .. 7 would hold one of the pair (5, 5): widened to take both.
-        assert_eq!(whole_runs(&w, &plain, 3, 4), (3, 5));
+        assert_eq!(whole_runs(&w, &plain, 3, 4), 3..8);
         // 4 .. 6 starts inside the pair (2, 2), on either shape's side.
-        assert_eq!(whole_runs(&plain, &w, 4, 2), (3, 3));
-        assert_eq!(whole_runs(&plain, &plain, 4, 2), (4, 2));
+        assert_eq!(whole_runs(&plain, &w, 4, 2), 3..6);
+        assert_eq!(whole_runs(&plain, &plain, 4, 2), 4..6);
     }
 
     #[test]
     fn band_defaults_and_limits() {
         let p = MatchParams::default();
-        assert_eq!(p.method, Method::Mutual);
+        assert_eq!(p.method, Method::Sequence);
         assert_eq!(p.band(60, 48, 96), Ok(24));
         assert_eq!(p.band(4, 4, 8), Ok(2));
         assert_eq!(
@@ -692,14 +776,14 @@ mod tests {
 
     #[test]
     fn method_names_round_trip() {
-        for m in [Method::Mutual, Method::Optimal, Method::Ordered] {
+        for m in Method::ALL {
             assert_eq!(Method::parse(m.name()), Ok(m));
             assert_eq!(serde_json::to_value(m).unwrap(), m.name());
         }
         assert!(Method::parse("best")
             .unwrap_err()
             .to_string()
-            .contains("use mutual"));
+            .contains("use paper, mutual"));
         let p: MatchParams = serde_json::from_str(r#"{"method": "ordered"}"#).unwrap();
         assert_eq!(
             p,

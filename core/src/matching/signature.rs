@@ -3,16 +3,23 @@
 //! Row i of the modal matrix Φ restricted to a band of modes is node i's signature: how node i
 //! moves in each mode. Two choices make signatures of different shapes comparable:
 //!
+//! [`Frame::Image`] is eq. 8 as written (method.md §3): each kept mode vector normalised to unit
+//! length, node i's row (u_i…, v_i…) in the image axes of the shape's normalised frame. The
+//! paper's matching (`--method paper`) compares these. [`Frame::Contour`] makes two changes,
+//! which every other method uses:
+//!
 //! - **Per-node scale.** Each kept mode is scaled to unit mean square displacement per node,
-//!   φ_k ← φ_k √m / |φ_k|. A unit-length vector over 2m entries would give entries of size
-//!   1/√(2m), so shapes of different node counts would differ in scale by √(m/n); with the
+//!   φ_k ← φ_k √m / |φ_k|. A unit-length vector over 2m entries gives entries of size
+//!   1/√(2m), so shapes of different node counts differ in scale by √(m/n); with the
 //!   per-node scale a node's signature has the same size whatever m is.
 //! - **Contour frame.** A node's displacement (u, v) is expressed in the node's own frame, the
 //!   tangential and normal components along the contour, instead of the image axes. Modes are
 //!   built in each shape's normalised frame (method.md §0), which removes position and size but
 //!   not orientation; a turn of B by 30° turns every displacement of its modes by 30°, which
-//!   eq. 9 in image axes would read as dissimilarity. In the contour frame Z is invariant to
-//!   rotation, and identical to eq. 9 when the two shapes are not turned.
+//!   eq. 9 in image axes reads as dissimilarity. In the contour frame Z is invariant to
+//!   rotation. It is *not* eq. 9 even for unturned shapes: wherever the tangents of nodes i
+//!   and j differ, the turn into each node's own frame changes |d_i − d_j|², which is nearly
+//!   every entry of Z.
 
 use super::MatchError;
 use crate::geometry::{Normalization, Point};
@@ -31,12 +38,22 @@ pub fn twin_of_previous(w: &[f64], k: usize) -> bool {
     k > 0 && k < w.len() && w[k] - w[k - 1] <= DEGENERATE * w[k].abs()
 }
 
+/// In which frame, and at which scale, a node's displacement enters its signature (module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// Eq. 8 as written: unit-length mode vectors, image axes (u, v).
+    Image,
+    /// Unit mean square per node, tangential and normal components (τ, ν).
+    Contour,
+}
+
 /// The modal signatures of one shape's nodes in a band of modes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Signatures {
     /// m × 2c: row i = [τ_i,1 … τ_i,c, ν_i,1 … ν_i,c], node i's tangential (τ) and normal (ν)
     /// displacement in each of the c modes of the band, modes scaled to unit mean square per
-    /// node (dimensionless).
+    /// node ([`Frame::Contour`]); or [u_i,1 … u_i,c, v_i,1 … v_i,c] of unit-length modes
+    /// ([`Frame::Image`], eq. 8). Dimensionless.
     pub rows: DMatrix<f64>,
     /// ω² of the band's modes, ascending (normalised units).
     pub eigenvalues: Vec<f64>,
@@ -51,17 +68,18 @@ pub struct Signatures {
 }
 
 impl Signatures {
-    /// Signatures of the nodes of a contour (any frame: the contour frame does not depend on
-    /// position or scale) from its modes: `eigenvalues` ascending and `vectors` 2m × K in the
-    /// layout [u…, v…] (eq. 8), keeping modes `skip .. skip + count`.
+    /// Signatures in `frame` of the nodes of a contour (any frame of nodes: the contour frame
+    /// does not depend on position or scale) from its modes: `eigenvalues` ascending and
+    /// `vectors` 2m × K in the layout [u…, v…] (eq. 8), keeping modes `skip .. skip + count`.
     pub fn new(
         nodes: &[Point],
         closed: bool,
         eigenvalues: &[f64],
         vectors: &DMatrix<f64>,
-        skip: usize,
-        count: usize,
+        band: std::ops::Range<usize>,
+        frame: Frame,
     ) -> Result<Signatures, MatchError> {
+        let (skip, count) = (band.start, band.len());
         let m = nodes.len();
         if vectors.nrows() != 2 * m || eigenvalues.len() != vectors.ncols() {
             return Err(MatchError::ModeShape {
@@ -90,11 +108,18 @@ impl Signatures {
             if !norm.is_finite() || norm == 0.0 || !eigenvalues[k].is_finite() {
                 return Err(MatchError::NonFiniteMode(k));
             }
-            let scale = (m as f64).sqrt() / norm;
+            let scale = match frame {
+                Frame::Image => 1.0 / norm,
+                Frame::Contour => (m as f64).sqrt() / norm,
+            };
             for (i, &(t, n)) in frames.iter().enumerate() {
                 let d = Point::new(column[i], column[m + i]) * scale;
-                rows[(i, q)] = d.dot(t);
-                rows[(i, count + q)] = d.dot(n);
+                let (along, across) = match frame {
+                    Frame::Image => (d.x, d.y),
+                    Frame::Contour => (d.dot(t), d.dot(n)),
+                };
+                rows[(i, q)] = along;
+                rows[(i, count + q)] = across;
             }
         }
         Ok(Signatures {
@@ -223,7 +248,7 @@ mod tests {
         let a = examples::flower(Point::new(200.0, 200.0), 90.0, 4, 0.2, 24);
         let phi = fields(&a, 6);
         let w: Vec<f64> = (0..6).map(|k| k as f64).collect();
-        let sa = Signatures::new(&a, true, &w, &phi, 1, 4).unwrap();
+        let sa = Signatures::new(&a, true, &w, &phi, 1..5, Frame::Contour).unwrap();
         // Turn and scale the shape; a mode of the turned shape is the turned field.
         let rot = crate::rigid::Similarity {
             angle_rad: 0.6,
@@ -245,7 +270,7 @@ mod tests {
                 phi_b[(m + i, k)] = 3.0 * d.y;
             }
         }
-        let sb = Signatures::new(&b, true, &w, &phi_b, 1, 4).unwrap();
+        let sb = Signatures::new(&b, true, &w, &phi_b, 1..5, Frame::Contour).unwrap();
         // Same arithmetic up to rounding: 1e-12 on O(1) entries.
         assert!((&sa.rows - &sb.rows).abs().max() < 1e-12);
         assert_eq!(sa.eigenvalues, vec![1.0, 2.0, 3.0, 4.0]);
@@ -280,11 +305,11 @@ mod tests {
         let phi = fields(&a, 5);
         let w = vec![0.0; 5];
         assert!(matches!(
-            Signatures::new(&a[..7], true, &w, &phi, 0, 2),
+            Signatures::new(&a[..7], true, &w, &phi, 0..2, Frame::Contour),
             Err(MatchError::ModeShape { nodes: 7, .. })
         ));
         assert_eq!(
-            Signatures::new(&a, true, &w, &phi, 3, 3),
+            Signatures::new(&a, true, &w, &phi, 3..6, Frame::Contour),
             Err(MatchError::BandOutOfRange {
                 skip: 3,
                 count: 3,
@@ -292,13 +317,13 @@ mod tests {
             })
         );
         assert_eq!(
-            Signatures::new(&a, true, &w, &phi, 3, 0),
+            Signatures::new(&a, true, &w, &phi, 3..3, Frame::Image),
             Err(MatchError::EmptyBand)
         );
         let mut zero = phi.clone();
         zero.column_mut(4).fill(0.0);
         assert_eq!(
-            Signatures::new(&a, true, &w, &zero, 3, 2),
+            Signatures::new(&a, true, &w, &zero, 3..5, Frame::Image),
             Err(MatchError::NonFiniteMode(4))
         );
     }
