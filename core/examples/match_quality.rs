@@ -11,7 +11,7 @@ use physmorph::modal::Modes;
 use physmorph::synth::{self, PairSpec, Severity};
 use physmorph::Error;
 
-const METHODS: [Method; 3] = [Method::Mutual, Method::Optimal, Method::Ordered];
+const METHODS: [Method; 5] = Method::ALL;
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -50,24 +50,28 @@ fn main() {
                 severity,
             };
             let pairs = synth::pairs(count, seed, &spec);
-            let mut sums = [(0.0, 0.0, 1.0f64); 3];
+            let mut sums = [(0.0, 0.0, 1.0f64); METHODS.len()];
             for p in &pairs {
                 let (pa, pb) = matching::common_sigma(&p.a, &p.b, &model);
                 let solve = |s, m| Modes::of(&Model::build(s, m)?).map_err(Error::from);
-                let result = solve(&p.a, &pa).and_then(|ma| {
-                    let mb = solve(&p.b, &pb)?;
-                    let z = matching::modal_affinity(
-                        ModalShape::new(&p.a, &ma),
-                        ModalShape::new(&p.b, &mb),
-                        &MatchParams::default(),
-                    )?;
-                    Ok(z)
-                });
-                for (k, method) in METHODS.iter().enumerate() {
-                    let score = result
+                let modes = solve(&p.a, &pa).and_then(|ma| Ok((ma, solve(&p.b, &pb)?)));
+                for (k, &method) in METHODS.iter().enumerate() {
+                    let score = modes
                         .as_ref()
                         .map_err(|e| e.to_string())
-                        .and_then(|z| criteria::assign(z, *method, true).map_err(|e| e.to_string()))
+                        .and_then(|(ma, mb)| {
+                            let params = MatchParams {
+                                method,
+                                ..MatchParams::default()
+                            };
+                            let z = matching::modal_affinity(
+                                ModalShape::new(&p.a, ma),
+                                ModalShape::new(&p.b, mb),
+                                &params,
+                            )
+                            .map_err(|e| e.to_string())?;
+                            criteria::assign(&z, method, true).map_err(|e| e.to_string())
+                        })
                         .map(|found| p.score(&found.pairs, 1));
                     match score {
                         Ok(s) => {

@@ -610,7 +610,7 @@ fn matching_unknown_method() {
     says(
         Method::parse("nearest").unwrap_err(),
         &["\"nearest\""],
-        &["mutual", "optimal", "ordered"],
+        &["paper", "mutual", "optimal", "ordered", "sequence"],
     );
 }
 

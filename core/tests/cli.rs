@@ -173,7 +173,7 @@ fn match_writes_matches_the_library_reads() {
         &a,
     ]);
     ok(&["contour", &fixture("star.png"), "--nodes", "50", "-o", &b]);
-    for method in ["mutual", "optimal", "ordered"] {
+    for method in ["paper", "mutual", "optimal", "ordered", "sequence"] {
         let text = ok(&["match", &a, &b, "--method", method]);
         let m = Matches::from_json(&text, 40, 50).expect("physmorph-matches/1 for these shapes");
         assert_eq!(m.method, method);

@@ -119,7 +119,7 @@ proptest! {
     fn matching_random_pairs_gives_valid_matches_or_errors(
         a in valid_shape(30),
         b in valid_shape(30),
-        method in prop_oneof![Just(Method::Mutual), Just(Method::Optimal), Just(Method::Ordered)],
+        method in prop::sample::select(Method::ALL.to_vec()),
     ) {
         let params = MatchParams { method, ..MatchParams::default() };
         match matching::match_shapes(&a, &b, &ModelParams::default(), &params) {

@@ -28,14 +28,14 @@ fuzz_target!(|data: &[u8]| {
     }
     let (head, rest) = data.split_at(4);
     // Header: nodes of A (3..=34), σ factor (0.1..=3.2), node scale (low 2 bits) and explicit
-    // or implicit loads (bit 2), matching method (mod 3) and k of the morph (the rest).
+    // or implicit loads (bit 2), matching method (mod 5) and k of the morph (the rest).
     let m = 3 + usize::from(head[0] % 32);
     let sigma = Sigma::Factor(0.1 + f64::from(head[1] % 32) * 0.1);
     let scale = [1e-3, 0.1, 1.0, 37.5][usize::from(head[2] % 4)];
     let implicit_loads = head[2] & 4 != 0;
-    let method = [Method::Mutual, Method::Optimal, Method::Ordered][usize::from(head[3] % 3)];
+    let method = Method::ALL[usize::from(head[3]) % Method::ALL.len()];
     // k = 50 is past the explicit loads' stability limit: the divergence path is exercised too.
-    let k = [0.25, 1.0, 4.0, 50.0][usize::from(head[3] / 3 % 4)];
+    let k = [0.25, 1.0, 4.0, 50.0][usize::from(head[3]) / Method::ALL.len() % 4];
     let split = (4 * m).min(rest.len());
     let (a, b) = (nodes(&rest[..split], scale), nodes(&rest[split..], scale));
     let params = ModelParams {

@@ -156,8 +156,9 @@ impl ModalShape {
 
 /// Modal matching (method.md §3) of the physmorph-shape/1 shapes `a` and `b`, each modelled
 /// with `model` (JSON of `ModelParams`), by `params` (JSON of `MatchParams`: `{"method":
-/// "mutual", "skip_low": 3, "count": null}`). Returns physmorph-matches/1 JSON with the
-/// affinity matrix Z (eq. 9).
+/// "sequence", "skip_low": 3, "count": null}`). Returns physmorph-matches/1 JSON with the
+/// matrix the method read its pairs off (eq. 9 for `paper`, see
+/// `physmorph::matching::modal_affinity`) and the method's name.
 #[wasm_bindgen(js_name = matchShapes)]
 pub fn match_shapes_js(a: &str, b: &str, model: &str, params: &str) -> Result<String, JsError> {
     match_shapes(a, b, model, params).map_err(js)

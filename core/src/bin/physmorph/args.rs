@@ -235,10 +235,12 @@ pub struct MatchCommand {
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
 
-    /// Criterion on the affinity matrix Z (eq. 9): `mutual` (the paper's: Z_ij least in its
-    /// row and column), `optimal` (least total Z, one to one) or `ordered` (least total Z
-    /// keeping the contour order).
-    #[arg(long, value_name = "METHOD", default_value = "mutual", value_parser = parse_method,
+    /// Matching method (method.md §3): `paper` (eq. 9 as written, image axes, Z_ij least in
+    /// its row and column), `mutual` (the same criterion on Z in the contour frame, modes
+    /// aligned), `optimal` (least total Z, one to one), `ordered` (least total Z keeping the
+    /// contour order, every node of the smaller shape matched) or `sequence` (the contour order
+    /// kept, nodes of either shape skipped where cheaper, Z plus shape contexts).
+    #[arg(long, value_name = "METHOD", default_value = "sequence", value_parser = parse_method,
           help_heading = "Matching")]
     pub method: Method,
 
@@ -403,9 +405,9 @@ pub struct MorphArgs {
     #[command(flatten)]
     pub stop: StopArgs,
 
-    /// Node pairs: modal matching by `mutual` (the paper's), `optimal` or `ordered` (see
-    /// `physmorph match --help`), or a physmorph-matches/1 FILE.
-    #[arg(long = "match", value_name = "METHOD|FILE", default_value = "mutual",
+    /// Node pairs: matching by `sequence`, `paper` (eq. 9 as written), `mutual`, `optimal` or
+    /// `ordered` (see `physmorph match --help`), or a physmorph-matches/1 FILE.
+    #[arg(long = "match", value_name = "METHOD|FILE", default_value = "sequence",
           value_parser = parse_match_source, help_heading = "Matching")]
     pub matches: MatchSource,
 
