@@ -733,6 +733,123 @@ mod tests {
         assert_eq!(again.pairs, found.pairs);
     }
 
+    /// The modes of `shape` with the default model.
+    fn modes_of(shape: &Shape) -> Modes {
+        Modes::of(&Model::build(shape, &ModelParams::default()).unwrap()).unwrap()
+    }
+
+    /// `paper` is eq. 8-9 as written: Z_ij = Σ_k (u_A,ik − s_k u_B,jk)² + (v_A,ik − s_k v_B,jk)²
+    /// over the band, each mode divided by its length, in image axes, s_k = ±1 the sign fix.
+    #[test]
+    fn paper_computes_eq_9_literally() {
+        let p = crate::stretch::stretched("letter-f", 52, 3).unwrap();
+        let (ma, mb) = (modes_of(&p.a), modes_of(&p.b));
+        let params = MatchParams {
+            method: Method::Paper,
+            ..Default::default()
+        };
+        let found = match_modes(&p.a, &ma, &p.b, &mb, &params).unwrap();
+        assert_eq!(found.method, "paper");
+        let z = found.affinity.unwrap();
+        let (m, n) = (p.a.len(), p.b.len());
+        let count = params.band(m, n, 2 * m.min(n)).unwrap();
+        let band = whole_runs(&ma.eigenvalues, &mb.eigenvalues, 3, count);
+        // The signs the alignment chose: this letter has no degenerate modes, so every cluster
+        // is one mode and its turn is ±1.
+        let signatures = |s: &Shape, modes: &Modes| {
+            signature::Signatures::new(
+                &s.nodes,
+                true,
+                &modes.eigenvalues,
+                &modes.vectors,
+                band.clone(),
+                signature::Frame::Image,
+            )
+            .unwrap()
+        };
+        let aligned = gauge::align(&signatures(&p.a, &ma), &signatures(&p.b, &mb), 0.0).unwrap();
+        assert_eq!(aligned.clusters.len(), band.len());
+        let signs: Vec<f64> = aligned.turns.iter().map(|q| q[(0, 0)]).collect();
+        assert!(signs.iter().all(|s| s.abs() == 1.0));
+        for i in 0..m {
+            for j in 0..n {
+                let mut direct = 0.0;
+                for (q, k) in band.clone().enumerate() {
+                    let (fa, fb) = (ma.vectors.column(k), mb.vectors.column(k));
+                    let (la, lb) = (fa.norm(), fb.norm());
+                    let du = fa[i] / la - signs[q] * fb[j] / lb;
+                    let dv = fa[m + i] / la - signs[q] * fb[n + j] / lb;
+                    direct += du * du + dv * dv;
+                }
+                // Entries of unit vectors, squared and summed over ~50 modes: rounding ~1e-16.
+                assert!((z[i][j] - direct).abs() < 1e-12, "{i} {j}");
+            }
+        }
+    }
+
+    /// Issue #20's regression floors on the 21 stretched pairs of `stretch` (truth not index
+    /// order). Measured (docs/bench/match_survey.txt, matched / right): paper 66.9 / 56.9,
+    /// mutual 79.5 / 64.4, optimal 91.7 / 61.2, ordered 91.7 / 56.2, sequence 90.7 / 75.0. Each
+    /// floor is about 7 points lower: one pair of 21 going wholly wrong moves a mean by 4.8.
+    #[test]
+    fn every_method_keeps_its_floor_on_stretched_pairs() {
+        let floors = [
+            (Method::Paper, 0.60, 0.50),
+            (Method::Mutual, 0.72, 0.57),
+            (Method::Optimal, 0.91, 0.54),
+            (Method::Ordered, 0.91, 0.49),
+            (Method::Sequence, 0.84, 0.68),
+        ];
+        let pairs = crate::stretch::stretched_pairs(&[45, 60, 75], 1);
+        let mut sums = [(0.0, 0.0); 5];
+        for p in &pairs {
+            let (pa, pb) = common_sigma(&p.a, &p.b, &ModelParams::default());
+            let ma = Modes::of(&Model::build(&p.a, &pa).unwrap()).unwrap();
+            let mb = Modes::of(&Model::build(&p.b, &pb).unwrap()).unwrap();
+            for (k, &(method, _, _)) in floors.iter().enumerate() {
+                let params = MatchParams {
+                    method,
+                    ..Default::default()
+                };
+                let found = match_modes(&p.a, &ma, &p.b, &mb, &params).unwrap();
+                let s = p.score(&found.pairs);
+                sums[k].0 += s.matched / pairs.len() as f64;
+                sums[k].1 += s.right / pairs.len() as f64;
+            }
+        }
+        println!("{sums:?}");
+        for (&(method, matched, right), &(got_matched, got_right)) in floors.iter().zip(&sums) {
+            assert!(
+                got_matched >= matched && got_right >= right,
+                "{method:?}: matched {got_matched:.3}, right {got_right:.3}"
+            );
+        }
+    }
+
+    /// A shape against itself numbered from k nodes later: every method pairs every node with
+    /// its twin, at 60 nodes and at 600 (where the offset search once subsampled).
+    #[test]
+    fn every_method_finds_the_twins_of_a_renumbered_shape() {
+        for (m, k) in [(60, 17), (600, 211)] {
+            let a = crate::stretch::outline("blob", m).unwrap();
+            let b = Shape::new((0..m).map(|i| a.nodes[(i + k) % m]).collect()).unwrap();
+            let (ma, mb) = (modes_of(&a), modes_of(&b));
+            for method in Method::ALL {
+                let params = MatchParams {
+                    method,
+                    ..Default::default()
+                };
+                let found = match_modes(&a, &ma, &b, &mb, &params).unwrap();
+                let twins = found
+                    .pairs
+                    .iter()
+                    .filter(|&&(i, j)| j == (i + m - k) % m)
+                    .count();
+                assert_eq!((twins, found.pairs.len()), (m, m), "{method:?} at {m}");
+            }
+        }
+    }
+
     #[test]
     fn the_band_takes_degenerate_runs_whole() {
         let w = [0.0, 0.0, 1e-9, 2.0, 2.0, 3.0, 5.0, 5.0, 6.0];
