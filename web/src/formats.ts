@@ -75,7 +75,7 @@ export interface MorphConfig {
   readonly cv: number;
   readonly rigid: 'none' | 'remove' | 'animate';
   readonly matching: {
-    readonly method: 'mutual' | 'optimal' | 'ordered';
+    readonly method: 'paper' | 'mutual' | 'optimal' | 'ordered' | 'sequence';
     readonly skip_low: number;
     readonly count: number | null;
   };

@@ -35,6 +35,7 @@ const ui = {
   matchInfo: element('#match-info', HTMLSpanElement),
   matchError: element('#match-error', HTMLParagraphElement),
   heatmap: element('#heatmap', HTMLCanvasElement),
+  heatmapCaption: element('#heatmap-caption', HTMLElement),
   mode: element('#mode', HTMLCanvasElement),
   modeIndex: element('#mode-index', HTMLInputElement),
   modePlay: element('#mode-play', HTMLButtonElement),
@@ -54,6 +55,19 @@ const modelOf = (config: MorphConfig): ModelParams => ({
   material: config.material,
   rigid_modes: config.rigid_modes,
 });
+
+/** What the heatmap shows for matches made by `method` (method.md §3). */
+function affinityCaption(method: string | undefined): string {
+  const what =
+    method === 'paper'
+      ? 'Affinity Z of eq. 9 as written (unit modes, image axes)'
+      : method === 'sequence'
+        ? 'Cost of the sequence method: eq. 9 in the contour frame plus shape contexts, each scaled to mean 1'
+        : method
+          ? `Affinity Z of eq. 9 in the contour frame, modes aligned (read by ${method})`
+          : 'The matrix the matching read its pairs off';
+  return `${what}, between the nodes of A (rows) and B (columns); matched pairs ringed.`;
+}
 
 function report(thrown: unknown): void {
   if (thrown instanceof CancelledError) return;
@@ -125,8 +139,9 @@ async function start(): Promise<void> {
     ui.pairJ.max = String((s?.[1].nodes.length ?? 1) - 1);
     const n = shownPairs().length;
     ui.matchInfo.textContent = s
-      ? `${n} pairs, ${state.pairs ? 'edited by hand' : `modal matching (${state.config.matching.method})`}`
+      ? `${n} pairs, ${state.pairs ? 'edited by hand' : `modal matching by ${modal?.method ?? state.config.matching.method}`}`
       : '';
+    ui.heatmapCaption.textContent = affinityCaption(modal?.method);
   };
 
   async function useGivenPairs(pairs: [number, number][]): Promise<void> {

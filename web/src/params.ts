@@ -236,9 +236,11 @@ export const GROUPS: readonly Group[] = [
       {
         kind: 'choice',
         path: 'matching.method',
-        label: 'Criterion',
-        help: 'How pairs are read off the affinity matrix Z (eq. 9): mutual best matches (the paper’s), an optimal one-to-one assignment, or one that keeps the contour order.',
+        label: 'Method',
+        help: 'How the pairs are found (method.md §3): the paper’s eq. 9 as written (image axes, mutual best); eq. 9 in the contour frame read by mutual best, an optimal one-to-one assignment, or one that keeps the contour order; or sequence (the default): the contour order kept, nodes of either shape left out where cheaper, on Z plus shape contexts.',
         options: [
+          ['sequence', 'sequence'],
+          ['paper', 'paper (eq. 9)'],
           ['mutual', 'mutual best'],
           ['optimal', 'optimal'],
           ['ordered', 'ordered'],
