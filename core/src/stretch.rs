@@ -35,15 +35,19 @@ pub const OUTLINES: [&str; 7] = [
 
 /// The pairs of different outlines the survey morphs (names from [`OUTLINES`]): letters into
 /// letters, blob into letters, and the rounded outlines into each other and into letters.
-pub const DIFFERENT: [(&str, &str); 8] = [
+pub const DIFFERENT: [(&str, &str); 12] = [
     ("letter-l", "letter-t"),
     ("letter-t", "letter-f"),
     ("letter-f", "letter-l"),
+    ("letter-t", "letter-l"),
     ("blob", "letter-l"),
     ("blob", "letter-t"),
+    ("letter-f", "blob"),
     ("star", "limacon"),
     ("superellipse", "star"),
     ("limacon", "letter-f"),
+    ("star", "letter-l"),
+    ("superellipse", "blob"),
 ];
 
 /// A stretched pair (module docs).

@@ -166,12 +166,19 @@ pub fn ordered(z: &DMatrix<f64>, closed: bool) -> Vec<(usize, usize)> {
         .collect()
 }
 
-/// Cost of leaving a node out of the `sequence` alignment, relative to the mean of Z. Measured
-/// by `core/examples/match_survey.rs` on its stretched pairs (docs/bench/match_survey.txt) at
-/// the context weight of [`super::CONTEXT_WEIGHT`]: right 76.9 % of 88.8 % matched at 0.3,
-/// 76.5 % of 90.6 % at 0.5, 75.9 % of 90.7 % at 0.7, and one of the eight different-object
-/// morphs folding at 0.7; 0.2 left one pair with a single match.
-pub const GAP: f64 = 0.5;
+/// Cost of leaving a node out of the `sequence` alignment, relative to the mean of Z: a pair
+/// is kept where it costs less than leaving both its nodes out, 2 × GAP × mean. Measured by
+/// `core/examples/match_survey.rs` (docs/bench/match_survey.txt; right % of matched % on the
+/// stretched pairs, fold-free morphs of the 12 different-object pairs) at the context weight of
+/// [`super::CONTEXT_WEIGHT`]: 75.1 % of 87.1 % and 11 at 0.25, 75.4 % of 89.0 % and 11 at 0.3,
+/// 75.2 % of 90.2 % and 10 at 0.35, 75.5 % of 90.9 % and 8 at 0.5, 73.2 % of 91.2 % and 3 at 1.2:
+/// a pair kept against the odds is what folds a morph between different objects.
+pub const GAP: f64 = 0.3;
+
+/// The gap is at least this share of the mean row minimum of Z: where Z is nearly flat (a
+/// circle, whose nodes all have the same shape context) 2 × GAP × mean falls below most pairs'
+/// cost and almost nothing is matched (at GAP 0.25 without it, one survey pair kept 0 pairs).
+pub const LEAST_GAP: f64 = 0.6;
 
 /// Candidate starts of the cyclic alignment: the best few cyclic shifts of the even diagonal,
 /// each tried with its neighbours within [`START_WINDOW`] of B's nodes.
@@ -182,7 +189,7 @@ const START_WINDOW: f64 = 0.05;
 
 /// Order-preserving alignment of the two contours (Needleman–Wunsch on Z): pairs (i, j) in
 /// increasing order of both, each node in at most one pair, every node left out costing
-/// [`GAP`] × mean(Z), and the total of the pairs' Z and the gaps least. Unlike [`ordered`],
+/// max([`GAP`] × mean Z, [`LEAST_GAP`] × mean row minimum of Z), and the total of the pairs' Z and the gaps least. Unlike [`ordered`],
 /// nodes of either shape may be left out, so a stretch of B with more nodes than the same stretch
 /// of A (an uneven deformation, a different sampling) skips nodes where it has them. For closed
 /// contours B's numbering may start anywhere: the starts tried are those around the best cyclic
@@ -190,7 +197,8 @@ const START_WINDOW: f64 = 0.05;
 pub fn sequence(z: &DMatrix<f64>, closed: bool) -> Vec<(usize, usize)> {
     let (m, n) = z.shape();
     let mean = z.iter().sum::<f64>() / (m * n) as f64;
-    let gap = GAP * mean.max(f64::MIN_POSITIVE);
+    let least = z.row_iter().map(|r| r.min()).sum::<f64>() / m as f64;
+    let gap = (GAP * mean).max(LEAST_GAP * least).max(f64::MIN_POSITIVE);
     let starts: Vec<usize> = if closed {
         let diagonal: Vec<f64> = (0..n)
             .map(|s| (0..m).map(|i| z[(i, (i * n / m + s) % n)]).sum())

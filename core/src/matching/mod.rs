@@ -1,12 +1,18 @@
-//! Node correspondence by modal matching (eq. 6-9, method.md §3, issue #4).
+//! Node correspondence by modal matching (eq. 6-9, method.md §3, issues #4 and #20).
 //!
 //! Each shape's vibration modes describe how its nodes move together; nodes that move alike in
 //! the same band of modes are likely partners. The pipeline: take the same band of modes on
 //! both shapes ([`MatchParams`]), turn each node's row of the band into a signature
-//! ([`signature`]), make B's mode basis agree with A's in sign and within near-degenerate
-//! clusters ([`gauge`]), build the affinity matrix Z of eq. 9 and read pairs off it by one of
-//! three criteria ([`criteria`]). Matches may also be given by the user ([`Matches::given`],
+//! ([`signature`]), make B's mode basis agree with A's in sign and within (near-)degenerate
+//! clusters ([`gauge`]), build the affinity matrix Z of eq. 9 and read pairs off it
+//! ([`criteria`]). Matches may also be given by the user ([`Matches::given`],
 //! [`Matches::from_json`]).
+//!
+//! [`Method::Paper`] is eq. 8-9 as written (image axes, unit-length modes, signs and exactly
+//! degenerate runs fixed, mutual best). Every other method differs from it, as method.md §3
+//! lists: signatures in the contour frame at a per-node scale, clusters of modes within 10 % in
+//! ω² aligned, and its own criterion; [`Method::Sequence`], the default, adds the shape contexts
+//! of [`context`] to Z and keeps the contour order.
 
 pub mod context;
 pub mod criteria;
@@ -35,10 +41,11 @@ pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 
 /// Weight of the shape contexts in the `sequence` method's cost, (1 − w) Z / mean Z +
 /// w χ² / mean χ² ([`modal_affinity`]). Measured by `core/examples/match_survey.rs`
-/// (docs/bench/match_survey.txt, right % of the stretched pairs at the gap of
-/// [`criteria::GAP`]): 61.6 % with Z alone (w = 0), 72.8 % at w = 0.5, 76.5 % at 0.8, 62.8 %
-/// with the contexts alone (w = 1); at 0.9 two more of the eight different-object morphs fold.
-pub const CONTEXT_WEIGHT: f64 = 0.8;
+/// (docs/bench/match_survey.txt, right % on the stretched pairs): with the earlier gap of 0.5,
+/// 61.6 % with Z alone (w = 0), 72.8 % at w = 0.5, 76.5 % at 0.8, 62.8 % with the contexts
+/// alone (w = 1); at the gap of [`criteria::GAP`] (no [`criteria::LEAST_GAP`] yet), 75.4 % at
+/// 0.7 and at 0.8, all 12 different-object morphs fold-free at 0.7 and one folding at 0.8.
+pub const CONTEXT_WEIGHT: f64 = 0.7;
 
 /// How the pairs are found: which affinity is built and how pairs are read off it (method.md
 /// §3, where every way the methods differ from the paper's is listed).
@@ -789,7 +796,7 @@ mod tests {
 
     /// Issue #20's regression floors on the 21 stretched pairs of `stretch` (truth not index
     /// order). Measured (docs/bench/match_survey.txt, matched / right): paper 66.9 / 56.9,
-    /// mutual 79.5 / 64.4, optimal 91.7 / 61.2, ordered 91.7 / 56.2, sequence 90.7 / 75.0. Each
+    /// mutual 79.5 / 64.4, optimal 91.7 / 61.2, ordered 91.7 / 56.2, sequence 89.0 / 75.4. Each
     /// floor is about 7 points lower: one pair of 21 going wholly wrong moves a mean by 4.8.
     #[test]
     fn every_method_keeps_its_floor_on_stretched_pairs() {
@@ -798,7 +805,7 @@ mod tests {
             (Method::Mutual, 0.72, 0.57),
             (Method::Optimal, 0.91, 0.54),
             (Method::Ordered, 0.91, 0.49),
-            (Method::Sequence, 0.84, 0.68),
+            (Method::Sequence, 0.82, 0.68),
         ];
         let pairs = crate::stretch::stretched_pairs(&[45, 60, 75], 1);
         let mut sums = [(0.0, 0.0); 5];
