@@ -481,6 +481,33 @@ mod tests {
         assert!(right < m / 2, "{right}");
     }
 
+    /// On evenly spaced nodes the FFT's grid is the nodes themselves, so its score at every
+    /// offset must be the direct sum over A's nodes at that offset (rounding of an FFT of 36
+    /// points on O(1) sums: ~1e-14).
+    #[test]
+    fn the_fft_scores_every_offset_exactly() {
+        let m = 36;
+        let nodes = examples::ellipse(Point::new(0.0, 0.0), 1.0, 1.0, 0.0, m);
+        let (_, w, phi) = shape_and_modes(m);
+        let a = Signatures::new(&nodes, true, &w, &phi, 0..6, Frame::Contour).unwrap();
+        let renumbered: Vec<Point> = (0..m).map(|i| nodes[(i + 5) % m]).collect();
+        let b = Signatures::new(&renumbered, true, &w, &phi, 0..6, Frame::Contour).unwrap();
+        let clusters = clusters(&w, &w, CLUSTER_TOLERANCE);
+        assert!(clusters.iter().any(|r| r.len() > 1));
+        let scores = offset_scores(&a, &b, &clusters, m).unwrap();
+        let all: Vec<usize> = (0..m).collect();
+        let own = gather(&a, &clusters, &all);
+        for (s, &score) in scores.iter().enumerate() {
+            let offset = s as f64 / m as f64;
+            let cross = cross_correlations(&a, &b, &own, &clusters, &all, offset, true);
+            let direct: f64 = cross.iter().map(|c| nuclear_norm(c).unwrap()).sum();
+            assert!(
+                (score - direct).abs() < 1e-9 * direct.max(1.0),
+                "{s}: {score} {direct}"
+            );
+        }
+    }
+
     #[test]
     fn the_offset_search_takes_whole_leading_clusters() {
         let c = [0..2, 2..5, 5..9, 9..10];
