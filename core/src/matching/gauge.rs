@@ -14,7 +14,7 @@
 //! of two closed contours is one number: where along B node 0 of A lies. Every offset is tried:
 //! both shapes' signatures are resampled at the same N = max(m, n) even steps of arc length,
 //! and the cross-correlation of every pair of a cluster's modes is a circular
-//! cross-correlation over the offset, computed for all N offsets at once by FFT ([`realfft`]).
+//! cross-correlation over the offset, computed for all N offsets at once by FFT ([`rustfft`]).
 //! The offset is kept whose best Procrustes fit is closest — the sum over clusters of the
 //! nuclear norms ‖Bᵀ A‖_* (Σ of singular values), which is invariant to the very signs and
 //! rotations being sought — and then refined to the node of B nearest in score. Open contours
@@ -24,8 +24,9 @@
 use super::signature::{twin_of_previous, Signatures};
 use super::MatchError;
 use nalgebra::{DMatrix, SVD};
-use realfft::num_complex::Complex;
-use realfft::RealFftPlanner;
+use rustfft::algorithm::Radix4;
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftDirection};
 use std::ops::Range;
 
 /// Relative width of a cluster of near-degenerate modes: a mode joins the run of the mode k it
@@ -122,7 +123,11 @@ fn best_offset(
         // Only peaks compete: next to a peak its neighbours score nearly as well, and a
         // slope's mirror-symmetric fit (a circle onto an ellipse at exactly 0°) leaves eq. 9
         // with ties between a node and its mirror image.
-        let peak = score >= scores[(s + steps - 1) % steps] && score >= scores[(s + 1) % steps];
+        // Differences within rounding (1e-9 of the best) are no slope: a circle's score is
+        // flat, and which of its offsets rounding made peaks would depend on the FFT's order of
+        // summation and on the basis of its degenerate modes.
+        let level = |k: usize| scores[k] - 1e-9 * best.abs();
+        let peak = score >= level((s + steps - 1) % steps) && score >= level((s + 1) % steps);
         if !(peak && score >= best * (1.0 - OFFSET_TIE)) {
             continue;
         }
@@ -148,8 +153,10 @@ fn best_offset(
 }
 
 /// Σ_clusters ‖Bᵀ A‖_* at each offset s / `steps` (s = 0 … steps − 1), both shapes' signatures
-/// resampled at `steps` even arc fractions: for a pair of modes (k_B, k_A),
-/// Σ_t b_k_B(t + s) a_k_A(t) is the circular cross-correlation IFFT(FFT(b) · conj FFT(a))(s).
+/// resampled at `steps` even arc fractions: for a pair of modes (k_B, k_A), the circular
+/// cross-correlation Σ_t b_k_B(t + s) a_k_A(t). It is computed as IFFT(FFT(y) · conj FFT(x))
+/// at lags 0 … steps − 1, with x = a zero-padded and y = b written twice, both to the power of
+/// two L ≥ 2 · steps, so that no lag wraps (rustfft's radix-4 FFT, which takes powers of two).
 fn offset_scores(
     a: &Signatures,
     b: &Signatures,
@@ -158,55 +165,53 @@ fn offset_scores(
 ) -> Result<Vec<f64>, MatchError> {
     let c = a.modes();
     let width = searched.last().map_or(0, |r| r.end);
-    let mut planner = RealFftPlanner::<f64>::new();
-    let forward = planner.plan_fft_forward(steps);
-    let inverse = planner.plan_fft_inverse(steps);
-    // Spectra of each searched mode's two components on the even grid.
-    let spectra = |s: &Signatures| -> Vec<Vec<Complex<f64>>> {
+    let len = (2 * steps).next_power_of_two();
+    let forward = Radix4::new(len, FftDirection::Forward);
+    let inverse = Radix4::new(len, FftDirection::Inverse);
+    // Spectra of each searched mode's two components on the even grid, B's written twice.
+    let spectra = |s: &Signatures, copies: usize| -> Vec<Vec<Complex<f64>>> {
         [0, c]
             .into_iter()
             .flat_map(|block| (0..width).map(move |k| block + k))
             .map(|column| {
                 let from = s.rows.column(column);
-                let mut samples: Vec<f64> = (0..steps)
-                    .map(|t| {
-                        let (j0, j1, w) = locate(&s.arc, t as f64 / steps as f64, true);
-                        (1.0 - w) * from[j0] + w * from[j1]
-                    })
-                    .collect();
-                let mut out = forward.make_output_vec();
-                // The lengths are the plan's own, so the transform cannot fail.
-                let _ = forward.process(&mut samples, &mut out);
-                out
+                let mut samples = vec![Complex::new(0.0, 0.0); len];
+                for t in 0..steps {
+                    let (j0, j1, w) = locate(&s.arc, t as f64 / steps as f64, true);
+                    let v = (1.0 - w) * from[j0] + w * from[j1];
+                    for copy in 0..copies {
+                        samples[copy * steps + t] = Complex::new(v, 0.0);
+                    }
+                }
+                forward.process(&mut samples);
+                samples
             })
             .collect()
     };
-    let (fa, fb) = (spectra(a), spectra(b));
-    // Rescale to the node sums of the direct evaluation: N samples stand for A's m nodes, and
-    // realfft's inverse is not normalised.
-    let norm = a.len() as f64 / (steps as f64 * steps as f64);
+    let (fa, fb) = (spectra(a, 1), spectra(b, 2));
+    // Rescale to the node sums of the direct evaluation: `steps` samples stand for A's m nodes,
+    // and rustfft's inverse is not normalised.
+    let norm = a.len() as f64 / (steps as f64 * len as f64);
     let mut scores = vec![0.0; steps];
     for range in searched {
         let size = range.len();
         // corr[p * size + q][s] = Σ_t b_(start+p)(t + s) a_(start+q)(t), both halves summed.
-        let mut corr = vec![vec![0.0; steps]; size * size];
+        let mut corr = Vec::with_capacity(size * size);
         for p in 0..size {
             for q in 0..size {
                 let (kb, ka) = (range.start + p, range.start + q);
-                let mut product: Vec<Complex<f64>> = (0..fa[0].len())
+                let mut product: Vec<Complex<f64>> = (0..len)
                     .map(|f| {
                         fb[kb][f] * fa[ka][f].conj() + fb[width + kb][f] * fa[width + ka][f].conj()
                     })
                     .collect();
-                // A real signal's DC and Nyquist terms are real; rounding leaves them ~1e-17
-                // imaginary, which realfft rejects.
-                product[0].im = 0.0;
-                if steps % 2 == 0 {
-                    product[steps / 2].im = 0.0;
-                }
-                let out = &mut corr[p * size + q];
-                let _ = inverse.process(&mut product, out);
-                out.iter_mut().for_each(|v| *v *= norm);
+                inverse.process(&mut product);
+                corr.push(
+                    product[..steps]
+                        .iter()
+                        .map(|v| v.re * norm)
+                        .collect::<Vec<f64>>(),
+                );
             }
         }
         for (s, score) in scores.iter_mut().enumerate() {
