@@ -340,7 +340,8 @@ pub struct DynamicsArgs {
     #[arg(long)]
     pub no_self_contact: bool,
 
-    /// `paper-literal`: the paper's setting as printed, to reproduce its figures: nodal
+    /// `paper-literal`: the paper's dynamics as printed, to reproduce its figures (its
+    /// matching is `--match paper`): nodal
     /// loads, the element's rigid-like modes, explicit loads, no settling phase, no
     /// self-contact (the same as --loads nodal --rigid-modes element --no-settle
     /// --no-self-contact).
