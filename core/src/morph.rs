@@ -306,8 +306,8 @@ impl MorphResult {
             .collect()
     }
 
-    /// The image morph of this result: image `a` warped from shape A to each step, image `b`
-    /// back from the last step, with the morph model's σ in pixels (method.md §9).
+    /// The image morph of this result: image `a` mapped from shape A onto each step, image `b`
+    /// from the last step onto it (method.md §9).
     pub fn image_morph(
         &self,
         a: PixmapRef<'_>,
@@ -321,12 +321,11 @@ impl MorphResult {
             b,
             b_nodes: &last.nodes,
         };
-        let sigma = self.parameters.sigma.pixels(&self.a);
-        Ok(ImageMorph::new(images, sigma, options)?)
+        Ok(ImageMorph::new(images, options)?)
     }
 
-    /// Step `step` of the image morph `images` (from [`MorphResult::image_morph`]): image A
-    /// warped to the step's shape and image B warped back from the last, cross-dissolved at
+    /// Step `step` of the image morph `images` (from [`MorphResult::image_morph`]): images A
+    /// and B both mapped onto the step's shape, cross-dissolved at
     /// t = step / (steps − 1) (method.md §9).
     pub fn warped_frame(&self, images: &ImageMorph, step: usize) -> Result<Pixmap, Error> {
         let count = self.steps.len();

@@ -1,0 +1,108 @@
+//! Measures the image morph (issue #21, method.md §9) on generated pairs: white objects on
+//! black, 512×512, each pair's shapes filled with tiny-skia and morphed with the defaults.
+//!
+//! ```text
+//! cargo run --release -p physmorph --example warp_quality > docs/bench/warp_quality.txt
+//! ```
+//!
+//! Per pair, at the step nearest to t = ½ ([`physmorph::warp::score`]): the grey pixels as a
+//! share of the in-between's area (`grey`; `grey_a` is image A's own anti-aliased edge, for
+//! scale), the IoU of the frame's object with the filled in-between polygon, and the share
+//! of the frame's pixels far (> 6 px) from every object that differ from the background
+//! (`far`). Then the mean level difference of the first frame from A and of the last from
+//! B, the folds (pixels where the backward map's Jacobian is not positive) summed over all
+//! frames, and the milliseconds per warped frame.
+
+use physmorph::examples::{ellipse, flower, polar, rounded_square};
+use physmorph::morph::{morph, MorphConfig};
+use physmorph::warp::score::{filled_polygon, mean_level_difference, score};
+use physmorph::warp::WarpOptions;
+use physmorph::{Point, Shape};
+use std::time::Instant;
+
+const SIDE: u32 = 512;
+const NODES: usize = 60;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let c = Point::new(256.0, 256.0);
+    let pairs: [(&str, Vec<Point>, Vec<Point>); 4] = [
+        (
+            "blob-to-cardioid",
+            polar(c, NODES, |t| {
+                140.0 * (1.0 + 0.1 * (2.0 * t).cos() + 0.05 * (3.0 * t).sin())
+            }),
+            polar(Point::new(200.0, 256.0), NODES, |t| {
+                100.0 * (1.0 + 0.8 * t.cos())
+            }),
+        ),
+        (
+            "ellipse-to-flower",
+            ellipse(c, 170.0, 100.0, 0.0, NODES),
+            flower(c, 140.0, 5, 0.25, NODES),
+        ),
+        (
+            "circle-to-moved-ellipse",
+            ellipse(Point::new(220.0, 240.0), 110.0, 110.0, 0.0, NODES),
+            ellipse(Point::new(290.0, 270.0), 150.0, 80.0, 0.3, NODES),
+        ),
+        (
+            "square-to-deep-flower",
+            rounded_square(c, 130.0, NODES),
+            flower(c, 150.0, 4, 0.4, NODES),
+        ),
+    ];
+    println!(
+        "{:<24} {:>5} {:>4} {:>5} {:>7} {:>7} {:>6} {:>8} {:>7} {:>7} {:>6} {:>8}",
+        "pair",
+        "steps",
+        "mid",
+        "t",
+        "grey_a%",
+        "grey%",
+        "iou",
+        "far%",
+        "first",
+        "last",
+        "folds",
+        "ms/frame"
+    );
+    for (name, a, b) in pairs {
+        let (a, b) = (Shape::new(a)?, Shape::new(b)?);
+        let (ia, ib) = (
+            filled_polygon(&a.nodes, SIDE, SIDE)?,
+            filled_polygon(&b.nodes, SIDE, SIDE)?,
+        );
+        let result = morph(&a, &b, None, &MorphConfig::default())?;
+        let images = result.image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())?;
+        let count = result.steps.len();
+        let mid = (count - 1) / 2 + (count - 1) % 2;
+        let t = mid as f64 / (count - 1).max(1) as f64;
+        let start = Instant::now();
+        let mut frames = Vec::with_capacity(count);
+        for k in 0..count {
+            frames.push(result.warped_frame(&images, k)?);
+        }
+        let ms = start.elapsed().as_secs_f64() * 1e3 / count as f64;
+        let folds: usize = (0..count)
+            .map(|k| images.folds(&result.steps[k].nodes))
+            .sum::<Result<usize, _>>()?;
+        let s = score(&frames[mid], &ia, &ib, &result.steps[mid].nodes)?;
+        let own = score(&ia, &ia, &ia, &a.nodes)?;
+        println!(
+            "{:<24} {:>5} {:>4} {:>5.2} {:>7.2} {:>7.2} {:>6.3} {:>8.3} {:>7.2} {:>7.2} {:>6} {:>8.1}",
+            name,
+            count,
+            mid,
+            t,
+            100.0 * own.grey,
+            100.0 * s.grey,
+            s.iou,
+            100.0 * s.far,
+            mean_level_difference(&frames[0], &ia),
+            mean_level_difference(&frames[count - 1], &ib),
+            folds,
+            ms
+        );
+    }
+    Ok(())
+}
