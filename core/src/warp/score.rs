@@ -66,14 +66,14 @@ pub fn score(
     let n = (w * h) as usize;
     let (mut grey, mut inter, mut union, mut area) = (0usize, 0usize, 0usize, 0usize);
     let mut near = vec![false; n];
-    for i in 0..n {
+    for (i, close) in near.iter_mut().enumerate() {
         let v = level(frame, i);
         grey += usize::from((NEAR_BLACK..=NEAR_WHITE).contains(&v));
         let (f, m) = (v > 127, level(&mid, i) > 127);
         inter += usize::from(f && m);
         union += usize::from(f || m);
         area += usize::from(m);
-        near[i] = level(a, i) > 0 || level(b, i) > 0 || level(&mid, i) > 0;
+        *close = level(a, i) > 0 || level(b, i) > 0 || level(&mid, i) > 0;
     }
     let near = dilate(&near, w as usize, h as usize, 6);
     let far = (0..n).filter(|&i| !near[i] && level(frame, i) > 8).count();
