@@ -341,7 +341,7 @@ pub struct DynamicsArgs {
     pub no_self_contact: bool,
 
     /// `paper-literal`: the paper's dynamics as printed, to reproduce its figures (its
-    /// matching is `--match paper`): nodal
+    /// matching is `--match=paper`): nodal
     /// loads, the element's rigid-like modes, explicit loads, no settling phase, no
     /// self-contact (the same as --loads nodal --rigid-modes element --no-settle
     /// --no-self-contact).
