@@ -445,9 +445,11 @@ test('a long GIF export shows its progress and stops on request, keeping the mor
   await page.goto(server.url);
   await ready();
   // 200 steps of the default pair: 201 frames of 560 × 480, seconds of encoding. Without the
-  // settling phase, which would land the shape on B and at rest in under 30.
+  // settling phase, which would land the shape on B and at rest in under 30, and without the
+  // self-contact, whose step limit can hold a step still (an equilibrium even at 0 px).
   await setParams({ 'param-max_steps': '200', 'param-stop_mean': '', 'param-equilibrium': '0' });
   await page.uncheck('#param-settle');
+  await page.uncheck('#param-self_contact');
   await morph();
   assert.equal(await page.isHidden('button[data-export="warp-gif"]'), true, 'no images here');
   let downloads = 0;
