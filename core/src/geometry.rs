@@ -431,6 +431,27 @@ fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
     (d1 * d2 < 0.0) && (d3 * d4 < 0.0)
 }
 
+/// Stacks points in the layout [x₁..x_m, y₁..y_m] (method.md §0).
+pub fn stack(points: &[Point]) -> nalgebra::DVector<f64> {
+    let m = points.len();
+    nalgebra::DVector::from_fn(
+        2 * m,
+        |r, _| {
+            if r < m {
+                points[r].x
+            } else {
+                points[r - m].y
+            }
+        },
+    )
+}
+
+/// Splits a vector in the layout [x₁..x_m, y₁..y_m] into points.
+pub fn unstack(v: &nalgebra::DVector<f64>) -> Vec<Point> {
+    let m = v.len() / 2;
+    (0..m).map(|i| Point::new(v[i], v[m + i])).collect()
+}
+
 /// The normalised frame of method.md §0: p_norm = (p − centroid) / scale.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Normalization {

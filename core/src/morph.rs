@@ -37,7 +37,7 @@ use crate::dynamics::{
 use crate::energy::{self, strain_energy};
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, Model, ModelParams, RigidModes, Sigma};
-use crate::geometry::{centroid, Normalization, Point, Shape};
+use crate::geometry::{centroid, stack, unstack, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
@@ -759,27 +759,6 @@ fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target
         mean_distance: d.mean,
         ..step.clone()
     }
-}
-
-/// Stacks points in the layout [x₁..x_m, y₁..y_m] (method.md §0).
-fn stack(points: &[Point]) -> DVector<f64> {
-    let m = points.len();
-    DVector::from_fn(
-        2 * m,
-        |r, _| {
-            if r < m {
-                points[r].x
-            } else {
-                points[r - m].y
-            }
-        },
-    )
-}
-
-/// Splits a vector in the layout [x₁..x_m, y₁..y_m] into points.
-fn unstack(v: &DVector<f64>) -> Vec<Point> {
-    let m = v.len() / 2;
-    (0..m).map(|i| Point::new(v[i], v[m + i])).collect()
 }
 
 /// (De)serialises a [`Shape`] as a `physmorph-shape/1` object inside the result.

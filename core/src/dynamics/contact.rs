@@ -115,14 +115,7 @@ pub fn limit_step(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn stack(points: &[Point]) -> DVector<f64> {
-        let m = points.len();
-        DVector::from_fn(
-            2 * m,
-            |r, _| if r < m { points[r].x } else { points[r - m].y },
-        )
-    }
+    use crate::geometry::stack;
 
     #[test]
     fn the_barrier_pushes_a_node_off_a_near_edge_and_sums_to_zero() {

@@ -298,7 +298,10 @@ impl<'a> Integration<'a> {
     /// only one to ask).
     fn outline_simple(&self, u: &DVector<f64>) -> bool {
         self.contact.is_some_and(|c| {
-            !crate::geometry::polyline_self_intersects(&points(&(&self.initial + u)), c.closed)
+            !crate::geometry::polyline_self_intersects(
+                &crate::geometry::unstack(&(&self.initial + u)),
+                c.closed,
+            )
         })
     }
 
@@ -403,7 +406,7 @@ impl<'a> Integration<'a> {
                         )
                     };
                     let alpha = contact::limit_step(from_simple, c.closed, |alpha| {
-                        points(&(initial + modes * modal(alpha)))
+                        crate::geometry::unstack(&(initial + modes * modal(alpha)))
                     });
                     if alpha < 1.0 {
                         for (e, b) in eqs.iter_mut().zip(&before) {
@@ -422,14 +425,6 @@ impl<'a> Integration<'a> {
         }
         self.time += self.dt;
     }
-}
-
-/// The stacked [x…, y…] vector as points.
-fn points(x: &DVector<f64>) -> Vec<crate::geometry::Point> {
-    let m = x.len() / 2;
-    (0..m)
-        .map(|i| crate::geometry::Point::new(x[i], x[m + i]))
-        .collect()
 }
 
 impl Coupled {
