@@ -164,6 +164,7 @@ fn warp_frame() {
         a_nodes: &a,
         b: b_img.as_ref(),
         b_nodes: &b,
+        b_contour: &b,
     };
     let morph = ImageMorph::new(images, WarpOptions::default()).expect("image morph");
     println!("warp, 512×512, {m} nodes, grid 8 px (ms: wall median, min, max; CPU mean)");

@@ -80,7 +80,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let q = r.quality.ok_or("a morph without quality")?;
             let fold_free = q.first_self_intersection.is_none();
             free += usize::from(fold_free);
-            let targets = Targets::new(a, b, &r.matches.pairs)?;
+            let targets = Targets::new(a, b, &r.matches.pairs, config.unmatched)?;
             let (states, t) = linear_blend(&a.nodes, &targets.points, 20);
             let bq = Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?;
             let blend_ok = bq.first_self_intersection.is_none();

@@ -28,7 +28,7 @@
 //! in-between (step 0 only, ratio 1 by definition). θ is the turn applied to the pair; the one
 //! estimated from the matches differs by what the strain adds (a few degrees).
 
-use physmorph::dynamics::Targets;
+use physmorph::dynamics::{Targets, Unmatched};
 use physmorph::matching::Matches;
 use physmorph::morph::{morph, MorphConfig, RigidMode};
 use physmorph::quality::{linear_blend, Quality};
@@ -123,7 +123,7 @@ fn score(p: &Pair, angle_deg: f64, seed: u64) -> Result<Row, Box<dyn std::error:
         steps.push(r.steps.len() - 1);
         quality.push(r.quality.ok_or("a morph without quality")?);
     }
-    let targets = Targets::new(&p.a, &p.b, &pairs)?;
+    let targets = Targets::new(&p.a, &p.b, &pairs, Unmatched::default())?;
     let (states, t) = linear_blend(&p.a.nodes, &targets.points, BLEND_STATES);
     quality.push(Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?);
     steps.push(BLEND_STATES);

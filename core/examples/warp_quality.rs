@@ -84,7 +84,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let ms = start.elapsed().as_secs_f64() * 1e3 / count as f64;
         let folds: usize = (0..count)
-            .map(|k| images.folds(&result.steps[k].nodes))
+            .map(|k| images.folds(&result.steps[k].nodes, k as f64 / (count - 1).max(1) as f64))
             .sum::<Result<usize, _>>()?;
         let s = score(&frames[mid], &ia, &ib, &result.steps[mid].nodes)?;
         let own = score(&ia, &ia, &ia, &a.nodes)?;

@@ -32,7 +32,7 @@ use crate::dynamics::rigid_path::RigidPath;
 use crate::dynamics::{contact, ContactSettings};
 use crate::dynamics::{
     loads, Criteria, Distance, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark,
-    Settings, Stop, System, Targets,
+    Settings, Stop, System, Targets, Unmatched,
 };
 use crate::energy::{self, strain_energy};
 use crate::fem::damping::DampingFit;
@@ -151,6 +151,8 @@ pub struct MorphConfig {
     /// non-adjacent parts of the contour and a step limit ([`crate::dynamics::contact`]);
     /// default true. Acts with consistent loads.
     pub self_contact: bool,
+    /// Where unmatched nodes are pulled (method.md §5); default along the target's contour.
+    pub unmatched: Unmatched,
 }
 
 impl Default for MorphConfig {
@@ -177,6 +179,7 @@ impl Default for MorphConfig {
             rigid_modes: RigidModes::Exact,
             settle: true,
             self_contact: true,
+            unmatched: Unmatched::default(),
         }
     }
 }
@@ -320,6 +323,7 @@ impl MorphResult {
             a_nodes: &self.a.nodes,
             b,
             b_nodes: &last.nodes,
+            b_contour: &self.b.nodes,
         };
         Ok(ImageMorph::new(images, options)?)
     }
@@ -444,7 +448,8 @@ pub fn prepare(
         Some(s) => Shape::with_closed(a.nodes.iter().map(|&p| s.apply(p)).collect(), a.closed)?,
         None => a.clone(),
     };
-    let targets = Targets::new(&start, b, &matches.pairs).map_err(DynamicsError::from)?;
+    let targets =
+        Targets::new(&start, b, &matches.pairs, config.unmatched).map_err(DynamicsError::from)?;
 
     let (model, modes) = match (&similarity, model_a) {
         (None, Some(built)) => built,
@@ -1078,7 +1083,7 @@ mod tests {
         .unwrap();
         let q = without.quality.unwrap();
         assert!(q.first_self_intersection.is_some(), "{q:?}");
-        let targets = Targets::new(&a, &b, &with.matches.pairs).unwrap();
+        let targets = Targets::new(&a, &b, &with.matches.pairs, Unmatched::default()).unwrap();
         let (states, t) = crate::quality::linear_blend(&a.nodes, &targets.points, 20);
         let blend = Quality::of_trajectory(&states, &t, true).unwrap();
         assert!(blend.first_self_intersection.is_some());
@@ -1476,7 +1481,7 @@ mod tests {
             q.halfway_area_ratio
         );
 
-        let targets = Targets::new(&p.a, &p.b, &m.pairs).unwrap();
+        let targets = Targets::new(&p.a, &p.b, &m.pairs, Unmatched::default()).unwrap();
         let (blend, t) = crate::quality::linear_blend(&p.a.nodes, &targets.points, 20);
         let lost = Quality::of_trajectory(&blend, &t, true).unwrap();
         assert!(lost.halfway_area_ratio < 0.9, "{}", lost.halfway_area_ratio);

@@ -3,7 +3,15 @@
 //!
 //! Every node of the initial shape gets a *target point*: a matched node its partner (eq. 20);
 //! an unmatched node B, lying between its nearest matched neighbours A and C along the contour
-//! (A ↔ A', C ↔ C'), a point built from the target nodes B' between A' and C' (eq. 21):
+//! (A ↔ A', C ↔ C'), a point of the target between A' and C', by one of two rules
+//! ([`Unmatched`]).
+//!
+//! **Along the contour** (the default): the point of the target's contour from A' to C' at B's
+//! share of the arc length from A to C. Every target then lies on the target's outline, so the
+//! morph ends on B's outline, not on chords or inside it, and the image morph's last frame is
+//! B itself (method.md §9).
+//!
+//! **Eq. 21** (`paper`): a point built from the target nodes B' between A' and C':
 //!
 //! - several candidates B': their weighted mean with weights w_B' ∝ D_tot − D_B', normalised to
 //!   sum to one (the paper's weights (D_tot − D_B')/D_tot do not, and vanish for a single
@@ -21,7 +29,9 @@
 //!
 //! Contours are walked forward (both are stored counter-clockwise, method.md §0). On an open
 //! contour a node before the first (after the last) matched node has one matched neighbour A;
-//! its candidates are the target nodes before (after) A', and with none its target is A'.
+//! its candidates are the target nodes before (after) A', and with none its target is A'; along
+//! the contour, its target is at its share of the arc from the contour's start to A (from A to
+//! the end) on the target's arc from its start to A' (from A' to its end).
 
 use crate::geometry::{Point, Shape};
 use nalgebra::DVector;
@@ -51,6 +61,29 @@ impl Loads {
         match self {
             Loads::Consistent => "consistent",
             Loads::Nodal => "nodal",
+        }
+    }
+}
+
+/// Where an unmatched node is pulled (method.md §5, module documentation).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Unmatched {
+    /// Along the target's contour between its matched neighbours' partners, at its share of
+    /// the arc between those neighbours: the morph ends on the target's outline.
+    #[default]
+    Contour,
+    /// The paper's eq. 21: a weighted mean of the target nodes between the partners, which
+    /// lies inside a convex stretch of the target's outline.
+    Paper,
+}
+
+impl Unmatched {
+    /// The lowercase name used on the command line and in files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Unmatched::Contour => "contour",
+            Unmatched::Paper => "paper",
         }
     }
 }
@@ -91,13 +124,14 @@ pub struct Targets {
 
 impl Targets {
     /// Targets of the nodes of `initial` towards `target` given the matched pairs
-    /// (i in `initial`, j in `target`): eq. 20 for matched nodes, eq. 21 with normalised
-    /// weights for the others (method.md §5). The construction is invariant under a
-    /// similarity applied to both shapes.
+    /// (i in `initial`, j in `target`): eq. 20 for matched nodes, `rule` for the others
+    /// (method.md §5). The construction is invariant under a similarity applied to both
+    /// shapes.
     pub fn new(
         initial: &Shape,
         target: &Shape,
         pairs: &[(usize, usize)],
+        rule: Unmatched,
     ) -> Result<Targets, LoadError> {
         let (m, n) = (initial.len(), target.len());
         if pairs.is_empty() {
@@ -118,7 +152,10 @@ impl Targets {
         let points = (0..m)
             .map(|i| match partner[i] {
                 Some(j) => target.nodes[j],
-                None => unmatched_target(initial, target, &matched, i),
+                None => match rule {
+                    Unmatched::Contour => along_contour(initial, target, &matched, i),
+                    Unmatched::Paper => unmatched_target(initial, target, &matched, i),
+                },
             })
             .collect();
         Ok(Targets { points, partner })
@@ -180,6 +217,80 @@ fn unmatched_target(
     let total = arc(a, c);
     let s = if total > 0.0 { arc(a, b) / total } else { 0.5 };
     x2[ap].lerp(x2[cp], s)
+}
+
+/// Length of the polyline `points` from node `from` forward to node `to` (wrapping round when
+/// `closed`; the whole loop when `from == to` and `whole`).
+fn arc(points: &[Point], closed: bool, from: usize, to: usize, whole: bool) -> f64 {
+    let n = points.len();
+    let mut len = 0.0;
+    let mut i = from;
+    let mut first = whole;
+    while (i != to || first) && (closed || i + 1 < n) {
+        first = false;
+        let k = (i + 1) % n;
+        len += points[i].distance(points[k]);
+        i = k;
+    }
+    len
+}
+
+/// The point at arc length `s` along `points` from node `from` forward (wrapping when
+/// `closed`), the last node reached when `s` is beyond the polyline's end.
+fn at_arc(points: &[Point], closed: bool, from: usize, s: f64) -> Point {
+    let n = points.len();
+    let (mut i, mut left) = (from, s);
+    for _ in 0..n {
+        if !closed && i + 1 >= n {
+            break;
+        }
+        let k = (i + 1) % n;
+        let len = points[i].distance(points[k]);
+        if left <= len {
+            return points[i].lerp(points[k], if len > 0.0 { left / len } else { 0.0 });
+        }
+        left -= len;
+        i = k;
+    }
+    points[i]
+}
+
+/// Target of the unmatched node `b` along the target's contour (module documentation);
+/// `matched` lists the (node, partner) pairs in contour order, at least one.
+fn along_contour(initial: &Shape, target: &Shape, matched: &[(usize, usize)], b: usize) -> Point {
+    let (x1, x2) = (&initial.nodes, &target.nodes);
+    let closed = initial.closed && target.closed;
+    let next = matched.iter().copied().find(|&(i, _)| i > b);
+    let prev = matched.iter().rev().copied().find(|&(i, _)| i < b);
+    let share = |done: f64, all: f64| if all > 0.0 { done / all } else { 0.5 };
+    if !closed {
+        return match (prev, next) {
+            (None, Some((c, cp))) => {
+                let f = share(arc(x1, false, 0, b, false), arc(x1, false, 0, c, false));
+                at_arc(x2, false, 0, f * arc(x2, false, 0, cp, false))
+            }
+            (Some((a, ap)), None) => {
+                let (m, n) = (x1.len(), x2.len());
+                let f = share(arc(x1, false, a, b, false), arc(x1, false, a, m - 1, false));
+                at_arc(x2, false, ap, f * arc(x2, false, ap, n - 1, false))
+            }
+            (Some((a, ap)), Some((c, cp))) => {
+                let f = share(arc(x1, false, a, b, false), arc(x1, false, a, c, false));
+                let (lo, hi) = (ap.min(cp), ap.max(cp));
+                let along = arc(x2, false, lo, hi, false);
+                if ap <= cp {
+                    at_arc(x2, false, ap, f * along)
+                } else {
+                    at_arc(x2, false, cp, (1.0 - f) * along)
+                }
+            }
+            (None, None) => x2[0],
+        };
+    }
+    let (a, ap) = prev.unwrap_or(matched[matched.len() - 1]);
+    let (c, cp) = next.unwrap_or(matched[0]);
+    let f = share(arc(x1, true, a, b, false), arc(x1, true, a, c, a == c));
+    at_arc(x2, true, ap, f * arc(x2, true, ap, cp, a == c))
 }
 
 /// Target nodes strictly between `from` and `to` walking forward (the whole contour but
@@ -251,11 +362,77 @@ mod tests {
     }
 
     #[test]
+    fn along_the_contour_unmatched_nodes_land_on_the_target_outline_in_order() {
+        // A square of 16 nodes onto a flower of 40: four matched corners, the rest between.
+        let a = Shape::new(crate::examples::rounded_square(
+            Point::new(0.0, 0.0),
+            10.0,
+            16,
+        ))
+        .unwrap();
+        let b = Shape::new(crate::examples::flower(
+            Point::new(3.0, 1.0),
+            20.0,
+            5,
+            0.3,
+            40,
+        ))
+        .unwrap();
+        let pairs = [(0, 2), (4, 12), (8, 22), (12, 31)];
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let on_outline = |p: Point| {
+            (0..40)
+                .map(|j| {
+                    let (q, r) = (b.nodes[j], b.nodes[(j + 1) % 40]);
+                    let d = r - q;
+                    let f = ((p - q).dot(d) / d.norm2()).clamp(0.0, 1.0);
+                    p.distance(q + d * f)
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        // Every target on B's polygon, to rounding of the arc walk (1e-9 of a size of 20).
+        for p in &t.points {
+            assert!(on_outline(*p) < 1e-9, "{p:?}");
+        }
+        // In order: the targets walk B's contour once, forward, as A's nodes walk A's.
+        let place = |p: Point| {
+            let mut best = (f64::INFINITY, 0.0);
+            let mut s = 0.0;
+            for j in 0..40 {
+                let (q, r) = (b.nodes[j], b.nodes[(j + 1) % 40]);
+                let d = r - q;
+                let f = ((p - q).dot(d) / d.norm2()).clamp(0.0, 1.0);
+                let gap = p.distance(q + d * f);
+                if gap < best.0 {
+                    best = (gap, s + f * d.norm());
+                }
+                s += d.norm();
+            }
+            best.1
+        };
+        let perimeter = b.perimeter();
+        let walked: f64 = (0..16)
+            .map(|i| (place(t.points[(i + 1) % 16]) - place(t.points[i])).rem_euclid(perimeter))
+            .sum();
+        assert!(
+            (walked - perimeter).abs() < 1e-6 * perimeter,
+            "{walked} {perimeter}"
+        );
+        // Eq. 21's weighted means of several nodes lie inside B's convex stretches instead.
+        let paper = Targets::new(&a, &b, &pairs, Unmatched::Paper).unwrap();
+        assert!(paper.points.iter().any(|&p| on_outline(p) > 0.5));
+        // A single matched node: the others spread round the whole outline.
+        let one = Targets::new(&a, &b, &[(3, 7)], Unmatched::Contour).unwrap();
+        assert_eq!(one.points[3], b.nodes[7]);
+        assert!(one.points.iter().all(|&p| on_outline(p) < 1e-9));
+    }
+
+    #[test]
     fn matched_nodes_target_their_partners() {
         let a = circle(10.0, 8);
         let b = circle(20.0, 8);
         let pairs: Vec<_> = (0..8).map(|i| (i, (i + 1) % 8)).collect();
-        let t = Targets::new(&a, &b, &pairs).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Paper).unwrap();
         for (i, p) in t.points.iter().enumerate() {
             assert_eq!(*p, b.nodes[(i + 1) % 8]);
         }
@@ -269,7 +446,7 @@ mod tests {
         let a = circle(10.0, 8);
         let b = circle(12.0, 6);
         let pairs = [(0, 0), (4, 3), (6, 4)];
-        let t = Targets::new(&a, &b, &pairs).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Paper).unwrap();
         for node in [1, 2, 3] {
             let (p1, p2) = (b.nodes[1], b.nodes[2]);
             let (d1, d2) = (a.nodes[node].distance(p1), a.nodes[node].distance(p2));
@@ -292,7 +469,7 @@ mod tests {
         // the target of each unmatched node is a convex combination of them.
         let a = circle(10.0, 6);
         let b = Shape::new(polar(Point::new(3.0, 1.0), 9, |t| 15.0 + 3.0 * t.cos())).unwrap();
-        let t = Targets::new(&a, &b, &[(2, 5)]).unwrap();
+        let t = Targets::new(&a, &b, &[(2, 5)], Unmatched::Paper).unwrap();
         for (i, p) in t.points.iter().enumerate() {
             if i == 2 {
                 assert_eq!(*p, b.nodes[5]);
@@ -315,7 +492,7 @@ mod tests {
         let shift = Point::new(40.0, -7.0);
         let b2 = Shape::new(b.nodes.iter().map(|&p| p + shift).collect()).unwrap();
         let a2 = Shape::new(a.nodes.iter().map(|&p| p + shift).collect()).unwrap();
-        let t2 = Targets::new(&a2, &b2, &[(2, 5)]).unwrap();
+        let t2 = Targets::new(&a2, &b2, &[(2, 5)], Unmatched::Paper).unwrap();
         for (p, q) in t.points.iter().zip(&t2.points) {
             assert!((*q - *p - shift).norm() < 1e-10);
         }
@@ -325,7 +502,7 @@ mod tests {
     fn open_contour_ends_follow_their_only_matched_neighbour() {
         let a = Shape::with_closed(circle(10.0, 8).nodes, false).unwrap();
         let b = Shape::with_closed(circle(14.0, 8).nodes, false).unwrap();
-        let t = Targets::new(&a, &b, &[(1, 0), (5, 6)]).unwrap();
+        let t = Targets::new(&a, &b, &[(1, 0), (5, 6)], Unmatched::Paper).unwrap();
         // Node 0 is before the first match, whose partner is B's first node: no candidate.
         assert_eq!(t.points[0], b.nodes[0]);
         // Node 7 is after the last match (partner 6): the single candidate is B's node 7.
@@ -338,9 +515,12 @@ mod tests {
     fn bad_pairs_are_refused() {
         let a = circle(10.0, 5);
         let b = circle(10.0, 4);
-        assert_eq!(Targets::new(&a, &b, &[]), Err(LoadError::NoMatches));
+        assert_eq!(
+            Targets::new(&a, &b, &[], Unmatched::Paper),
+            Err(LoadError::NoMatches)
+        );
         assert!(matches!(
-            Targets::new(&a, &b, &[(0, 4)]),
+            Targets::new(&a, &b, &[(0, 4)], Unmatched::Paper),
             Err(LoadError::OutOfRange {
                 a: 0,
                 b: 4,
@@ -349,7 +529,7 @@ mod tests {
             })
         ));
         assert_eq!(
-            Targets::new(&a, &b, &[(1, 0), (1, 2)]),
+            Targets::new(&a, &b, &[(1, 0), (1, 2)], Unmatched::Paper),
             Err(LoadError::MatchedTwice(1))
         );
     }

@@ -64,7 +64,7 @@ pub enum DynamicsError {
 use nalgebra::{DMatrix, DVector};
 use newmark::Motion;
 
-pub use loads::Loads;
+pub use loads::{Loads, Unmatched};
 pub use mode::ModalEquation;
 
 /// The model the dynamics integrates, in normalised units (method.md §0-4): mass, the kept

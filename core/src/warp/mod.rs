@@ -1,43 +1,49 @@
 //! Image morphing onto one in-between outline (method.md §9, issue #21).
 //!
-//! At step t both images are mapped onto the same polygon S_t, the step's shape: image A from
-//! its contour (the morph's first shape) to S_t, image B from its contour (the morph's final
-//! shape S_T, which lies on B's contour with A's node order) back to S_t. Each is drawn by
-//! backward mapping: the frame pixel p shows its source at ψ(p), the mean-value map of
-//! [`mvc`] (module documentation there), which takes S_t's boundary exactly onto the source
-//! contour edge by edge, so the two objects cover the same outline and the cross-dissolve of
-//! their insides does not leave a grey seam.
+//! At step t both images are mapped onto the same outline F_t (`Outline`): the step's shape
+//! S_t with B's contour nodes inserted on its edges along the [`seam`] of the morph's final
+//! shape on B's contour, carried the rest of the way onto B's contour by t³. Image A is mapped
+//! from the same refinement of its contour, image B from its contour itself, so the two objects
+//! cover the same outline, the cross-dissolve of their insides leaves no grey seam, the first
+//! frame is A and the last is B. Each is drawn by backward mapping: the frame pixel p shows its
+//! source at ψ(p), the mean-value map of [`mvc`] inside F_t (exact on its boundary, edge by
+//! edge) and the faded field of [`ring`] outside it.
 //!
-//! **Background.** Outside the contour the map falls off to the identity across a ring that
-//! ends on a fixed rectangle: the bounding box of the source contour and S_t grown on every
-//! side by the fall-off length L = [`WarpOptions::falloff`] × the source shape's size (the RMS
-//! distance of its nodes to their centroid, method.md §0). Pixels on or beyond the rectangle
-//! show exactly the original image; the image borders never move.
+//! **Background.** Outside the outline the map falls off to the identity over the fall-off
+//! length L = max([`WarpOptions::falloff`] × the source shape's size (the RMS distance of its
+//! nodes to their centroid, method.md §0), twice the largest node displacement) and towards
+//! the frame's border: pixels beyond L from the outline, and the border itself, show exactly
+//! the original image.
 //!
 //! **Grid.** ψ is evaluated at the corners of square cells of [`WarpOptions::grid`] pixels and
 //! interpolated bilinearly inside the cells that are smooth: cells that the contour crosses,
-//! or whose corners lie in different regions (inside, ring, beyond the rectangle), are
-//! evaluated at every pixel, so the boundary is exact; cells wholly beyond the rectangle are
+//! or whose corners lie in different regions (inside, outside, beyond the fall-off's box),
+//! are evaluated at every pixel, so the boundary is exact; cells wholly beyond the box are
 //! the identity. The source is sampled bilinearly and is transparent outside its rectangle.
 //!
-//! **Folds.** ψ is continuous but, for strongly non-convex outlines, not always one-to-one:
-//! [`ImageMorph::folds`] counts the frame pixels where the Jacobian of ψ, by forward
-//! differences of the per-pixel map, is not positive (two frame points would show one source
-//! point, or the picture is mirrored there). Nothing repairs them; they are reported.
+//! **Folds and repairs.** ψ is continuous but not always one-to-one. Where a pixel outside
+//! the outline would show the inside of its source object, or a pixel inside it the outside,
+//! or an image pixel would be fetched from beyond the image, `Side::map` repairs it
+//! (method.md §9). [`ImageMorph::folds`] counts the repaired pixels and those where the
+//! Jacobian of ψ, by forward differences of the per-pixel map, is not positive (two frame
+//! points would show one source point, or the picture is mirrored there).
 //!
 //! **Images and frames.** Shapes are in their own image's pixel coordinates, and the morph
 //! moves the initial nodes onto the target's coordinates, so both images share one pixel frame
 //! with their top-left corners at the origin. A frame is as large as the larger image in each
 //! direction; where an image does not reach, its share of the cross-dissolve is transparent
-//! and the background shows. frame(t) = (1 − t) · A mapped to S_t + t · B mapped to S_t.
+//! and the background shows. frame(t) = (1 − t) · A mapped to F_t + t · B mapped to F_t.
 
 use crate::geometry::{Normalization, Point};
 use crate::render::RenderError;
 use mvc::{MeanValueMap, Region};
+use seam::Seam;
 use tiny_skia::{Pixmap, PixmapRef};
 
 mod mvc;
+mod ring;
 pub mod score;
+mod seam;
 
 /// Why an image could not be warped.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -95,6 +101,8 @@ struct PixelMap {
     width: usize,
     height: usize,
     at: Vec<(f32, f32)>,
+    /// Pixels whose leak was repaired ([`Side::map`]).
+    repaired: usize,
 }
 
 impl PixelMap {
@@ -151,7 +159,12 @@ impl PixelMap {
                 }
             }
         }
-        PixelMap { width, height, at }
+        PixelMap {
+            width,
+            height,
+            at,
+            repaired: 0,
+        }
     }
 
     /// Pixels where (ψ(p + x̂) − ψ(p)) × (ψ(p + ŷ) − ψ(p)) ≤ 0: the forward-difference
@@ -286,46 +299,165 @@ pub struct MorphImages<'a> {
     pub a_nodes: &'a [Point],
     /// The target image.
     pub b: PixmapRef<'a>,
-    /// The morph's final shape, standing for the target's nodes (module documentation).
+    /// The morph's final shape: A's nodes where the morph took them on B, pixels.
     pub b_nodes: &'a [Point],
+    /// The target's own contour, pixels: the outline image B is mapped from wherever the
+    /// final shape goes once round it ([`seam`], module documentation).
+    pub b_contour: &'a [Point],
 }
 
-/// One image with its contour and the fall-off length of its map.
+/// One image, the polygon it is mapped from, and the fall-off length of its map.
 struct Side {
     image: Image,
-    nodes: Vec<Point>,
+    /// The source polygon, in the order of the frame's outline.
+    source: Vec<Point>,
+    /// Which source pixels lie inside the source polygon, row-major over the image.
+    inside: Vec<bool>,
     /// L in pixels.
     falloff: f64,
+    /// The source polygon's centroid, pixels.
+    centroid: (f32, f32),
 }
 
 impl Side {
-    fn new(image: &PixmapRef, nodes: &[Point], falloff: f64) -> Result<Side, WarpError> {
-        if nodes.len() < 3 {
-            return Err(WarpError::Nodes(nodes.len()));
-        }
-        if nodes.iter().any(|p| !p.is_finite()) {
-            return Err(WarpError::NonFinite("contour nodes"));
-        }
+    fn new(image: &PixmapRef, source: Vec<Point>, falloff: f64) -> Result<Side, WarpError> {
+        let (w, h) = (image.width(), image.height());
+        let mask = score::filled_polygon(&source, w, h)?;
         Ok(Side {
             image: Image::new(image),
-            nodes: nodes.to_vec(),
-            falloff: falloff * Normalization::of(nodes).scale,
+            inside: mask.data().chunks_exact(4).map(|c| c[0] > 127).collect(),
+            falloff: falloff * Normalization::of(&source).scale,
+            centroid: {
+                let c = crate::geometry::centroid(&source);
+                (c.x as f32, c.y as f32)
+            },
+            source,
         })
     }
 
-    /// This image's backward map from `frame` (same node count and order) at every pixel.
+    /// Whether source position `q` (pixels) lies inside the source polygon.
+    fn covers(&self, q: (f32, f32)) -> bool {
+        let (x, y) = (q.0.floor(), q.1.floor());
+        if x < 0.0 || y < 0.0 || x >= self.image.width as f32 || y >= self.image.height as f32 {
+            return false;
+        }
+        self.inside[y as usize * self.image.width as usize + x as usize]
+    }
+
+    /// This image's backward map from the frame's outline `frame` (the source polygon's
+    /// length and order) at every pixel, with its leaks repaired (module documentation).
     fn map(&self, frame: &[Point], width: usize, height: usize, grid: u32) -> PixelMap {
-        let map = MeanValueMap::new(frame, &self.nodes, self.falloff);
-        PixelMap::new(&map, frame, width, height, grid.clamp(1, 256) as usize)
+        let size = (width as f64, height as f64);
+        let map = MeanValueMap::new(frame, &self.source, self.falloff, size);
+        let mut pixels = PixelMap::new(&map, frame, width, height, grid.clamp(1, 256) as usize);
+        // The outline's pixels: wholly outside (level 0) and wholly inside (255); the
+        // anti-aliased edge between is left to the map, exact there.
+        let (outside, inside_outline): (Vec<bool>, Vec<bool>) =
+            score::filled_polygon(frame, width as u32, height as u32)
+                .map(|m| {
+                    m.data()
+                        .chunks_exact(4)
+                        .map(|c| (c[0] == 0, c[0] == 255))
+                        .unzip()
+                })
+                .unwrap_or_default();
+        let (iw, ih) = (self.image.width as f32, self.image.height as f32);
+        for (i, q) in pixels.at.iter_mut().enumerate() {
+            let (x, y) = ((i % width) as f32 + 0.5, (i / width) as f32 + 0.5);
+            // A pixel of the image whose source falls off it (the motion outran the fade at
+            // the border) shows the nearest pixel of the image's edge.
+            if x < iw && y < ih && (q.0 < 0.5 || q.1 < 0.5 || q.0 > iw - 0.5 || q.1 > ih - 0.5) {
+                *q = (q.0.clamp(0.5, iw - 0.5), q.1.clamp(0.5, ih - 0.5));
+                pixels.repaired += 1;
+            }
+            let out_of_outline = outside.get(i).copied().unwrap_or(false);
+            if !out_of_outline
+                && !self.covers(*q)
+                && inside_outline.get(i).copied().unwrap_or(false)
+            {
+                // A pixel well inside the outline that would show the outside of the source
+                // (the mean-value map is not one-to-one in a deep pocket): drawn towards the
+                // source's centroid until it shows the inside.
+                let (c, q0) = (self.centroid, *q);
+                if let Some(r) = (1..=32)
+                    .map(|k| k as f32 / 32.0)
+                    .map(|s| (q0.0 + s * (c.0 - q0.0), q0.1 + s * (c.1 - q0.1)))
+                    .find(|&r| self.covers(r))
+                {
+                    *q = r;
+                    pixels.repaired += 1;
+                }
+                continue;
+            }
+            if !out_of_outline || !self.covers(*q) {
+                continue;
+            }
+            // A pixel outside the outline that would show the inside of the source: the map
+            // is drawn back towards the identity until it shows the outside, or, where the
+            // identity is inside too, pushed out from the source's centroid past its outline.
+            let p = (x, y);
+            *q = if self.covers(p) {
+                let (c, q0) = (self.centroid, *q);
+                let out = (q0.0 - c.0, q0.1 - c.1);
+                (1..=64)
+                    .map(|k| k as f32 / 32.0)
+                    .map(|s| (q0.0 + s * out.0, q0.1 + s * out.1))
+                    .find(|&r| !self.covers(r))
+                    .unwrap_or(q0)
+            } else {
+                let (mut lo, mut hi) = (0.0f32, 1.0f32);
+                for _ in 0..8 {
+                    let mid = 0.5 * (lo + hi);
+                    let r = (p.0 + mid * (q.0 - p.0), p.1 + mid * (q.1 - p.1));
+                    if self.covers(r) {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                (p.0 + lo * (q.0 - p.0), p.1 + lo * (q.1 - p.1))
+            };
+            pixels.repaired += 1;
+        }
+        pixels
+    }
+}
+
+/// The frame's outline at each step: the step's shape, with B's contour nodes inserted on its
+/// edges where the final shape goes once round B ([`seam`]), carried the rest of the way onto
+/// B's contour by t³ of the gap. The gap is what the morph left when it stopped (within its
+/// approach criterion) and the arcs of B between the final shape's nodes; t³ keeps the
+/// outline on the morph's own in-betweens (an eighth of the gap at t = ½) and closes it in
+/// the last steps, so the last frame is B.
+struct Outline {
+    seam: Option<Seam>,
+    /// Per vertex of the refined outline: B's contour point minus the final shape's.
+    rest: Vec<Point>,
+}
+
+impl Outline {
+    fn at(&self, nodes: &[Point], t: f64) -> Vec<Point> {
+        match &self.seam {
+            Some(seam) => seam
+                .refine(nodes)
+                .into_iter()
+                .zip(&self.rest)
+                .map(|(p, r)| p + *r * (t * t * t))
+                .collect(),
+            None => nodes.to_vec(),
+        }
     }
 }
 
 /// Warped, cross-dissolved frames of a morph: image A and image B both mapped onto each
-/// intermediate shape, blended by t. Holds its own copy of both images.
+/// intermediate outline, blended by t. Holds its own copy of both images.
 pub struct ImageMorph {
     a: Side,
     b: Side,
+    outline: Outline,
     options: WarpOptions,
+    /// The node count of the morph's shapes.
+    nodes: usize,
 }
 
 impl ImageMorph {
@@ -337,16 +469,41 @@ impl ImageMorph {
         if options.falloff < 0.0 {
             return Err(WarpError::Falloff(options.falloff));
         }
-        if images.b_nodes.len() != images.a_nodes.len() {
+        let n = images.a_nodes.len();
+        if images.b_nodes.len() != n {
             return Err(WarpError::Length {
-                expected: images.a_nodes.len(),
+                expected: n,
                 got: images.b_nodes.len(),
             });
         }
+        for points in [images.a_nodes, images.b_nodes, images.b_contour] {
+            if points.len() < 3 {
+                return Err(WarpError::Nodes(points.len()));
+            }
+            if points.iter().any(|p| !p.is_finite()) {
+                return Err(WarpError::NonFinite("contour nodes"));
+            }
+        }
+        let seam = Seam::new(images.b_nodes, images.b_contour);
+        let (a_source, b_source, rest) = match &seam {
+            Some(seam) => {
+                let last = seam.refine(images.b_nodes);
+                let rest = seam
+                    .source
+                    .iter()
+                    .zip(&last)
+                    .map(|(x, p)| *x - *p)
+                    .collect();
+                (seam.refine(images.a_nodes), seam.source.clone(), rest)
+            }
+            None => (images.a_nodes.to_vec(), images.b_nodes.to_vec(), Vec::new()),
+        };
         Ok(ImageMorph {
-            a: Side::new(&images.a, images.a_nodes, options.falloff)?,
-            b: Side::new(&images.b, images.b_nodes, options.falloff)?,
+            a: Side::new(&images.a, a_source, options.falloff)?,
+            b: Side::new(&images.b, b_source, options.falloff)?,
+            outline: Outline { seam, rest },
             options,
+            nodes: n,
         })
     }
 
@@ -359,9 +516,9 @@ impl ImageMorph {
     }
 
     fn check(&self, nodes: &[Point]) -> Result<(), WarpError> {
-        if nodes.len() != self.a.nodes.len() {
+        if nodes.len() != self.nodes {
             return Err(WarpError::Length {
-                expected: self.a.nodes.len(),
+                expected: self.nodes,
                 got: nodes.len(),
             });
         }
@@ -384,8 +541,9 @@ impl ImageMorph {
         // B's share in 256ths; a side without share is not mapped.
         let share = (t.clamp(0.0, 1.0) * 256.0).round() as u32;
         let grid = self.options.grid;
-        let ma = (share < 256).then(|| self.a.map(nodes, wu, hu, grid));
-        let mb = (share > 0).then(|| self.b.map(nodes, wu, hu, grid));
+        let outline = self.outline.at(nodes, t.clamp(0.0, 1.0));
+        let ma = (share < 256).then(|| self.a.map(&outline, wu, hu, grid));
+        let mb = (share > 0).then(|| self.b.map(&outline, wu, hu, grid));
         let bg = self.options.background;
         for (i, px) in out.data_mut().chunks_exact_mut(4).enumerate() {
             let ca = ma.as_ref().map_or(0, |m| self.a.image.sample(m.at[i]));
@@ -400,15 +558,23 @@ impl ImageMorph {
         Ok(out)
     }
 
-    /// The frame pixels, summed over both images' maps onto `nodes`, where the map's
-    /// Jacobian is not positive (module documentation): 0 when neither map folds.
-    pub fn folds(&self, nodes: &[Point]) -> Result<usize, WarpError> {
+    /// The frame pixels of [`ImageMorph::frame`]`(nodes, t)`, summed over both images' maps,
+    /// where the map's Jacobian is not positive or a leak was repaired (module documentation):
+    /// 0 when neither map folds.
+    pub fn folds(&self, nodes: &[Point], t: f64) -> Result<usize, WarpError> {
+        if !t.is_finite() {
+            return Err(WarpError::NonFinite("t"));
+        }
         self.check(nodes)?;
         let (w, h) = self.size();
         let grid = self.options.grid;
+        let outline = self.outline.at(nodes, t.clamp(0.0, 1.0));
         Ok([&self.a, &self.b]
             .iter()
-            .map(|side| side.map(nodes, w as usize, h as usize, grid).folds())
+            .map(|side| {
+                let map = side.map(&outline, w as usize, h as usize, grid);
+                map.folds() + map.repaired
+            })
             .sum())
     }
 }
@@ -451,6 +617,7 @@ mod tests {
             a_nodes: an,
             b: b.as_ref(),
             b_nodes: bn,
+            b_contour: bn,
         };
         ImageMorph::new(images, WarpOptions::default()).unwrap()
     }
@@ -486,7 +653,7 @@ mod tests {
                 c.green()
             );
         }
-        assert_eq!(morph.folds(&nodes).unwrap(), 0);
+        assert_eq!(morph.folds(&nodes, 0.5).unwrap(), 0);
     }
 
     #[test]
@@ -498,11 +665,12 @@ mod tests {
         let moved: Vec<Point> = nodes.iter().map(|&p| p + shift).collect();
         let morph = image_morph(&img, &nodes, &img, &nodes);
         let out = morph.frame(&moved, 0.0).unwrap();
-        let inside = MeanValueMap::new(&moved, &nodes, 0.0);
-        // The rectangle: both contours' box, x 40..112, y 33..100, grown by half the RMS
-        // radius of 30 px.
-        let (lo, hi) = (Point::new(25.0, 18.0), Point::new(127.0, 115.0));
-        let (mut shifted, mut kept) = (0, 0);
+        let inside = MeanValueMap::new(&moved, &nodes, 0.0, (w as f64, h as f64));
+        // The fall-off: L = max(½ · 30, 2 |shift|) = 27.8 px from the moved contour (a
+        // 40-gon within 0.1 px of its circle, so 1 px of margin).
+        let centre = Point::new(82.0, 63.0);
+        let reach = 30.0 + 2.0 * shift.norm() + 1.0;
+        let (mut shifted, mut kept, mut faded) = (0, 0, 0);
         for y in 0..h {
             for x in 0..w {
                 let p = Point::new(x as f64 + 0.5, y as f64 + 0.5);
@@ -511,18 +679,20 @@ mod tests {
                     let (sx, sy) = ((x as i64 - 12) as u32, (y as i64 + 7) as u32);
                     assert!(same_rgb(&out, &img, x, y, sx, sy), "inside ({x}, {y})");
                     shifted += 1;
-                } else if p.x < lo.x || p.y < lo.y || p.x > hi.x || p.y > hi.y {
+                } else if p.distance(centre) > reach {
                     assert!(same_rgb(&out, &img, x, y, x, y), "outside ({x}, {y})");
                     kept += 1;
+                } else {
+                    // In the ring every edge carries p by the shift, faded (ring.rs): ψ moves
+                    // p by at most the shift, straight along it.
+                    faded += 1;
                 }
             }
         }
-        // π 30² ≈ 2800 pixels inside; all but the 99×87 rectangle beyond it.
-        assert!(
-            shifted > 2700 && kept > 32000 - 102 * 97 - 100,
-            "{shifted} {kept}"
-        );
-        assert_eq!(morph.folds(&moved).unwrap(), 0);
+        // π 30² ≈ 2800 pixels inside, π (58.8² − 30²) ≈ 8000 in the ring, the rest beyond.
+        assert!(shifted > 2700 && faded < 8300, "{shifted} {faded}");
+        assert_eq!(shifted + kept + faded, 32000);
+        assert_eq!(morph.folds(&moved, 0.0).unwrap(), 0);
     }
 
     #[test]
@@ -534,7 +704,7 @@ mod tests {
         let mirrored: Vec<Point> = nodes.iter().map(|p| Point::new(160.0 - p.x, p.y)).collect();
         let morph = image_morph(&img, &nodes, &img, &mirrored);
         // Map B (mirrored → frame) folds over the inside, ~π 30² px; map A is the identity.
-        let folds = morph.folds(&nodes).unwrap();
+        let folds = morph.folds(&nodes, 0.5).unwrap();
         assert!(folds > 2000, "{folds}");
     }
 
@@ -560,6 +730,7 @@ mod tests {
                 a_nodes: nodes,
                 b: img.as_ref(),
                 b_nodes: nodes,
+                b_contour: nodes,
             }
         }
         let two = [Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
@@ -577,7 +748,7 @@ mod tests {
         );
     }
 
-    /// The pairs of issue #21 at 256×256: white objects on black, morphed with the defaults.
+    /// The pairs of issue #21 in a 256×256 frame: white objects on black.
     fn generated_pairs() -> Vec<(&'static str, Vec<Point>, Vec<Point>)> {
         let c = Point::new(128.0, 128.0);
         vec![
@@ -604,11 +775,14 @@ mod tests {
     }
 
     #[test]
-    fn the_in_between_lines_up_or_reports_its_folds() {
+    fn the_in_between_lines_up_with_both_images_and_the_ends_are_exact() {
         for (name, a, b) in generated_pairs() {
-            let (a, b) = (Shape::new(a).unwrap(), Shape::new(b).unwrap());
-            let ia = filled_polygon(&a.nodes, 256, 256).unwrap();
-            let ib = filled_polygon(&b.nodes, 256, 256).unwrap();
+            // At 512×512, the size of the issue's measures: the anti-aliased edge alone is
+            // ~0.7 % of these objects' areas there (twice that at 256×256).
+            let twice = |v: Vec<Point>| Shape::new(v.into_iter().map(|p| p * 2.0).collect());
+            let (a, b) = (twice(a).unwrap(), twice(b).unwrap());
+            let ia = filled_polygon(&a.nodes, 512, 512).unwrap();
+            let ib = filled_polygon(&b.nodes, 512, 512).unwrap();
             let result = morph(&a, &b, None, &MorphConfig::default()).unwrap();
             let images = result
                 .image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())
@@ -618,13 +792,14 @@ mod tests {
             let mid = count / 2;
             let frame = result.warped_frame(&images, mid).unwrap();
             let s = score(&frame, &ia, &ib, &result.steps[mid].nodes).unwrap();
-            let folds = images.folds(&result.steps[mid].nodes).unwrap();
-            println!("{name}: {s:?}, folds {folds}");
-            // Targets of issue #21. They are not all met yet: where the in-between has
-            // pockets the source lacks, the ring's mean-value map is not one-to-one. A middle
-            // frame that misses them must then report its folds: no silent failure.
-            let met = s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005;
-            assert!(met || folds > 0, "{name}: {s:?}");
+            println!("{name}: {s:?}");
+            // The targets of issue #21: the two objects cover the same outline (grey only on
+            // the anti-aliased edge, ~1 % of the area here), the frame's object is the
+            // in-between's, and nothing of either object shows far from them.
+            assert!(
+                s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005,
+                "{name}: {s:?}"
+            );
             let first = result.warped_frame(&images, 0).unwrap();
             let last = result.warped_frame(&images, count - 1).unwrap();
             // The first and last maps are the identity (previous test): only the 8-bit

@@ -14,23 +14,21 @@
 //! exactly onto the source polygon's, edge by edge, and is the identity when the two shapes
 //! are the same.
 //!
-//! **The ring.** Inside S, ψ uses the contour alone. Outside, the cage is S together with a
-//! rectangle R whose corners stay fixed (mapped to themselves), oriented opposite to S so
-//! that the ring between them is on one side of every edge (the polygon-with-holes form of
-//! the same paper); on R's edges ψ is the identity. R is the bounding box of both shapes grown
-//! by the fall-off length on every side, and beyond it ψ(p) = p exactly. ψ is continuous
-//! everywhere (both forms interpolate S's edges linearly) and smooth off S and R.
+//! **Outside.** Beyond S the signed coordinates of the polygon alone change sign and their sum
+//! can vanish, so they are not used there: the map outside is [`super::ring`], which matches
+//! this one on S (both are linear along each edge there) and fades to the identity.
 
-use crate::geometry::{signed_area, Point};
+use super::ring::Ring;
+use crate::geometry::Point;
 
 /// Where a point lies with respect to the cage.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Region {
     /// Inside the frame's contour.
     Inside,
-    /// Between the contour and the fixed rectangle.
+    /// Outside the contour, within the bounding box of the fall-off (the map may move it).
     Ring,
-    /// On or beyond the rectangle: the map is the identity.
+    /// Farther than the fall-off length from the contour's bounding box: the identity.
     Outside,
 }
 
@@ -39,38 +37,41 @@ pub(crate) enum Region {
 pub(crate) struct MeanValueMap {
     frame: Vec<Point>,
     source: Vec<Point>,
-    /// The fixed rectangle, oriented opposite to `frame`.
-    outer: [Point; 4],
+    ring: Ring,
+    /// The frame's bounding box grown by the fall-off length.
     min: Point,
     max: Point,
 }
 
 impl MeanValueMap {
     /// The map taking polygon `frame` onto polygon `source` (same length, at least 3 nodes),
-    /// the identity beyond their common bounding box grown by `falloff` pixels.
-    pub(crate) fn new(frame: &[Point], source: &[Point], falloff: f64) -> MeanValueMap {
-        let all = frame.iter().chain(source);
-        let min = all.clone().fold(Point::new(f64::MAX, f64::MAX), |m, p| {
+    /// fading to the identity outside over at least `falloff` pixels and on the border of a
+    /// frame of `size` (width, height) pixels ([`Ring`]).
+    pub(crate) fn new(
+        frame: &[Point],
+        source: &[Point],
+        falloff: f64,
+        size: (f64, f64),
+    ) -> MeanValueMap {
+        let ring = Ring::new(frame, source, falloff, size);
+        let grow = Point::new(ring.length(), ring.length());
+        let min = frame.iter().fold(Point::new(f64::MAX, f64::MAX), |m, p| {
             Point::new(m.x.min(p.x), m.y.min(p.y))
-        }) - Point::new(falloff, falloff);
-        let max = all.fold(Point::new(f64::MIN, f64::MIN), |m, p| {
+        }) - grow;
+        let max = frame.iter().fold(Point::new(f64::MIN, f64::MIN), |m, p| {
             Point::new(m.x.max(p.x), m.y.max(p.y))
-        }) + Point::new(falloff, falloff);
-        let mut outer = [min, Point::new(max.x, min.y), max, Point::new(min.x, max.y)];
-        if (signed_area(&outer) > 0.0) == (signed_area(frame) > 0.0) {
-            outer.reverse();
-        }
+        }) + grow;
         MeanValueMap {
             frame: frame.to_vec(),
             source: source.to_vec(),
-            outer,
+            ring,
             min,
             max,
         }
     }
 
-    /// Where `p` lies: inside the frame's contour (crossing-number rule), in the ring, or on
-    /// or beyond the rectangle.
+    /// Where `p` lies: inside the frame's contour (crossing-number rule), outside it but within
+    /// the fall-off's bounding box, or beyond that box.
     pub(crate) fn region(&self, p: Point) -> Region {
         if p.x <= self.min.x || p.y <= self.min.y || p.x >= self.max.x || p.y >= self.max.y {
             return Region::Outside;
@@ -92,24 +93,20 @@ impl MeanValueMap {
 
     /// ψ(p): the source point shown at frame point `p`, pixels.
     pub(crate) fn map(&self, p: Point) -> Point {
-        let region = self.region(p);
-        if region == Region::Outside {
-            return p;
-        }
-        let mut sum = Accumulator::default();
-        if let Some(exact) = sum.add(p, &self.frame, &self.source) {
-            return exact;
-        }
-        if region == Region::Ring {
-            // The corners stay where they are: their source points are themselves.
-            if let Some(exact) = sum.add(p, &self.outer, &self.outer) {
-                return exact;
+        match self.region(p) {
+            Region::Outside => p,
+            Region::Ring => p + self.ring.displacement(p),
+            Region::Inside => {
+                let mut sum = Accumulator::default();
+                if let Some(exact) = sum.add(p, &self.frame, &self.source) {
+                    return exact;
+                }
+                if sum.weight.abs() > 0.0 && sum.weight.is_finite() {
+                    sum.point * (1.0 / sum.weight)
+                } else {
+                    p
+                }
             }
-        }
-        if sum.weight.abs() > 0.0 && sum.weight.is_finite() {
-            sum.point * (1.0 / sum.weight)
-        } else {
-            p
         }
     }
 }
@@ -184,7 +181,7 @@ mod tests {
     #[test]
     fn the_same_shape_gives_the_identity_and_linear_functions_are_reproduced() {
         let s = flower(Point::new(100.0, 90.0), 50.0, 5, 0.3, 40);
-        let map = MeanValueMap::new(&s, &s, 30.0);
+        let map = MeanValueMap::new(&s, &s, 30.0, (1000.0, 1000.0));
         for (x, y) in [
             (100.0, 90.0),
             (60.5, 70.25),
@@ -199,17 +196,17 @@ mod tests {
         // An affine source: ψ is that affine map inside (λ reproduce linear functions).
         let affine = |p: Point| Point::new(1.2 * p.x + 0.3 * p.y + 5.0, -0.1 * p.x + 0.9 * p.y);
         let moved: Vec<Point> = s.iter().map(|&p| affine(p)).collect();
-        let map = MeanValueMap::new(&s, &moved, 30.0);
+        let map = MeanValueMap::new(&s, &moved, 30.0, (1000.0, 1000.0));
         let p = Point::new(104.0, 85.0);
         assert_eq!(map.region(p), Region::Inside);
         assert!((map.map(p) - affine(p)).norm() < 1e-9);
     }
 
     #[test]
-    fn the_boundary_goes_edge_by_edge_and_the_rectangle_stays() {
+    fn the_boundary_goes_edge_by_edge_from_both_sides() {
         let s = ellipse(Point::new(100.0, 100.0), 50.0, 40.0, 0.0, 30);
         let x = flower(Point::new(110.0, 95.0), 45.0, 4, 0.3, 30);
-        let map = MeanValueMap::new(&s, &x, 20.0);
+        let map = MeanValueMap::new(&s, &x, 20.0, (1000.0, 1000.0));
         for i in 0..30 {
             let (a, b) = (s[i], s[(i + 1) % 30]);
             for f in [0.0, 0.3, 0.5] {
@@ -223,14 +220,13 @@ mod tests {
                 }
             }
         }
-        // The rectangle's edges and beyond: the identity.
+        // Beyond the fall-off's box: the identity.
         let (lo, hi) = (map.min, map.max);
         for p in [
-            Point::new(lo.x + 1e-9, 100.0),
-            Point::new(120.0, hi.y - 1e-9),
-            Point::new(lo.x - 5.0, lo.y - 5.0),
+            Point::new(lo.x - 1e-9, 100.0),
+            Point::new(120.0, hi.y + 1.0),
         ] {
-            assert!((map.map(p) - p).norm() < 1e-6, "{p:?}");
+            assert_eq!(map.map(p), p);
         }
     }
 }

@@ -8,7 +8,7 @@ use physmorph::render::{
     draw_frame, ColorMode, FrameRenderer, FrameStyle, StepData, Trajectory, ViewMode,
 };
 use physmorph::warp::{ImageMorph, MorphImages, WarpOptions};
-use physmorph::{Point, Shape};
+use physmorph::Point;
 use std::fmt::Write;
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 use wasm_bindgen::prelude::*;
@@ -138,14 +138,14 @@ fn warp(out: &mut String) {
     let b = flower(c, 160.0, 5, 0.25, m);
     let mid: Vec<Point> = a.iter().zip(&b).map(|(p, q)| p.lerp(*q, 0.5)).collect();
     let (a_img, b_img) = (picture(c, 150.0), picture(c, 160.0));
-    let sigma = Shape::new(a.clone()).expect("valid shape").mean_spacing();
     let images = MorphImages {
         a: a_img.as_ref(),
         a_nodes: &a,
         b: b_img.as_ref(),
         b_nodes: &b,
+        b_contour: &b,
     };
-    let morph = ImageMorph::new(images, sigma, WarpOptions::default()).expect("image morph");
+    let morph = ImageMorph::new(images, WarpOptions::default()).expect("image morph");
     let _ = writeln!(out, "warp, 512×512, {m} nodes, grid 8 px (ms: wall median, min, max; CPU mean)");
     let t = time(30, || {
         morph.frame(&mid, 0.5).expect("warped frame");

@@ -6,7 +6,7 @@ use crate::failure::Failure;
 use clap::builder::TypedValueParser;
 use clap::{Args, Parser, Subcommand};
 use physmorph::contour::{ContourParams, ObjectPick, Threshold, DEFAULT_NODES, MAX_NODES};
-use physmorph::dynamics::{Loads, Newmark};
+use physmorph::dynamics::{Loads, Newmark, Unmatched};
 use physmorph::fem::{Material, ModelParams, RigidModes, Sigma, DEFAULT_SIGMA_FACTOR};
 use physmorph::matching::{MatchParams, Method, DEFAULT_SKIP_LOW};
 use physmorph::morph::{MorphConfig, RigidMode, MAX_STEPS};
@@ -327,6 +327,13 @@ pub struct DynamicsArgs {
     #[arg(long, value_name = "KIND", default_value = "consistent", value_parser = parse_loads)]
     pub loads: Loads,
 
+    /// Where unmatched nodes are pulled: `contour` puts each on B's outline between its
+    /// matched neighbours' partners, at its share of the arc between those neighbours, so the
+    /// morph ends on B's outline; `paper` is eq. 21, a weighted mean of B's nodes between the
+    /// partners (method.md §5).
+    #[arg(long, value_name = "RULE", default_value = "contour", value_parser = parse_unmatched)]
+    pub unmatched: Unmatched,
+
     /// No settling phase: stop where the free dynamics stops, even short of the target. By
     /// default, when the free motion has had its first swing without arriving, the attraction
     /// is raised and critically damped until the shape lands on B (method.md §6; consistent
@@ -343,10 +350,10 @@ pub struct DynamicsArgs {
     /// `paper-literal`: the paper's dynamics as printed, to reproduce its figures (its
     /// matching is `--match=paper`): nodal
     /// loads, the element's rigid-like modes, explicit loads, no settling phase, no
-    /// self-contact (the same as --loads nodal --rigid-modes element --no-settle
-    /// --no-self-contact).
+    /// self-contact, eq. 21 for unmatched nodes (the same as --loads nodal --rigid-modes
+    /// element --no-settle --no-self-contact --unmatched paper).
     #[arg(long, value_name = "NAME", value_parser = ["paper-literal"],
-          conflicts_with_all = ["loads", "no_settle", "no_self_contact", "implicit_loads"])]
+          conflicts_with_all = ["loads", "no_settle", "no_self_contact", "implicit_loads", "unmatched"])]
     pub preset: Option<String>,
 }
 
@@ -464,6 +471,11 @@ impl MorphArgs {
             },
             settle: !(literal || d.no_settle),
             self_contact: !(literal || d.no_self_contact),
+            unmatched: if literal {
+                Unmatched::Paper
+            } else {
+                d.unmatched
+            },
         })
     }
 }
@@ -785,6 +797,16 @@ fn parse_loads(s: &str) -> Result<Loads, String> {
     }
 }
 
+fn parse_unmatched(s: &str) -> Result<Unmatched, String> {
+    match s.trim() {
+        "contour" => Ok(Unmatched::Contour),
+        "paper" => Ok(Unmatched::Paper),
+        other => Err(format!(
+            "'{other}' is not a rule for unmatched nodes (give contour or paper)"
+        )),
+    }
+}
+
 fn parse_rigid_modes(s: &str) -> Result<RigidModes, String> {
     match s.trim() {
         "exact" => Ok(RigidModes::Exact),
@@ -887,6 +909,8 @@ mod tests {
             "element",
             "--no-settle",
             "--no-self-contact",
+            "--unmatched",
+            "paper",
         ])
         .unwrap();
         let Command::Morph(m) = cli.command else {
@@ -919,6 +943,7 @@ mod tests {
             rigid_modes: RigidModes::Element,
             settle: false,
             self_contact: false,
+            unmatched: Unmatched::Paper,
         };
         assert_eq!(c, expected);
         let literal = Cli::try_parse_from([
@@ -940,9 +965,17 @@ mod tests {
                 c.rigid_modes,
                 c.settle,
                 c.self_contact,
-                c.implicit_loads
+                c.implicit_loads,
+                c.unmatched
             ),
-            (Loads::Nodal, RigidModes::Element, false, false, false)
+            (
+                Loads::Nodal,
+                RigidModes::Element,
+                false,
+                false,
+                false,
+                Unmatched::Paper
+            )
         );
         let bad = Cli::try_parse_from([
             "physmorph",
