@@ -153,17 +153,16 @@ impl Ring {
             };
             (gap, along / e.len, v)
         };
-        let nearest = self
-            .edges
-            .iter()
-            .map(|e| place(e).0)
-            .fold(f64::INFINITY, f64::min);
+        let places: Vec<(f64, f64, f64)> = self.edges.iter().map(place).collect();
+        let nearest = places.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
         let x = nearest / self.length;
         let keep = step(x);
+        if keep == 0.0 {
+            return Point::default();
+        }
         let tau = SOFTNESS * nearest + SOFTNESS_MIN;
         let (mut sum, mut weight) = (Point::default(), 0.0);
-        for e in &self.edges {
-            let (gap, u, v) = place(e);
+        for (e, &(gap, u, v)) in self.edges.iter().zip(&places) {
             // e^(−28) < 1e-12: such an edge adds nothing.
             if gap - nearest > 28.0 * tau {
                 continue;
