@@ -18,6 +18,7 @@ pub mod matching;
 pub mod modal;
 pub mod morph;
 pub mod quality;
+mod record;
 pub mod render;
 pub mod rigid;
 pub mod stretch;

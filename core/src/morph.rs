@@ -13,7 +13,7 @@
 //!    damping from two ratios (method.md §2);
 //! 4. targets of every node (eq. 20-21, [`crate::dynamics::loads`]) expressed in that frame;
 //! 5. Newmark mode superposition ([`crate::dynamics::Integration`]) step by step, each state
-//!    mapped back to pixels, its strain energy (eq. 23-26) and loads recorded, until a stop
+//!    mapped back to pixels, its strain energy (eq. 23-26) and loads recorded ([`Step`]), until a stop
 //!    criterion ([`crate::dynamics::stop`]) fires;
 //! 6. the quality of the in-betweens ([`crate::quality`]) measured on the recorded steps.
 //!
@@ -31,23 +31,21 @@ use crate::dynamics::arrival::Arrival;
 use crate::dynamics::rigid_path::RigidPath;
 use crate::dynamics::{contact, ContactSettings};
 use crate::dynamics::{
-    loads, Criteria, Distance, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark,
-    Settings, Stop, System, Targets, Unmatched,
+    Criteria, Distance, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark, Settings,
+    Stop, System, Targets, Unmatched,
 };
-use crate::energy::{self, strain_energy};
+use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, Model, ModelParams, RigidModes, Sigma};
-use crate::geometry::{centroid, stack, unstack, Normalization, Point, Shape};
+use crate::geometry::{centroid, stack, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::Modes;
 use crate::quality::Quality;
-use crate::render::{RenderError, StepData, Trajectory};
+pub use crate::record::Step;
+use crate::record::{distance_of, shown, Recorder};
 use crate::rigid::{self, Similarity};
-use crate::warp::{ImageMorph, MorphImages, WarpOptions};
 use crate::Error;
-use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
-use tiny_skia::{Pixmap, PixmapRef};
 
 /// The `"format"` of a morph result.
 pub const FORMAT: &str = "physmorph-result/1";
@@ -234,25 +232,6 @@ impl MorphConfig {
     }
 }
 
-/// One recorded state of the morph (an element of `"steps"` in physmorph-result/1).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Step {
-    /// Time t (normalised time; step n is at t = n Δt).
-    pub t: f64,
-    /// The intermediate shape's nodes, pixels.
-    pub nodes: Vec<Point>,
-    /// Global strain energy E = UᵀKU (eq. 23), in [`energy::UNIT`].
-    pub energy_global: f64,
-    /// Each node's share e_i (eq. 26); they sum to `energy_global`.
-    pub energy_local: Vec<f64>,
-    /// Magnitude |R_i| of each node's load ("charge", eq. 20-21), normalised force.
-    pub charges: Vec<f64>,
-    /// Summed distance of the matched nodes to their partners, pixels.
-    pub total_distance: f64,
-    /// Mean distance of the matched nodes to their partners, pixels.
-    pub mean_distance: f64,
-}
-
 /// The outcome of a morph: `physmorph-result/1` (shared/cli.md).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MorphResult {
@@ -292,73 +271,6 @@ pub struct MorphResult {
     /// shape short of its target ([`crate::dynamics::contact`]), or `null`.
     #[serde(default)]
     pub contact_released: Option<usize>,
-}
-
-impl MorphResult {
-    /// The steps as the renderer takes them ([`StepData`], borrowing this result).
-    pub fn step_data(&self) -> Vec<StepData<'_>> {
-        self.steps
-            .iter()
-            .map(|s| StepData {
-                nodes: &s.nodes,
-                energy_local: &s.energy_local,
-                energy_global: s.energy_global,
-                charges: &s.charges,
-                mean_distance: s.mean_distance,
-            })
-            .collect()
-    }
-
-    /// The image morph of this result: image `a` mapped from shape A onto each step, image `b`
-    /// from the last step onto it (method.md §9).
-    pub fn image_morph(
-        &self,
-        a: PixmapRef<'_>,
-        b: PixmapRef<'_>,
-        options: WarpOptions,
-    ) -> Result<ImageMorph, Error> {
-        let last = self.steps.last().ok_or(RenderError::NoSteps)?;
-        let images = MorphImages {
-            a,
-            a_nodes: &self.a.nodes,
-            b,
-            b_nodes: &last.nodes,
-            b_contour: &self.b.nodes,
-        };
-        Ok(ImageMorph::new(images, options)?)
-    }
-
-    /// Step `step` of the image morph `images` (from [`MorphResult::image_morph`]): images A
-    /// and B both mapped onto the step's shape, cross-dissolved at
-    /// t = step / (steps − 1) (method.md §9).
-    pub fn warped_frame(&self, images: &ImageMorph, step: usize) -> Result<Pixmap, Error> {
-        let count = self.steps.len();
-        let s = self
-            .steps
-            .get(step)
-            .ok_or(RenderError::StepOutOfRange { step, count })?;
-        let t = step as f64 / (count - 1).max(1) as f64;
-        Ok(images.frame(&s.nodes, t)?)
-    }
-
-    /// The whole morph as the renderer takes it: `steps` from [`MorphResult::step_data`], and
-    /// the units the legends print.
-    pub fn trajectory<'a>(
-        &'a self,
-        steps: &'a [StepData<'a>],
-        energy_unit: &'a str,
-        load_unit: &'a str,
-    ) -> Trajectory<'a> {
-        Trajectory {
-            a: &self.a.nodes,
-            b: &self.b.nodes,
-            pairs: &self.matches.pairs,
-            steps,
-            closed: self.a.closed,
-            energy_unit,
-            load_unit,
-        }
-    }
 }
 
 /// Morphs shape `a` into shape `b` (method.md §0-8). `matches` pairs nodes of `a` with
@@ -682,88 +594,6 @@ fn model_and_modes(shape: &Shape, params: &ModelParams) -> Result<(Model, Modes)
     let model = Model::build(shape, params)?;
     let modes = Modes::of(&model)?;
     Ok((model, modes))
-}
-
-/// Turns the states of the morph into recorded steps in pixels.
-struct Recorder<'a> {
-    frame: Normalization,
-    model: &'a Model,
-    initial: &'a DVector<f64>,
-    partners: &'a [(usize, usize)],
-    target: &'a Shape,
-}
-
-impl Recorder<'_> {
-    fn record(&self, sim: &Integration<'_>) -> Result<Step, Error> {
-        let u = sim.displacement();
-        let nodes: Vec<Point> = unstack(&(self.initial + u))
-            .into_iter()
-            .map(|p| self.frame.to_pixels(p))
-            .collect();
-        let e = strain_energy(&self.model.stiffness, u)?;
-        let d = matched_distance(&nodes, self.partners, self.target);
-        Ok(Step {
-            t: sim.time(),
-            nodes,
-            energy_global: e.global,
-            energy_local: e.local,
-            charges: loads::magnitudes(sim.loads()),
-            total_distance: d.total,
-            mean_distance: d.mean,
-        })
-    }
-}
-
-impl Step {
-    /// Every number of the step is finite (the result never holds NaN or infinities).
-    fn is_finite(&self) -> bool {
-        self.t.is_finite()
-            && self.nodes.iter().all(|p| p.is_finite())
-            && self.energy_global.is_finite()
-            && self.energy_local.iter().all(|e| e.is_finite())
-            && self.charges.iter().all(|c| c.is_finite())
-            && self.total_distance.is_finite()
-    }
-}
-
-fn distance_of(step: &Step) -> Distance {
-    Distance {
-        total: step.total_distance,
-        mean: step.mean_distance,
-    }
-}
-
-/// Summed and mean distance of the matched nodes to their partners, pixels.
-fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -> Distance {
-    let total: f64 = pairs
-        .iter()
-        .map(|&(i, j)| nodes[i].distance(target.nodes[j]))
-        .sum();
-    Distance {
-        total,
-        mean: total / pairs.len().max(1) as f64,
-    }
-}
-
-/// The recorded step as shown: the dynamics' own, or with [`RigidMode::Animate`] moved back
-/// by s⁻¹ and along s to the rigid path's progress, its distances to the target recomputed.
-fn shown(step: &Step, turn: Option<&RigidPath>, pairs: &[(usize, usize)], target: &Shape) -> Step {
-    let Some(turn) = turn else {
-        return step.clone();
-    };
-    let along = turn.at(&step.nodes);
-    let nodes: Vec<Point> = step
-        .nodes
-        .iter()
-        .map(|&q| along.apply(turn.inverse().apply(q)))
-        .collect();
-    let d = matched_distance(&nodes, pairs, target);
-    Step {
-        nodes,
-        total_distance: d.total,
-        mean_distance: d.mean,
-        ..step.clone()
-    }
 }
 
 /// (De)serialises a [`Shape`] as a `physmorph-shape/1` object inside the result.

@@ -5,6 +5,7 @@
 use super::colormap::Scale;
 use super::RenderError;
 use crate::geometry::Point;
+use crate::morph::MorphResult;
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
@@ -216,6 +217,42 @@ fn finite_values(what: &'static str, values: &[f64]) -> Result<(), RenderError> 
         Ok(())
     } else {
         Err(RenderError::NonFinite { what })
+    }
+}
+
+/// The renderer's view of a morph's result (method.md §9's frames are drawn from these).
+impl MorphResult {
+    /// The steps as the renderer takes them ([`StepData`], borrowing this result).
+    pub fn step_data(&self) -> Vec<StepData<'_>> {
+        self.steps
+            .iter()
+            .map(|s| StepData {
+                nodes: &s.nodes,
+                energy_local: &s.energy_local,
+                energy_global: s.energy_global,
+                charges: &s.charges,
+                mean_distance: s.mean_distance,
+            })
+            .collect()
+    }
+
+    /// The whole morph as the renderer takes it: `steps` from [`MorphResult::step_data`], and
+    /// the units the legends print.
+    pub fn trajectory<'a>(
+        &'a self,
+        steps: &'a [StepData<'a>],
+        energy_unit: &'a str,
+        load_unit: &'a str,
+    ) -> Trajectory<'a> {
+        Trajectory {
+            a: &self.a.nodes,
+            b: &self.b.nodes,
+            pairs: &self.matches.pairs,
+            steps,
+            closed: self.a.closed,
+            energy_unit,
+            load_unit,
+        }
     }
 }
 

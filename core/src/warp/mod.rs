@@ -35,7 +35,9 @@
 //! and the background shows. frame(t) = (1 − t) · A mapped to F_t + t · B mapped to F_t.
 
 use crate::geometry::{Normalization, Point};
+use crate::morph::MorphResult;
 use crate::render::RenderError;
+use crate::Error;
 use mvc::{MeanValueMap, Region};
 use seam::Seam;
 use tiny_skia::{Pixmap, PixmapRef};
@@ -576,6 +578,41 @@ impl ImageMorph {
                 map.folds() + map.repaired
             })
             .sum())
+    }
+}
+
+/// The image morph of a morph's result (method.md §9).
+impl MorphResult {
+    /// The image morph of this result: image `a` mapped from shape A onto each step, image `b`
+    /// from the last step onto it (method.md §9).
+    pub fn image_morph(
+        &self,
+        a: PixmapRef<'_>,
+        b: PixmapRef<'_>,
+        options: WarpOptions,
+    ) -> Result<ImageMorph, Error> {
+        let last = self.steps.last().ok_or(RenderError::NoSteps)?;
+        let images = MorphImages {
+            a,
+            a_nodes: &self.a.nodes,
+            b,
+            b_nodes: &last.nodes,
+            b_contour: &self.b.nodes,
+        };
+        Ok(ImageMorph::new(images, options)?)
+    }
+
+    /// Step `step` of the image morph `images` (from [`MorphResult::image_morph`]): images A
+    /// and B both mapped onto the step's shape, cross-dissolved at
+    /// t = step / (steps − 1) (method.md §9).
+    pub fn warped_frame(&self, images: &ImageMorph, step: usize) -> Result<Pixmap, Error> {
+        let count = self.steps.len();
+        let s = self
+            .steps
+            .get(step)
+            .ok_or(RenderError::StepOutOfRange { step, count })?;
+        let t = step as f64 / (count - 1).max(1) as f64;
+        Ok(images.frame(&s.nodes, t)?)
     }
 }
 

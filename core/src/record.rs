@@ -1,0 +1,117 @@
+//! The recorded states of a morph: each state of the integration in pixels, with its strain
+//! energy (eq. 23-26), loads and distances to the target, as the result keeps them.
+
+use crate::dynamics::rigid_path::RigidPath;
+use crate::dynamics::{loads, Distance, Integration};
+use crate::energy::strain_energy;
+use crate::fem::Model;
+use crate::geometry::{unstack, Normalization, Point, Shape};
+use crate::Error;
+use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+
+/// One recorded state of the morph (an element of `"steps"` in physmorph-result/1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Step {
+    /// Time t (normalised time; step n is at t = n Δt).
+    pub t: f64,
+    /// The intermediate shape's nodes, pixels.
+    pub nodes: Vec<Point>,
+    /// Global strain energy E = UᵀKU (eq. 23), in [`crate::energy::UNIT`].
+    pub energy_global: f64,
+    /// Each node's share e_i (eq. 26); they sum to `energy_global`.
+    pub energy_local: Vec<f64>,
+    /// Magnitude |R_i| of each node's load ("charge", eq. 20-21), normalised force.
+    pub charges: Vec<f64>,
+    /// Summed distance of the matched nodes to their partners, pixels.
+    pub total_distance: f64,
+    /// Mean distance of the matched nodes to their partners, pixels.
+    pub mean_distance: f64,
+}
+
+/// Turns the states of the morph into recorded steps in pixels.
+pub(crate) struct Recorder<'a> {
+    pub(crate) frame: Normalization,
+    pub(crate) model: &'a Model,
+    pub(crate) initial: &'a DVector<f64>,
+    pub(crate) partners: &'a [(usize, usize)],
+    pub(crate) target: &'a Shape,
+}
+
+impl Recorder<'_> {
+    pub(crate) fn record(&self, sim: &Integration<'_>) -> Result<Step, Error> {
+        let u = sim.displacement();
+        let nodes: Vec<Point> = unstack(&(self.initial + u))
+            .into_iter()
+            .map(|p| self.frame.to_pixels(p))
+            .collect();
+        let e = strain_energy(&self.model.stiffness, u)?;
+        let d = matched_distance(&nodes, self.partners, self.target);
+        Ok(Step {
+            t: sim.time(),
+            nodes,
+            energy_global: e.global,
+            energy_local: e.local,
+            charges: loads::magnitudes(sim.loads()),
+            total_distance: d.total,
+            mean_distance: d.mean,
+        })
+    }
+}
+
+impl Step {
+    /// Every number of the step is finite (the result never holds NaN or infinities).
+    pub(crate) fn is_finite(&self) -> bool {
+        self.t.is_finite()
+            && self.nodes.iter().all(|p| p.is_finite())
+            && self.energy_global.is_finite()
+            && self.energy_local.iter().all(|e| e.is_finite())
+            && self.charges.iter().all(|c| c.is_finite())
+            && self.total_distance.is_finite()
+    }
+}
+
+pub(crate) fn distance_of(step: &Step) -> Distance {
+    Distance {
+        total: step.total_distance,
+        mean: step.mean_distance,
+    }
+}
+
+/// Summed and mean distance of the matched nodes to their partners, pixels.
+fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -> Distance {
+    let total: f64 = pairs
+        .iter()
+        .map(|&(i, j)| nodes[i].distance(target.nodes[j]))
+        .sum();
+    Distance {
+        total,
+        mean: total / pairs.len().max(1) as f64,
+    }
+}
+
+/// The recorded step as shown: the dynamics' own, or with [`crate::morph::RigidMode::Animate`] moved back
+/// by s⁻¹ and along s to the rigid path's progress, its distances to the target recomputed.
+pub(crate) fn shown(
+    step: &Step,
+    turn: Option<&RigidPath>,
+    pairs: &[(usize, usize)],
+    target: &Shape,
+) -> Step {
+    let Some(turn) = turn else {
+        return step.clone();
+    };
+    let along = turn.at(&step.nodes);
+    let nodes: Vec<Point> = step
+        .nodes
+        .iter()
+        .map(|&q| along.apply(turn.inverse().apply(q)))
+        .collect();
+    let d = matched_distance(&nodes, pairs, target);
+    Step {
+        nodes,
+        total_distance: d.total,
+        mean_distance: d.mean,
+        ..step.clone()
+    }
+}
