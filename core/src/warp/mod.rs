@@ -17,9 +17,9 @@
 //!
 //! **Grid.** ψ is evaluated at the corners of square cells of [`WarpOptions::grid`] pixels and
 //! interpolated bilinearly inside the cells that are smooth: cells that the contour crosses,
-//! or whose corners lie in different regions (inside, outside, beyond the fall-off's box),
-//! are evaluated at every pixel, so the boundary is exact; cells wholly beyond the box are
-//! the identity. The source is sampled bilinearly and is transparent outside its rectangle.
+//! or whose corners lie on both sides of it, are evaluated at every pixel, so the boundary is
+//! exact (outside, ψ is C¹ across the edge of the fall-off's box); cells wholly beyond the box
+//! are the identity. The source is sampled bilinearly and is transparent outside its rectangle.
 //!
 //! **Folds and repairs.** ψ is continuous but not always one-to-one. Where a pixel outside
 //! the outline would show the inside of its source object, or a pixel inside it the outside,
@@ -140,8 +140,11 @@ impl PixelMap {
             for ci in 0..cw {
                 let c = |di: usize, dj: usize| corners[(cj + dj) * gw + ci + di];
                 let quad = [c(0, 0), c(1, 0), c(0, 1), c(1, 1)];
-                let region = quad[0].1;
-                let smooth = !exact[cj * cw + ci] && quad.iter().all(|q| q.1 == region);
+                // Off the contour ψ is smooth across the edge of the fall-off's box too (the
+                // fade is C¹ and the identity beyond), so only the inside must not mix.
+                let inside = |q: &(Point, Region)| q.1 == Region::Inside;
+                let smooth =
+                    !exact[cj * cw + ci] && quad.iter().all(|q| inside(q) == inside(&quad[0]));
                 let (x0, y0) = (ci * s, cj * s);
                 for y in y0..(y0 + s).min(height) {
                     let fy = (y - y0) as f64 / s as f64;
@@ -149,7 +152,7 @@ impl PixelMap {
                         let p = centre(x, y);
                         let q = if !smooth {
                             map.map(p)
-                        } else if region == Region::Outside {
+                        } else if quad.iter().all(|q| q.1 == Region::Outside) {
                             p
                         } else {
                             let fx = (x - x0) as f64 / s as f64;

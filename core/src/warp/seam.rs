@@ -20,6 +20,37 @@
 
 use crate::geometry::Point;
 
+/// B's nodes closer than this to the chord that would replace them are left out, pixels: the
+/// outline stays within a quarter pixel of B's, with far fewer vertices on B's smooth
+/// stretches (each vertex costs every pixel of the map near the outline its share).
+const CHORD_TOLERANCE: f64 = 0.25;
+
+/// Marks the points of `arc` strictly between `lo` and `hi` that the chord from `lo` to `hi`
+/// would leave more than [`CHORD_TOLERANCE`] away (Douglas–Peucker).
+fn keep_off_chord(arc: &[(f64, Point)], lo: usize, hi: usize, keep: &mut [bool]) {
+    if hi <= lo + 1 {
+        return;
+    }
+    let (a, b) = (arc[lo].1, arc[hi].1);
+    let d = b - a;
+    let off = |p: Point| {
+        if d.norm2() > 0.0 {
+            let f = ((p - a).dot(d) / d.norm2()).clamp(0.0, 1.0);
+            p.distance(a + d * f)
+        } else {
+            p.distance(a)
+        }
+    };
+    let (far, gap) = (lo + 1..hi)
+        .map(|i| (i, off(arc[i].1)))
+        .fold((lo, 0.0), |best, x| if x.1 > best.1 { x } else { best });
+    if gap > CHORD_TOLERANCE {
+        keep[far] = true;
+        keep_off_chord(arc, lo, far, keep);
+        keep_off_chord(arc, far, hi, keep);
+    }
+}
+
 /// The in-between outline refined with B's nodes, and its source polygon on B's contour.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Seam {
@@ -119,7 +150,18 @@ impl Seam {
                 continue;
             }
             let first = nodes.partition_point(|x| x.0 <= u0 + tie);
-            for &(u, p) in nodes[first..].iter().take_while(|x| x.0 < u1 - tie) {
+            let arc: Vec<(f64, Point)> = std::iter::once((u0, point_at(u0)))
+                .chain(
+                    nodes[first..]
+                        .iter()
+                        .copied()
+                        .take_while(|x| x.0 < u1 - tie),
+                )
+                .chain(std::iter::once((u1, point_at(u1))))
+                .collect();
+            let mut keep = vec![false; arc.len()];
+            keep_off_chord(&arc, 0, arc.len() - 1, &mut keep);
+            for (&(u, p), _) in arc.iter().zip(&keep).filter(|(_, &k)| k) {
                 at.push((k, (u - u0) / (u1 - u0)));
                 source.push(p);
             }
