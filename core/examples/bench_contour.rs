@@ -117,7 +117,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     })?;
     time("decode PNG", || decode(&png, &DecodeLimits::default()))?;
     println!(
-        "traced: {} nodes, threshold {}, inverted {}, area {:.0} px², perimeter {:.1} px",
+        "traced: {} nodes, threshold {:?}, inverted {:?}, area {:.0} px², perimeter {:.1} px",
         traced.shape.len(),
         traced.threshold,
         traced.inverted,

@@ -8,8 +8,12 @@
 //!   radius 52 px, inner radius 24 px, a tip pointing up;
 //! - `dark_blob_noisy.jpg`: 200×150 grey JPEG (quality 80), a dark ellipse (grey 50) on a
 //!   light background lit unevenly from 180 (left) to 230 (right), centre (100.5, 75.5),
-//!   semi-axes 60 and 42 px, with noise of standard deviation 10 grey levels.
+//!   semi-axes 60 and 42 px, with noise of standard deviation 10 grey levels;
+//! - `photo_like.jpg`: 200×150 colour JPEG (quality 85), [`PHOTO_BLOB`] in orange on a
+//!   textured green background (`physmorph::synth_photo::picture`, seed 21).
 
+use physmorph::synth_photo::{self, Blob};
+use physmorph::Point;
 use std::f32::consts::PI;
 use std::path::Path;
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Transform};
@@ -101,6 +105,24 @@ fn dark_blob_noisy() -> Result<image::GrayImage, String> {
     }))
 }
 
+/// The object of `photo_like.jpg` (tests/fixtures/README.md; core/tests/cli.rs and the page's
+/// end-to-end test pick it).
+const PHOTO_BLOB: Blob = Blob {
+    c: Point { x: 104.3, y: 76.6 },
+    r0: 48.0,
+    a3: 0.12,
+    a5: 0.06,
+};
+
+fn photo_like() -> Result<image::RgbImage, String> {
+    let rgba = synth_photo::picture(200, 150, PHOTO_BLOB, [205.0, 120.0, 55.0], 21);
+    let rgb: Vec<u8> = rgba
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    image::RgbImage::from_raw(200, 150, rgb).ok_or_else(|| "photo buffer size".to_string())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures");
     std::fs::create_dir_all(&dir)?;
@@ -110,7 +132,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpeg, 80)
         .encode_image(&dark_blob_noisy()?)?;
     std::fs::write(dir.join("dark_blob_noisy.jpg"), jpeg)?;
-    for name in ["ellipse.png", "star.png", "dark_blob_noisy.jpg"] {
+    let mut jpeg = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpeg, 85)
+        .encode_image(&photo_like()?)?;
+    std::fs::write(dir.join("photo_like.jpg"), jpeg)?;
+    for name in [
+        "ellipse.png",
+        "star.png",
+        "dark_blob_noisy.jpg",
+        "photo_like.jpg",
+    ] {
         let size = std::fs::metadata(dir.join(name))?.len();
         println!("{name}: {size} bytes");
     }

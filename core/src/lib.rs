@@ -22,6 +22,7 @@ pub mod render;
 pub mod rigid;
 pub mod stretch;
 pub mod synth;
+pub mod synth_photo;
 pub mod warp;
 
 pub use error::Error;

@@ -123,6 +123,80 @@ fn contour_flags_reach_the_tracer() {
 }
 
 #[test]
+fn contour_picks_an_object_by_colour() {
+    // photo_like.jpg (tests/fixtures/README.md): an orange blob on a textured green ground.
+    let image = fixture("photo_like.jpg");
+    let text = ok(&[
+        "contour",
+        &image,
+        "--pick",
+        "100,70",
+        "--tolerance",
+        "25",
+        "--blur",
+        "1.5",
+    ]);
+    let file = shape_json::parse(&text).expect("a valid physmorph-shape/1 file");
+    assert_eq!(file.shape.len(), 60);
+    assert!(!file.shape.self_intersects());
+    let source = file.source.expect("the pick's settings");
+    let pick = source.pick.expect("the pick is recorded");
+    assert_eq!((pick.at.x, pick.at.y, pick.tolerance), (100.0, 70.0, 25.0));
+    assert_eq!((source.threshold, source.inverted), (None, None));
+    // The blob of make_fixtures.rs: within 3 px of its boundary all along (the target
+    // is 95 % of the length; the core's own test measures 1 px on the uncompressed picture).
+    let blob = physmorph::synth_photo::Blob {
+        c: physmorph::Point::new(104.3, 76.6),
+        r0: 48.0,
+        a3: 0.12,
+        a5: 0.06,
+    };
+    let share = physmorph::synth_photo::share_within(&file.shape.nodes, &blob.boundary(2000), 3.0);
+    assert!(share >= 0.95, "{share}");
+    // The tolerance's default applies without --tolerance.
+    let text = ok(&["contour", &image, "--pick", "100,70", "--blur", "1.5"]);
+    let source = shape_json::parse(&text).unwrap().source.unwrap();
+    assert_eq!(
+        source.pick.unwrap().tolerance,
+        physmorph::contour::DEFAULT_TOLERANCE
+    );
+    // Bad picks are one line naming the image, exit status 1.
+    for (args, says) in [
+        (vec!["--pick", "500,70"], "not on the 200×150 image"),
+        (
+            vec!["--pick", "100,70", "--tolerance", "0"],
+            "nothing is picked",
+        ),
+        (
+            vec!["--pick", "100,70", "--tolerance", "250"],
+            "whole image",
+        ),
+    ] {
+        let mut all = vec!["contour", image.as_str()];
+        all.extend(args);
+        let line = fails(&all, 1);
+        assert!(
+            line.contains("photo_like.jpg") && line.contains(says),
+            "{line}"
+        );
+    }
+    // Bad usage, exit status 2: conflicts declared in the grammar, the core's bounds.
+    for args in [
+        vec!["--pick", "100,70", "--threshold", "100"],
+        vec!["--pick", "100,70", "--object", "3,3"],
+        vec!["--tolerance", "10"],
+        vec!["--pick", "100"],
+        vec!["--pick", "100,70", "--tolerance", "-1"],
+        vec!["--pick", "100,70", "--tolerance", "nan"],
+    ] {
+        let mut all = vec!["contour", image.as_str()];
+        all.extend(args);
+        let line = fails(&all, 2);
+        assert!(line.contains("--help"), "{line}");
+    }
+}
+
+#[test]
 fn modes_of_a_traced_shape_read_back() {
     let dir = Scratch::new("modes");
     let shape = dir.path("ellipse.json");

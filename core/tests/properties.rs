@@ -5,6 +5,7 @@
 //! Case counts are modest (32 per property) so that the suite stays fast in debug builds;
 //! `PROPTEST_CASES=1000 cargo test --release --test properties` runs a longer search.
 
+use physmorph::contour;
 use physmorph::dynamics::Stop;
 use physmorph::fem::{Model, ModelParams};
 use physmorph::io::shape_json;
@@ -158,6 +159,134 @@ proptest! {
                 matches!(e, physmorph::Error::Match(MatchError::TooFewMatched { .. })),
                 "{e:?}"
             ),
+        }
+    }
+}
+
+/// A jagged mask in a 160 × 160 picture. The star-shaped region about (80, 80) whose edge
+/// lies at r = R (1 + Σ a_k cos(kθ + φ_k)) + ρ, every pixel drawing its own ρ uniformly in
+/// [−j, j] px (a ragged edge of specks and notches); `spikes` tufts sticking out of the edge,
+/// one or two pixels wide, up to 40 px long, leaning up to 75° off the radial direction and
+/// curling by up to 0.2 rad/px (the edge overhangs, as fur does; a star-shaped edge alone
+/// never makes evenly spaced nodes cross); and `inlets` cuts into it, two pixels wide and up
+/// to half the local radius deep (the centre stays on the object). Without the smoothing,
+/// these masks' contours at 120 nodes cross themselves within a hundred cases. With `colour`,
+/// object and background are a red and a green, each with noise of ±20 levels a channel,
+/// picked by colour at the centre; otherwise white on black, thresholded.
+fn jagged_picture(
+    radius: f64,
+    harmonics: &[(f64, f64)],
+    jag: f64,
+    spikes: usize,
+    inlets: usize,
+    seed: u64,
+    colour: bool,
+) -> image::RgbImage {
+    let mut state = seed | 1;
+    let mut uniform = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let edge = |t: f64| {
+        radius
+            * (1.0
+                + harmonics
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &(a, phase))| a * ((k as f64 + 2.0) * t + phase).cos())
+                    .sum::<f64>())
+    };
+    let (w, h) = (160u32, 160u32);
+    let mut inside = vec![false; (w * h) as usize];
+    for y in 0..h {
+        for x in 0..w {
+            let (dx, dy) = (f64::from(x) + 0.5 - 80.0, f64::from(y) + 0.5 - 80.0);
+            let rho = jag * (2.0 * uniform() - 1.0);
+            inside[(y * w + x) as usize] = dx.hypot(dy) < edge(dy.atan2(dx)) + rho;
+        }
+    }
+    for k in 0..spikes + inlets {
+        let inlet = k >= spikes;
+        let t = TAU * uniform();
+        let length = if inlet { 0.5 * edge(t) } else { 40.0 } * uniform();
+        let mut lean = t + 75f64.to_radians() * (2.0 * uniform() - 1.0);
+        let curl = 0.2 * (2.0 * uniform() - 1.0);
+        let thick = uniform() < 0.5;
+        let (r0, dir) = if inlet {
+            (edge(t) + 2.0, -1.0)
+        } else {
+            (edge(t) - 1.0, 1.0)
+        };
+        let (mut x, mut y) = (80.0 + r0 * t.cos(), 80.0 + r0 * t.sin());
+        let mut s = 0.0;
+        while s < length {
+            x += dir * 0.5 * lean.cos();
+            y += dir * 0.5 * lean.sin();
+            lean += 0.5 * curl;
+            // Tufts one or two pixels thick; inlets two, or the object's 8-connected pixels
+            // would join across a diagonal cut.
+            let width = if inlet { 4 } else { 1 + usize::from(thick) };
+            for (dx, dy) in [(0.0, 0.0), (0.7, 0.7), (1.0, 0.0), (0.0, 1.0)]
+                .iter()
+                .take(width)
+            {
+                let (x, y) = (x + dx, y + dy);
+                if (0.0..f64::from(w)).contains(&x) && (0.0..f64::from(h)).contains(&y) {
+                    inside[y as usize * w as usize + x as usize] = !inlet;
+                }
+            }
+            s += 0.5;
+        }
+    }
+    image::RgbImage::from_fn(w, h, |x, y| {
+        let on = inside[(y * w + x) as usize];
+        if colour {
+            let base = if on {
+                [200.0, 40.0, 40.0]
+            } else {
+                [40.0, 150.0, 60.0]
+            };
+            image::Rgb(base.map(|c: f64| (c + 40.0 * (uniform() - 0.5)) as u8))
+        } else {
+            image::Rgb([if on { 255 } else { 0 }; 3])
+        }
+    })
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Issue #21: the traced outline is smoothed before it is resampled, so that however
+    /// jagged the object's edge, its contour at 30, 60 or 120 nodes does not cross itself, by
+    /// threshold and by colour pick alike.
+    #[test]
+    fn contours_of_jagged_masks_never_cross_themselves(
+        radius in 18.0f64..60.0,
+        harmonics in prop::collection::vec((-0.12f64..0.12, 0.0..TAU), 0..=3),
+        jag in 0.0f64..4.0,
+        spikes in 0usize..40,
+        inlets in 0usize..8,
+        seed in any::<u64>(),
+        colour in any::<bool>(),
+    ) {
+        let picture = jagged_picture(radius, &harmonics, jag, spikes, inlets, seed, colour);
+        let img = image::DynamicImage::ImageRgb8(picture);
+        for nodes in [30, 60, 120] {
+            let params = contour::ContourParams {
+                nodes,
+                pick: colour.then_some(contour::ColourPick {
+                    at: Point::new(80.0, 80.0),
+                    tolerance: 40.0,
+                }),
+                ..Default::default()
+            };
+            let traced = contour::from_image(&img, &params);
+            prop_assert!(traced.is_ok(), "{nodes} nodes: {traced:?}");
+            let shape = traced.unwrap().shape;
+            prop_assert_eq!(shape.len(), nodes);
+            prop_assert!(!shape.self_intersects(), "{} nodes cross", nodes);
         }
     }
 }

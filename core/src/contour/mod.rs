@@ -10,10 +10,17 @@
 //! 4. `trace`: its outer boundary at sub-pixel precision (marching squares on the grey field at
 //!    the threshold). **Holes are ignored**: only the outer boundary is traced, and a point
 //!    picked inside a hole selects the component around it;
-//! 5. `resample`: N nodes, counter-clockwise as the image shows it (negative shoelace sum in
+//! 5. `smooth`: the boundary low-pass filtered along its arc length (a twiced Gaussian of
+//!    σ = h/2, h = L/N the node spacing, doubled while the resampled contour still crosses
+//!    itself, up to 16 h/2), so that the pixel-scale jags of a photo's edge cannot make the N
+//!    nodes' polygon cross itself;
+//! 6. `resample`: N nodes, counter-clockwise as the image shows it (negative shoelace sum in
 //!    raw coordinates), node 0 at "three o'clock" (the rightmost point of the contour at the
 //!    height of its area centroid), evenly spaced (by arc length, then relaxed to equal chords
 //!    so that sharp corners do not leave one short chord).
+//!
+//! Instead of steps 1-3, `pick` selects the object by colour from a seed pixel (a flood fill in
+//! CIE L\*a\*b\* within a tolerance ΔE, holes filled): [`ContourParams::pick`].
 //!
 //! Coordinates are pixels, y down, pixel (i, j) covering [i, i+1] × [j, j+1] with its value at
 //! its centre (method.md §0). [`interior_points`] optionally adds a grid of inner points.
@@ -25,12 +32,15 @@
 mod components;
 mod grey;
 mod interior;
+mod pick;
 pub mod resample;
+mod smooth;
 mod threshold;
 mod trace;
 
 pub use grey::MAX_BLUR;
 pub use interior::interior_points;
+pub use pick::{delta_e, lab, ColourPick, Mask, DEFAULT_TOLERANCE, MAX_TOLERANCE};
 
 use grey::GreyField;
 
@@ -50,6 +60,13 @@ pub const MAX_NODES: usize = 5000;
 /// Smallest spacing between nodes, in pixels: closer nodes would only sample the sub-pixel
 /// noise of the traced boundary.
 pub const MIN_SPACING: f64 = 0.5;
+
+/// The smoothing's σ as a fraction of the node spacing h (smooth.rs: at h/2 a wiggle of
+/// wavelength 2h, the finest N nodes can carry, keeps half its amplitude, one of h 1/70).
+const SMOOTHING: f64 = 0.5;
+
+/// How often σ is doubled when the resampled contour still crosses itself (to 16 × h/2).
+const SMOOTHING_DOUBLINGS: usize = 4;
 
 /// The grey level that separates object from background.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -75,7 +92,7 @@ pub enum ObjectPick {
 }
 
 /// How to turn an image into a shape. `Default`: 60 nodes, Otsu, side guessed, largest
-/// component, no blur.
+/// component, no blur, no colour pick.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ContourParams {
@@ -87,9 +104,14 @@ pub struct ContourParams {
     pub invert: Option<bool>,
     /// Which component is the object.
     pub object: ObjectPick,
-    /// Standard deviation of the Gaussian blur applied before thresholding, in pixels; 0 for
-    /// none, at most [`MAX_BLUR`]. About 1 px tames the noise of a photo.
+    /// Standard deviation of the Gaussian blur applied before thresholding (or to each colour
+    /// channel before a pick), in pixels; 0 for none, at most [`MAX_BLUR`]. About 1 px tames
+    /// the noise of a photo.
     pub blur: f32,
+    /// Pick the object by colour from a seed pixel instead (pick.rs): `threshold`, `invert`
+    /// and `object` are then not used.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pick: Option<ColourPick>,
 }
 
 impl Default for ContourParams {
@@ -100,6 +122,7 @@ impl Default for ContourParams {
             invert: None,
             object: ObjectPick::Largest,
             blur: 0.0,
+            pick: None,
         }
     }
 }
@@ -119,7 +142,10 @@ impl ContourParams {
         if !(0.0..=MAX_BLUR).contains(&self.blur) {
             return Err(ContourError::InvalidBlur(self.blur));
         }
-        Ok(())
+        match &self.pick {
+            Some(pick) => pick.validate(),
+            None => Ok(()),
+        }
     }
 }
 
@@ -128,10 +154,12 @@ impl ContourParams {
 pub struct Traced {
     /// The N nodes, in pixels.
     pub shape: Shape,
-    /// The threshold used (Otsu's or the given one).
-    pub threshold: u8,
-    /// Whether the object was the dark side.
-    pub inverted: bool,
+    /// The threshold used (Otsu's or the given one); `None` for a colour pick.
+    pub threshold: Option<u8>,
+    /// Whether the object was the dark side; `None` for a colour pick.
+    pub inverted: Option<bool>,
+    /// The colour pick, and the region it picked (holes filled), for a pick.
+    pub pick: Option<(ColourPick, Mask)>,
     /// Image width, in pixels.
     pub width: u32,
     /// Image height, in pixels.
@@ -145,8 +173,9 @@ impl Traced {
             image: image.map(str::to_string),
             width: Some(self.width),
             height: Some(self.height),
-            threshold: Some(self.threshold),
-            inverted: Some(self.inverted),
+            threshold: self.threshold,
+            inverted: self.inverted,
+            pick: self.pick.as_ref().map(|(p, _)| *p),
         }
     }
 }
@@ -212,6 +241,14 @@ pub enum ContourError {
         /// "above" or "at or below".
         side: &'static str,
     },
+    /// The drawn pixels of a pick are not one byte a pixel.
+    #[error("the drawn mask has {got} bytes, but the image's pixels need {expected} (pass one byte a pixel, row after row)")]
+    DrawnLength {
+        /// width × height.
+        expected: u64,
+        /// The length given.
+        got: usize,
+    },
     /// The picking point is not on the image.
     #[error(
         "the point ({x}, {y}) is not on the {width}×{height} image (pick a point on the object)"
@@ -263,6 +300,31 @@ pub enum ContourError {
         /// [`MAX_NODES`].
         max: usize,
     },
+    /// Tolerance negative, not a number or too large.
+    #[error("tolerance {0} is not in 0..=260 ΔE (give about 5 for a plain object on a plain background, 15-30 for a textured photo)")]
+    InvalidTolerance(f64),
+    /// The pick holds only the seed pixel.
+    #[error("no pixel next to ({x}, {y}) is within tolerance {tolerance} ΔE of its colour, so nothing is picked (raise the tolerance, or click inside the object)")]
+    NothingPicked {
+        /// The seed's x, in pixels.
+        x: f64,
+        /// The seed's y, in pixels.
+        y: f64,
+        /// The tolerance used, ΔE.
+        tolerance: f64,
+    },
+    /// The pick holds every pixel: there is no background to trace against.
+    #[error("tolerance {tolerance} ΔE picks the whole image (lower the tolerance, or click on the object rather than the background)")]
+    WholeImagePicked {
+        /// The tolerance used, ΔE.
+        tolerance: f64,
+    },
+    /// The contour still crossed itself at the strongest smoothing.
+    #[error("the object's outline crosses itself at {nodes} nodes even smoothed (ask for more nodes, or blur the image)")]
+    SelfCrossing {
+        /// Nodes asked for.
+        nodes: usize,
+    },
     /// The resampled nodes do not make a shape.
     #[error(transparent)]
     Shape(#[from] ShapeError),
@@ -277,7 +339,20 @@ pub fn from_image(img: &DynamicImage, params: &ContourParams) -> Result<Traced, 
             height: img.height(),
         });
     }
-    from_grey(GreyField::from_image(img), params)
+    match &params.pick {
+        Some(pick) => {
+            let rgb = img.to_rgb8();
+            let colours = pick::LabField::from_samples(
+                rgb.as_raw(),
+                3,
+                img.width(),
+                img.height(),
+                params.blur,
+            );
+            from_colours(&colours, pick, None, params)
+        }
+        None => from_grey(GreyField::from_image(img), params),
+    }
 }
 
 /// Trace the object of an RGBA8 buffer (4 bytes a pixel, row-major: a canvas's `ImageData`).
@@ -288,6 +363,43 @@ pub fn from_rgba(
     params: &ContourParams,
 ) -> Result<Traced, ContourError> {
     params.validate()?;
+    check_rgba(rgba, width, height)?;
+    match &params.pick {
+        Some(pick) => pick_rgba(rgba, width, height, pick, None, params),
+        None => from_grey(GreyField::from_rgba(rgba, width, height), params),
+    }
+}
+
+/// Pick the object of an RGBA8 buffer by colour (pick.rs), with the pixels drawn by hand added
+/// to the region: `drawn` holds one byte a pixel, row-major, non-zero where drawn. The contour
+/// settings other than `nodes` and `blur` are not used.
+pub fn pick_rgba(
+    rgba: &[u8],
+    width: u32,
+    height: u32,
+    pick: &ColourPick,
+    drawn: Option<&[u8]>,
+    params: &ContourParams,
+) -> Result<Traced, ContourError> {
+    params.validate()?;
+    pick.validate()?;
+    check_rgba(rgba, width, height)?;
+    let drawn: Option<Vec<bool>> = match drawn {
+        Some(d) if d.len() as u64 != u64::from(width) * u64::from(height) => {
+            return Err(ContourError::DrawnLength {
+                expected: u64::from(width) * u64::from(height),
+                got: d.len(),
+            })
+        }
+        Some(d) => Some(d.iter().map(|&b| b != 0).collect()),
+        None => None,
+    };
+    let colours = pick::LabField::from_samples(rgba, 4, width, height, params.blur);
+    from_colours(&colours, pick, drawn.as_deref(), params)
+}
+
+/// Refuse an empty RGBA buffer or one of the wrong length.
+fn check_rgba(rgba: &[u8], width: u32, height: u32) -> Result<(), ContourError> {
     if width == 0 || height == 0 {
         return Err(ContourError::EmptyImage { width, height });
     }
@@ -300,7 +412,32 @@ pub fn from_rgba(
             got: rgba.len(),
         });
     }
-    from_grey(GreyField::from_rgba(rgba, width, height), params)
+    Ok(())
+}
+
+/// Trace the object picked by colour; `params` are validated.
+fn from_colours(
+    colours: &pick::LabField,
+    pick: &ColourPick,
+    drawn: Option<&[bool]>,
+    params: &ContourParams,
+) -> Result<Traced, ContourError> {
+    let picked = pick::pick(colours, pick, drawn)?;
+    let bin = threshold::Binarized::signed(&picked.field);
+    let outline = trace::outer_boundary(&bin, picked.first);
+    Ok(Traced {
+        shape: outline_to_shape(
+            &outline,
+            params.nodes,
+            picked.mask.width,
+            picked.mask.height,
+        )?,
+        threshold: None,
+        inverted: None,
+        width: picked.mask.width,
+        height: picked.mask.height,
+        pick: Some((*pick, picked.mask)),
+    })
 }
 
 /// Decode image bytes and trace their object into the content of a `physmorph-shape/1` file,
@@ -379,26 +516,52 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
             }
         }
     };
-    let perimeter = resample::perimeter(&outline);
+    Ok(Traced {
+        shape: outline_to_shape(&outline, params.nodes, width, height)?,
+        threshold: Some(threshold),
+        inverted: Some(inverted),
+        pick: None,
+        width,
+        height,
+    })
+}
+
+/// The traced outline smoothed and resampled to `nodes` nodes (steps 5-6 of the module
+/// documentation): σ = h/2 first, doubled while the nodes' polygon crosses itself.
+fn outline_to_shape(
+    outline: &[Point],
+    nodes: usize,
+    width: u32,
+    height: u32,
+) -> Result<Shape, ContourError> {
+    let perimeter = resample::perimeter(outline);
     let max_nodes = (perimeter / MIN_SPACING).floor() as usize;
     if max_nodes < 3 {
         return Err(ContourError::ObjectTooTiny { perimeter });
     }
-    if params.nodes > max_nodes {
+    if nodes > max_nodes {
         return Err(ContourError::ObjectTooSmall {
             perimeter,
-            nodes: params.nodes,
+            nodes,
             max_nodes,
         });
     }
-    let shape = Shape::new(resample::resample(&outline, params.nodes))?;
-    Ok(Traced {
-        shape,
-        threshold,
-        inverted,
-        width,
-        height,
-    })
+    let mut sigma = SMOOTHING * perimeter / nodes as f64;
+    for _ in 0..=SMOOTHING_DOUBLINGS {
+        // Twicing overshoots by a little where the outline follows the image's edge and turns
+        // away from it: the smoothed outline is kept on the image.
+        let (w, h) = (f64::from(width), f64::from(height));
+        let smoothed: Vec<Point> = smooth::smooth(outline, sigma)
+            .into_iter()
+            .map(|p| Point::new(p.x.clamp(0.0, w), p.y.clamp(0.0, h)))
+            .collect();
+        let resampled = resample::resample(&smoothed, nodes);
+        if !crate::geometry::polyline_self_intersects(&resampled, true) {
+            return Ok(Shape::new(resampled)?);
+        }
+        sigma *= 2.0;
+    }
+    Err(ContourError::SelfCrossing { nodes })
 }
 
 /// The single grey level of a field whose values all round to it, if so.
@@ -517,7 +680,7 @@ mod tests {
             // Three o'clock start, then upwards on screen.
             assert!(t.shape.nodes[0].distance(Point::new(cx + r, cy)) < 0.5);
             assert!(t.shape.nodes[1].y < t.shape.nodes[0].y);
-            assert!(!t.inverted);
+            assert_eq!(t.inverted, Some(false));
         }
     }
 
@@ -647,7 +810,7 @@ mod tests {
         )
         .unwrap();
         check_conventions(&t, 40);
-        assert!(t.inverted);
+        assert_eq!(t.inverted, Some(true));
         assert!((t.shape.area() / (20.4 * 30.6) - 1.0).abs() < 0.01);
     }
 
@@ -675,7 +838,7 @@ mod tests {
             Err(ContourError::NoObjectAt {
                 x: 70.0,
                 y: 10.0,
-                threshold: largest.threshold,
+                threshold: largest.threshold.unwrap(),
             })
         );
         for (x, y) in [(-1.0, 5.0), (120.0, 5.0), (5.0, 80.0), (f64::NAN, 5.0)] {
@@ -698,7 +861,7 @@ mod tests {
             &with_nodes(60),
         )
         .unwrap();
-        assert!(!light.inverted && dark.inverted);
+        assert_eq!((light.inverted, dark.inverted), (Some(false), Some(true)));
         for (p, q) in light.shape.nodes.iter().zip(&dark.shape.nodes) {
             // The two renderings differ only by rounding of the mixed grey levels.
             assert!(p.distance(*q) < 0.02, "{p:?} {q:?}");
@@ -727,7 +890,7 @@ mod tests {
                 ..with_nodes(40)
             };
             let traced = trace(img.clone(), &params).unwrap();
-            assert_eq!(traced.threshold, t);
+            assert_eq!(traced.threshold, Some(t));
             // Node 0 is on the right edge, at the centroid's height.
             let x = traced.shape.nodes[0].x;
             let expected = 59.5 + (255.0 - (f64::from(t) + 0.5)) / (255.0 - 64.0);
@@ -754,8 +917,10 @@ mod tests {
         for (p, q) in a.shape.nodes.iter().zip(&b.shape.nodes) {
             assert!((*q - *p - shift).norm() < 0.3, "{p:?} {q:?}");
         }
+        // The start moves with the centroid's height, which the boundary's pixel phase moves by
+        // a few hundredths of a pixel (observed 0.106 px since the smoothing).
         let start_shift = (b.shape.nodes[0] - a.shape.nodes[0] - shift).norm();
-        assert!(start_shift < 0.1, "{start_shift}");
+        assert!(start_shift < 0.15, "{start_shift}");
     }
 
     #[test]
@@ -834,7 +999,11 @@ mod tests {
             };
             let t = from_image(&img, &params).unwrap();
             check_conventions(&t, 60);
-            assert!(t.inverted, "dark object guessed from the light border");
+            assert_eq!(
+                t.inverted,
+                Some(true),
+                "dark object guessed from the light border"
+            );
             let area_err = (t.shape.area() / (PI * a * b) - 1.0).abs();
             let worst = t
                 .shape
@@ -1017,6 +1186,7 @@ mod tests {
             invert: Some(true),
             object: ObjectPick::At(Point::new(3.0, 4.5)),
             blur: 1.0,
+            pick: None,
         };
         let v = serde_json::to_value(p).unwrap();
         assert_eq!(
@@ -1073,8 +1243,13 @@ mod tests {
                 Point::new(80.0 + r * a.sin(), 62.0 - r * a.cos())
             })
             .collect();
+        // The smoothing (σ = h/2 ≈ 3 px here) rounds the corners: a Gaussian moves a corner of
+        // angle θ about 0.4σ sin θ off its edges, twicing by less; observed ≤ 0.55 px within
+        // 2σ of a vertex (the inner ones), ≤ 0.42 px elsewhere.
         for p in &t.shape.nodes {
-            assert!(distance_to_segments(&outline, *p) < 0.5, "{p:?}");
+            let near_vertex = outline.iter().any(|q| q.distance(*p) < 6.0);
+            let tolerance = if near_vertex { 0.75 } else { 0.5 };
+            assert!(distance_to_segments(&outline, *p) < tolerance, "{p:?}");
         }
         // Observed 0.3 %: the relaxed spacing puts nodes close to the tips.
         let area_err = (t.shape.area() / signed_area(&outline).abs() - 1.0).abs();
@@ -1087,7 +1262,7 @@ mod tests {
             ));
             let t = from_image(&blob, &params).unwrap();
             check_conventions(&t, 60);
-            assert!(t.inverted);
+            assert_eq!(t.inverted, Some(true));
             let c = Point::new(100.5, 75.5);
             for p in &t.shape.nodes {
                 assert!(

@@ -128,6 +128,16 @@ impl<'a> Binarized<'a> {
         }
     }
 
+    /// A field that is already signed, positive on the object (the colour pick's tolerance
+    /// margin, pick.rs).
+    pub fn signed(field: &'a GreyField) -> Binarized<'a> {
+        Binarized {
+            field,
+            level: 0.0,
+            sign: 1.0,
+        }
+    }
+
     /// Image width in pixels.
     pub fn width(&self) -> u32 {
         self.field.width

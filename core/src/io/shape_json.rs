@@ -37,6 +37,9 @@ pub struct ShapeSource {
     /// True when the object was the dark side of the threshold.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub inverted: Option<bool>,
+    /// The colour pick (seed and tolerance ΔE) when the object was picked by colour instead.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pick: Option<crate::contour::ColourPick>,
 }
 
 /// A validated shape with its optional source: the content of a `physmorph-shape/1` file.
@@ -200,6 +203,7 @@ mod tests {
                 height: Some(48),
                 threshold: Some(127),
                 inverted: Some(false),
+                pick: None,
             }),
         );
         let text = file.to_json();

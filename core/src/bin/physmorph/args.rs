@@ -5,7 +5,9 @@
 use crate::failure::Failure;
 use clap::builder::TypedValueParser;
 use clap::{Args, Parser, Subcommand};
-use physmorph::contour::{ContourParams, ObjectPick, Threshold, DEFAULT_NODES, MAX_NODES};
+use physmorph::contour::{
+    ColourPick, ContourParams, ObjectPick, Threshold, DEFAULT_NODES, DEFAULT_TOLERANCE, MAX_NODES,
+};
 use physmorph::dynamics::{Loads, Newmark};
 use physmorph::fem::{Material, ModelParams, RigidModes, Sigma, DEFAULT_SIGMA_FACTOR};
 use physmorph::matching::{MatchParams, Method, DEFAULT_SKIP_LOW};
@@ -96,6 +98,18 @@ pub struct ContourArgs {
     /// Gaussian blur before thresholding, in pixels (about 1 for noisy photos; 0 = none).
     #[arg(long, value_name = "PX", default_value_t = 0.0, value_parser = parse_blur)]
     pub blur: f32,
+
+    /// Pick the object by colour instead of a threshold: a flood fill from the pixel X,Y
+    /// through the colours within --tolerance of its own (CIE Lab), holes filled.
+    #[arg(long, value_name = "X,Y", value_parser = parse_point,
+          conflicts_with_all = ["threshold", "otsu", "invert", "no_invert", "object"])]
+    pub pick: Option<Point>,
+
+    /// How far in colour the picked object may stray from the clicked pixel, ΔE (CIE76,
+    /// 0-260): about 5 for a plain object on a plain background, 15-30 for a textured photo
+    /// [default: 15].
+    #[arg(long, value_name = "T", requires = "pick", value_parser = parse_tolerance)]
+    pub tolerance: Option<f64>,
 }
 
 impl ContourArgs {
@@ -113,6 +127,10 @@ impl ContourArgs {
             },
             object: self.object,
             blur: self.blur,
+            pick: self.pick.map(|at| ColourPick {
+                at,
+                tolerance: self.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+            }),
         }
     }
 }
@@ -765,10 +783,28 @@ fn parse_object(s: &str) -> Result<ObjectPick, String> {
     if s.trim().eq_ignore_ascii_case("largest") {
         return Ok(ObjectPick::Largest);
     }
+    parse_point(s)
+        .map(ObjectPick::At)
+        .map_err(|_| "give `largest` or a pixel X,Y on the object".to_string())
+}
+
+fn parse_point(s: &str) -> Result<Point, String> {
     match s.split_once(',') {
-        Some((x, y)) => Ok(ObjectPick::At(Point::new(number(x)?, number(y)?))),
-        None => Err("give `largest` or a pixel X,Y on the object".to_string()),
+        Some((x, y)) => Ok(Point::new(number(x)?, number(y)?)),
+        None => Err("give a pixel X,Y on the object".to_string()),
     }
+}
+
+/// A tolerance the core accepts (its bounds, checked once there).
+fn parse_tolerance(s: &str) -> Result<f64, String> {
+    let tolerance = number(s)?;
+    ColourPick {
+        at: Point::default(),
+        tolerance,
+    }
+    .validate()
+    .map(|()| tolerance)
+    .map_err(|e| e.to_string())
 }
 
 fn parse_material(s: &str) -> Result<Material, String> {
@@ -970,6 +1006,11 @@ mod tests {
         assert!(positive("0").is_err());
         assert!(positive("nan").is_err());
         assert!(parse_blur("-1").is_err());
+        assert_eq!(parse_tolerance("12.5").unwrap(), 12.5);
+        for bad in ["-1", "nan", "inf", "261"] {
+            assert!(parse_tolerance(bad).is_err(), "{bad}");
+        }
+        assert!(parse_point("3").is_err());
         assert_eq!(parse_material("steel").unwrap().name, "steel");
         assert_eq!(parse_material("1e9,0.3,1000").unwrap().name, "custom");
         assert!(parse_material("unobtainium").is_err());
@@ -993,6 +1034,27 @@ mod tests {
                 "9",
                 "--otsu",
             ],
+            vec!["physmorph", "contour", "x.png", "--pick", "3,4", "--otsu"],
+            vec![
+                "physmorph",
+                "contour",
+                "x.png",
+                "--pick",
+                "3,4",
+                "--threshold",
+                "9",
+            ],
+            vec![
+                "physmorph",
+                "contour",
+                "x.png",
+                "--pick",
+                "3,4",
+                "--object",
+                "1,2",
+            ],
+            vec!["physmorph", "contour", "x.png", "--pick", "3,4", "--invert"],
+            vec!["physmorph", "contour", "x.png", "--tolerance", "9"],
             vec![
                 "physmorph",
                 "modes",
