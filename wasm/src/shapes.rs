@@ -165,7 +165,8 @@ pub fn contour_rgba(
 }
 
 /// The core's defaults, so that the page never repeats them: `{"contour": ContourParams,
-/// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N}`.
+/// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N, "max_tolerance": ΔE,
+/// "default_tolerance": ΔE}` (the colour pick's bounds, contour/pick.rs).
 #[wasm_bindgen]
 pub fn defaults() -> String {
     #[derive(Serialize)]
@@ -174,12 +175,16 @@ pub fn defaults() -> String {
         morph: MorphConfig,
         materials: Vec<Material>,
         max_nodes: usize,
+        max_tolerance: f64,
+        default_tolerance: f64,
     }
     let d = Defaults {
         contour: ContourParams::default(),
         morph: MorphConfig::default(),
         materials: Material::presets(),
         max_nodes: contour::MAX_NODES,
+        max_tolerance: contour::MAX_TOLERANCE,
+        default_tolerance: contour::DEFAULT_TOLERANCE,
     };
     serde_json::to_string(&d).unwrap_or_default()
 }

@@ -16,7 +16,14 @@ export interface ShapeJson {
     readonly height?: number;
     readonly threshold?: number;
     readonly inverted?: boolean;
+    readonly pick?: ColourPick;
   };
+}
+
+/** The core's `ColourPick`: the seed pixel and the tolerance ΔE (CIE76) of a pick by colour. */
+export interface ColourPick {
+  readonly at: Point;
+  readonly tolerance: number;
 }
 
 /** physmorph-matches/1. */
@@ -36,6 +43,8 @@ export interface ContourParams {
   readonly invert: boolean | null;
   readonly object: 'largest' | { readonly at: Point };
   readonly blur: number;
+  /** Pick the object by colour instead of the threshold (absent or null: threshold). */
+  readonly pick?: ColourPick | null;
 }
 
 /** The core's `Material`, SI units: Young's modulus E (Pa), Poisson's ratio ν, density ρ (kg/m³). */

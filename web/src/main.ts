@@ -214,6 +214,7 @@ async function start(): Promise<void> {
     core,
     examples: names,
     maxNodes: defaults.max_nodes,
+    tolerance: { max: defaults.max_tolerance, initial: defaults.default_tolerance },
     examplePair,
     changed: (side: Side, pane: SessionState['a']) => {
       // New shapes: matches by hand no longer name the same nodes.

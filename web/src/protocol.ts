@@ -92,6 +92,9 @@ export interface Defaults {
   readonly morph: MorphConfig;
   readonly materials: readonly Material[];
   readonly max_nodes: number;
+  /** The colour pick's largest and initial tolerance, ΔE. */
+  readonly max_tolerance: number;
+  readonly default_tolerance: number;
 }
 
 /** What the page can ask, keyed by kind, with the reply payload each gets. */

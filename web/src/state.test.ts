@@ -58,6 +58,15 @@ describe('sessions', () => {
     expect(back).toEqual(s);
   });
 
+  it('keep a colour pick and drop a malformed one', () => {
+    const pick = { at: [12.5, 30] as const, tolerance: 20 };
+    const s = { ...fresh, a: { ...fresh.a, contour: { ...contour, pick } } };
+    const saved = JSON.parse(JSON.stringify(writeSession(s)));
+    expect(readSession(saved, fresh, names)?.a.contour.pick).toEqual(pick);
+    saved.a.contour.pick = { at: [1], tolerance: 'x' };
+    expect(readSession(saved, fresh, names)?.a.contour).toEqual(contour);
+  });
+
   it('refuse what is not a session and drop invalid parts', () => {
     expect(readSession({ format: 'other' }, fresh, names)).toBeNull();
     expect(readSession('x', fresh, names)).toBeNull();

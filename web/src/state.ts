@@ -5,7 +5,13 @@
  * with checks: a saved value that does not fit is dropped, never half-applied.
  */
 
-import { isShapeJson, type ContourParams, type MorphConfig, type ShapeJson } from './formats';
+import {
+  isShapeJson,
+  type ColourPick,
+  type ContourParams,
+  type MorphConfig,
+  type ShapeJson,
+} from './formats';
 import { get, PARAMS, set } from './params';
 
 export type Side = 'a' | 'b';
@@ -107,6 +113,15 @@ export function merged<T>(base: T, value: unknown): T {
   ) as T;
 }
 
+/** A colour pick (`{at: [x, y], tolerance}`, finite numbers), or null. */
+function pickOf(x: unknown): ColourPick | null {
+  if (!isObject(x) || !Array.isArray(x['at']) || x['at'].length !== 2) return null;
+  const [px, py] = x['at'] as unknown[];
+  const t = x['tolerance'];
+  const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+  return finite(px) && finite(py) && finite(t) ? { at: [px, py], tolerance: t } : null;
+}
+
 /**
  * Reads a saved session against the defaults: the panes and pairs only when valid, every
  * parameter merged over the defaults (a parameter missing, as in a session saved before it
@@ -119,10 +134,13 @@ export function readSession(
   examples: readonly string[],
 ): SessionState | null {
   if (!isObject(x) || x['format'] !== SESSION_FORMAT) return null;
-  const pane = (p: unknown, d: PaneState): PaneState =>
-    isObject(p) && isInput(p['input'], examples)
-      ? { input: p['input'], contour: merged(d.contour, p['contour']) }
-      : d;
+  const pane = (p: unknown, d: PaneState): PaneState => {
+    if (!isObject(p) || !isInput(p['input'], examples)) return d;
+    const contour = merged(d.contour, p['contour']);
+    // The defaults hold no colour pick to merge over: a valid one is taken as it is.
+    const pick = isObject(p['contour']) ? pickOf(p['contour']['pick']) : null;
+    return { input: p['input'], contour: pick ? { ...contour, pick } : contour };
+  };
   const config = PARAMS.reduce(
     (c, p) =>
       p.kind === 'choice' && !p.options.some(([v]) => v === get(c, p.path))

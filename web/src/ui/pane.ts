@@ -1,8 +1,9 @@
 /**
  * One input pane (source A or target B): an example shape, an image (file picker, drag and
  * drop, paste), a shape file or a drawing, with the contour settings and a live preview of
- * the traced nodes. A click on an image picks the object. Whatever fails is said next to the
- * control and leaves the pane as it was.
+ * the traced nodes. A click on an image picks the object: the component under it, or with
+ * "colour pick" the region of similar colour around it (method.md §10), shown shaded over the
+ * preview. Whatever fails is said next to the control and leaves the pane as it was.
  */
 
 import type { Core } from '../core';
@@ -19,6 +20,8 @@ export interface PaneHost {
   readonly core: Core;
   readonly examples: readonly string[];
   readonly maxNodes: number;
+  /** The colour pick's tolerance slider: its largest and initial value, ΔE. */
+  readonly tolerance: { readonly max: number; readonly initial: number };
   examplePair(name: string): Promise<{ a: ShapeJson; b: ShapeJson }>;
   /** A new state and shape were taken. */
   changed(side: Side, state: PaneState, shape: ShapeJson): void;
@@ -36,6 +39,8 @@ export class Pane {
   private traceable: Traceable | null = null;
   private drawing: Point[] | null = null;
   private drawMode = false;
+  /** "colour pick" chosen, the click that picks not yet made. */
+  private pickMode = false;
   private tracing = false;
   private queued: Partial<ContourParams> | null = null;
   private readonly ui;
@@ -123,6 +128,7 @@ export class Pane {
           { id: id('threshold-mode') },
           h('option', { value: 'otsu' }, 'Otsu'),
           h('option', { value: 'level' }, 'level'),
+          h('option', { value: 'pick' }, 'colour pick'),
         ),
         h('input', {
           id: id('threshold'),
@@ -141,6 +147,28 @@ export class Pane {
           h('option', { value: 'dark' }, 'dark on light'),
         ),
       ),
+      h(
+        'div',
+        { class: 'row' },
+        h(
+          'label',
+          {
+            for: id('tolerance'),
+            title:
+              'Colour pick: how far in colour (ΔE, CIE76) the object may stray from the pixel clicked',
+          },
+          'Tolerance ΔE',
+        ),
+        h('input', {
+          id: id('tolerance'),
+          type: 'range',
+          min: '0',
+          max: String(host.tolerance.max),
+          step: '0.5',
+          value: String(host.tolerance.initial),
+        }),
+        h('output', { id: id('tolerance-value'), for: id('tolerance') }),
+      ),
       h('p', { class: 'error', id: id('error'), role: 'alert', hidden: '' }),
       h('p', { class: 'pane-info', id: id('info'), 'aria-live': 'polite' }),
     );
@@ -153,6 +181,8 @@ export class Pane {
       thresholdMode: element(`#${id('threshold-mode')}`, HTMLSelectElement, root),
       threshold: element(`#${id('threshold')}`, HTMLInputElement, root),
       invert: element(`#${id('invert')}`, HTMLSelectElement, root),
+      tolerance: element(`#${id('tolerance')}`, HTMLInputElement, root),
+      toleranceValue: element(`#${id('tolerance-value')}`, HTMLOutputElement, root),
       error: element(`#${id('error')}`, HTMLParagraphElement, root),
       info: element(`#${id('info')}`, HTMLParagraphElement, root),
     };
@@ -212,7 +242,9 @@ export class Pane {
       return;
     }
     const dataUrl = bytes.length * 1.4 < MAX_STORED_IMAGE ? await dataUrlOf(file) : null;
-    await this.traceFile(bytes, name, { ...this.state, input: { kind: 'image', name, dataUrl } });
+    // A colour pick's seed belongs to the old picture: the new one waits for its own click.
+    const contour = { ...this.state.contour, pick: null };
+    await this.traceFile(bytes, name, { contour, input: { kind: 'image', name, dataUrl } });
   }
 
   /** Traces an image file's bytes, read for the core by {@link readImage}. */
@@ -271,15 +303,19 @@ export class Pane {
     const { input, contour } = this.state;
     this.ui.example.value = input.kind === 'example' ? `${input.name}:${input.side}` : '';
     this.ui.nodes.value = String(contour.nodes);
+    const picking = Boolean(contour.pick) || this.pickMode;
     const level = typeof contour.threshold === 'object';
-    this.ui.thresholdMode.value = level ? 'level' : 'otsu';
-    this.ui.threshold.disabled = !level;
+    this.ui.thresholdMode.value = picking ? 'pick' : level ? 'level' : 'otsu';
     if (typeof contour.threshold === 'object')
       this.ui.threshold.value = String(contour.threshold.level);
     this.ui.invert.value = contour.invert === null ? 'auto' : contour.invert ? 'dark' : 'light';
+    if (contour.pick) this.ui.tolerance.value = String(contour.pick.tolerance);
+    this.ui.toleranceValue.textContent = this.ui.tolerance.value;
     const tunable = this.traceable !== null;
-    for (const c of [this.ui.nodes, this.ui.thresholdMode, this.ui.invert]) c.disabled = !tunable;
-    if (!tunable) this.ui.threshold.disabled = true;
+    for (const c of [this.ui.nodes, this.ui.thresholdMode]) c.disabled = !tunable;
+    this.ui.threshold.disabled = !tunable || picking || !level;
+    this.ui.invert.disabled = !tunable || picking;
+    this.ui.tolerance.disabled = !tunable || !picking;
     const n = this.shape?.nodes.length;
     this.ui.info.textContent =
       n === undefined
@@ -358,10 +394,24 @@ export class Pane {
       void this.retune({
         threshold:
           ui.thresholdMode.value === 'otsu' ? 'otsu' : { level: Number(ui.threshold.value) },
+        pick: null,
       });
-    ui.thresholdMode.addEventListener('change', threshold);
+    ui.thresholdMode.addEventListener('change', () => {
+      // Choosing the colour pick waits for the click on the object.
+      this.pickMode = ui.thresholdMode.value === 'pick';
+      if (this.pickMode) {
+        say(this.ui.error, '');
+        this.showControls();
+        this.ui.info.textContent = 'Click the object in the preview to pick it by its colour.';
+      } else threshold();
+    });
     // The preview follows the slider as it moves.
     ui.threshold.addEventListener('input', threshold);
+    ui.tolerance.addEventListener('input', () => {
+      ui.toleranceValue.textContent = ui.tolerance.value;
+      const pick = this.state.contour.pick;
+      if (pick) void this.retune({ pick: { at: pick.at, tolerance: Number(ui.tolerance.value) } });
+    });
     ui.invert.addEventListener(
       'change',
       () =>
@@ -392,7 +442,10 @@ export class Pane {
     ui.preview.addEventListener('click', (e) => {
       if (this.drawMode || !this.traceable) return;
       const at = this.imagePoint(this.canvasPoint(e));
-      if (at) void this.retune({ object: { at } });
+      if (!at) return;
+      if (this.pickMode || this.state.contour.pick)
+        void this.retune({ pick: { at, tolerance: Number(ui.tolerance.value) } });
+      else void this.retune({ object: { at } });
     });
   }
 
@@ -447,6 +500,12 @@ export class Pane {
       i === 0 ? context.moveTo(x + px * s, y + py * s) : context.lineTo(x + px * s, y + py * s),
     );
     context.closePath();
+    // A colour pick's region (the outline's inside, holes filled) shaded over the image.
+    if (this.state.contour.pick && bitmap) {
+      context.globalAlpha = 0.35;
+      context.fill();
+      context.globalAlpha = 1;
+    }
     context.stroke();
     for (const [px, py] of nodes) context.fillRect(x + px * s - 2, y + py * s - 2, 4, 4);
   }
@@ -486,11 +545,18 @@ export class Pane {
       height: PREVIEW.height,
     };
     const placeholder: ShapeJson = { format: 'physmorph-shape/1', nodes: [], closed: true };
+    this.pickMode = false;
     await this.trace(
       { image, name: 'drawing', bitmap: null },
       {
         input: { kind: 'shape', name: 'drawing', shape: placeholder },
-        contour: { ...this.state.contour, object: 'largest', threshold: 'otsu', invert: null },
+        contour: {
+          ...this.state.contour,
+          object: 'largest',
+          threshold: 'otsu',
+          invert: null,
+          pick: null,
+        },
       },
     );
   }
