@@ -756,6 +756,62 @@ test('drop and paste take images, a click picks the object, the threshold retrac
   await shot('12-threshold');
 });
 
+test('a click with a tolerance picks a photo-like object by colour; a failed pick keeps the outline', async () => {
+  await page.goto(server.url);
+  await ready();
+  // photo_like.jpg (tests/fixtures/README.md): 200 × 150, an orange blob of radius about 48 px
+  // about (104.3, 76.6) on a textured green ground; the preview shows it at 1.6× (320 × 240).
+  await page.setInputFiles('#file-a', `${FIXTURES}photo_like.jpg`);
+  await page.waitForFunction(
+    () => /** @type {HTMLSelectElement} */ (document.querySelector('#example-a')).value === '',
+  );
+  await page.selectOption('#threshold-mode-a', 'pick');
+  await page.waitForFunction(
+    () => !(/** @type {HTMLInputElement} */ (document.querySelector('#tolerance-a')).disabled),
+  );
+  await page.locator('#tolerance-a').fill('25');
+  /** @param {number} x @param {number} y canvas pixel */
+  const pixel = (x, y) =>
+    page.evaluate(
+      ([x, y]) => [
+        ...pixelsOf('#preview-a').data.subarray(4 * (y * 320 + x), 4 * (y * 320 + x) + 3),
+      ],
+      [x, y],
+    );
+  const centre = await pixel(167, 123);
+  const corner = await pixel(12, 12);
+  const before = await census('#preview-a');
+  const box = await page.locator('#preview-a').boundingBox();
+  assert.ok(box);
+  const scale = box.width / 320;
+  // Image pixel (100, 70), on the object.
+  await page.click('#preview-a', { position: { x: 160 * scale, y: 112 * scale } });
+  await page.waitForFunction((h) => {
+    const { data } = pixelsOf('#preview-a');
+    let hash = 0;
+    for (let i = 0; i < data.length; i += 4)
+      hash = (hash * 31 + (data[i] ?? 0) + (data[i + 1] ?? 0) * 7 + (data[i + 2] ?? 0) * 13) >>> 0;
+    return hash !== h;
+  }, before.hash);
+  assert.equal(await page.isHidden('#error-a'), true, (await page.textContent('#error-a')) ?? '');
+  assert.match((await page.textContent('#info-a')) ?? '', /^60 nodes/);
+  // The picked region is shaded over the preview: the object's middle, not the background.
+  const shaded = await pixel(167, 123);
+  assert.ok(
+    shaded.some((v, i) => Math.abs(v - (centre[i] ?? 0)) > 20),
+    `the object is not shaded: ${centre} → ${shaded}`,
+  );
+  assert.deepEqual(await pixel(12, 12), corner, 'the background was shaded');
+  await shot('13-colour-pick');
+
+  // Tolerance 0 picks nothing: the error is said beside the pane and the outline stays.
+  const picked = await census('#preview-a');
+  await page.locator('#tolerance-a').fill('0');
+  await page.waitForSelector('#error-a:not([hidden])');
+  assert.match((await page.textContent('#error-a')) ?? '', /nothing is picked/);
+  assert.equal((await census('#preview-a')).hash, picked.hash, 'the outline was lost');
+});
+
 /** The number of pairs the matches view reports. */
 async function pairCount() {
   const text = (await page.textContent('#match-info')) ?? '';
