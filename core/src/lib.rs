@@ -20,6 +20,7 @@ pub mod morph;
 pub mod quality;
 pub mod render;
 pub mod rigid;
+pub mod schema;
 pub mod stretch;
 pub mod synth;
 pub mod warp;

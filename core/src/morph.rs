@@ -43,6 +43,7 @@ use crate::modal::Modes;
 use crate::quality::Quality;
 use crate::render::{RenderError, StepData, Trajectory};
 use crate::rigid::{self, Similarity};
+use crate::schema;
 use crate::warp::{ImageMorph, MorphImages, WarpOptions};
 use crate::Error;
 use nalgebra::DVector;
@@ -220,13 +221,8 @@ impl MorphConfig {
     /// damping needs two frequencies).
     fn kept_modes(&self, total: usize) -> Result<usize, DynamicsError> {
         let f = self.modes_fraction;
-        if !(f.is_finite() && f > 0.0 && f <= 1.0) {
-            return Err(DynamicsError::Parameter {
-                name: "modes_fraction",
-                value: f,
-                expected: "a fraction in (0, 1], e.g. 1 for all modes or 0.667 for two thirds",
-            });
-        }
+        let bounds = schema::MODES_FRACTION;
+        DynamicsError::check(bounds.name, f, bounds.range())?;
         Ok(((f * total as f64).round() as usize).clamp(2.min(total), total))
     }
 }
@@ -654,13 +650,8 @@ pub fn integrate(
 /// Refuses a step limit past [`MAX_STEPS`], or one that would record more than
 /// [`MAX_NODE_STATES`] states of `nodes` nodes.
 fn check_work(max_steps: usize, nodes: usize) -> Result<(), DynamicsError> {
-    if max_steps > MAX_STEPS {
-        return Err(DynamicsError::Parameter {
-            name: "max_steps",
-            value: max_steps as f64,
-            expected: "a step limit of at most 10000",
-        });
-    }
+    let bounds = schema::MAX_STEPS_PARAM;
+    DynamicsError::check(bounds.name, max_steps as f64, bounds.range())?;
     let states = (max_steps + 1).saturating_mul(nodes);
     if states > MAX_NODE_STATES {
         return Err(DynamicsError::TooMuchWork {

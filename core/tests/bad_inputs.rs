@@ -485,7 +485,7 @@ fn material_young_not_positive() {
         says(
             Model::build(&circle(20), &with_material(e, 0.3, 1000.0)).unwrap_err(),
             &["Young's modulus"],
-            &["E > 0"],
+            &["E as a finite number > 0"],
         );
     }
 }
@@ -496,7 +496,7 @@ fn material_poisson_out_of_range() {
         says(
             Model::build(&circle(20), &with_material(1e9, nu, 1000.0)).unwrap_err(),
             &["Poisson's ratio"],
-            &["-1 < nu < 0.5"],
+            &["nu as a finite number > -1 and < 0.5"],
         );
     }
 }
@@ -507,7 +507,7 @@ fn material_density_not_positive() {
         says(
             Model::build(&circle(20), &with_material(1e9, 0.3, rho)).unwrap_err(),
             &["density"],
-            &["rho > 0"],
+            &["rho as a finite number > 0"],
         );
     }
 }
@@ -875,7 +875,7 @@ fn morph_k_negative_or_not_finite() {
                 ..MorphConfig::default()
             }),
             &["k = ", "is invalid"],
-            &["k ≥ 0"],
+            &["≥ 0"],
         );
     }
 }
@@ -954,7 +954,7 @@ fn morph_modes_fraction_out_of_range() {
                 ..MorphConfig::default()
             }),
             &["modes_fraction = "],
-            &["(0, 1]"],
+            &["> 0 and ≤ 1"],
         );
     }
 }
@@ -979,7 +979,7 @@ fn morph_stop_thresholds_out_of_range() {
             ..MorphConfig::default()
         }),
         &["equilibrium = -1"],
-        &["≥ 0 in pixels"],
+        &["a finite number ≥ 0"],
     );
     says(
         morph_error(MorphConfig {
@@ -987,7 +987,7 @@ fn morph_stop_thresholds_out_of_range() {
             ..MorphConfig::default()
         }),
         &["divergence_steps = 0"],
-        &["at least 1 step"],
+        &["a whole number ≥ 1"],
     );
 }
 
@@ -999,7 +999,7 @@ fn morph_max_steps_past_the_limit() {
             ..MorphConfig::default()
         }),
         &["max_steps = 10001"],
-        &["at most 10000"],
+        &["from 0 to 10000"],
     );
 }
 

@@ -979,3 +979,32 @@ fn committed_result_fixture_is_what_the_cli_writes() {
     ]);
     assert!(Path::new(&dir.path("f.svg")).is_file());
 }
+
+/// The committed parameter schema read by the page's unit tests (web/src/params.test.ts).
+const SCHEMA_FIXTURE: &str = "parameter_schema.json";
+
+#[test]
+fn committed_schema_fixture_is_what_the_cli_writes() {
+    let fresh = ok(&["params"]);
+    let committed = std::fs::read_to_string(fixture(SCHEMA_FIXTURE)).unwrap();
+    assert!(
+        fresh == committed,
+        "tests/fixtures/{SCHEMA_FIXTURE} is not the core's parameter schema; write it again \
+         with `cargo run -p physmorph -- params -o tests/fixtures/{SCHEMA_FIXTURE}`"
+    );
+}
+
+/// The flags take the core's bounds: k has none above (the page's old 1000 did), the step
+/// limit is the schema's, and a refusal says the range.
+#[test]
+fn flags_take_the_schemas_bounds() {
+    let dir = Scratch::new("bounds");
+    let (a, b) = small_pair(&dir);
+    let out = ok(&["morph", &a, &b, "--k", "2000", "--max-steps", "3", "-q"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["parameters"]["k"], 2000.0);
+    let line = fails(&["morph", &a, &b, "--max-steps", "10001"], 2);
+    assert!(line.contains("a whole number from 0 to 10000"), "{line}");
+    let line = fails(&["morph", &a, &b, "--newmark-delta", "0.4"], 2);
+    assert!(line.contains("≥ 0.5"), "{line}");
+}

@@ -9,6 +9,7 @@ use physmorph::io::image::DecodeLimits;
 use physmorph::io::shape_json::ShapeFile;
 use physmorph::morph::MorphConfig;
 use physmorph::render;
+use physmorph::schema;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
@@ -165,7 +166,9 @@ pub fn contour_rgba(
 }
 
 /// The core's defaults, so that the page never repeats them: `{"contour": ContourParams,
-/// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N}`.
+/// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N, "schema": [...]}`, the
+/// last the parameter schema (every morph parameter's bounds, unit, equation and help, the
+/// core's `schema::schema`).
 #[wasm_bindgen]
 pub fn defaults() -> String {
     #[derive(Serialize)]
@@ -174,12 +177,14 @@ pub fn defaults() -> String {
         morph: MorphConfig,
         materials: Vec<Material>,
         max_nodes: usize,
+        schema: Vec<schema::Entry>,
     }
     let d = Defaults {
         contour: ContourParams::default(),
         morph: MorphConfig::default(),
         materials: Material::presets(),
         max_nodes: contour::MAX_NODES,
+        schema: schema::schema(),
     };
     serde_json::to_string(&d).unwrap_or_default()
 }
@@ -301,5 +306,7 @@ mod tests {
             d["materials"].as_array().unwrap().len(),
             Material::presets().len()
         );
+        let table: serde_json::Value = serde_json::from_str(&schema::schema_json()).unwrap();
+        assert_eq!(d["schema"], table);
     }
 }

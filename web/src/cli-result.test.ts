@@ -9,8 +9,9 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { isShapeJson, type ContourParams, type MorphConfig, type ResultJson } from './formats';
-import { crossCheck, get, PARAMS, parseNumber } from './params';
+import { crossCheck, get, parseNumber } from './params';
 import { initialState, readSession, SESSION_FORMAT } from './state';
+import { PARAMS } from './test-schema';
 
 interface ResultFile extends ResultJson {
   readonly steps: readonly {
@@ -70,6 +71,7 @@ const read = (parameters: unknown, base: MorphConfig) =>
     { format: SESSION_FORMAT, config: JSON.parse(JSON.stringify(parameters)) },
     initialState('circle', contour, base),
     ['circle'],
+    PARAMS,
   )?.config;
 
 describe('a result written by the command line', () => {
@@ -103,15 +105,12 @@ describe('a result written by the command line', () => {
       if (p.kind === 'number') {
         expect(parseNumber(p, v === null ? '' : String(v)), p.path).toEqual({ value: v });
       } else if (p.kind === 'choice') {
-        expect(
-          p.options.map(([o]) => o),
-          p.path,
-        ).toContain(v);
+        expect(p.options, p.path).toContain(v);
       } else {
         expect(typeof v, p.path).toBe('boolean');
       }
     }
-    expect(crossCheck(result.parameters)).toBeNull();
+    expect(crossCheck(result.parameters, PARAMS)).toBeNull();
   });
 
   it('read as written before the method settings, takes the core’s defaults for them', () => {
@@ -138,6 +137,7 @@ describe('a result written by the command line', () => {
       JSON.parse(JSON.stringify(session)),
       initialState('circle', contour, other),
       ['circle'],
+      PARAMS,
     );
     expect(back).not.toBeNull();
     // A result written before the method settings keeps the page's own for them.
@@ -145,6 +145,17 @@ describe('a result written by the command line', () => {
     expect(back?.a.input).toEqual(session.a.input);
     expect(back?.b.input).toEqual(session.b.input);
     expect(back?.pairs).toEqual(result.matches.pairs);
+  });
+
+  it('loads into the panel with k = 2000, valid in the core, and every other value kept', () => {
+    const parameters = { ...result.parameters, k: 2000 };
+    const config = read(parameters, other);
+    expect(config?.k).toBe(2000);
+    expect(config).toEqual(parameters);
+    const k = PARAMS.find((p) => p.path === 'k');
+    expect(k?.kind === 'number' && parseNumber(k, '2000')).toEqual({ value: 2000 });
+    // A value the core refuses is not loaded: the page's default stands.
+    expect(read({ ...result.parameters, k: -1 }, other)?.k).toBe(other.k);
   });
 
   it('has steps of the initial shape’s node count, starting from it', () => {

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { readEmbed } from './embed-config';
 import type { MorphConfig } from './formats';
-import { get, PARAMS } from './params';
+import { get } from './params';
+import { PARAMS } from './test-schema';
 
 const defaults = {
   k: 1,
@@ -41,6 +42,7 @@ describe('readEmbed', () => {
     const e = readEmbed(
       '?example=star&autoplay=0&controls=0&color=charges&k=2.5&damping.1=0.1&rigid=remove&implicit_loads=1',
       defaults,
+      PARAMS,
     );
     expect(e).toMatchObject({
       example: 'star',
@@ -59,7 +61,7 @@ describe('readEmbed', () => {
   });
 
   it('defaults to playing with controls, and lists refused parameters', () => {
-    const e = readEmbed('?k=-1&rigid=sideways&color=rainbow', defaults);
+    const e = readEmbed('?k=-1&rigid=sideways&color=rainbow', defaults, PARAMS);
     expect(e).toMatchObject({
       example: null,
       autoplay: true,
@@ -70,8 +72,15 @@ describe('readEmbed', () => {
     expect(e.problems).toHaveLength(2);
   });
 
+  it('takes the core’s bounds: k = 2000 (past the page’s old 1000), not ν = 0.5', () => {
+    const e = readEmbed('?k=2000&material.nu=0.5', full, PARAMS);
+    expect(e.config.k).toBe(2000);
+    expect(e.config.material.nu).toBe(full.material.nu);
+    expect(e.problems).toEqual(['Poisson’s ratio ν must be a number > -1 and < 0.5, got 0.5']);
+  });
+
   it('reads the method settings, and refuses a choice or a switch it does not know', () => {
-    const e = readEmbed('?loads=nodal&rigid_modes=element&settle=0&self_contact=0', full);
+    const e = readEmbed('?loads=nodal&rigid_modes=element&settle=0&self_contact=0', full, PARAMS);
     expect(e.problems).toEqual([]);
     expect(e.config).toEqual({
       ...full,
@@ -80,8 +89,8 @@ describe('readEmbed', () => {
       settle: false,
       self_contact: false,
     });
-    expect(readEmbed('?settle=1', { ...full, settle: false }).config.settle).toBe(true);
-    const bad = readEmbed('?loads=magnetic&settle=maybe', full);
+    expect(readEmbed('?settle=1', { ...full, settle: false }, PARAMS).config.settle).toBe(true);
+    const bad = readEmbed('?loads=magnetic&settle=maybe', full, PARAMS);
     expect(bad.config).toEqual(full);
     expect(bad.problems).toEqual([
       'Loads cannot be “magnetic” (use consistent, nodal)',
@@ -115,7 +124,7 @@ describe('readEmbed', () => {
     expect(query.toString()).toMatch(/(^|&)rigid_modes=element&/);
     expect(query.toString()).toMatch(/(^|&)settle=0&/);
     expect(query.toString()).toMatch(/(^|&)self_contact=0(&|$)/);
-    const back = readEmbed(`?${query}`, full);
+    const back = readEmbed(`?${query}`, full, PARAMS);
     expect(back.problems).toEqual([]);
     expect(back.config).toEqual(config);
   });

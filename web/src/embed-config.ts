@@ -6,7 +6,7 @@
  */
 
 import type { MorphConfig } from './formats';
-import { PARAMS, parseNumber, set } from './params';
+import { parseNumber, set, type Param } from './params';
 import { COLOR_MODES, type ColorMode } from './state';
 
 export interface EmbedConfig {
@@ -27,12 +27,17 @@ const FLAG_TEXTS = new Map([
   ['false', false],
 ]);
 
-export function readEmbed(search: string, defaults: MorphConfig): EmbedConfig {
+/** The embed's settings from its URL `search`, each parameter read by `params` (the schema's). */
+export function readEmbed(
+  search: string,
+  defaults: MorphConfig,
+  params: readonly Param[],
+): EmbedConfig {
   const q = new URLSearchParams(search);
   const color = q.get('color');
   let config = defaults;
   const problems: string[] = [];
-  for (const p of PARAMS) {
+  for (const p of params) {
     const text = q.get(p.path);
     if (text === null) continue;
     if (p.kind === 'number') {
@@ -42,10 +47,10 @@ export function readEmbed(search: string, defaults: MorphConfig): EmbedConfig {
     } else if (p.kind === 'flag') {
       if (FLAG_TEXTS.has(text)) config = set(config, p.path, FLAG_TEXTS.get(text));
       else problems.push(`${p.label} cannot be “${text}” (use 1 or 0)`);
-    } else if (p.options.some(([v]) => v === text)) {
+    } else if (p.options.includes(text)) {
       config = set(config, p.path, text);
     } else {
-      problems.push(`${p.label} cannot be “${text}” (use ${p.options.map(([v]) => v).join(', ')})`);
+      problems.push(`${p.label} cannot be “${text}” (use ${p.options.join(', ')})`);
     }
   }
   return {

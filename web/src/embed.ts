@@ -7,6 +7,7 @@ import { Core } from './core';
 import { readEmbed } from './embed-config';
 import type { ShapeJson } from './formats';
 import { readImage } from './image-file';
+import { bind, flatten, type Param } from './params';
 import type { MorphSummary } from './protocol';
 import { describeRun } from './run-status';
 import { messageOf } from './service';
@@ -31,12 +32,13 @@ async function shapesOf(
   data: string | null,
   names: readonly string[],
   fresh: ReturnType<typeof initialState>,
+  params: readonly Param[],
 ) {
   if (data !== null) {
     const url = new URL(data, location.href);
     if (url.origin !== location.origin)
       throw new Error('data must be a file of this site (give a relative URL)');
-    const session = readSession(await (await fetch(url)).json(), fresh, names);
+    const session = readSession(await (await fetch(url)).json(), fresh, names, params);
     if (!session)
       throw new Error(
         `${data} is not a physmorph-session/1 file (save one from the physmorph page)`,
@@ -74,10 +76,11 @@ async function start(): Promise<void> {
     core.call('defaults', {}),
   ]);
   const names = examples.map((e) => e.name);
-  const embed = readEmbed(location.search, defaults.morph);
+  const params = flatten(bind(defaults.schema));
+  const embed = readEmbed(location.search, defaults.morph, params);
   if (embed.problems.length > 0) throw new Error(embed.problems.join('; '));
   const fresh = initialState(names[0] ?? '', defaults.contour, defaults.morph);
-  const { a, b, session } = await shapesOf(embed.example, embed.data, names, fresh);
+  const { a, b, session } = await shapesOf(embed.example, embed.data, names, fresh, params);
   const config = session?.config ?? embed.config;
   const matches = session?.pairs
     ? (

@@ -6,6 +6,7 @@
 import { CancelledError, Core } from './core';
 import type { MatchesJson, ModelParams, MorphConfig, ShapeJson } from './formats';
 import { spawnWorker } from './spawn';
+import { bind, flatten } from './params';
 import { messageOf } from './service';
 import {
   initialState,
@@ -92,7 +93,9 @@ async function start(): Promise<void> {
   } catch {
     stored = null;
   }
-  let state: SessionState = readSession(stored, fresh, names) ?? fresh;
+  const groups = bind(defaults.schema);
+  const paramList = flatten(groups);
+  let state: SessionState = readSession(stored, fresh, names, paramList) ?? fresh;
 
   const pairCache = new Map<string, Promise<{ a: ShapeJson; b: ShapeJson }>>();
   const examplePair = (name: string) => {
@@ -235,6 +238,7 @@ async function start(): Promise<void> {
   if (savedPairs) await useGivenPairs(savedPairs.map(([i, j]) => [i, j]));
 
   const params = new ParamsForm(
+    groups,
     ui.form,
     ui.preset,
     defaults.materials,
@@ -300,7 +304,7 @@ async function start(): Promise<void> {
     },
     session: () => writeSession(state),
     restore: async (x: unknown) => {
-      const read = readSession(x, fresh, names);
+      const read = readSession(x, fresh, names, paramList);
       if (!read)
         throw new Error(
           'this file is not a physmorph-session/1 file (open a session saved by this page)',

@@ -1,11 +1,23 @@
 import { describe, expect, it } from 'vitest';
-import { crossCheck, get, GROUPS, PARAMS, parseNumber, set, type NumberParam } from './params';
 import type { MorphConfig } from './formats';
+import {
+  bind,
+  crossCheck,
+  describe as say,
+  get,
+  LAYOUT,
+  parseNumber,
+  set,
+  within,
+  type NumberParam,
+} from './params';
+import { GROUPS, PARAMS, SCHEMA } from './test-schema';
 
-const k = PARAMS.find((p) => p.path === 'k') as NumberParam;
-const dt = PARAMS.find((p) => p.path === 'dt') as NumberParam;
-const stop = PARAMS.find((p) => p.path === 'stop_mean') as NumberParam;
-const steps = PARAMS.find((p) => p.path === 'max_steps') as NumberParam;
+const number = (path: string) => PARAMS.find((p) => p.path === path) as NumberParam;
+const k = number('k');
+const dt = number('dt');
+const stop = number('stop_mean');
+const steps = number('max_steps');
 
 describe('parameters', () => {
   it('each names an equation or a section in its tooltip and has a unique path', () => {
@@ -22,18 +34,58 @@ describe('parameters', () => {
       if (p.kind !== 'flag' || !p.needs) continue;
       const { path, value } = p.needs;
       const on = PARAMS.find((q) => q.path === path);
-      expect(on?.kind === 'choice' && on.options.some(([v]) => v === value), p.path).toBe(true);
+      expect(on?.kind === 'choice' && on.options.includes(value), p.path).toBe(true);
     }
   });
 
-  it('read numbers in range and say what is wrong otherwise', () => {
+  it('are the core’s: every bound, default, option and help is the schema’s entry', () => {
+    for (const p of PARAMS) {
+      const entry = SCHEMA.find((e) => e.name === p.path);
+      expect(entry, p.path).toBeDefined();
+      const { path: _path, label: _label, help, ...own } = p as NumberParam;
+      const { help: coreHelp, ...core } = entry as (typeof SCHEMA)[number];
+      expect({ ...own, choices: undefined, needs: undefined }, p.path).toEqual({
+        ...core,
+        choices: undefined,
+        needs: undefined,
+      });
+      expect(help.startsWith(coreHelp), p.path).toBe(true);
+      if (p.kind === 'choice') expect(p.choices.map(([v]) => v)).toEqual(p.options);
+    }
+    // Every number's default lies within its bounds, as the core's own test says.
+    for (const p of PARAMS)
+      if (p.kind === 'number' && p.default !== null)
+        expect(within(p.range, p.default as number), p.path).toBe(true);
+  });
+
+  it('refuse a page that shows a parameter the core does not list', () => {
+    expect(() => bind(SCHEMA.filter((e) => e.name !== 'k'))).toThrow(/no parameter “k”/);
+    expect(LAYOUT.flatMap((g) => g.params).length).toBe(PARAMS.length);
+  });
+
+  it('read numbers within the core’s bounds and say what is wrong otherwise', () => {
     expect(parseNumber(k, ' 2.5 ')).toEqual({ value: 2.5 });
+    expect(parseNumber(k, '2000')).toEqual({ value: 2000 });
     expect(parseNumber(k, 'abc')).toHaveProperty('error');
-    expect(parseNumber(k, '-1')).toHaveProperty('error');
+    expect(parseNumber(k, '-1')).toEqual({
+      error: 'Load stiffness k must be a number ≥ 0, got -1',
+    });
     expect(parseNumber(dt, '0')).toHaveProperty('error');
+    expect(parseNumber(dt, '1000')).toEqual({ value: 1000 });
     expect(parseNumber(steps, '2.5')).toHaveProperty('error');
+    expect(parseNumber(steps, '10000')).toEqual({ value: 10000 });
+    expect(parseNumber(steps, '10001')).toHaveProperty('error');
+    expect(parseNumber(number('material.nu'), '0.4999')).toEqual({ value: 0.4999 });
+    expect(parseNumber(number('material.nu'), '0.5')).toHaveProperty('error');
     expect(parseNumber(stop, '')).toEqual({ value: null });
     expect(parseNumber(k, '')).toHaveProperty('error');
+  });
+
+  it('say a range as the core does', () => {
+    expect(say(number('material.nu').range)).toBe('a number > -1 and < 0.5');
+    expect(say(number('modes_fraction').range)).toBe('a number > 0 and ≤ 1');
+    expect(say(steps.range)).toBe('a whole number from 0 to 10000');
+    expect(say(number('cx').range)).toBe('a number');
   });
 
   it('get and set dotted paths without touching the original', () => {
@@ -45,9 +97,11 @@ describe('parameters', () => {
     expect(get(set(c, 'a.b', 3), 'a.b')).toBe(3);
   });
 
-  it('check Newmark’s condition', () => {
+  it('check Newmark’s condition, the bound α takes from δ in the schema', () => {
     const base = { newmark: { alpha: 0.25, delta: 0.5 } } as MorphConfig;
-    expect(crossCheck(base)).toBeNull();
-    expect(crossCheck({ ...base, newmark: { alpha: 0.2, delta: 0.5 } })).toMatch(/2α ≥ δ/);
+    expect(crossCheck(base, PARAMS)).toBeNull();
+    expect(crossCheck({ ...base, newmark: { alpha: 0.2, delta: 0.5 } }, PARAMS)).toMatch(
+      /Newmark α must be at least 0.5 × Newmark δ = 0.25, got 0.2/,
+    );
   });
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { MorphConfig } from './formats';
-import { PARAMS } from './params';
+import { PARAMS } from './test-schema';
 import { METHODS, methodOf, withMethod } from './presets';
 
 const defaults = {
@@ -57,7 +57,7 @@ describe('method presets', () => {
       for (const [path, value] of Object.entries(m.settings(defaults))) {
         const p = PARAMS.find((q) => q.path === path);
         expect(p, path).toBeDefined();
-        if (p?.kind === 'choice') expect(p.options.map(([v]) => v)).toContain(value);
+        if (p?.kind === 'choice') expect(p.options).toContain(value);
         else expect(p?.kind, path).toBe('flag');
       }
   });

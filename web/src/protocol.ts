@@ -17,6 +17,7 @@ import type {
   Quality,
   ShapeJson,
 } from './formats';
+import type { Schema } from './params';
 
 /** An RGBA colour, each channel 0–255. */
 export type Rgba = readonly [number, number, number, number];
@@ -92,6 +93,8 @@ export interface Defaults {
   readonly morph: MorphConfig;
   readonly materials: readonly Material[];
   readonly max_nodes: number;
+  /** Every morph parameter's bounds, default, unit, equation and help (`physmorph::schema`). */
+  readonly schema: Schema;
 }
 
 /** What the page can ask, keyed by kind, with the reply payload each gets. */

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { ContourParams, MorphConfig } from './formats';
+import { PARAMS } from './test-schema';
 import {
   advance,
   initialState,
@@ -54,13 +55,13 @@ describe('sessions', () => {
       ] as [number, number][],
       color: 'charges' as const,
     };
-    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names);
+    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names, PARAMS);
     expect(back).toEqual(s);
   });
 
   it('refuse what is not a session and drop invalid parts', () => {
-    expect(readSession({ format: 'other' }, fresh, names)).toBeNull();
-    expect(readSession('x', fresh, names)).toBeNull();
+    expect(readSession({ format: 'other' }, fresh, names, PARAMS)).toBeNull();
+    expect(readSession('x', fresh, names, PARAMS)).toBeNull();
     const odd = readSession(
       {
         format: 'physmorph-session/1',
@@ -72,6 +73,7 @@ describe('sessions', () => {
       },
       fresh,
       names,
+      PARAMS,
     );
     expect(odd?.a).toEqual(fresh.a);
     expect(odd?.b.input).toEqual({ kind: 'example', name: 'star', side: 'b' });
@@ -96,7 +98,7 @@ describe('sessions', () => {
         implicit_loads: true,
       },
     };
-    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names);
+    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names, PARAMS);
     expect(back?.config).toEqual(s.config);
   });
 
@@ -115,6 +117,7 @@ describe('sessions', () => {
       { format: 'physmorph-session/1', config: older, color: 'charges' },
       fresh,
       names,
+      PARAMS,
     );
     expect(back?.config).toEqual({ ...config, k: 2 });
     const odd = readSession(
@@ -124,6 +127,7 @@ describe('sessions', () => {
       },
       fresh,
       names,
+      PARAMS,
     );
     expect(odd?.config).toEqual({ ...config, rigid_modes: 'element' });
   });

@@ -6,7 +6,7 @@
  */
 
 import { isShapeJson, type ContourParams, type MorphConfig, type ShapeJson } from './formats';
-import { get, PARAMS, set } from './params';
+import { get, set, within, type NumberParam, type Param } from './params';
 
 export type Side = 'a' | 'b';
 
@@ -107,29 +107,28 @@ export function merged<T>(base: T, value: unknown): T {
   ) as T;
 }
 
+/** Whether `v` is a value of the number parameter `p`: in its range, or null if optional. */
+function fits(p: NumberParam, v: unknown): boolean {
+  return v === null ? p.optional : typeof v === 'number' && within(p.range, v);
+}
+
 /**
  * Reads a saved session against the defaults: the panes and pairs only when valid, every
  * parameter merged over the defaults (a parameter missing, as in a session saved before it
- * existed, or a choice the panel does not offer takes its default). Returns `null` when `x` is
- * not a session at all.
+ * existed, a choice the core does not offer or a number out of the core's bounds, as `params`
+ * give them, takes its default). Returns `null` when `x` is not a session at all.
  */
 export function readSession(
   x: unknown,
   defaults: SessionState,
   examples: readonly string[],
+  params: readonly Param[],
 ): SessionState | null {
   if (!isObject(x) || x['format'] !== SESSION_FORMAT) return null;
   const pane = (p: unknown, d: PaneState): PaneState =>
     isObject(p) && isInput(p['input'], examples)
       ? { input: p['input'], contour: merged(d.contour, p['contour']) }
       : d;
-  const config = PARAMS.reduce(
-    (c, p) =>
-      p.kind === 'choice' && !p.options.some(([v]) => v === get(c, p.path))
-        ? set(c, p.path, get(defaults.config, p.path))
-        : c,
-    merged(defaults.config, x['config']),
-  );
   // Nullable parameters take a number or null whatever their default.
   const nullable = (k: 'stop_mean' | 'stop_total'): number | null => {
     const v = isObject(x['config']) ? x['config'][k] : undefined;
@@ -139,18 +138,27 @@ export function readSession(
     isObject(x['config']) && isObject(x['config']['matching'])
       ? x['config']['matching']['count']
       : undefined;
-  return {
-    a: pane(x['a'], defaults.a),
-    b: pane(x['b'], defaults.b),
-    config: {
-      ...config,
+  const read = merged(defaults.config, x['config']);
+  const config = params.reduce(
+    (c, p) =>
+      (p.kind === 'choice' && !p.options.includes(String(get(c, p.path)))) ||
+      (p.kind === 'number' && !fits(p, get(c, p.path)))
+        ? set(c, p.path, get(defaults.config, p.path))
+        : c,
+    {
+      ...read,
       stop_mean: nullable('stop_mean'),
       stop_total: nullable('stop_total'),
       matching: {
-        ...config.matching,
+        ...read.matching,
         count: count === null || typeof count === 'number' ? count : defaults.config.matching.count,
       },
     },
+  );
+  return {
+    a: pane(x['a'], defaults.a),
+    b: pane(x['b'], defaults.b),
+    config,
     pairs: isPairs(x['pairs']) ? x['pairs'] : null,
     color: COLOR_MODES.includes(x['color'] as ColorMode)
       ? (x['color'] as ColorMode)

@@ -31,7 +31,7 @@ pub enum DynamicsError {
         /// The value given.
         value: f64,
         /// What is accepted.
-        expected: &'static str,
+        expected: Range,
     },
     /// The morph would record more node states than allowed (docs/limits.md).
     #[error("max_steps = {steps} on {nodes} nodes would record more than the {max} node states allowed (give a smaller max_steps, or shapes with fewer nodes)")]
@@ -61,6 +61,22 @@ pub enum DynamicsError {
     NotPositiveDefinite,
 }
 
+impl DynamicsError {
+    /// [`DynamicsError::Parameter`] unless `value` lies in `expected`.
+    pub fn check(name: &'static str, value: f64, expected: Range) -> Result<(), DynamicsError> {
+        if expected.contains(value) {
+            Ok(())
+        } else {
+            Err(DynamicsError::Parameter {
+                name,
+                value,
+                expected,
+            })
+        }
+    }
+}
+
+use crate::schema::{self, Range};
 use nalgebra::{DMatrix, DVector};
 use newmark::Motion;
 
@@ -227,24 +243,14 @@ impl<'a> Integration<'a> {
                 nodes: matched.len(),
             });
         }
-        let check = |name: &'static str, v: f64, ok: bool, expected: &'static str| {
-            if ok && v.is_finite() {
-                Ok(())
-            } else {
-                Err(DynamicsError::Parameter {
-                    name,
-                    value: v,
-                    expected,
-                })
-            }
-        };
-        check("k", settings.k, settings.k >= 0.0, "a finite k ≥ 0")?;
-        check("cx", settings.cx, true, "a finite number")?;
-        check("cv", settings.cv, true, "a finite number")?;
+        let check = |p: schema::Parameter, v: f64| DynamicsError::check(p.name, v, p.range());
+        check(schema::K, settings.k)?;
+        check(schema::CX, settings.cx)?;
+        check(schema::CV, settings.cv)?;
         let step = settings.newmark.step(settings.dt)?;
         let pull = targets - initial;
         let beta = system.stiffness_damping;
-        check("stiffness_damping", beta, beta >= 0.0, "a finite β̂ ≥ 0")?;
+        DynamicsError::check("stiffness_damping", beta, Range::NON_NEGATIVE)?;
 
         let u0 = initial::displacement(settings.cx, settings.k, targets, initial, matched);
         let (x0, v0) = initial::modal(system.modes, system.mass, &u0, settings.cv);

@@ -13,6 +13,7 @@
 //! (Bathe, *Finite Element Procedures*, table 9.3); eq. 16 of the paper is the same update
 //! written with its load evaluated at t (R^t), which is the caller's choice of `f`.
 
+use crate::schema;
 use serde::{Deserialize, Serialize};
 
 /// Why Newmark parameters or a time step were refused.
@@ -94,14 +95,16 @@ impl Newmark {
         if !alpha.is_finite() || !delta.is_finite() {
             return Err(NewmarkError::NonFinite { alpha, delta });
         }
-        if delta < 0.5 {
+        if !schema::NEWMARK_DELTA.accepts(delta) {
             return Err(NewmarkError::DeltaBelowHalf { delta });
         }
-        if 2.0 * alpha < delta {
-            return Err(NewmarkError::AlphaBelowHalfDelta {
-                alpha,
-                half_delta: delta / 2.0,
-            });
+        if let Some(least) = schema::NEWMARK_ALPHA.at_least() {
+            if alpha < least.factor * delta {
+                return Err(NewmarkError::AlphaBelowHalfDelta {
+                    alpha,
+                    half_delta: least.factor * delta,
+                });
+            }
         }
         Ok(Newmark { alpha, delta })
     }
@@ -133,7 +136,7 @@ impl Newmark {
 
     /// The integration constants for a time step Δt (> 0, in the model's time unit).
     pub fn step(&self, dt: f64) -> Result<Step, NewmarkError> {
-        if !(dt.is_finite() && dt > 0.0) {
+        if !schema::DT.accepts(dt) {
             return Err(NewmarkError::TimeStep(dt));
         }
         let (a, d) = (self.alpha, self.delta);

@@ -2,6 +2,7 @@
 //! step limit, divergence, or cancellation by the caller.
 
 use super::DynamicsError;
+use crate::schema;
 use serde::{Deserialize, Serialize};
 
 /// Which criterion ended the morph (the `"stop"` field of physmorph-result/1).
@@ -55,32 +56,15 @@ impl Criteria {
     /// Checks that every threshold is a finite, non-negative number and that the divergence
     /// test looks at least at one step.
     pub fn validate(&self) -> Result<(), DynamicsError> {
-        let px = |name: &'static str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(DynamicsError::Parameter {
-                    name,
-                    value: v,
-                    expected: "a finite distance ≥ 0 in pixels",
-                })
-            }
-        };
+        let check = |p: schema::Parameter, v: f64| DynamicsError::check(p.name, v, p.range());
         if let Some(v) = self.total_px {
-            px("stop_total", v)?;
+            check(schema::STOP_TOTAL, v)?;
         }
         if let Some(v) = self.mean_px {
-            px("stop_mean", v)?;
+            check(schema::STOP_MEAN, v)?;
         }
-        px("equilibrium", self.equilibrium_px)?;
-        if self.divergence_steps == 0 {
-            return Err(DynamicsError::Parameter {
-                name: "divergence_steps",
-                value: 0.0,
-                expected: "at least 1 step",
-            });
-        }
-        Ok(())
+        check(schema::EQUILIBRIUM, self.equilibrium_px)?;
+        check(schema::DIVERGENCE_STEPS, self.divergence_steps as f64)
     }
 
     /// True when the distance is within an approach threshold.

@@ -6,6 +6,7 @@
 //! at the lowest and highest non-rigid frequency used) and the two coefficients follow.
 
 use super::FemError;
+use crate::schema;
 use serde::{Deserialize, Serialize};
 
 /// Rayleigh damping coefficients: C = α̂ M + β̂ K (eq. 5).
@@ -26,8 +27,8 @@ impl Rayleigh {
     /// the two frequencies coincide, or the ratios would make α̂ or β̂ negative (some modes
     /// would then gain energy).
     pub fn from_ratios(xi1: f64, omega1: f64, xi2: f64, omega2: f64) -> Result<Rayleigh, FemError> {
-        for xi in [xi1, xi2] {
-            if !(xi.is_finite() && xi >= 0.0) {
+        for (xi, bounds) in [(xi1, schema::DAMPING_LOW), (xi2, schema::DAMPING_HIGH)] {
+            if !bounds.accepts(xi) {
                 return Err(FemError::InvalidDampingRatio(xi));
             }
         }

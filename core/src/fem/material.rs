@@ -8,6 +8,7 @@
 //! mapped by [`NormalizationRule`]; every constant of that mapping is in [`RULE`].
 
 use super::FemError;
+use crate::schema;
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
@@ -220,16 +221,16 @@ impl Material {
         Ok(m)
     }
 
-    /// Checks E > 0, ρ > 0 (both finite) and −1 < ν < 0.5, the range in which the
-    /// plane-stress matrix is positive definite.
+    /// Checks E, ν and ρ against their bounds in [`schema`]: E > 0, ρ > 0 (both finite) and
+    /// −1 < ν < 0.5, the range in which the plane-stress matrix is positive definite.
     pub fn validate(&self) -> Result<(), FemError> {
-        if !(self.young.is_finite() && self.young > 0.0) {
+        if !schema::YOUNG.accepts(self.young) {
             return Err(FemError::InvalidYoung(self.young));
         }
-        if !(self.poisson.is_finite() && self.poisson > -1.0 && self.poisson < 0.5) {
+        if !schema::POISSON.accepts(self.poisson) {
             return Err(FemError::InvalidPoisson(self.poisson));
         }
-        if !(self.density.is_finite() && self.density > 0.0) {
+        if !schema::DENSITY.accepts(self.density) {
             return Err(FemError::InvalidDensity(self.density));
         }
         Ok(())

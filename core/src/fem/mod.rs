@@ -27,7 +27,7 @@ pub enum FemError {
     #[error(transparent)]
     Shape(#[from] ShapeError),
     /// σ is zero, negative or not finite.
-    #[error("sigma must be a positive finite number, got {0} (give a positive --sigma-factor or --sigma)")]
+    #[error("sigma must be {range}, got {0} (give a positive --sigma-factor or --sigma)", range = crate::schema::SIGMA_FACTOR.range())]
     InvalidSigma(f64),
     /// G is too close to singular for f64 (eq. 3, method.md §1).
     #[error(
@@ -60,17 +60,18 @@ pub enum FemError {
         known: String,
     },
     /// Young's modulus is not positive and finite.
-    #[error("Young's modulus must be a positive finite number of pascals, got {0} (give E > 0)")]
+    #[error("Young's modulus E = {0} Pa is out of bounds (give E as {range}, in pascals)", range = crate::schema::YOUNG.range())]
     InvalidYoung(f64),
     /// Poisson's ratio outside (−1, 0.5).
-    #[error("Poisson's ratio must lie strictly between -1 and 0.5, got {0} (give -1 < nu < 0.5)")]
+    #[error("Poisson's ratio nu = {0} is out of bounds, where the plane-stress law is not positive definite (give nu as {range})", range = crate::schema::POISSON.range())]
     InvalidPoisson(f64),
     /// Density is not positive and finite.
-    #[error("density must be a positive finite number of kg/m^3, got {0} (give rho > 0)")]
+    #[error("density rho = {0} kg/m^3 is out of bounds (give rho as {range}, in kg/m^3)", range = crate::schema::DENSITY.range())]
     InvalidDensity(f64),
     /// A critical damping ratio is negative or not finite.
     #[error(
-        "a critical damping ratio must be a finite number >= 0, got {0} (give e.g. 0.005,0.03)"
+        "a critical damping ratio must be {range}, got {0} (give e.g. 0.005,0.03)",
+        range = crate::schema::DAMPING_LOW.range()
     )]
     InvalidDampingRatio(f64),
     /// A frequency for the damping ratios is not positive and finite.

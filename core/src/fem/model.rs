@@ -7,6 +7,7 @@ use super::rigid_modes::{project_stiffness, RigidModes};
 use super::FemError;
 use crate::geometry::{Normalization, Point, Shape, Turn};
 use crate::linalg::Cholesky;
+use crate::schema;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -95,10 +96,14 @@ impl Model {
     pub fn build(shape: &Shape, params: &ModelParams) -> Result<Model, FemError> {
         let shape = Shape::with_closed(shape.nodes.clone(), shape.closed)?;
         params.material.validate()?;
-        let sigma_px = params.sigma.pixels(&shape);
-        if !(sigma_px.is_finite() && sigma_px > 0.0) {
-            return Err(FemError::InvalidSigma(sigma_px));
+        let (given, bounds) = match params.sigma {
+            Sigma::Factor(f) => (f, schema::SIGMA_FACTOR),
+            Sigma::Absolute(px) => (px, schema::SIGMA_ABSOLUTE),
+        };
+        if !bounds.accepts(given) {
+            return Err(FemError::InvalidSigma(given));
         }
+        let sigma_px = params.sigma.pixels(&shape);
         let frame = shape.normalization();
         let nodes = shape.normalized_nodes(&frame);
         let sigma = sigma_px / frame.scale;

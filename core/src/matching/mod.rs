@@ -25,6 +25,7 @@ pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 use crate::fem::{FemError, Model, ModelParams, Sigma};
 use crate::geometry::{Point, Shape};
 use crate::modal::{ModalError, Modes};
+use crate::schema;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -132,7 +133,7 @@ impl MatchParams {
     pub fn band(&self, m: usize, n: usize, available: usize) -> Result<usize, MatchError> {
         let above = available.saturating_sub(self.skip_low);
         match self.count {
-            Some(0) => Err(MatchError::EmptyBand),
+            Some(c) if !schema::MATCH_COUNT.accepts(c as f64) => Err(MatchError::EmptyBand),
             Some(c) if c > above => Err(MatchError::BandOutOfRange {
                 skip: self.skip_low,
                 count: c,

@@ -5,7 +5,7 @@
  */
 
 import type { Material, MorphConfig } from '../formats';
-import { crossCheck, get, GROUPS, parseNumber, set, type Param } from '../params';
+import { crossCheck, flatten, get, parseNumber, set, type Group, type Param } from '../params';
 import { METHODS, methodOf, withMethod } from '../presets';
 import { h, say } from './dom';
 
@@ -19,6 +19,7 @@ export class ParamsForm {
   private readonly methodHelp = h('span', { class: 'help', id: 'methods-help' });
 
   constructor(
+    private readonly groups: readonly Group[],
     form: HTMLFormElement,
     private readonly preset: HTMLSelectElement,
     private readonly materials: readonly Material[],
@@ -49,7 +50,7 @@ export class ParamsForm {
       this.methods.push({ button, id: method.id });
     }
     methods.append(this.methodHelp);
-    for (const group of GROUPS) {
+    for (const group of groups) {
       const fieldset = h('fieldset', {}, h('legend', {}, group.title));
       for (const param of group.params) fieldset.append(this.field(param));
       form.append(fieldset);
@@ -82,7 +83,7 @@ export class ParamsForm {
     let input: HTMLInputElement | HTMLSelectElement;
     if (param.kind === 'choice') {
       input = h('select', { id, name: param.path });
-      for (const [value, label] of param.options) input.add(new Option(label, value));
+      for (const [value, label] of param.choices) input.add(new Option(label, value));
     } else if (param.kind === 'flag') {
       input = h('input', { id, name: param.path, type: 'checkbox' });
     } else {
@@ -133,7 +134,7 @@ export class ParamsForm {
     }
     let next = set(this.config, param.path, value);
     if (param.path.startsWith('material.')) next = set(next, 'material.name', 'custom');
-    const problem = crossCheck(next);
+    const problem = crossCheck(next, flatten(this.groups));
     if (problem) {
       say(error, problem);
       return;

@@ -9,8 +9,9 @@ use physmorph::contour::{ContourParams, ObjectPick, Threshold, DEFAULT_NODES, MA
 use physmorph::dynamics::{Loads, Newmark};
 use physmorph::fem::{Material, ModelParams, RigidModes, Sigma, DEFAULT_SIGMA_FACTOR};
 use physmorph::matching::{MatchParams, Method, DEFAULT_SKIP_LOW};
-use physmorph::morph::{MorphConfig, RigidMode, MAX_STEPS};
+use physmorph::morph::{MorphConfig, RigidMode};
 use physmorph::render::ColorMode;
+use physmorph::schema::{self, Parameter};
 use physmorph::Point;
 use std::fmt;
 use std::path::PathBuf;
@@ -60,6 +61,9 @@ pub enum Command {
     Render(RenderCommand),
     /// List the built-in example pairs, or write one of their shapes.
     Examples(ExamplesCommand),
+    /// Write the parameter schema: every morph parameter with its default, bounds, unit,
+    /// equation and help (JSON, the table the page's panel reads).
+    Params(ParamsCommand),
     /// Time every stage of the pipeline at growing node counts (physmorph-bench/1 with --json).
     Bench(BenchCommand),
 }
@@ -123,12 +127,12 @@ impl ContourArgs {
 pub struct ModelArgs {
     /// Gaussian width σ of the element (eq. 1) as a multiple of the mean distance between
     /// neighbouring nodes.
-    #[arg(long, value_name = "F", default_value_t = DEFAULT_SIGMA_FACTOR, value_parser = positive)]
+    #[arg(long, value_name = "F", default_value_t = DEFAULT_SIGMA_FACTOR, value_parser = bounded(schema::SIGMA_FACTOR))]
     pub sigma_factor: f64,
 
     /// Gaussian width σ (eq. 1) in pixels, instead of --sigma-factor [default: none, σ from
     /// --sigma-factor].
-    #[arg(long, value_name = "PX", conflicts_with = "sigma_factor", value_parser = positive)]
+    #[arg(long, value_name = "PX", conflicts_with = "sigma_factor", value_parser = bounded(schema::SIGMA_ABSOLUTE))]
     pub sigma: Option<f64>,
 
     /// Virtual material: polyethylene (the paper's), rubber, aluminium, steel, or `E,nu,rho`
@@ -200,12 +204,12 @@ pub struct ModesCommand {
 #[command(next_help_heading = "Matching")]
 pub struct MatchArgs {
     /// Lowest (rigid-like) modes left out of the modal signatures (eq. 8).
-    #[arg(long, value_name = "S", default_value_t = DEFAULT_SKIP_LOW)]
+    #[arg(long, value_name = "S", default_value_t = DEFAULT_SKIP_LOW, value_parser = count(schema::SKIP_LOW))]
     pub skip_low: usize,
 
     /// Modes kept in the signatures after the skipped ones (eq. 8) [default: a quarter of
     /// min(2m, 2n)].
-    #[arg(long, value_name = "C", value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
+    #[arg(long, value_name = "C", value_parser = count(schema::MATCH_COUNT))]
     pub modes: Option<usize>,
 }
 
@@ -265,11 +269,11 @@ pub struct MatchCommand {
 pub struct DynamicsArgs {
     /// Stiffness constant k of the loads R_i = k (X₂,ᵢ' − Xᵢ) pulling each node to its target
     /// (eq. 20-21), ≥ 0. Large k with explicit loads diverges, as the paper reports.
-    #[arg(long, value_name = "K", default_value_t = MorphConfig::default().k, value_parser = non_negative)]
+    #[arg(long, value_name = "K", default_value_t = MorphConfig::default().k, value_parser = bounded(schema::K))]
     pub k: f64,
 
     /// Time step Δt of the Newmark integration (eq. 15-16), in the model's time unit.
-    #[arg(long, value_name = "DT", default_value_t = MorphConfig::default().dt, value_parser = positive)]
+    #[arg(long, value_name = "DT", default_value_t = MorphConfig::default().dt, value_parser = bounded(schema::DT))]
     pub dt: f64,
 
     /// Critical damping ratios ξ₁,ξ₂ at the lowest non-rigid and the highest kept mode, giving
@@ -281,28 +285,28 @@ pub struct DynamicsArgs {
     /// Newmark's α (eq. 15-16); unconditionally stable for 2α ≥ δ ≥ ½, and eq. 17's
     /// α = (δ + ½)²/4 damps the highest frequencies most.
     #[arg(long, value_name = "ALPHA", default_value_t = MorphConfig::default().newmark.alpha(),
-          value_parser = number)]
+          value_parser = bounded(schema::NEWMARK_ALPHA))]
     pub newmark_alpha: f64,
 
     /// Newmark's δ (eq. 15-16); ½ with α = ¼ is the average-acceleration rule, without
     /// numerical damping.
     #[arg(long, value_name = "DELTA", default_value_t = MorphConfig::default().newmark.delta(),
-          value_parser = number)]
+          value_parser = bounded(schema::NEWMARK_DELTA))]
     pub newmark_delta: f64,
 
     /// Fraction of the 2m modes kept in the superposition U = Φ X (eq. 12), lowest first:
     /// 1 = all, 0.667 = two thirds.
     #[arg(long, value_name = "F", default_value_t = MorphConfig::default().modes_fraction,
-          value_parser = fraction)]
+          value_parser = bounded(schema::MODES_FRACTION))]
     pub modes_fraction: f64,
 
     /// c_X of the initial displacement U⁰ = c_X (X₂ − X₁) (eq. 18, and eq. 22 for unmatched
     /// nodes); 0 starts from A itself.
-    #[arg(long, value_name = "CX", default_value_t = MorphConfig::default().cx, value_parser = number)]
+    #[arg(long, value_name = "CX", default_value_t = MorphConfig::default().cx, value_parser = bounded(schema::CX))]
     pub cx: f64,
 
     /// c_V of the initial modal velocity Ẋ⁰ = c_V X⁰ (eq. 19); acts only with c_X ≠ 0.
-    #[arg(long, value_name = "CV", default_value_t = MorphConfig::default().cv, value_parser = number)]
+    #[arg(long, value_name = "CV", default_value_t = MorphConfig::default().cv, value_parser = bounded(schema::CV))]
     pub cv: f64,
 
     /// Remove the rigid part first: align A on B by the least-squares similarity of the
@@ -357,31 +361,31 @@ pub struct StopArgs {
     /// Approach (paper §7): stop when the summed distance of the matched nodes to their
     /// targets is at most PX pixels (the paper: 220 px over 59 nodes), or `none`.
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_total),
-          value_parser = parse_limit)]
+          value_parser = limit(schema::STOP_TOTAL))]
     pub stop_total: Limit,
 
     /// Approach (paper §7): stop when the mean distance of the matched nodes to their
     /// targets is at most PX pixels (the paper's 220 px over 59 nodes), or `none`.
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_mean),
-          value_parser = parse_limit)]
+          value_parser = limit(schema::STOP_MEAN))]
     pub stop_mean: Limit,
 
     /// Equilibrium (paper §7, method.md §6): stop when no node moves more than PX pixels in a
     /// step.
     #[arg(long, value_name = "PX", default_value_t = MorphConfig::default().equilibrium,
-          value_parser = non_negative)]
+          value_parser = bounded(schema::EQUILIBRIUM))]
     pub equilibrium: f64,
 
     /// Step limit (method.md §6): stop after N Newmark steps of Δt (at most 10000, and at most
     /// 5 million node states: N + 1 times the nodes of A).
     #[arg(long, value_name = "N", default_value_t = MorphConfig::default().max_steps,
-          value_parser = clap::value_parser!(u32).range(0..=MAX_STEPS as i64).map(|n| n as usize))]
+          value_parser = count(schema::MAX_STEPS_PARAM))]
     pub max_steps: usize,
 
     /// Divergence (method.md §4): stop when the summed distance to the targets has reached a
     /// new high above its value at the start N times, or is not finite.
     #[arg(long, value_name = "N", default_value_t = MorphConfig::default().divergence_steps,
-          value_parser = clap::value_parser!(u32).range(1..).map(|n| n as usize))]
+          value_parser = count(schema::DIVERGENCE_STEPS))]
     pub divergence_steps: usize,
 }
 
@@ -620,6 +624,14 @@ pub struct ExamplesCommand {
     pub output: Option<PathBuf>,
 }
 
+/// `physmorph params`.
+#[derive(Debug, Args)]
+pub struct ParamsCommand {
+    /// Write the schema here (default: standard output).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
 /// `physmorph bench`.
 #[derive(Debug, Args)]
 pub struct BenchCommand {
@@ -670,11 +682,24 @@ impl fmt::Display for Damping {
     }
 }
 
-fn parse_limit(s: &str) -> Result<Limit, String> {
-    if s.trim().eq_ignore_ascii_case("none") {
-        Ok(Limit(None))
-    } else {
-        non_negative(s).map(|v| Limit(Some(v)))
+/// The parser of the number parameter `p` within its bounds, the core's ([`schema`]).
+fn bounded(p: Parameter) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync {
+    move |s: &str| p.range().parse(s)
+}
+
+/// [`bounded`] for a whole-number parameter (its range is whole, so the cast is exact).
+fn count(p: Parameter) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync {
+    move |s: &str| p.range().parse(s).map(|v| v as usize)
+}
+
+/// [`bounded`] for an optional threshold: a number, or `none`.
+fn limit(p: Parameter) -> impl Fn(&str) -> Result<Limit, String> + Clone + Send + Sync {
+    move |s: &str| {
+        if s.trim().eq_ignore_ascii_case("none") {
+            Ok(Limit(None))
+        } else {
+            p.range().parse(s).map(|v| Limit(Some(v)))
+        }
     }
 }
 
@@ -682,7 +707,10 @@ fn parse_damping(s: &str) -> Result<Damping, String> {
     let (a, b) = s
         .split_once(',')
         .ok_or("give two ratios XI1,XI2, e.g. 0.005,0.03")?;
-    Ok(Damping([non_negative(a)?, non_negative(b)?]))
+    Ok(Damping([
+        bounded(schema::DAMPING_LOW)(a)?,
+        bounded(schema::DAMPING_HIGH)(b)?,
+    ]))
 }
 
 fn parse_match_source(s: &str) -> Result<MatchSource, String> {
@@ -707,38 +735,6 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
             .ok_or_else(bad)
     };
     Ok((side(w)?, side(h)?))
-}
-
-/// A fraction in (0, 1].
-fn fraction(s: &str) -> Result<f64, String> {
-    let v = positive(s)?;
-    if v <= 1.0 {
-        Ok(v)
-    } else {
-        Err(format!(
-            "{v} is not in (0, 1] (1 keeps all modes, 0.667 two thirds)"
-        ))
-    }
-}
-
-/// A finite number ≥ 0.
-pub fn non_negative(s: &str) -> Result<f64, String> {
-    let v = number(s)?;
-    if v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{v} is negative (give a number >= 0)"))
-    }
-}
-
-/// A finite number > 0.
-pub fn positive(s: &str) -> Result<f64, String> {
-    let v = number(s)?;
-    if v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{v} is not positive (give a number > 0)"))
-    }
 }
 
 /// A finite number.
@@ -967,18 +963,22 @@ mod tests {
         );
         assert_eq!(parse_object("Largest").unwrap(), ObjectPick::Largest);
         assert!(parse_object("12").is_err());
-        assert!(positive("0").is_err());
-        assert!(positive("nan").is_err());
+        assert!(bounded(schema::DT)("0").is_err());
+        assert!(bounded(schema::DT)("nan").is_err());
+        assert_eq!(bounded(schema::K)("2000"), Ok(2000.0));
+        assert_eq!(count(schema::MAX_STEPS_PARAM)("10000"), Ok(10000));
+        assert!(count(schema::MAX_STEPS_PARAM)("10001").is_err());
+        assert!(count(schema::MAX_STEPS_PARAM)("2.5").is_err());
         assert!(parse_blur("-1").is_err());
         assert_eq!(parse_material("steel").unwrap().name, "steel");
         assert_eq!(parse_material("1e9,0.3,1000").unwrap().name, "custom");
         assert!(parse_material("unobtainium").is_err());
         assert_eq!(parse_size("320x200").unwrap(), (320, 200));
         assert!(parse_size("8x8").is_err());
-        assert_eq!(parse_limit("none").unwrap(), Limit(None));
+        assert_eq!(limit(schema::STOP_MEAN)("none").unwrap(), Limit(None));
         assert_eq!(parse_damping("0.005,0.03").unwrap(), Damping([0.005, 0.03]));
         assert!(parse_damping("0.005").is_err());
-        assert!(fraction("1.5").is_err());
+        assert!(bounded(schema::MODES_FRACTION)("1.5").is_err());
         assert_eq!(
             parse_match_source("m.json").unwrap(),
             MatchSource::File(PathBuf::from("m.json"))

@@ -40,6 +40,7 @@ fn run(cli: &Cli) -> Result<(), Failure> {
         Command::Batch(c) => commands::batch::run(c, cli.quiet),
         Command::Render(c) => commands::render::run(c, cli.quiet),
         Command::Examples(c) => commands::examples::run(c),
+        Command::Params(c) => commands::params::run(c),
         Command::Bench(c) => commands::bench::run(c, cli.quiet),
     }
 }

@@ -7,4 +7,5 @@ pub mod examples;
 pub mod matching;
 pub mod modes;
 pub mod morph;
+pub mod params;
 pub mod render;
