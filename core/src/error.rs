@@ -9,6 +9,7 @@ use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::io::image::ImageError;
 use crate::io::shape_json::ShapeJsonError;
+use crate::io::svg::SvgError;
 use crate::matching::MatchError;
 use crate::modal::ModalError;
 use crate::render::RenderError;
@@ -46,6 +47,9 @@ pub enum Error {
     /// A shape file could not be read.
     #[error(transparent)]
     ShapeJson(#[from] ShapeJsonError),
+    /// An SVG outline that gives no shape.
+    #[error(transparent)]
+    Svg(#[from] SvgError),
     /// Matching failed or matches were refused.
     #[error(transparent)]
     Match(#[from] MatchError),

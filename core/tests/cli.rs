@@ -1008,3 +1008,61 @@ fn flags_take_the_schemas_bounds() {
     let line = fails(&["morph", &a, &b, "--newmark-delta", "0.4"], 2);
     assert!(line.contains("≥ 0.5"), "{line}");
 }
+
+/// SVG wherever a shape goes: a file's first closed path (its group's transform applied), a
+/// path of a chosen id, a path string; a malformed SVG or one without the id says so.
+#[test]
+fn svg_files_and_path_strings_are_shapes() {
+    let out = ok(&["contour", &fixture("drop.svg"), "--nodes", "40"]);
+    let file = physmorph::io::shape_json::parse(&out).unwrap();
+    assert_eq!(file.shape.len(), 40);
+    // The drop's control points span y in [-30, 25] before the group's scale 1.5 and shift
+    // 60: y in [15, 97.5]; its nodes lie within, the top one less than a node spacing below
+    // the tip (evenly spaced nodes need not fall on it).
+    let ys: Vec<f64> = file.shape.nodes.iter().map(|p| p.y).collect();
+    let spacing = file.shape.mean_spacing();
+    let top = ys.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(top >= 15.0 - 1e-3 && top < 15.0 + spacing, "top {top}");
+    assert!(ys.iter().all(|&y| y <= 97.5 + 1e-3), "{ys:?}");
+    let boxed = ok(&[
+        "contour",
+        &format!("{}#box", fixture("drop.svg")),
+        "--nodes",
+        "20",
+    ]);
+    let boxed = physmorph::io::shape_json::parse(&boxed).unwrap();
+    assert!(boxed.shape.nodes.iter().all(|p| p.y > 75.0), "not the box");
+    let dir = Scratch::new("svg");
+    let out = ok(&[
+        "morph",
+        &fixture("drop.svg"),
+        "path:M 40 30 L 120 30 L 120 90 L 40 90 Z",
+        "--nodes",
+        "30",
+        "--max-steps",
+        "5",
+        "-q",
+        "-o",
+        &dir.path("r.json"),
+    ]);
+    assert!(out.is_empty());
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path("r.json")).unwrap()).unwrap();
+    assert_eq!(r["a"]["nodes"].as_array().unwrap().len(), 30);
+    assert_eq!(r["b"]["nodes"].as_array().unwrap().len(), 30);
+    let bad = dir.path("bad.svg");
+    std::fs::write(
+        &bad,
+        "<svg xmlns='http://www.w3.org/2000/svg'><path d='M 0 0 L 9 9'",
+    )
+    .unwrap();
+    let line = fails(&["contour", &bad], 1);
+    assert!(line.contains("the SVG cannot be read"), "{line}");
+    let line = fails(&["contour", &format!("{}#nope", fixture("drop.svg"))], 1);
+    assert!(line.contains("no path with id 'nope'"), "{line}");
+    let line = fails(
+        &["morph", "path:M 0 0 L 10 0", "example:circle-to-ellipse:b"],
+        1,
+    );
+    assert!(line.contains("no closed path"), "{line}");
+}

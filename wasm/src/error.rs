@@ -66,6 +66,7 @@ from_core!(
     physmorph::modal::ModalError,
     physmorph::matching::MatchError,
     physmorph::io::shape_json::ShapeJsonError,
+    physmorph::io::svg::SvgError,
     physmorph::export::ExportError,
     physmorph::ShapeError
 );

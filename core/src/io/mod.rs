@@ -1,4 +1,5 @@
-//! Reading and writing images and the JSON formats of shared/cli.md.
+//! Reading and writing images, SVG outlines and the JSON formats of shared/cli.md.
 
 pub mod image;
 pub mod shape_json;
+pub mod svg;

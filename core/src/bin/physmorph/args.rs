@@ -165,7 +165,8 @@ impl ModelArgs {
 /// `physmorph contour`.
 #[derive(Debug, Args)]
 pub struct ContourCommand {
-    /// The image (PNG, JPEG, GIF or BMP).
+    /// The image (PNG, JPEG, GIF or BMP), or an SVG file (`FILE.svg#ID` for the path of that
+    /// id), whose first closed path is sampled to --nodes nodes.
     #[arg(value_name = "IMAGE")]
     pub image: PathBuf,
 

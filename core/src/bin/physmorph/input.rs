@@ -1,17 +1,22 @@
 //! The SHAPE, A and B inputs (shared/cli.md): an image file, whose contour is traced with the
-//! contour flags; a physmorph-shape/1 file; or a built-in example shape,
-//! `example:NAME:a|b`.
+//! contour flags; an SVG file (`FILE.svg`, or `FILE.svg#ID` for the path of that id), whose
+//! first closed path is sampled to `--nodes` nodes; a path string `path:D` (an SVG path's
+//! `d`); a physmorph-shape/1 file; or a built-in example shape, `example:NAME:a|b`.
 
 use crate::failure::Failure;
 use physmorph::contour::{self, ContourParams};
 use physmorph::examples;
 use physmorph::io::image::DecodeLimits;
-use physmorph::io::shape_json::{self, ShapeFile};
+use physmorph::io::shape_json::{self, ShapeFile, ShapeSource};
+use physmorph::io::svg;
 use physmorph::Shape;
 use std::path::{Path, PathBuf};
 
 /// Prefix of a built-in example shape.
 pub const EXAMPLE_PREFIX: &str = "example:";
+
+/// Prefix of an SVG path string.
+pub const PATH_PREFIX: &str = "path:";
 
 /// A shape read from an input, with what it came from.
 #[derive(Debug, Clone)]
@@ -45,6 +50,8 @@ impl Loaded {
 pub enum Kind {
     /// A physmorph JSON file.
     Json,
+    /// An SVG document.
+    Svg,
     /// Anything else: decoded as an image, whose decoder says when it is none.
     Image,
 }
@@ -58,9 +65,11 @@ pub fn kind(path: &Path, bytes: &[u8]) -> Kind {
         .map(str::to_ascii_lowercase);
     match ext.as_deref() {
         Some("json") => Kind::Json,
+        Some("svg") => Kind::Svg,
         Some("png" | "jpg" | "jpeg" | "gif" | "bmp" | "webp") => Kind::Image,
         _ => match bytes.iter().find(|b| !b.is_ascii_whitespace()) {
             Some(b'{') => Kind::Json,
+            Some(b'<') => Kind::Svg,
             _ => Kind::Image,
         },
     }
@@ -71,16 +80,23 @@ pub fn read(path: &Path) -> Result<Vec<u8>, Failure> {
     std::fs::read(path).map_err(|e| Failure::read(path, &e))
 }
 
-/// The shape an input names: `example:NAME:a|b`, an image (traced with `params`) or a shape
-/// file.
+/// The shape an input names: `example:NAME:a|b`, `path:D`, an SVG file (`FILE.svg#ID` for
+/// one path), an image (traced with `params`) or a shape file.
 pub fn load(input: &str, params: &ContourParams) -> Result<Loaded, Failure> {
     if let Some(rest) = input.strip_prefix(EXAMPLE_PREFIX) {
         return example(rest).map(|shape| Loaded::example(shape, input));
     }
-    let path = Path::new(input);
+    if let Some(d) = input.strip_prefix(PATH_PREFIX) {
+        let shape = svg::shape_from_path_data(d, params.nodes)
+            .map_err(|e| Failure::about("the path string", e))?;
+        return Ok(Loaded::example(shape, input));
+    }
+    let (file_name, id) = svg_id(input);
+    let path = Path::new(file_name);
     let bytes = read(path)?;
     let (file, image) = match kind(path, &bytes) {
         Kind::Json => (parse_shape(path, &bytes)?, None),
+        Kind::Svg => (outline(path, &bytes, id, params.nodes)?, None),
         Kind::Image => (trace(path, &bytes, params)?, Some(path.to_path_buf())),
     };
     Ok(Loaded {
@@ -99,6 +115,42 @@ fn parse_shape(path: &Path, bytes: &[u8]) -> Result<ShapeFile, Failure> {
         )
     })?;
     shape_json::parse(text).map_err(|e| Failure::about(path.display(), e))
+}
+
+/// `FILE.svg#ID` split into the file and the id of the path asked for; any other input whole
+/// (so is a file whose own name holds '#').
+pub fn svg_id(input: &str) -> (&str, Option<&str>) {
+    match input.rsplit_once('#') {
+        Some((f, id)) if f.to_ascii_lowercase().ends_with(".svg") && !Path::new(input).exists() => {
+            (f, Some(id))
+        }
+        _ => (input, None),
+    }
+}
+
+/// The closed path of an SVG file (that of `id`, or the first), sampled to `nodes` nodes.
+pub fn outline(
+    path: &Path,
+    bytes: &[u8],
+    id: Option<&str>,
+    nodes: usize,
+) -> Result<ShapeFile, Failure> {
+    let text = std::str::from_utf8(bytes).map_err(|_| {
+        Failure::about(
+            path.display(),
+            "the SVG is not UTF-8 text (save it as UTF-8)",
+        )
+    })?;
+    let shape =
+        svg::shape_from_svg(text, id, nodes).map_err(|e| Failure::about(path.display(), e))?;
+    let source = ShapeSource {
+        image: path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .map(str::to_string),
+        ..ShapeSource::default()
+    };
+    Ok(ShapeFile::new(shape, Some(source)))
 }
 
 /// The traced contour of an image file.
@@ -161,6 +213,8 @@ mod tests {
         assert_eq!(kind(Path::new("a.png"), b"{"), Kind::Image);
         assert_eq!(kind(Path::new("shape"), b"  \n{\"format\""), Kind::Json);
         assert_eq!(kind(Path::new("picture"), b"\x89PNG\r\n"), Kind::Image);
+        assert_eq!(kind(Path::new("icon.SVG"), b"{"), Kind::Svg);
+        assert_eq!(kind(Path::new("drawing"), b"<?xml version"), Kind::Svg);
     }
 
     #[test]
