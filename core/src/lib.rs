@@ -21,6 +21,7 @@ pub mod quality;
 mod record;
 pub mod render;
 pub mod rigid;
+pub mod schema;
 pub mod stretch;
 pub mod synth;
 pub mod synth_photo;

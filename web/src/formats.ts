@@ -98,6 +98,7 @@ export interface MorphConfig {
   readonly rigid_modes: RigidModes;
   readonly settle: boolean;
   readonly self_contact: boolean;
+  readonly unmatched: 'contour' | 'paper';
 }
 
 /** The Rayleigh damping a morph used for the ratios asked (the core's `DampingFit`, method.md §2). */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { MorphConfig } from './formats';
-import { PARAMS } from './params';
+import { PARAMS } from './test-schema';
 import { METHODS, methodOf, withMethod } from './presets';
 
 const defaults = {
@@ -11,6 +11,7 @@ const defaults = {
   rigid_modes: 'exact',
   settle: true,
   self_contact: true,
+  unmatched: 'contour',
 } as unknown as MorphConfig;
 const byId = (id: string) => {
   const m = METHODS.find((x) => x.id === id);
@@ -32,6 +33,7 @@ describe('method presets', () => {
       settle: false,
       self_contact: false,
       implicit_loads: false,
+      unmatched: 'paper',
     });
     expect(methodOf(literal, defaults)).toBe(paper);
   });
@@ -45,6 +47,7 @@ describe('method presets', () => {
       rigid_modes: 'element',
       settle: false,
       self_contact: false,
+      unmatched: 'paper',
     };
     const back = withMethod(literal as MorphConfig, physmorph, defaults);
     expect(back).toEqual({ ...defaults, k: 3 });
@@ -57,7 +60,7 @@ describe('method presets', () => {
       for (const [path, value] of Object.entries(m.settings(defaults))) {
         const p = PARAMS.find((q) => q.path === path);
         expect(p, path).toBeDefined();
-        if (p?.kind === 'choice') expect(p.options.map(([v]) => v)).toContain(value);
+        if (p?.kind === 'choice') expect(p.options).toContain(value);
         else expect(p?.kind, path).toBe('flag');
       }
   });

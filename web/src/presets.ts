@@ -1,6 +1,7 @@
 /**
  * Method presets: the settings that choose between physmorph's dynamics (consistent loads,
- * exact rigid modes, the settling phase, self-contact) and the paper's as printed, which the
+ * exact rigid modes, the settling phase, self-contact, unmatched nodes along B's contour) and
+ * the paper's as printed, which the
  * command line calls `--preset paper-literal`. The physmorph settings are the core's defaults.
  */
 
@@ -8,7 +9,7 @@ import type { MorphConfig } from './formats';
 
 export type MethodSettings = Pick<
   MorphConfig,
-  'loads' | 'rigid_modes' | 'settle' | 'self_contact' | 'implicit_loads'
+  'loads' | 'rigid_modes' | 'settle' | 'self_contact' | 'implicit_loads' | 'unmatched'
 >;
 
 export interface Method {
@@ -26,6 +27,7 @@ const settingsOf = (config: MethodSettings): MethodSettings => ({
   settle: config.settle,
   self_contact: config.self_contact,
   implicit_loads: config.implicit_loads,
+  unmatched: config.unmatched,
 });
 
 export const METHODS: readonly Method[] = [
@@ -38,13 +40,14 @@ export const METHODS: readonly Method[] = [
   {
     id: 'paper-literal',
     label: 'paper, literal',
-    help: 'The paper as printed, to reproduce its figures: nodal loads, the element’s rigid-like modes, explicit loads (eq. 16), no settling phase, no self-contact.',
+    help: 'The paper as printed, to reproduce its figures: nodal loads, the element’s rigid-like modes, explicit loads (eq. 16), no settling phase, no self-contact, eq. 21 for unmatched nodes.',
     settings: () => ({
       loads: 'nodal',
       rigid_modes: 'element',
       settle: false,
       self_contact: false,
       implicit_loads: false,
+      unmatched: 'paper',
     }),
   },
 ];

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { ContourParams, MorphConfig } from './formats';
+import { PARAMS } from './test-schema';
 import {
   advance,
   initialState,
@@ -40,6 +41,7 @@ const config = {
   rigid_modes: 'exact',
   settle: true,
   self_contact: true,
+  unmatched: 'contour',
 } as const satisfies MorphConfig;
 const fresh = initialState('circle', contour, config);
 const names = ['circle', 'star'];
@@ -54,7 +56,7 @@ describe('sessions', () => {
       ] as [number, number][],
       color: 'charges' as const,
     };
-    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names);
+    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names, PARAMS);
     expect(back).toEqual(s);
   });
 
@@ -62,14 +64,14 @@ describe('sessions', () => {
     const pick = { at: [12.5, 30] as const, tolerance: 20 };
     const s = { ...fresh, a: { ...fresh.a, contour: { ...contour, pick } } };
     const saved = JSON.parse(JSON.stringify(writeSession(s)));
-    expect(readSession(saved, fresh, names)?.a.contour.pick).toEqual(pick);
+    expect(readSession(saved, fresh, names, PARAMS)?.a.contour.pick).toEqual(pick);
     saved.a.contour.pick = { at: [1], tolerance: 'x' };
-    expect(readSession(saved, fresh, names)?.a.contour).toEqual(contour);
+    expect(readSession(saved, fresh, names, PARAMS)?.a.contour).toEqual(contour);
   });
 
   it('refuse what is not a session and drop invalid parts', () => {
-    expect(readSession({ format: 'other' }, fresh, names)).toBeNull();
-    expect(readSession('x', fresh, names)).toBeNull();
+    expect(readSession({ format: 'other' }, fresh, names, PARAMS)).toBeNull();
+    expect(readSession('x', fresh, names, PARAMS)).toBeNull();
     const odd = readSession(
       {
         format: 'physmorph-session/1',
@@ -81,6 +83,7 @@ describe('sessions', () => {
       },
       fresh,
       names,
+      PARAMS,
     );
     expect(odd?.a).toEqual(fresh.a);
     expect(odd?.b.input).toEqual({ kind: 'example', name: 'star', side: 'b' });
@@ -105,7 +108,7 @@ describe('sessions', () => {
         implicit_loads: true,
       },
     };
-    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names);
+    const back = readSession(JSON.parse(JSON.stringify(writeSession(s))), fresh, names, PARAMS);
     expect(back?.config).toEqual(s.config);
   });
 
@@ -124,6 +127,7 @@ describe('sessions', () => {
       { format: 'physmorph-session/1', config: older, color: 'charges' },
       fresh,
       names,
+      PARAMS,
     );
     expect(back?.config).toEqual({ ...config, k: 2 });
     const odd = readSession(
@@ -133,6 +137,7 @@ describe('sessions', () => {
       },
       fresh,
       names,
+      PARAMS,
     );
     expect(odd?.config).toEqual({ ...config, rigid_modes: 'element' });
   });

@@ -12,7 +12,7 @@ import {
   type MorphConfig,
   type ShapeJson,
 } from './formats';
-import { get, PARAMS, set } from './params';
+import { get, set, within, type NumberParam, type Param } from './params';
 
 export type Side = 'a' | 'b';
 
@@ -122,16 +122,22 @@ function pickOf(x: unknown): ColourPick | null {
   return finite(px) && finite(py) && finite(t) ? { at: [px, py], tolerance: t } : null;
 }
 
+/** Whether `v` is a value of the number parameter `p`: in its range, or null if optional. */
+function fits(p: NumberParam, v: unknown): boolean {
+  return v === null ? p.optional : typeof v === 'number' && within(p.range, v);
+}
+
 /**
  * Reads a saved session against the defaults: the panes and pairs only when valid, every
  * parameter merged over the defaults (a parameter missing, as in a session saved before it
- * existed, or a choice the panel does not offer takes its default). Returns `null` when `x` is
- * not a session at all.
+ * existed, a choice the core does not offer or a number out of the core's bounds, as `params`
+ * give them, takes its default). Returns `null` when `x` is not a session at all.
  */
 export function readSession(
   x: unknown,
   defaults: SessionState,
   examples: readonly string[],
+  params: readonly Param[],
 ): SessionState | null {
   if (!isObject(x) || x['format'] !== SESSION_FORMAT) return null;
   const pane = (p: unknown, d: PaneState): PaneState => {
@@ -141,13 +147,6 @@ export function readSession(
     const pick = isObject(p['contour']) ? pickOf(p['contour']['pick']) : null;
     return { input: p['input'], contour: pick ? { ...contour, pick } : contour };
   };
-  const config = PARAMS.reduce(
-    (c, p) =>
-      p.kind === 'choice' && !p.options.some(([v]) => v === get(c, p.path))
-        ? set(c, p.path, get(defaults.config, p.path))
-        : c,
-    merged(defaults.config, x['config']),
-  );
   // Nullable parameters take a number or null whatever their default.
   const nullable = (k: 'stop_mean' | 'stop_total'): number | null => {
     const v = isObject(x['config']) ? x['config'][k] : undefined;
@@ -157,18 +156,27 @@ export function readSession(
     isObject(x['config']) && isObject(x['config']['matching'])
       ? x['config']['matching']['count']
       : undefined;
-  return {
-    a: pane(x['a'], defaults.a),
-    b: pane(x['b'], defaults.b),
-    config: {
-      ...config,
+  const read = merged(defaults.config, x['config']);
+  const config = params.reduce(
+    (c, p) =>
+      (p.kind === 'choice' && !p.options.includes(String(get(c, p.path)))) ||
+      (p.kind === 'number' && !fits(p, get(c, p.path)))
+        ? set(c, p.path, get(defaults.config, p.path))
+        : c,
+    {
+      ...read,
       stop_mean: nullable('stop_mean'),
       stop_total: nullable('stop_total'),
       matching: {
-        ...config.matching,
+        ...read.matching,
         count: count === null || typeof count === 'number' ? count : defaults.config.matching.count,
       },
     },
+  );
+  return {
+    a: pane(x['a'], defaults.a),
+    b: pane(x['b'], defaults.b),
+    config,
     pairs: isPairs(x['pairs']) ? x['pairs'] : null,
     color: COLOR_MODES.includes(x['color'] as ColorMode)
       ? (x['color'] as ColorMode)
