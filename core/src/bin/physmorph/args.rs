@@ -820,34 +820,50 @@ fn parse_material(s: &str) -> Result<Material, String> {
     s.parse::<Material>().map_err(|e| e.to_string())
 }
 
+/// The option of `options` named `s` (by each option's `name`), or the message "'s' is not
+/// WHAT (give a or b)".
+fn parse_named<T: Copy>(
+    s: &str,
+    options: &[T],
+    name: fn(T) -> &'static str,
+    what: &str,
+) -> Result<T, String> {
+    let s = s.trim();
+    options
+        .iter()
+        .copied()
+        .find(|&o| name(o) == s)
+        .ok_or_else(|| {
+            let names: Vec<&str> = options.iter().map(|&o| name(o)).collect();
+            format!("'{s}' is not {what} (give {})", names.join(" or "))
+        })
+}
+
 fn parse_loads(s: &str) -> Result<Loads, String> {
-    match s.trim() {
-        "consistent" => Ok(Loads::Consistent),
-        "nodal" => Ok(Loads::Nodal),
-        other => Err(format!(
-            "'{other}' is not a kind of loads (give consistent or nodal)"
-        )),
-    }
+    parse_named(
+        s,
+        &[Loads::Consistent, Loads::Nodal],
+        Loads::name,
+        "a kind of loads",
+    )
 }
 
 fn parse_unmatched(s: &str) -> Result<Unmatched, String> {
-    match s.trim() {
-        "contour" => Ok(Unmatched::Contour),
-        "paper" => Ok(Unmatched::Paper),
-        other => Err(format!(
-            "'{other}' is not a rule for unmatched nodes (give contour or paper)"
-        )),
-    }
+    parse_named(
+        s,
+        &[Unmatched::Contour, Unmatched::Paper],
+        Unmatched::name,
+        "a rule for unmatched nodes",
+    )
 }
 
 fn parse_rigid_modes(s: &str) -> Result<RigidModes, String> {
-    match s.trim() {
-        "exact" => Ok(RigidModes::Exact),
-        "element" => Ok(RigidModes::Element),
-        other => Err(format!(
-            "'{other}' is not a rigid-modes setting (give exact or element)"
-        )),
-    }
+    parse_named(
+        s,
+        &[RigidModes::Exact, RigidModes::Element],
+        RigidModes::name,
+        "a rigid-modes setting",
+    )
 }
 
 fn parse_method(s: &str) -> Result<Method, String> {
