@@ -948,32 +948,13 @@ mod tests {
         );
     }
 
-    /// A deterministic noise source (xorshift64*) for the photo-like test.
-    #[cfg(feature = "all-formats")]
-    struct Noise(u64);
-
-    #[cfg(feature = "all-formats")]
-    impl Noise {
-        fn uniform(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-        }
-
-        /// Approximately normal, standard deviation 1 (sum of 4 uniforms).
-        fn normal(&mut self) -> f64 {
-            ((0..4).map(|_| self.uniform()).sum::<f64>() - 2.0) * 3f64.sqrt()
-        }
-    }
-
     #[test]
     #[cfg(feature = "all-formats")]
     fn noisy_jpeg_photo_of_a_dark_object() {
         // A dark ellipse (grey 60) on a light, unevenly lit background (190-235), Gaussian noise
         // σ = 12 levels, saved as JPEG quality 75 and decoded back.
         let (cx, cy, a, b) = (100.3, 80.6, 60.0, 40.0);
-        let mut noise = Noise(0x9e37_79b9_7f4a_7c15);
+        let mut noise = crate::synth_photo::Noise(0x9e37_79b9_7f4a_7c15);
         let clean = render(200, 160, 255, 0, move |x, y| {
             ((x - cx) / a).powi(2) + ((y - cy) / b).powi(2) < 1.0
         });
