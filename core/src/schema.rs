@@ -512,7 +512,7 @@ pub const PARAMETERS: &[Parameter] = &[
         "matching.method",
         &["sequence", "paper", "mutual", "optimal", "ordered"],
         "eq. 9, method.md §3",
-        "How the pairs are found: the paper's eq. 9 as written (image axes, mutual best); eq. 9 in the contour frame read by mutual best, an optimal one-to-one assignment, or one that keeps the contour order; or sequence (the default): the contour order kept, nodes of either shape left out where cheaper, on Z plus shape contexts.",
+        "How the pairs are found: the paper's eq. 9 as written (image axes, mutual best); eq. 9 in the contour frame read by mutual best, an optimal one-to-one assignment, or one that keeps the contour order; or sequence (the default): the contour order kept, nodes of either shape left out where cheaper, on Z plus shape contexts and where each node sits in its shape.",
     ),
     SKIP_LOW,
     MATCH_COUNT,

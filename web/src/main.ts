@@ -63,7 +63,7 @@ function affinityCaption(method: string | undefined): string {
     method === 'paper'
       ? 'Affinity Z of eq. 9 as written (unit modes, image axes)'
       : method === 'sequence'
-        ? 'Cost of the sequence method: eq. 9 in the contour frame plus shape contexts, each scaled to mean 1'
+        ? "Cost of the sequence method: eq. 9 in the contour frame plus shape contexts, each scaled to mean 1, plus the nodes' placement in their shapes"
         : method
           ? `Affinity Z of eq. 9 in the contour frame, modes aligned (read by ${method})`
           : 'The matrix the matching read its pairs off';

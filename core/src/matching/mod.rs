@@ -18,6 +18,7 @@ pub mod context;
 pub mod criteria;
 pub mod gauge;
 mod matches;
+pub mod placement;
 pub mod signature;
 
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
@@ -48,6 +49,14 @@ pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 /// 0.7 and at 0.8, all 12 different-object morphs fold-free at 0.7 and one folding at 0.8.
 pub const CONTEXT_WEIGHT: f64 = 0.7;
 
+/// Weight of the placement cost ([`placement`], RMS radii squared) added to the `sequence`
+/// method's unit-mean cost of Z and the shape contexts. Measured by
+/// `core/examples/different_objects_survey.rs` (156 pairs of outlines and glyphs, fold-free
+/// morphs at 60 / 120 nodes) and `core/examples/match_survey.rs` (right % of matched % on the
+/// stretched pairs): without it 135 / 128 and 75.4 % of 89.0 %; at 0.25, 155 / 153 and 74.8 % of
+/// 90.8 %; at 0.5, 155 / 155 and 74.5 % of 91.0 %; at 0.75, 154 / 154; at 1, 154 / 153 and 73.4 %.
+pub const PLACEMENT_WEIGHT: f64 = 0.5;
+
 /// How the pairs are found: which affinity is built and how pairs are read off it (method.md
 /// §3, where every way the methods differ from the paper's is listed).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -69,7 +78,8 @@ pub enum Method {
     /// The least-cost order-preserving alignment of the two contours, nodes of either left out
     /// where that costs less ([`criteria::sequence`]), on Z as for `Mutual` plus the χ²
     /// distance of the nodes' shape contexts ([`context`]), each scaled to mean 1 and weighted by
-    /// [`CONTEXT_WEIGHT`].
+    /// [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
+    /// [`PLACEMENT_WEIGHT`].
     #[default]
     Sequence,
 }
@@ -365,7 +375,8 @@ pub fn match_modal(
 /// and `Ordered`, eq. 9 on signatures in the contour frame with B's basis aligned in clusters of
 /// near-degenerate modes ([`gauge::CLUSTER_TOLERANCE`]); for `Sequence`, that Z and the χ²
 /// distance of the shape contexts ([`context`]), each scaled to mean 1, weighted by
-/// [`CONTEXT_WEIGHT`].
+/// [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
+/// [`PLACEMENT_WEIGHT`].
 pub fn modal_affinity(
     a: ModalShape<'_>,
     b: ModalShape<'_>,
@@ -382,7 +393,9 @@ pub fn modal_affinity(
                 &context::contexts(a.nodes, a.closed),
                 &context::contexts(b.nodes, b.closed),
             );
-            unit_mean(z) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT
+            let local = unit_mean(z) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT;
+            let turn = placement::turn_for(a.nodes, b.nodes, &local, a.closed && b.closed);
+            local + placement::cost(a.nodes, b.nodes, turn) * PLACEMENT_WEIGHT
         }
         _ => z,
     })
@@ -858,6 +871,72 @@ mod tests {
                     .count();
                 assert_eq!((twins, found.pairs.len()), (m, m), "{method:?} at {m}");
             }
+        }
+    }
+
+    #[test]
+    fn sequence_finds_the_twins_of_a_turned_scaled_moved_copy_at_any_turn() {
+        // The placement cost must not hold the image's up when B is A itself turned: the
+        // turn of the pairs made without it is taken first (placement::SAME_SHAPE). The
+        // blob and the letter L have no turn symmetry, so their twins are the only answer.
+        let m = 60;
+        for name in ["blob", "letter-l"] {
+            let a = crate::stretch::outline(name, m).unwrap();
+            let c = a.centroid();
+            for degrees in [0.0, 25.0, 90.0, 180.0, 250.0] {
+                let turn = crate::geometry::Turn::new(f64::to_radians(degrees));
+                let b = Shape::new(
+                    (0..m)
+                        .map(|i| {
+                            turn.apply(a.nodes[(i + 13) % m] - c) * 1.4
+                                + c
+                                + Point::new(50.0, -20.0)
+                        })
+                        .collect(),
+                )
+                .unwrap();
+                let found = match_modes(
+                    &a,
+                    &modes_of(&a),
+                    &b,
+                    &modes_of(&b),
+                    &MatchParams::default(),
+                )
+                .unwrap();
+                let twins = found
+                    .pairs
+                    .iter()
+                    .filter(|&&(i, j)| j == (i + m - 13) % m)
+                    .count();
+                assert_eq!(
+                    (twins, found.pairs.len()),
+                    (m, m),
+                    "{name} turned {degrees}°"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn sequence_keeps_the_image_up_between_different_objects() {
+        // Z and the shape contexts alone paired L with T half a turn apart (the blend of those
+        // pairs passes through a point); with the placement cost the pairs' own turn stays
+        // small on every different-object pair of the stretch module. 45°: the largest turn
+        // seen without placement on these pairs was about 180°, with it under 30°.
+        for (na, nb) in crate::stretch::DIFFERENT {
+            let a = crate::stretch::outline(na, 60).unwrap();
+            let b = crate::stretch::outline(nb, 60).unwrap();
+            let found = match_modes(
+                &a,
+                &modes_of(&a),
+                &b,
+                &modes_of(&b),
+                &MatchParams::default(),
+            )
+            .unwrap();
+            let turn = placement::turn_of(&a.nodes, &b.nodes, &found.pairs);
+            let angle = turn.sin.atan2(turn.cos).abs().to_degrees();
+            assert!(angle < 45.0, "{na} -> {nb}: pairs turned by {angle:.0}°");
         }
     }
 
