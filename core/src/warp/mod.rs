@@ -105,6 +105,9 @@ struct PixelMap {
     at: Vec<(f32, f32)>,
     /// Pixels whose leak was repaired ([`Side::map`]).
     repaired: usize,
+    /// Pixels beyond the source image's rectangle whose source was off the image too: they
+    /// show the image's border extended ([`Side::map`]), a constant map that is no fold.
+    extended: Vec<bool>,
 }
 
 impl PixelMap {
@@ -169,18 +172,24 @@ impl PixelMap {
             height,
             at,
             repaired: 0,
+            extended: vec![false; width * height],
         }
     }
 
     /// Pixels where (ψ(p + x̂) − ψ(p)) × (ψ(p + ŷ) − ψ(p)) ≤ 0: the forward-difference
-    /// Jacobian of the map is not positive (the identity gives 1).
+    /// Jacobian of the map is not positive (the identity gives 1); the border's extension
+    /// (`extended`) left out.
     fn folds(&self) -> usize {
         let (w, h) = (self.width, self.height);
         let mut count = 0;
         for y in 0..h.saturating_sub(1) {
             for x in 0..w - 1 {
-                let o = self.at[y * w + x];
-                let (a, b) = (self.at[y * w + x + 1], self.at[(y + 1) * w + x]);
+                let (i, right, below) = (y * w + x, y * w + x + 1, (y + 1) * w + x);
+                if self.extended[i] || self.extended[right] || self.extended[below] {
+                    continue;
+                }
+                let o = self.at[i];
+                let (a, b) = (self.at[right], self.at[below]);
                 let det = (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
                 count += usize::from(det <= 0.0);
             }
@@ -369,11 +378,18 @@ impl Side {
         let (iw, ih) = (self.image.width as f32, self.image.height as f32);
         for (i, q) in pixels.at.iter_mut().enumerate() {
             let (x, y) = ((i % width) as f32 + 0.5, (i / width) as f32 + 0.5);
-            // A pixel of the image whose source falls off it (the motion outran the fade at
-            // the border) shows the nearest pixel of the image's edge.
-            if x < iw && y < ih && (q.0 < 0.5 || q.1 < 0.5 || q.0 > iw - 0.5 || q.1 > ih - 0.5) {
+            // A pixel whose source falls off the image shows the nearest pixel of the image's
+            // edge: within the image's own rectangle that is a repair (the motion outran the
+            // fade at the border); beyond it (the other image is larger, and the frame takes
+            // the larger size) the image's border is so extended over the frame, instead of
+            // showing a blank canvas that the cross-dissolve would turn grey.
+            if q.0 < 0.5 || q.1 < 0.5 || q.0 > iw - 0.5 || q.1 > ih - 0.5 {
                 *q = (q.0.clamp(0.5, iw - 0.5), q.1.clamp(0.5, ih - 0.5));
-                pixels.repaired += 1;
+                if x < iw && y < ih {
+                    pixels.repaired += 1;
+                } else {
+                    pixels.extended[i] = true;
+                }
             }
             let out_of_outline = outside.get(i).copied().unwrap_or(false);
             if !out_of_outline
@@ -733,6 +749,45 @@ mod tests {
         assert!(shifted > 2700 && faded < 8300, "{shifted} {faded}");
         assert_eq!(shifted + kept + faded, 32000);
         assert_eq!(morph.folds(&moved, 0.0).unwrap(), 0);
+    }
+
+    #[test]
+    fn a_smaller_image_is_extended_by_its_border_over_the_larger_frame() {
+        // A is 120 × 90, B 200 × 160: the frame is B's size. Beyond A's rectangle A's side
+        // shows A's nearest border pixel (a blank canvas there dissolved into B's picture
+        // made a grey band across the in-betweens).
+        let a_img = picture(120, 90, Point::new(60.0, 45.0), 20.0);
+        let b_img = picture(200, 160, Point::new(100.0, 80.0), 25.0);
+        let an = ellipse(Point::new(60.0, 45.0), 20.0, 20.0, 0.0, 32);
+        let bn = ellipse(Point::new(100.0, 80.0), 25.0, 25.0, 0.0, 32);
+        let morph = image_morph(&a_img, &an, &b_img, &bn);
+        assert_eq!(morph.size(), (200, 160));
+        let first = morph.frame(&an, 0.0).unwrap();
+        // Far from both shapes (the fall-off reaches 2 × 40 px from the contours), below and
+        // right of A's rectangle: A's corner pixel (119, 89), and A's bottom row below it.
+        assert!(same_rgb(&first, &a_img, 195, 155, 119, 89));
+        assert!(same_rgb(&first, &a_img, 10, 150, 10, 89));
+        assert!(same_rgb(&first, &a_img, 190, 10, 119, 10));
+        // The same as giving A at B's size, its border pixels repeated: every frame alike, and
+        // no more folds (the padded picture counts its own border's repairs too).
+        let mut padded = Pixmap::new(200, 160).unwrap();
+        for (i, px) in padded.pixels_mut().iter_mut().enumerate() {
+            let (x, y) = ((i % 200).min(119) as u32, (i / 200).min(89) as u32);
+            *px = a_img.pixel(x, y).unwrap();
+        }
+        let same = image_morph(&padded, &an, &b_img, &bn);
+        let mid: Vec<Point> = an.iter().zip(&bn).map(|(&p, &q)| p.lerp(q, 0.5)).collect();
+        for (nodes, t) in [(&an, 0.0), (&mid, 0.5)] {
+            assert_eq!(
+                morph.frame(nodes, t).unwrap().data(),
+                same.frame(nodes, t).unwrap().data()
+            );
+            let (folds, padded_folds) = (
+                morph.folds(nodes, t).unwrap(),
+                same.folds(nodes, t).unwrap(),
+            );
+            assert!(folds <= padded_folds, "{folds} > {padded_folds}");
+        }
     }
 
     #[test]
