@@ -197,6 +197,44 @@ fn contour_picks_an_object_by_colour() {
 }
 
 #[test]
+fn morph_picks_each_image_at_its_own_pixel() {
+    let image = fixture("photo_like.jpg");
+    let dir = Scratch::new("two-picks");
+    let out = dir.path("r.json");
+    // Twice: the first pick is A's, the second B's. B's pixel is off the image, and the
+    // error names B's pick, so the second value reached B's tracer only.
+    let line = fails(
+        &[
+            "morph", &image, &image, "--pick", "100,70", "--pick", "500,70", "-o", &out,
+        ],
+        1,
+    );
+    assert!(line.contains("not on the 200×150 image"), "{line}");
+    let line = fails(
+        &[
+            "morph", &image, &image, "--pick", "500,70", "--pick", "100,70", "-o", &out,
+        ],
+        1,
+    );
+    assert!(line.contains("not on the 200×150 image"), "{line}");
+    // Both on the blob: the morph runs, and each shape records its own pick.
+    ok(&[
+        "morph", &image, &image, "--pick", "100,70", "--pick", "110,80", "--blur", "1.5", "-o",
+        &out,
+    ]);
+    assert!(std::fs::read_to_string(&out)
+        .unwrap()
+        .contains("physmorph-result/1"));
+    // Three picks, or two on a command that reads one image: bad usage, exit status 2.
+    let three = [
+        "morph", &image, &image, "--pick", "1,1", "--pick", "2,2", "--pick", "3,3", "-o", &out,
+    ];
+    assert!(fails(&three, 2).contains("--pick is given 3 times"));
+    let line = fails(&["contour", &image, "--pick", "1,1", "--pick", "2,2"], 2);
+    assert!(line.contains("reads one image"), "{line}");
+}
+
+#[test]
 fn modes_of_a_traced_shape_read_back() {
     let dir = Scratch::new("modes");
     let shape = dir.path("ellipse.json");

@@ -104,10 +104,12 @@ pub struct ContourArgs {
     pub blur: f32,
 
     /// Pick the object by colour instead of a threshold: a flood fill from the pixel X,Y
-    /// through the colours within --tolerance of its own (CIE Lab), holes filled.
-    #[arg(long, value_name = "X,Y", value_parser = parse_point,
+    /// through the colours within --tolerance of its own (CIE Lab), holes filled. Given once,
+    /// the same pixel is picked in A and B; given twice (`--pick AX,AY --pick BX,BY`), the
+    /// first is A's and the second B's.
+    #[arg(long, value_name = "X,Y", value_parser = parse_point, action = clap::ArgAction::Append,
           conflicts_with_all = ["threshold", "otsu", "invert", "no_invert", "object"])]
-    pub pick: Option<Point>,
+    pub pick: Vec<Point>,
 
     /// How far in colour the picked object may stray from the clicked pixel, ΔE (CIE76,
     /// 0-260): about 5 for a plain object on a plain background, 15-30 for a textured photo
@@ -117,8 +119,31 @@ pub struct ContourArgs {
 }
 
 impl ContourArgs {
-    /// The tracer's parameters.
-    pub fn params(&self) -> ContourParams {
+    /// The tracer's parameters for a command that reads one image (a second --pick is refused
+    /// there).
+    pub fn params(&self) -> Result<ContourParams, Failure> {
+        if self.pick.len() > 1 {
+            return Err(Failure::usage(
+                "--pick is given twice, but this command reads one image (give it once)",
+            ));
+        }
+        Ok(self.params_of(0))
+    }
+
+    /// The tracer's parameters for A (`side` 0) and B (1) of a command that reads two.
+    pub fn pair_params(&self) -> Result<(ContourParams, ContourParams), Failure> {
+        if self.pick.len() > 2 {
+            return Err(Failure::usage(format!(
+                "--pick is given {} times; give it once (the same pixel in A and B) or twice (A's, then B's)",
+                self.pick.len()
+            )));
+        }
+        Ok((self.params_of(0), self.params_of(1)))
+    }
+
+    /// The parameters with the `side`-th pick (the last one given when there are fewer).
+    fn params_of(&self, side: usize) -> ContourParams {
+        let pick = self.pick.get(side).or(self.pick.last()).copied();
         ContourParams {
             nodes: self.nodes,
             threshold: self.threshold.map_or(Threshold::Otsu, Threshold::Level),
@@ -131,7 +156,7 @@ impl ContourArgs {
             },
             object: self.object,
             blur: self.blur,
-            pick: self.pick.map(|at| ColourPick {
+            pick: pick.map(|at| ColourPick {
                 at,
                 tolerance: self.tolerance.unwrap_or(DEFAULT_TOLERANCE),
             }),
@@ -886,7 +911,7 @@ mod tests {
         let Command::Match(m) = cli.command else {
             panic!("parsed as another command");
         };
-        assert_eq!(m.contour.params(), ContourParams::default());
+        assert_eq!(m.contour.params().unwrap(), ContourParams::default());
         assert_eq!(m.model.params(), ModelParams::default());
         assert_eq!(m.matching.params(Method::default()), MatchParams::default());
         assert_eq!(m.method, Method::default());

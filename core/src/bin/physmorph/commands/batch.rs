@@ -165,9 +165,9 @@ fn morph_job(
     config: &MorphConfig,
     outcome: &mut Outcome,
 ) -> Result<(), Failure> {
-    let contour = cmd.contour.params();
-    let a: Loaded = input::load(&job.a, &contour)?;
-    let b: Loaded = input::load(&job.b, &contour)?;
+    let (contour_a, contour_b) = cmd.contour.pair_params()?;
+    let a: Loaded = input::load(&job.a, &contour_a)?;
+    let b: Loaded = input::load(&job.b, &contour_b)?;
     let matches = given_matches(&cmd.morph, &a, &b)?;
     // Each pair is one unit of the batch's bar; its steps are not shown.
     let result = run_morph(&a, &b, matches.as_ref(), config, &Progress::hidden())?;

@@ -12,7 +12,7 @@ pub fn run(cmd: &ContourCommand) -> Result<(), Failure> {
     let (name, id) = input::svg_id(&given);
     let image = Path::new(name);
     let bytes = input::read(image)?;
-    let params = cmd.contour.params();
+    let params = cmd.contour.params()?;
     let file =
         match input::kind(image, &bytes) {
             input::Kind::Json => return Err(Failure::about(

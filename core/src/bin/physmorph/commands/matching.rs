@@ -8,9 +8,9 @@ use physmorph::matching;
 
 /// Matches the two shapes and writes the physmorph-matches/1 file.
 pub fn run(cmd: &MatchCommand, quiet: bool) -> Result<(), Failure> {
-    let contour = cmd.contour.params();
-    let a = input::load(&cmd.a, &contour)?;
-    let b = input::load(&cmd.b, &contour)?;
+    let (contour_a, contour_b) = cmd.contour.pair_params()?;
+    let a = input::load(&cmd.a, &contour_a)?;
+    let b = input::load(&cmd.b, &contour_b)?;
     let spinner = Progress::spinner(&format!("matching {} to {}", a.name, b.name), quiet);
     let mut matches = matching::match_shapes(
         a.shape(),

@@ -9,7 +9,7 @@ use physmorph::modal::ModesReport;
 
 /// Builds the model, solves K Φ = M Φ Ω and writes the physmorph-modes/1 file.
 pub fn run(cmd: &ModesCommand, quiet: bool) -> Result<(), Failure> {
-    let shape = input::load(&cmd.shape, &cmd.contour.params())?;
+    let shape = input::load(&cmd.shape, &cmd.contour.params()?)?;
     let spinner = Progress::spinner(
         &format!(
             "solving the {} modes of {}",

@@ -64,9 +64,9 @@ fn inputs(cmd: &MorphCommand) -> Result<(Loaded, Loaded), Failure> {
             Loaded::example(pair.b, &format!("example:{name}:b")),
         ));
     }
-    let contour = cmd.contour.params();
+    let (contour_a, contour_b) = cmd.contour.pair_params()?;
     match (&cmd.a, &cmd.b) {
-        (Some(a), Some(b)) => Ok((input::load(a, &contour)?, input::load(b, &contour)?)),
+        (Some(a), Some(b)) => Ok((input::load(a, &contour_a)?, input::load(b, &contour_b)?)),
         _ => Err(Failure::usage(
             "give two shapes A and B, or --example NAME (see `physmorph morph --help`)",
         )),
