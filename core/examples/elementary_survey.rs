@@ -57,7 +57,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 )?;
                 let r = morph(a, &b, None, &config)?;
                 let all = r.matches.pairs.len() == a.len()
-                    && r.matches.pairs.iter().all(|&(i, j)| (j + RENUMBER) % n == i);
+                    && r.matches
+                        .pairs
+                        .iter()
+                        .all(|&(i, j)| (j + RENUMBER) % n == i);
                 twins += usize::from(all);
                 r
             } else {
