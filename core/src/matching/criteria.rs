@@ -196,39 +196,78 @@ const START_WINDOW: f64 = 0.05;
 /// shifts of the even diagonal Σ_i Z(i, ⌊i n / m⌋ + s), O(m n) each.
 pub fn sequence(z: &DMatrix<f64>, closed: bool) -> Vec<(usize, usize)> {
     let (m, n) = z.shape();
+    let starts: Vec<usize> = if !closed {
+        vec![0]
+    } else if m.max(n) > COARSE {
+        // The best start on every k-th node first, then its neighbourhood in full: the full
+        // alignment at every candidate start was three quarters of the matching's time at
+        // 1000 nodes (303 starts of O(m n) each).
+        let (coarse, _, rn) = subsample(z, COARSE);
+        let (_, _, s) = best_alignment(&coarse, &candidate_starts(&coarse));
+        let (centre, reach) = (s * rn, 2 * rn);
+        (0..=2 * reach)
+            .map(|d| (centre + n + d - reach) % n)
+            .collect()
+    } else {
+        candidate_starts(z)
+    };
+    let (_, mut pairs, _) = best_alignment(z, &starts);
+    pairs.sort_unstable();
+    pairs
+}
+
+/// Largest node count of either shape at which [`sequence`] tries its candidate starts on
+/// every node; above it they are tried on every k-th node of both ([`subsample`]) and only
+/// the neighbourhood of the coarse winner, ± 2 k nodes, in full. Below it nothing changes (the
+/// surveys' 60 and 120 nodes).
+pub const COARSE: usize = 128;
+
+/// Every k_A-th row and k_B-th column of `z`, k = ⌈nodes / `most`⌉ on each side, with the two
+/// strides: the cost between every k-th node of A and of B.
+pub fn subsample(z: &DMatrix<f64>, most: usize) -> (DMatrix<f64>, usize, usize) {
+    let (m, n) = z.shape();
+    let (rm, rn) = (m.div_ceil(most.max(1)), n.div_ceil(most.max(1)));
+    let coarse = DMatrix::from_fn(m.div_ceil(rm), n.div_ceil(rn), |i, j| z[(i * rm, j * rn)]);
+    (coarse, rm, rn)
+}
+
+/// The starts of [`sequence`]'s doc: the [`STARTS`] best cyclic shifts of the even diagonal,
+/// each with its neighbours within [`START_WINDOW`].
+fn candidate_starts(z: &DMatrix<f64>) -> Vec<usize> {
+    let (m, n) = z.shape();
+    let diagonal: Vec<f64> = (0..n)
+        .map(|s| (0..m).map(|i| z[(i, (i * n / m + s) % n)]).sum())
+        .collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&p, &q| diagonal[p].total_cmp(&diagonal[q]));
+    let reach = (START_WINDOW * n as f64).ceil() as usize;
+    let mut starts = Vec::new();
+    for &centre in order.iter().take(STARTS) {
+        for d in 0..=2 * reach {
+            let s = (centre + n + d - reach) % n;
+            if !starts.contains(&s) {
+                starts.push(s);
+            }
+        }
+    }
+    starts
+}
+
+/// The least-cost alignment of `z` over `starts` (its gap from `z` itself, [`sequence`]'s
+/// doc): its cost, its pairs and its start.
+fn best_alignment(z: &DMatrix<f64>, starts: &[usize]) -> (f64, Vec<(usize, usize)>, usize) {
+    let (m, n) = z.shape();
     let mean = z.iter().sum::<f64>() / (m * n) as f64;
     let least = z.row_iter().map(|r| r.min()).sum::<f64>() / m as f64;
     let gap = (GAP * mean).max(LEAST_GAP * least).max(f64::MIN_POSITIVE);
-    let starts: Vec<usize> = if closed {
-        let diagonal: Vec<f64> = (0..n)
-            .map(|s| (0..m).map(|i| z[(i, (i * n / m + s) % n)]).sum())
-            .collect();
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&p, &q| diagonal[p].total_cmp(&diagonal[q]));
-        let reach = (START_WINDOW * n as f64).ceil() as usize;
-        let mut starts = Vec::new();
-        for &centre in order.iter().take(STARTS) {
-            for d in 0..=2 * reach {
-                let s = (centre + n + d - reach) % n;
-                if !starts.contains(&s) {
-                    starts.push(s);
-                }
-            }
-        }
-        starts
-    } else {
-        vec![0]
-    };
-    let mut best: Option<(f64, Vec<(usize, usize)>)> = None;
-    for s in starts {
+    let mut best: Option<(f64, Vec<(usize, usize)>, usize)> = None;
+    for &s in starts {
         let (total, pairs) = align_from(z, s, gap);
         if best.as_ref().is_none_or(|b| total < b.0) {
-            best = Some((total, pairs));
+            best = Some((total, pairs, s));
         }
     }
-    let mut pairs = best.map(|b| b.1).unwrap_or_default();
-    pairs.sort_unstable();
-    pairs
+    best.unwrap_or((0.0, Vec::new(), 0))
 }
 
 /// The least-cost alignment of A's nodes 0…m−1 with B's nodes s, s + 1, … (cyclically), and

@@ -49,6 +49,12 @@ const SEARCH_MODES: usize = 128;
 /// node across the shape; the nearest of the tied turns keeps a plain morph from spinning.
 const OFFSET_TIE: f64 = 0.02;
 
+/// Tied peaks of the offset score refined to B's best node near them, the nearest (in the
+/// geometric misfit at the peak's grid offset) first; the refined offset nearest of these wins.
+/// A refinement moves an offset by at most one grid step, so the peak nearest at its grid
+/// offset is among the nearest after it unless several peaks lie within a step's misfit.
+const REFINED_PEAKS: usize = 4;
+
 /// How B's modes were aligned with A's.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Alignment {
@@ -118,7 +124,11 @@ fn best_offset(
         let cross = cross_correlations(a, b, &own, searched, &all, offset, true);
         cross.iter().map(nuclear_norm).sum()
     };
-    let (mut offset, mut nearest) = (0.0, f64::INFINITY);
+    // The tied peaks, nearest first at their grid offset: only the nearest few are refined
+    // (each refinement evaluates the clusters' cross-correlations directly, O(m c²); a
+    // circle's flat score has hundreds of peaks within the tie, which made this search 6 s of
+    // the 1000-node matching of circle-to-ellipse).
+    let mut peaks: Vec<(f64, usize)> = Vec::new();
     for (s, &score) in scores.iter().enumerate() {
         // Only peaks compete: next to a peak its neighbours score nearly as well, and a
         // slope's mirror-symmetric fit (a circle onto an ellipse at exactly 0°) leaves eq. 9
@@ -131,6 +141,12 @@ fn best_offset(
         if !(peak && score >= best * (1.0 - OFFSET_TIE)) {
             continue;
         }
+        let grid = s as f64 / steps as f64;
+        peaks.push((misfit(a, b, &all, grid, true), s));
+    }
+    peaks.sort_by(|p, q| p.0.total_cmp(&q.0));
+    let (mut offset, mut nearest) = (0.0, f64::INFINITY);
+    for &(_, s) in peaks.iter().take(REFINED_PEAKS) {
         // The nodes of B within one step of the peak, and the peak itself.
         let grid = s as f64 / steps as f64;
         let step = 1.0 / steps as f64;

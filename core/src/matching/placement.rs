@@ -30,15 +30,20 @@ pub const SAME_SHAPE: f64 = 0.1;
 /// pairing cost without placement `local` (m × n), read by the `sequence` criterion
 /// ([`criteria::sequence`], `closed` when both contours are).
 pub fn turn_for(a: &[Point], b: &[Point], local: &DMatrix<f64>, closed: bool) -> Turn {
-    let own = criteria::sequence(local, closed);
-    let own_turn = turn_of(a, b, &own);
-    let guess = if misfit(a, b, &own, own_turn) < SAME_SHAPE {
+    // A turn is a whole-shape quantity: every k-th node of each (at most criteria::COARSE)
+    // fixes it as well as all of them, at a fraction of the alignments' cost.
+    let (coarse, rm, rn) = criteria::subsample(local, criteria::COARSE);
+    let a: Vec<Point> = a.iter().step_by(rm).copied().collect();
+    let b: Vec<Point> = b.iter().step_by(rn).copied().collect();
+    let own = criteria::sequence(&coarse, closed);
+    let own_turn = turn_of(&a, &b, &own);
+    let guess = if misfit(&a, &b, &own, own_turn) < SAME_SHAPE {
         own_turn
     } else {
         Turn::new(0.0)
     };
-    let total = local + cost(a, b, guess) * super::PLACEMENT_WEIGHT;
-    turn_of(a, b, &criteria::sequence(&total, closed))
+    let total = coarse + cost(&a, &b, guess) * super::PLACEMENT_WEIGHT;
+    turn_of(&a, &b, &criteria::sequence(&total, closed))
 }
 
 /// `points` in their own normalised frame (centroid at the origin, RMS radius 1; a single
