@@ -253,14 +253,17 @@ fn candidate_starts(z: &DMatrix<f64>) -> Vec<usize> {
     starts
 }
 
+/// An alignment: its cost, its pairs and its start on B.
+type Alignment = (f64, Vec<(usize, usize)>, usize);
+
 /// The least-cost alignment of `z` over `starts` (its gap from `z` itself, [`sequence`]'s
-/// doc): its cost, its pairs and its start.
-fn best_alignment(z: &DMatrix<f64>, starts: &[usize]) -> (f64, Vec<(usize, usize)>, usize) {
+/// doc).
+fn best_alignment(z: &DMatrix<f64>, starts: &[usize]) -> Alignment {
     let (m, n) = z.shape();
     let mean = z.iter().sum::<f64>() / (m * n) as f64;
     let least = z.row_iter().map(|r| r.min()).sum::<f64>() / m as f64;
     let gap = (GAP * mean).max(LEAST_GAP * least).max(f64::MIN_POSITIVE);
-    let mut best: Option<(f64, Vec<(usize, usize)>, usize)> = None;
+    let mut best: Option<Alignment> = None;
     for &s in starts {
         let (total, pairs) = align_from(z, s, gap);
         if best.as_ref().is_none_or(|b| total < b.0) {
