@@ -9,6 +9,7 @@ use crate::fem::FemError;
 use crate::geometry::ShapeError;
 use crate::io::image::ImageError;
 use crate::io::shape_json::ShapeJsonError;
+#[cfg(feature = "svg")]
 use crate::io::svg::SvgError;
 use crate::matching::MatchError;
 use crate::modal::ModalError;
@@ -48,6 +49,7 @@ pub enum Error {
     #[error(transparent)]
     ShapeJson(#[from] ShapeJsonError),
     /// An SVG outline that gives no shape.
+    #[cfg(feature = "svg")]
     #[error(transparent)]
     Svg(#[from] SvgError),
     /// Matching failed or matches were refused.

@@ -66,7 +66,6 @@ from_core!(
     physmorph::modal::ModalError,
     physmorph::matching::MatchError,
     physmorph::io::shape_json::ShapeJsonError,
-    physmorph::io::svg::SvgError,
     physmorph::export::ExportError,
     physmorph::ShapeError
 );

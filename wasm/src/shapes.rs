@@ -6,8 +6,7 @@ use physmorph::contour::{self, ContourParams};
 use physmorph::examples;
 use physmorph::fem::Material;
 use physmorph::io::image::DecodeLimits;
-use physmorph::io::shape_json::{ShapeFile, ShapeSource};
-use physmorph::io::svg;
+use physmorph::io::shape_json::ShapeFile;
 use physmorph::morph::MorphConfig;
 use physmorph::render;
 use physmorph::schema;
@@ -166,48 +165,6 @@ pub fn contour_rgba(
     Ok(ShapeFile::new(traced.shape, Some(source)).to_json())
 }
 
-/// The shape of an SVG document's closed path (that of `id`, or the first when `id` is
-/// empty), sampled to `nodes` nodes: the JSON of a physmorph-shape/1 file named `name`.
-#[wasm_bindgen(js_name = shapeFromSvg)]
-pub fn shape_from_svg_js(
-    text: &str,
-    id: &str,
-    nodes: usize,
-    name: &str,
-) -> Result<String, JsError> {
-    shape_from_svg(text, id, nodes, name).map_err(js)
-}
-
-/// The JSON of [`shape_from_svg_js`].
-pub fn shape_from_svg(
-    text: &str,
-    id: &str,
-    nodes: usize,
-    name: &str,
-) -> Result<String, BindingError> {
-    let id = (!id.is_empty()).then_some(id);
-    let shape = svg::shape_from_svg(text, id, nodes)?;
-    Ok(ShapeFile::new(shape, Some(named(name))).to_json())
-}
-
-/// The shape of SVG path data `d` (a path's `d` attribute), sampled to `nodes` nodes.
-#[wasm_bindgen(js_name = shapeFromPath)]
-pub fn shape_from_path_js(d: &str, nodes: usize) -> Result<String, JsError> {
-    shape_from_path(d, nodes).map_err(js)
-}
-
-/// The JSON of [`shape_from_path_js`].
-pub fn shape_from_path(d: &str, nodes: usize) -> Result<String, BindingError> {
-    Ok(ShapeFile::new(svg::shape_from_path_data(d, nodes)?, None).to_json())
-}
-
-fn named(name: &str) -> ShapeSource {
-    ShapeSource {
-        image: (!name.is_empty()).then(|| name.to_string()),
-        ..ShapeSource::default()
-    }
-}
-
 /// The core's defaults, so that the page never repeats them: `{"contour": ContourParams,
 /// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N, "max_tolerance": ΔE,
 /// "default_tolerance": ΔE, "schema": [...]}`: the colour pick's bounds (contour/pick.rs) and
@@ -356,23 +313,5 @@ mod tests {
         );
         let table: serde_json::Value = serde_json::from_str(&schema::schema_json()).unwrap();
         assert_eq!(d["schema"], table);
-    }
-
-    #[test]
-    fn svg_and_path_strings_become_shapes_and_bad_ones_say_why() {
-        let doc = r#"<svg xmlns="http://www.w3.org/2000/svg"><rect id="r" x="10" y="10" width="40" height="20"/></svg>"#;
-        let file = shape_json::parse(&shape_from_svg(doc, "r", 24, "box.svg").unwrap()).unwrap();
-        assert_eq!(file.shape.len(), 24);
-        assert_eq!(file.source.unwrap().image.as_deref(), Some("box.svg"));
-        let path = shape_json::parse(&shape_from_path("M 0 0 L 40 0 L 20 30 Z", 30).unwrap());
-        assert_eq!(path.unwrap().shape.len(), 30);
-        let e = shape_from_svg("<svg", "", 24, "x.svg")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("cannot be read"), "{e}");
-        let e = shape_from_svg(doc, "nope", 24, "x.svg")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("no path with id 'nope'"), "{e}");
     }
 }

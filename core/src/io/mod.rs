@@ -2,4 +2,5 @@
 
 pub mod image;
 pub mod shape_json;
+#[cfg(feature = "svg")]
 pub mod svg;
