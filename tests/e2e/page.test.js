@@ -439,6 +439,29 @@ test('two image files morph, with the image-morph view', async () => {
   assert.equal(png.name, 'physmorph-images.png');
   const frame = png.bytes;
   assert.deepEqual([frame.readUInt32BE(16), frame.readUInt32BE(20)], side);
+  // The video: WebM (an EBML file of doc type "webm") of VP9 or VP8 frames, encoded by this
+  // Chromium's WebCodecs in the worker, each step a frame, at the images' size (padded to even).
+  const video = await downloaded('button[data-export="warp-webm"]');
+  assert.equal(video.name, 'physmorph-images.webm');
+  const bytes = video.bytes;
+  assert.equal(bytes.readUInt32BE(0), 0x1a45dfa3, 'an EBML header');
+  const text = bytes.toString('latin1');
+  assert.ok(text.includes('webm'), 'doc type webm');
+  assert.ok(/V_VP9|V_VP8/.test(text), 'a VP9 or VP8 track');
+  // SimpleBlocks (element id 0xA3) hold the frames: at least one per step.
+  const blocks = text.split('\xa3').length - 1;
+  assert.ok(blocks >= steps, `${blocks} blocks for ${steps} steps`);
+  // PixelWidth (id 0xB0) and PixelHeight (0xBA) of the track header, before any frame: an
+  // unsigned integer of one or two bytes (size byte 0x81 or 0x82).
+  const header = text.slice(0, text.indexOf('\x1f\x43\xb6\x75')); // the first Cluster
+  const pixels = (/** @type {string} */ id) => {
+    const at = header.search(new RegExp(`${id}[\\x81\\x82]`));
+    assert.ok(at > 0, `element 0x${id.charCodeAt(0).toString(16)} in the track header`);
+    return bytes.readUIntBE(at + 2, bytes[at + 1] - 0x80);
+  };
+  const even = (/** @type {number} */ n) => n + (n % 2);
+  assert.deepEqual([pixels('\xb0'), pixels('\xba')], side.map(even));
+  assert.equal(await page.isHidden('#export-run'), true);
 });
 
 test('a long GIF export shows its progress and stops on request, keeping the morph', async () => {

@@ -71,7 +71,7 @@ export interface MorphSummary {
   readonly damping: DampingFit | null;
 }
 
-export type ExportKind = 'gif' | 'png' | 'svg' | 'json' | 'warp-gif' | 'warp-png';
+export type ExportKind = 'gif' | 'png' | 'svg' | 'json' | 'warp-gif' | 'warp-png' | 'warp-webm';
 
 export const EXPORT_KINDS: readonly ExportKind[] = [
   'gif',
@@ -80,11 +80,12 @@ export const EXPORT_KINDS: readonly ExportKind[] = [
   'json',
   'warp-gif',
   'warp-png',
+  'warp-webm',
 ];
 
 /** The exports encoded frame by frame, with progress, which a `stopExport` request stops. */
 export function isAnimation(what: ExportKind): boolean {
-  return what === 'gif' || what === 'warp-gif';
+  return what === 'gif' || what === 'warp-gif' || what === 'warp-webm';
 }
 
 /** The core's defaults, read from the wasm so that the page never repeats them. */

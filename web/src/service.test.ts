@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { isReply } from './protocol';
+import type { VideoWriter } from './video';
 import { answer, Session, wasmEngine, type Engine, type WasmCore } from './service';
 
 const shape = {
@@ -281,6 +282,47 @@ describe('the morph', () => {
     expect(await answer({ id: 9, what: 'mp4', ...request } as never, session)).toMatchObject({
       kind: 'error',
       message: /malformed/,
+    });
+  });
+
+  it('encodes the warped images into a video frame by frame, and drops it when stopped', async () => {
+    // A fake writer: records each frame's first byte and duration, and whether it was kept.
+    const log: string[] = [];
+    const writer: VideoWriter = async (width, height) => {
+      log.push(`begin ${width}x${height}`);
+      return {
+        add: async (rgba, seconds) => void log.push(`frame ${rgba.length} ${seconds}`),
+        finish: async () => (log.push('finish'), new Uint8Array([0x1a, 0x45, 0xdf, 0xa3])),
+        cancel: async () => void log.push('cancel'),
+      };
+    };
+    const session = new Session(fake(), writer);
+    const morph = { kind: 'morph', a: shape, b: shape, matches: null, config: {}, images: null };
+    await answer({ id: 1, ...morph } as never, session);
+    const request = { kind: 'export', step: 0, style: {}, width: 2, height: 2 } as const;
+    const steps: number[] = [];
+    const whole = await answer({ id: 2, what: 'warp-webm', ...request }, session, (p) =>
+      steps.push(p.step),
+    );
+    expect(isReply(whole)).toBe(true);
+    expect(whole).toMatchObject({ kind: 'export', mime: 'video/webm', stopped: false });
+    expect(whole.kind === 'export' && [...whole.bytes]).toEqual([0x1a, 0x45, 0xdf, 0xa3]);
+    // The warp's size (2 × 2), every step's frame with the GIF's timing, the last held 1 s.
+    expect(log).toEqual(['begin 2x2', 'frame 16 0.07', 'frame 16 0.07', 'frame 16 1', 'finish']);
+    expect(steps).toEqual([1, 2, 3]);
+    log.length = 0;
+    const stopped = answer({ id: 3, what: 'warp-webm', ...request }, session, () => {
+      void answer({ id: 4, kind: 'stopExport' }, session);
+    });
+    expect(await stopped).toMatchObject({ kind: 'export', stopped: true, bytes: new Uint8Array() });
+    expect(log).toEqual(['begin 2x2', 'frame 16 0.07', 'cancel']);
+    expect(session.exporting).toBeNull();
+    // Without a writer (no WebCodecs), a clear refusal.
+    const bare = new Session(fake());
+    await answer({ id: 5, ...morph } as never, bare);
+    expect(await answer({ id: 6, what: 'warp-webm', ...request }, bare)).toMatchObject({
+      kind: 'error',
+      message: /video export is not available/,
     });
   });
 

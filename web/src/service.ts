@@ -8,6 +8,7 @@
 import type { MatchesJson, ShapeJson } from './formats';
 import type { MorphSummary } from './protocol';
 import { pack } from './palette';
+import type { VideoTrack, VideoWriter } from './video';
 import {
   isAnimation,
   isRequest,
@@ -95,7 +96,11 @@ export class Session {
   /** The animation being exported, and whether it was asked to stop. */
   exporting: { stop: boolean } | null = null;
 
-  constructor(readonly engine: Engine) {}
+  /** `video` begins the image morph's video export; without it that export is refused. */
+  constructor(
+    readonly engine: Engine,
+    readonly video: VideoWriter | null = null,
+  ) {}
 
   modalShape(shape: ShapeJson, model: object): ModalShape {
     const key = JSON.stringify([shape, model]);
@@ -269,10 +274,12 @@ const MIME: Record<ExportKind, string> = {
   json: 'application/json',
   'warp-gif': 'image/gif',
   'warp-png': 'image/png',
+  'warp-webm': 'video/webm',
 };
 
 /** Time each frame of an exported animation shows, ms (the last one shows for a second). */
 const FRAME_MS = 70;
+const LAST_FRAME_MS = 1000;
 
 /** Lets the worker read the messages that came in meanwhile (a `stopExport`). */
 const nextTask = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
@@ -289,6 +296,7 @@ async function animation(
   at: { what: ExportKind; style: object; width: number; height: number },
   progress: (p: ProgressReply) => void,
 ): Promise<Reply> {
+  if (at.what === 'warp-webm') return video(id, session, run, progress);
   const mime = MIME[at.what];
   const frames =
     at.what === 'gif'
@@ -310,6 +318,44 @@ async function animation(
     }
     return { id, kind: 'export', bytes: new Uint8Array(run.gifEnd()), mime, stopped: false };
   } catch (thrown) {
+    return { id, kind: 'error', message: refusal(thrown) };
+  } finally {
+    if (session.exporting === running) session.exporting = null;
+  }
+}
+
+/**
+ * The WebM video of the warped images, one frame per step encoded as it is warped, with the
+ * GIF's timing. Stopped, or replaced by another morph, it drops what it encoded.
+ */
+async function video(
+  id: number,
+  session: Session,
+  run: MorphHandle,
+  progress: (p: ProgressReply) => void,
+): Promise<Reply> {
+  const mime = MIME['warp-webm'];
+  const running = { stop: false };
+  session.exporting = running;
+  let track: VideoTrack | null = null;
+  try {
+    if (!session.video) throw new Error('video export is not available here (export a GIF)');
+    const [width = 0, height = 0] = run.warpSize();
+    track = await session.video(width, height);
+    const frames = run.steps;
+    for (let step = 0; step < frames; step++) {
+      const last = step + 1 === frames;
+      await track.add(owned(run.warp(step)), (last ? LAST_FRAME_MS : FRAME_MS) / 1000);
+      progress({ id, kind: 'progress', step: step + 1, meanDistance: null, maxSteps: frames });
+      await nextTask();
+      if (session.morph !== run || running.stop) {
+        await track.cancel();
+        return { id, kind: 'export', bytes: new Uint8Array(0), mime, stopped: true };
+      }
+    }
+    return { id, kind: 'export', bytes: await track.finish(), mime, stopped: false };
+  } catch (thrown) {
+    await track?.cancel().catch(() => {});
     return { id, kind: 'error', message: refusal(thrown) };
   } finally {
     if (session.exporting === running) session.exporting = null;

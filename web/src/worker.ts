@@ -8,12 +8,17 @@ import init, * as core from '../pkg/physmorph_wasm.js';
 import wasmUrl from '../pkg/physmorph_wasm_bg.wasm?url';
 import { transferables, type Reply } from './protocol';
 import { answer, messageOf, Session, wasmEngine } from './service';
+import type { VideoWriter } from './video';
 
 declare const self: DedicatedWorkerGlobalScope;
 
 const session: Promise<Session> = init({ module_or_path: wasmUrl }).then(
-  () => new Session(wasmEngine(core)),
+  () => new Session(wasmEngine(core), video),
 );
+
+/** The video writer, loaded with its muxer only when a video is first exported. */
+const video: VideoWriter = async (width, height) =>
+  (await import('./video')).webmWriter(width, height);
 
 async function reply(message: unknown): Promise<Reply> {
   let ready: Session;

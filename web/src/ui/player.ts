@@ -29,10 +29,11 @@ const FILE_NAMES: Record<ExportKind, string> = {
   json: 'physmorph.json',
   'warp-gif': 'physmorph-images.gif',
   'warp-png': 'physmorph-images.png',
+  'warp-webm': 'physmorph-images.webm',
 };
 
 /** The exports of the image morph, offered when both panes held images. */
-const isImageExport = (what: ExportKind): boolean => what === 'warp-gif' || what === 'warp-png';
+const isImageExport = (what: ExportKind): boolean => what.startsWith('warp-');
 
 export class Player {
   private summary: MorphSummary | null = null;
