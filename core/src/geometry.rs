@@ -487,6 +487,22 @@ impl Turn {
     }
 }
 
+/// `points` in their own normalised frame (method.md §0: about the centroid, in units of the
+/// RMS radius), or only about the centroid when all coincide, which a valid shape never does.
+pub fn normalised(points: &[Point]) -> Vec<Point> {
+    let frame = Normalization::of(points);
+    points
+        .iter()
+        .map(|&p| {
+            if frame.scale > 0.0 {
+                frame.to_normalized(p)
+            } else {
+                p - frame.centroid
+            }
+        })
+        .collect()
+}
+
 impl Normalization {
     /// The frame of a set of points: centroid and RMS distance to it.
     pub fn of(points: &[Point]) -> Normalization {

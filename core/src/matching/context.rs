@@ -10,7 +10,7 @@
 //! contour's length, so two samplings of one curve give nearly the same histogram whatever
 //! their node counts. The cost of pairing i with j is the χ² distance of their histograms.
 
-use crate::geometry::{Normalization, Point};
+use crate::geometry::{normalised, Point};
 use nalgebra::DMatrix;
 use std::f64::consts::TAU;
 
@@ -26,17 +26,7 @@ const INNER: f64 = 0.125;
 /// summing to 1 (dimensionless).
 pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
     let m = nodes.len();
-    let frame = Normalization::of(nodes);
-    let p: Vec<Point> = nodes
-        .iter()
-        .map(|&q| {
-            if frame.scale > 0.0 {
-                frame.to_normalized(q)
-            } else {
-                q - frame.centroid
-            }
-        })
-        .collect();
+    let p = normalised(nodes);
     let weights = length_shares(&p, closed);
     let mut out = DMatrix::zeros(m, RINGS * SECTORS);
     for i in 0..m {

@@ -874,6 +874,11 @@ mod tests {
         }
     }
 
+    /// The default matching of `a` and `b`, each with its own modes.
+    fn default_matches(a: &Shape, b: &Shape) -> Matches {
+        match_modes(a, &modes_of(a), b, &modes_of(b), &MatchParams::default()).unwrap()
+    }
+
     #[test]
     fn sequence_finds_the_twins_of_a_turned_scaled_moved_copy_at_any_turn() {
         // The placement cost must not hold the image's up when B is A itself turned: the
@@ -895,14 +900,7 @@ mod tests {
                         .collect(),
                 )
                 .unwrap();
-                let found = match_modes(
-                    &a,
-                    &modes_of(&a),
-                    &b,
-                    &modes_of(&b),
-                    &MatchParams::default(),
-                )
-                .unwrap();
+                let found = default_matches(&a, &b);
                 let twins = found
                     .pairs
                     .iter()
@@ -922,18 +920,11 @@ mod tests {
         // Z and the shape contexts alone paired L with T half a turn apart (the blend of those
         // pairs passes through a point); with the placement cost the pairs' own turn stays
         // small on every different-object pair of the stretch module. 45°: the largest turn
-        // seen without placement on these pairs was about 180°, with it under 30°.
+        // measured without placement on these pairs was 170° (L → T), with it 35° (blob → L).
         for (na, nb) in crate::stretch::DIFFERENT {
             let a = crate::stretch::outline(na, 60).unwrap();
             let b = crate::stretch::outline(nb, 60).unwrap();
-            let found = match_modes(
-                &a,
-                &modes_of(&a),
-                &b,
-                &modes_of(&b),
-                &MatchParams::default(),
-            )
-            .unwrap();
+            let found = default_matches(&a, &b);
             let turn = placement::turn_of(&a.nodes, &b.nodes, &found.pairs);
             let angle = turn.sin.atan2(turn.cos).abs().to_degrees();
             assert!(angle < 45.0, "{na} -> {nb}: pairs turned by {angle:.0}°");

@@ -15,7 +15,7 @@
 //! against its own turned copy is paired with its twins whatever the turn.
 
 use super::criteria;
-use crate::geometry::{Normalization, Point, Turn};
+use crate::geometry::{normalised, Point, Turn};
 use nalgebra::DMatrix;
 
 /// Largest [`misfit`] (RMS radii) of the pairs made without placement at which two outlines
@@ -44,22 +44,6 @@ pub fn turn_for(a: &[Point], b: &[Point], local: &DMatrix<f64>, closed: bool) ->
     };
     let total = coarse + cost(&a, &b, guess) * super::PLACEMENT_WEIGHT;
     turn_of(&a, &b, &criteria::sequence(&total, closed))
-}
-
-/// `points` in their own normalised frame (centroid at the origin, RMS radius 1; a single
-/// point or coincident points stay at the origin).
-fn normalised(points: &[Point]) -> Vec<Point> {
-    let frame = Normalization::of(points);
-    points
-        .iter()
-        .map(|&p| {
-            if frame.scale > 0.0 {
-                frame.to_normalized(p)
-            } else {
-                p - frame.centroid
-            }
-        })
-        .collect()
 }
 
 /// The placement cost P (m × n, dimensionless: RMS radii squared) of A's nodes `a` against B's

@@ -22,7 +22,7 @@
 //!   every entry of Z.
 
 use super::MatchError;
-use crate::geometry::{Normalization, Point};
+use crate::geometry::{normalised, Point};
 use nalgebra::DMatrix;
 
 /// Relative ω² gap below which modes are degenerate to rounding, their basis within the
@@ -127,7 +127,7 @@ impl Signatures {
             eigenvalues: eigenvalues[skip..skip + count].to_vec(),
             arc: arc_fractions(nodes, closed),
             closed,
-            positions: standardised(nodes),
+            positions: normalised(nodes),
         })
     }
 
@@ -145,22 +145,6 @@ impl Signatures {
     pub fn modes(&self) -> usize {
         self.rows.ncols() / 2
     }
-}
-
-/// `nodes` in their normalised frame (method.md §0: about the centroid, in units of the RMS
-/// radius), or only about the centroid when all coincide, which a valid shape never does.
-fn standardised(nodes: &[Point]) -> Vec<Point> {
-    let frame = Normalization::of(nodes);
-    nodes
-        .iter()
-        .map(|&p| {
-            if frame.scale > 0.0 {
-                frame.to_normalized(p)
-            } else {
-                p - frame.centroid
-            }
-        })
-        .collect()
 }
 
 /// Z_ij = |s_i − s'_j|² between the signature rows of two shapes (eq. 9): m × n, zero for
