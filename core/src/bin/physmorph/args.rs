@@ -287,7 +287,8 @@ pub struct MatchCommand {
     /// its row and column), `mutual` (the same criterion on Z in the contour frame, modes
     /// aligned), `optimal` (least total Z, one to one), `ordered` (least total Z keeping the
     /// contour order, every node of the smaller shape matched) or `sequence` (the contour order
-    /// kept, nodes of either shape skipped where cheaper, Z plus shape contexts).
+    /// kept, nodes of either shape skipped where cheaper, Z plus shape contexts and
+    /// where each node sits in its shape).
     #[arg(long, value_name = "METHOD", default_value = "sequence", value_parser = parse_method,
           help_heading = "Matching")]
     pub method: Method,
