@@ -64,6 +64,13 @@ pub enum Error {
     /// An export could not be written.
     #[error(transparent)]
     Export(#[from] ExportError),
+    /// A shape to morph whose outline crosses itself: no elastic body has such a boundary, and
+    /// its in-betweens would cross themselves from the first.
+    #[error("shape {which}'s outline crosses itself, and a body's outline must not (redraw it without the crossing, or resample it with more nodes)")]
+    NotSimple {
+        /// "A" or "B".
+        which: &'static str,
+    },
 }
 
 /// Longest piece of outside text (a decoder's message, a name from a file) quoted in an error,

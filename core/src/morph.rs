@@ -319,6 +319,13 @@ pub fn prepare(
 ) -> Result<Prepared, Error> {
     config.criteria().validate()?;
     check_work(config.max_steps, a.len())?;
+    // Traced outlines are smoothed until they do not cross themselves (contour::smooth); shape
+    // files, drawings and SVG paths may, and are refused here rather than morphed into folds.
+    for (which, shape) in [("A", a), ("B", b)] {
+        if shape.self_intersects() {
+            return Err(Error::NotSimple { which });
+        }
+    }
     let params = config.model();
     // A's model and modes, kept when the matching builds them with the σ the dynamics uses.
     let mut model_a = None;

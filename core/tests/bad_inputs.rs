@@ -417,6 +417,29 @@ fn shape_collinear_nodes() {
 }
 
 #[test]
+fn morph_of_an_outline_that_crosses_itself() {
+    // A bow tie (its second and third nodes swapped) is a valid node list, and is matched,
+    // but no body has it as its outline: the morph refuses it, naming which shape.
+    let bow = Shape::new(vec![
+        Point::new(0.0, 0.0),
+        Point::new(40.0, 40.0),
+        Point::new(40.0, 0.0),
+        Point::new(0.0, 40.0),
+        Point::new(20.0, -10.0),
+    ])
+    .unwrap();
+    assert!(bow.self_intersects());
+    let ring = circle(5);
+    for (a, b, which) in [(&bow, &ring, "shape A"), (&ring, &bow, "shape B")] {
+        says(
+            morph(a, b, None, &MorphConfig::default()).unwrap_err(),
+            &[which, "crosses itself"],
+            &["redraw"],
+        );
+    }
+}
+
+#[test]
 fn shape_non_finite_nodes() {
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let mut nodes = square();
