@@ -107,8 +107,11 @@ export default defineConfig(({ mode }) => {
           ],
         }
       : {},
-    // A module worker cannot start from a Blob URL of a file:// page (an opaque origin).
-    worker: { format: single ? 'iife' : 'es' },
+    // A module worker cannot start from a Blob URL of a file:// page (an opaque origin); a
+    // classic one holds no chunks, so the video muxer it imports on demand is inlined there.
+    worker: single
+      ? { format: 'iife', rollupOptions: { output: { inlineDynamicImports: true } } }
+      : { format: 'es' },
     build: single
       ? {
           target: 'es2022',
