@@ -994,7 +994,11 @@ test('a long morph shows its progress and can be cancelled', async () => {
     'param-stop_mean': '',
     'param-equilibrium': '0',
   });
+  // Without the settling phase and without the self-contact, whose step limit can hold a step
+  // still (an equilibrium even at 0 px: this pair's did after 25 steps), so that the morph runs
+  // long enough to be cancelled.
   await page.uncheck('#param-settle');
+  await page.uncheck('#param-self_contact');
   await page.click('#run');
   await page.waitForFunction(
     () => /** @type {HTMLProgressElement} */ (document.querySelector('#progress')).value > 0,
