@@ -4,7 +4,8 @@
 //!
 //! ```text
 //! cargo run --release -p physmorph --example different_objects_survey -- [nodes=60] \
-//!     [method=mutual|optimal|ordered] [font=FILE.ttf] [CONFIG_FIELD=JSON_VALUE ...]
+//!     [method=mutual|optimal|ordered] [font=FILE.ttf] [pair="A -> B" [dump=OUT.json]] \
+//!     [CONFIG_FIELD=JSON_VALUE ...]
 //! ```
 //!
 //! With `font=FILE` (e.g. Debian's fonts-dejavu-core,
@@ -12,10 +13,13 @@
 //! font, rasterised at 240 px and traced as images are (Otsu's threshold, the outer contour),
 //! join the outlines.
 //!
-//! For each pair: steps, stop, whether every in-between is simple (fold-free), and the same
+//! For each pair: steps, stop, the step settling began at and the one the self-contact was
+//! released at (method.md §6), whether every in-between is simple (fold-free), and the same
 //! for the node-wise linear blend (1 − t) a_i + t T_i of the same matches (T_i the target of
 //! node i, method.md §5) at t = 0, 1/20, …, 1. The last lines count the pairs that arrive
-//! within 60 steps, and the fold-free pairs of each.
+//! within 60 steps, those whose self-contact was released to arrive, and the fold-free
+//! pairs of each. `pair` runs that one pair only, and
+//! `dump` writes its whole result there (the CLI's JSON), to look at one pair's steps.
 
 use physmorph::contour::{from_rgba, ContourParams};
 use physmorph::dynamics::Targets;
@@ -31,12 +35,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut fields = Map::new();
     let mut method = Method::Mutual;
     let mut font = None;
+    let (mut only, mut dump) = (None, None);
     for arg in std::env::args().skip(1) {
         let (key, value) = arg.split_once('=').ok_or("arguments are key=value")?;
         match key {
             "nodes" => nodes = value.parse()?,
             "method" => method = Method::parse(value)?,
             "font" => font = Some(value.to_string()),
+            "pair" => only = Some(value.to_string()),
+            "dump" => dump = Some(value.to_string()),
             _ => {
                 fields.insert(key.into(), serde_json::from_str(value)?);
             }
@@ -55,24 +62,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         shapes.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
     );
     println!(
-        "{:<26} {:>5} {:<12} {:>8} {:>9} {:>8}",
-        "pair", "steps", "stop", "settled", "fold-free", "blend"
+        "{:<26} {:>5} {:<12} {:>8} {:>8} {:>9} {:>8}",
+        "pair", "steps", "stop", "settled", "released", "fold-free", "blend"
     );
-    let (mut total, mut arrived, mut free, mut blend_free) = (0, 0, 0, 0);
+    let (mut total, mut arrived, mut free, mut blend_free, mut released) = (0, 0, 0, 0, 0);
     let mut all_steps = Vec::new();
     for (na, a) in &shapes {
         for (nb, b) in &shapes {
-            if na == nb {
+            let name = format!("{na} -> {nb}");
+            if na == nb || only.as_ref().is_some_and(|o| *o != name) {
                 continue;
             }
             total += 1;
             let r: MorphResult = match morph(a, b, None, &config) {
                 Ok(r) => r,
                 Err(e) => {
-                    println!("{:<26} failed: {e}", format!("{na} -> {nb}"));
+                    println!("{:<26} failed: {e}", name);
                     continue;
                 }
             };
+            if let Some(path) = &dump {
+                std::fs::write(path, serde_json::to_string(&r)?)?;
+            }
             let steps = r.steps.len() - 1;
             all_steps.push(steps);
             let ok = format!("{:?}", r.stop) == "Approach" && steps <= 60;
@@ -80,16 +91,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let q = r.quality.ok_or("a morph without quality")?;
             let fold_free = q.first_self_intersection.is_none();
             free += usize::from(fold_free);
+            released += usize::from(r.contact_released.is_some());
             let targets = Targets::new(a, b, &r.matches.pairs, config.unmatched)?;
             let (states, t) = linear_blend(&a.nodes, &targets.points, 20);
             let bq = Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?;
             let blend_ok = bq.first_self_intersection.is_none();
             blend_free += usize::from(blend_ok);
             println!(
-                "{:<26} {steps:>5} {:<12} {:>8} {:>9} {:>8}",
-                format!("{na} -> {nb}"),
+                "{:<26} {steps:>5} {:<12} {:>8} {:>8} {:>9} {:>8}",
+                name,
                 format!("{:?}", r.stop),
                 r.settled_from.map_or("-".to_string(), |s| s.to_string()),
+                r.contact_released
+                    .map_or("-".to_string(), |s| s.to_string()),
                 if fold_free { "yes" } else { "no" },
                 if blend_ok { "yes" } else { "no" },
             );
@@ -102,6 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         all_steps.iter().sum::<usize>()
     );
     println!("arrive within 60 steps: {arrived} of {total}");
+    println!("self-contact released to arrive: {released} of {total}");
     println!("fold-free: physmorph {free} of {total}, node-wise linear blend of the same matches {blend_free} of {total}");
     Ok(())
 }
