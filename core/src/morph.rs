@@ -147,7 +147,7 @@ pub struct MorphConfig {
     /// loads: with nodal ones the free dynamics runs alone.
     pub settle: bool,
     /// Keep the in-betweens from crossing themselves by self-contact, a barrier between
-    /// non-adjacent parts of the contour and a step limit ([`crate::dynamics::contact`]);
+    /// non-adjacent parts of the contour, taken implicitly ([`crate::dynamics::contact`]);
     /// default true. Acts with consistent loads.
     pub self_contact: bool,
     /// Where unmatched nodes are pulled (method.md §5); default along the target's contour.
@@ -770,8 +770,8 @@ mod tests {
         let p = &mild(1, 5)[0];
         // Consistent loads put the spring κ = k / μ̄ on every mode (μ̄ = 55, the rule's mean
         // mass per node); explicit loads are stable while κΔt² < 4, i.e. k < 220.
-        // The free dynamics alone (no settling phase, no self-contact, whose step limit
-        // would cut the blown-up steps) shows the paper's divergence.
+        // The free dynamics alone (no settling phase, no self-contact, whose implicit
+        // barrier would hold the blown-up steps back) shows the paper's divergence.
         let explicit = MorphConfig {
             k: 400.0,
             settle: false,

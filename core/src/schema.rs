@@ -500,7 +500,7 @@ pub const PARAMETERS: &[Parameter] = &[
     flag(
         "self_contact",
         "method.md §6",
-        "Keep the in-betweens from crossing themselves: a barrier between non-adjacent parts of the contour and a step limit, released if it holds the shape short of B (consistent loads only).",
+        "Keep the in-betweens from crossing themselves: a barrier between non-adjacent parts of the contour, taken implicitly with each step ending simple, released if it holds the shape short of B (consistent loads only).",
     ),
     choice(
         "rigid",

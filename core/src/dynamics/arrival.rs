@@ -54,9 +54,14 @@ pub fn cap(dt: f64) -> f64 {
     1e6 * deadbeat(dt)
 }
 
-/// Steps without a 1 % gain on the best mean distance after which a settling morph counts as
-/// stalled ([`Arrival::stalled`]).
+/// The window of settling steps over which [`Arrival::stalled`] looks for progress.
 pub const STALL_STEPS: usize = 5;
+
+/// The least fall of the mean distance over [`STALL_STEPS`] settling steps that is not a
+/// stall: halved. Unhindered, settling shrinks the miss about fourfold a step (module docs),
+/// a thousandfold over the window; a shape that only creeps (the self-contact holds it, and
+/// gives way a fraction of a percent a step) would take hundreds of steps to arrive.
+pub const STALL_FALL: f64 = 0.5;
 
 /// Decides when the settling phase begins (module docs), and when it has stalled.
 #[derive(Clone, Debug)]
@@ -65,9 +70,8 @@ pub struct Arrival {
     patience: usize,
     previous: f64,
     begun: Option<usize>,
-    /// The best mean distance while settling, and the steps since it last improved by 1 %.
-    best: f64,
-    since_best: usize,
+    /// The mean distances of the settling steps since the last stall.
+    settling: Vec<f64>,
 }
 
 impl Arrival {
@@ -86,25 +90,19 @@ impl Arrival {
             patience,
             previous: start,
             begun: None,
-            best: f64::INFINITY,
-            since_best: 0,
+            settling: Vec::new(),
         }
     }
 
-    /// Judges a settling step's mean distance `mean` (px): true when the last
-    /// [`STALL_STEPS`] steps brought no 1 % gain on the best so far, i.e. something other than
-    /// the attraction holds the shape (the self-contact, [`super::contact`]); the count then
-    /// starts again.
+    /// Judges a settling step's mean distance `mean` (px): true when it is more than
+    /// [`STALL_FALL`] of the mean distance [`STALL_STEPS`] steps before, i.e. something other
+    /// than the attraction holds the shape (the self-contact, [`super::contact`]); the count
+    /// then starts again.
     pub fn stalled(&mut self, mean: f64) -> bool {
-        if mean < 0.99 * self.best {
-            self.best = mean;
-            self.since_best = 0;
-            return false;
-        }
-        self.since_best += 1;
-        if self.since_best >= STALL_STEPS {
-            self.since_best = 0;
-            self.best = mean;
+        self.settling.push(mean);
+        let n = self.settling.len();
+        if n > STALL_STEPS && mean > STALL_FALL * self.settling[n - 1 - STALL_STEPS] {
+            self.settling.clear();
             return true;
         }
         false
@@ -157,15 +155,19 @@ mod tests {
     }
 
     #[test]
-    fn a_settling_morph_stalls_after_five_steps_without_a_one_percent_gain() {
+    fn a_settling_morph_stalls_when_five_steps_do_not_halve_its_distance() {
         let mut a = Arrival::new(0.5, 1.0, 100.0);
-        assert!(!a.stalled(50.0));
-        assert!(!a.stalled(40.0));
-        for _ in 0..4 {
-            assert!(!a.stalled(39.9));
+        // Settling as it should: fourfold a step, never a stall.
+        for k in 0..10 {
+            assert!(!a.stalled(40.0 / 4f64.powi(k)));
         }
-        assert!(a.stalled(39.8));
+        let mut b = Arrival::new(0.5, 1.0, 100.0);
+        // Creeping by 10 % a step: 0.9⁵ = 0.59 of the distance five steps before.
+        for k in 0..5 {
+            assert!(!b.stalled(40.0 * 0.9f64.powi(k)));
+        }
+        assert!(b.stalled(40.0 * 0.9f64.powi(5)));
         // The count starts again.
-        assert!(!a.stalled(39.8));
+        assert!(!b.stalled(20.0));
     }
 }

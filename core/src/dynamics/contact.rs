@@ -9,21 +9,35 @@
 //!   force −κ_c b′(d) ∇d pushes the node away from the edge and the edge's two ends back, by
 //!   their barycentric shares. It grows without bound as d → 0, so no finite load closes a
 //!   gap;
-//! - a **step limit** standing in for IPC's continuous collision detection: a step whose
-//!   outline crosses itself, from one that does not, is cut back to its start and taken again
-//!   on a halved increment ([`limit_step`]), so every recorded state is simple.
+//! - the barrier taken **implicitly**, as IPC does: each step's end minimises the incremental
+//!   potential E(q) = ½ Σ k̂ⱼ (qⱼ − q̃ⱼ)² + κ_c Σ b (q̃ the Newmark step without contact,
+//!   [`Incremental`]), by moves that lower E and keep the outline simple, the crossing test
+//!   standing in for IPC's continuous collision detection. So every recorded state is
+//!   simple, the parts of the body clear of contact take their whole step, and the parts in
+//!   contact slide along each other instead of holding the whole body still.
 //!
 //! d̂ is half the mean node spacing of the initial shape (normalised units), and κ_c the
-//! attraction's k (raised with it while settling), so contact and attraction keep their
-//! ratio whatever the units. Forces are computed from the current state and held over the
-//! step, like the paper's R^t.
+//! attraction's spring κ = k / μ̄ (raised with it while settling), so contact and
+//! attraction keep their ratio whatever the units.
 
-use crate::geometry::{polyline_self_intersects, Point};
-use nalgebra::DVector;
+use crate::geometry::{polyline_self_intersects, unstack, Point};
+use nalgebra::{DMatrix, DVector};
 
 /// The barrier's reach d̂ for a contour of mean node spacing `spacing` (normalised units).
 pub fn reach(spacing: f64) -> f64 {
     0.5 * spacing
+}
+
+/// The barrier b(d) = −(d − d̂)² ln(d / d̂) for d < d̂, 0 beyond (module docs): ≥ 0, infinite
+/// at d = 0.
+fn barrier(d: f64, dhat: f64) -> f64 {
+    if d >= dhat {
+        return 0.0;
+    }
+    if d <= 0.0 {
+        return f64::INFINITY;
+    }
+    -(d - dhat).powi(2) * (d / dhat).ln()
 }
 
 /// −b′(d) of the barrier b(d) = −(d − d̂)² ln(d / d̂), d < d̂ (module docs): ≥ 0, growing
@@ -36,16 +50,26 @@ fn push(d: f64, dhat: f64) -> f64 {
     2.0 * (d - dhat) * (d / dhat).ln() + (d - dhat).powi(2) / d
 }
 
-/// The barrier's nodal forces on the stacked positions `x` ([x…, y…], normalised units) of a
-/// contour (closed or open), with stiffness `kappa` and reach `dhat`: a vector in the same
-/// layout. O(m²) node-edge pairs, each rejected by a bounding-box test first.
-pub fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<f64> {
+/// One node within the barrier's reach of an edge not adjacent to it: the node `n`, the
+/// edge's ends `i0`, `i1`, the barycentric place `s` of the closest point on the edge, the
+/// gap from that point to the node and its length d < d̂.
+struct Near {
+    n: usize,
+    i0: usize,
+    i1: usize,
+    s: f64,
+    gap: Point,
+    d: f64,
+}
+
+/// Calls `visit` on every node-edge pair of the stacked positions `x` within the reach
+/// `dhat` (O(m²) pairs, each rejected by a bounding-box test first).
+fn each_near(x: &DVector<f64>, closed: bool, dhat: f64, mut visit: impl FnMut(Near)) {
     let m = x.len() / 2;
-    let p = |i: usize| Point::new(x[i], x[m + i]);
-    let mut f = DVector::zeros(2 * m);
-    if m < 4 || kappa == 0.0 {
-        return f;
+    if m < 4 {
+        return;
     }
+    let p = |i: usize| Point::new(x[i], x[m + i]);
     let edges = if closed { m } else { m - 1 };
     for e in 0..edges {
         let (i0, i1) = (e, (e + 1) % m);
@@ -72,11 +96,56 @@ pub fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<
             } else {
                 0.0
             };
-            let c = a + ab * s;
-            let gap = q - c;
+            let gap = q - (a + ab * s);
             let d = gap.norm();
-            if d >= dhat || d == 0.0 {
-                continue;
+            if d < dhat {
+                visit(Near {
+                    n,
+                    i0,
+                    i1,
+                    s,
+                    gap,
+                    d,
+                });
+            }
+        }
+    }
+}
+
+/// The barrier's energy κ Σ b(d) over the node-edge pairs of the stacked positions `x`
+/// ([x…, y…], normalised units) of a contour (closed or open), with stiffness `kappa` and
+/// reach `dhat`: infinite when a node lies on an edge.
+pub fn energy(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> f64 {
+    let mut e = 0.0;
+    if kappa > 0.0 {
+        each_near(x, closed, dhat, |near| e += barrier(near.d, dhat));
+    }
+    kappa * e
+}
+
+/// The barrier's nodal forces −∇(κ Σ b) on the stacked positions `x` ([x…, y…], normalised
+/// units) of a contour (closed or open), with stiffness `kappa` and reach `dhat`: a vector in
+/// the same layout.
+pub fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<f64> {
+    let m = x.len() / 2;
+    let mut f = DVector::zeros(2 * m);
+    if kappa == 0.0 {
+        return f;
+    }
+    each_near(
+        x,
+        closed,
+        dhat,
+        |Near {
+             n,
+             i0,
+             i1,
+             s,
+             gap,
+             d,
+         }| {
+            if d == 0.0 {
+                return;
             }
             let along = gap * (kappa * push(d, dhat) / d);
             f[n] += along.x;
@@ -85,31 +154,118 @@ pub fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<
                 f[k] -= along.x * w;
                 f[m + k] -= along.y * w;
             }
-        }
-    }
+        },
+    );
     f
 }
 
-/// The step limit of the module docs: given the state before a step, `from`, and after it,
-/// `to`, returns the fraction α ∈ {1, ½, ¼, …, 2⁻¹⁰, 0} of the step whose end
-/// `from + α (to − from)` keeps the outline simple (`positions` maps a blended state to the
-/// stacked node positions). α = 1 when `to` is simple or `from` already crossed itself.
-pub fn limit_step(
-    from_simple: bool,
-    closed: bool,
-    mut positions_at: impl FnMut(f64) -> Vec<Point>,
-) -> f64 {
-    if !from_simple {
-        return 1.0;
+/// One time step's incremental potential with contact (IPC, Li et al. 2020, §3), in modal
+/// coordinates q:
+///
+/// ```text
+/// E(q) = ½ Σⱼ k̂ⱼ (qⱼ − q̃ⱼ)² + κ Σ b(d(X₁ + Φ q))
+/// ```
+///
+/// where q̃ is the step's end without contact and k̂ⱼ each mode's effective stiffness in that
+/// step (eq. 16): its minimiser is the Newmark step with the barrier's load taken at the
+/// step's end, k̂ⱼ (qⱼ − q̃ⱼ) = (Φᵀ F)ⱼ, i.e. the contact treated implicitly, which no
+/// stiffness of the barrier can make unstable.
+pub struct Incremental<'a> {
+    /// Φ, the kept modes as columns (normalised units).
+    pub modes: &'a DMatrix<f64>,
+    /// X₁, the initial nodes (stacked).
+    pub initial: &'a DVector<f64>,
+    /// k̂ⱼ of every kept mode in this step.
+    pub stiffness: &'a [f64],
+    /// q̃, the step's end without contact.
+    pub free: &'a DVector<f64>,
+    /// The barrier's stiffness κ and reach d̂.
+    pub kappa: f64,
+    /// The barrier's reach d̂ (normalised units, [`reach`]).
+    pub reach: f64,
+    /// Whether the contour is closed.
+    pub closed: bool,
+}
+
+/// Moves of [`Incremental::minimise`] at most. Each step needs only a state that is simple
+/// and lower in E than its start, not E's exact minimiser; measured on the different-object
+/// survey (`examples/different_objects_survey.rs`, 156 pairs with the glyphs, at 60 / 120
+/// nodes), 10, 30 and 100 moves give 156 / 156, 156 / 156 and 156 / 155 fold-free pairs,
+/// with the self-contact released to arrive on 0 / 2, 1 / 3 and 1 / 2 pairs, in 2.2 / 11.9,
+/// 3.1 / 12.9 and 2.7 / 17.0 s.
+pub const ITERATIONS: usize = 10;
+
+impl Incremental<'_> {
+    fn positions(&self, q: &DVector<f64>) -> DVector<f64> {
+        self.initial + self.modes * q
     }
-    let mut alpha = 1.0;
-    for _ in 0..=10 {
-        if !polyline_self_intersects(&positions_at(alpha), closed) {
-            return alpha;
+
+    /// E(q) (type docs), infinite where the outline X₁ + Φ q crosses itself.
+    pub fn energy(&self, q: &DVector<f64>) -> f64 {
+        let x = self.positions(q);
+        if polyline_self_intersects(&unstack(&x), self.closed) {
+            return f64::INFINITY;
         }
-        alpha *= 0.5;
+        let inertia: f64 = (0..q.len())
+            .map(|j| 0.5 * self.stiffness[j] * (q[j] - self.free[j]).powi(2))
+            .sum();
+        inertia + energy(&x, self.closed, self.kappa, self.reach)
     }
-    0.0
+
+    /// The end of the step from `start` (the step's beginning, whose outline is simple): q̃
+    /// itself when its outline is simple and out of every barrier's reach; otherwise E
+    /// descended from `start` along its gradient scaled by 1/k̂ⱼ (the inverse of E's
+    /// Hessian without the barrier), each move halved until E falls, for at most
+    /// [`ITERATIONS`] moves. As E is infinite where the outline crosses itself, every
+    /// accepted state is simple: the crossing test stands in for IPC's continuous collision
+    /// detection. The parts of the body clear of contact take their step, and the parts in
+    /// contact slide along each other.
+    ///
+    /// IPC itself takes Newton moves, with the barrier's Hessian; measured on the
+    /// different-object survey (`examples/different_objects_survey.rs`, 156 pairs at 60 and
+    /// 120 nodes), they press the contacts into the stiff end of the barrier, where the body
+    /// jams: 154 and 147 fold-free, against 156 and 156 with these scaled-gradient moves,
+    /// and nine times the time at 120 nodes.
+    pub fn minimise(&self, start: &DVector<f64>) -> DVector<f64> {
+        let free_x = self.positions(self.free);
+        if energy(&free_x, self.closed, self.kappa, self.reach) == 0.0
+            && !polyline_self_intersects(&unstack(&free_x), self.closed)
+        {
+            return self.free.clone();
+        }
+        let mut q = start.clone();
+        let mut e = self.energy(&q);
+        if !e.is_finite() {
+            return q;
+        }
+        for _ in 0..ITERATIONS {
+            let pushes = self.modes.tr_mul(&forces(
+                &self.positions(&q),
+                self.closed,
+                self.kappa,
+                self.reach,
+            ));
+            let dir = DVector::from_fn(q.len(), |j, _| {
+                self.free[j] - q[j] + pushes[j] / self.stiffness[j]
+            });
+            let mut s = 1.0;
+            let mut moved = false;
+            for _ in 0..=20 {
+                let trial = &q + &dir * s;
+                let et = self.energy(&trial);
+                if et < e {
+                    (q, e, moved) = (trial, et, true);
+                    break;
+                }
+                s *= 0.5;
+            }
+            // Converged: the move changes q by rounding only, or none lowers E.
+            if !moved || s * dir.amax() <= 1e-12 * (1.0 + q.amax()) {
+                break;
+            }
+        }
+        q
+    }
 }
 
 #[cfg(test)]
@@ -155,23 +311,107 @@ mod tests {
     }
 
     #[test]
-    fn a_crossing_step_is_cut_back_until_the_outline_is_simple() {
-        // A square whose node 2 moves down across the side 0-1: the full step crosses it,
-        // the halved one does not.
+    fn the_forces_are_minus_the_gradient_of_the_energy() {
+        // The thin U of the test above, every coordinate perturbed by central differences.
+        let pts = [
+            Point::new(0.0, 0.0),
+            Point::new(0.0, 2.0),
+            Point::new(0.0, 4.0),
+            Point::new(1.0, 4.0),
+            Point::new(1.0, 2.5),
+            Point::new(0.2, 3.0),
+            Point::new(1.0, 0.0),
+        ];
+        let (x, kappa, dhat) = (stack(&pts), 0.7, 0.5);
+        let f = forces(&x, true, kappa, dhat);
+        assert!(f.amax() > 0.1, "the barrier acts: {f}");
+        let h = 1e-6;
+        for k in 0..x.len() {
+            let (mut up, mut down) = (x.clone(), x.clone());
+            up[k] += h;
+            down[k] -= h;
+            let slope =
+                (energy(&up, true, kappa, dhat) - energy(&down, true, kappa, dhat)) / (2.0 * h);
+            // Central differences of a smooth function: error O(h²) times the third
+            // derivative, and 1e-16/h of rounding; 1e-6 relative to the largest force.
+            assert!(
+                (f[k] + slope).abs() < 1e-6 * f.amax(),
+                "{k}: {} vs {}",
+                f[k],
+                -slope
+            );
+        }
+        assert_eq!(barrier(dhat, dhat), 0.0);
+        assert!(barrier(0.0, dhat).is_infinite());
+    }
+
+    /// A unit square's nodal step problem in node coordinates (Φ = I, k̂ = 1), with the
+    /// free step `step` (stacked displacements).
+    fn square_step(step: &[f64]) -> (DVector<f64>, DMatrix<f64>, DVector<f64>) {
         let base = [
             Point::new(0.0, 0.0),
             Point::new(1.0, 0.0),
             Point::new(1.0, 1.0),
+            Point::new(0.5, 1.2),
             Point::new(0.0, 1.0),
         ];
-        let at = |alpha: f64| {
-            let mut p = base.to_vec();
-            p[2] = Point::new(1.0 - 0.5 * alpha, 1.0 - 1.5 * alpha);
-            p
+        let x = stack(&base);
+        (
+            x,
+            DMatrix::identity(10, 10),
+            DVector::from_column_slice(step),
+        )
+    }
+
+    #[test]
+    fn a_step_clear_of_contact_is_the_free_step() {
+        // Everything moves 3 to the right: no node nears an edge.
+        let step = [3.0, 3.0, 3.0, 3.0, 3.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let (x, phi, free) = square_step(&step);
+        let problem = Incremental {
+            modes: &phi,
+            initial: &x,
+            stiffness: &[1.0; 10],
+            free: &free,
+            kappa: 1.0,
+            reach: 0.1,
+            closed: true,
         };
-        let alpha = limit_step(true, true, at);
-        assert!(alpha < 1.0 && alpha > 0.0, "{alpha}");
-        assert!(!polyline_self_intersects(&at(alpha), true));
-        assert_eq!(limit_step(false, true, at), 1.0);
+        assert_eq!(problem.minimise(&DVector::zeros(10)), free);
+    }
+
+    #[test]
+    fn a_crossing_step_ends_simple_and_lower_and_the_free_parts_take_their_step() {
+        // Node 3 (the roof's apex) is sent down through the floor 0-1, node 2 moves right
+        // by 0.3, and node 4 up by 0.2, clear of every barrier.
+        let mut step = [0.0; 10];
+        step[5 + 3] = -1.5;
+        step[2] = 0.3;
+        step[5 + 4] = 0.2;
+        let (x, phi, free) = square_step(&step);
+        assert!(polyline_self_intersects(&unstack(&(&x + &free)), true));
+        let problem = Incremental {
+            modes: &phi,
+            initial: &x,
+            stiffness: &[1.0; 10],
+            free: &free,
+            kappa: 1.0,
+            reach: 0.1,
+            closed: true,
+        };
+        let start = DVector::zeros(10);
+        let end = problem.minimise(&start);
+        assert!(!polyline_self_intersects(&unstack(&(&x + &end)), true));
+        assert!(problem.energy(&end) < problem.energy(&start));
+        // The apex comes down as far as the floor's barrier lets it: below its start, above
+        // the floor, which gives way a little under the barrier's reaction.
+        let p = unstack(&(&x + &end));
+        assert!(p[3].y < 1.0 && p[3].y > p[0].y.max(p[1].y), "{p:?}");
+        // The nodes clear of contact are not held with the apex: each move takes them the
+        // share s of what is left of their step, s halved only as far as the contact needs,
+        // so that a few moves bring them most of the way (96.8 % measured for both; the
+        // whole step cut back until simple, as a uniform step limit does, leaves 50 %).
+        assert!(end[2] > 0.95 * step[2], "{}", end[2]);
+        assert!(end[5 + 4] > 0.95 * step[5 + 4], "{}", end[5 + 4]);
     }
 }

@@ -182,7 +182,7 @@ pub struct Integration<'a> {
     /// X₁, the initial nodes (stacked), and the self-contact, for the contact forces.
     initial: DVector<f64>,
     contact: Option<ContactSettings>,
-    /// Whether the current outline is simple (the step limit keeps it so, [`contact`]).
+    /// Whether the current outline is simple (the self-contact keeps it so, [`contact`]).
     simple: bool,
     time: f64,
     dt: f64,
@@ -390,33 +390,34 @@ impl<'a> Integration<'a> {
                     }
                 }
                 let before: Vec<Motion> = eqs.iter().map(|e| e.motion).collect();
-                // The self-contact's modal loads from the current state, held over the step.
-                let pushes = self.contact.map(|c| {
-                    let x = &self.initial + &self.displacement;
-                    // Explicit, so no stiffer than the deadbeat spring (arrival::deadbeat).
-                    let kappa = (self.k / self.system.mean_mass()).min(arrival::deadbeat(self.dt));
-                    modes.tr_mul(&contact::forces(&x, c.closed, kappa, c.reach))
-                });
-                for (j, e) in eqs.iter_mut().enumerate() {
-                    let extra = pushes.as_ref().map_or(0.0, |f| f[j]);
-                    e.advance_with(&self.step, self.dt, self.implicit_loads, extra);
+                for e in eqs.iter_mut() {
+                    e.advance(&self.step, self.dt, self.implicit_loads);
                 }
-                if let Some(c) = self.contact {
-                    let (initial, from_simple) = (&self.initial, self.simple);
-                    let modal = |alpha: f64| {
-                        DVector::from_iterator(
-                            eqs.len(),
-                            eqs.iter()
-                                .zip(&before)
-                                .map(|(e, b)| b.x + alpha * (e.motion.x - b.x)),
-                        )
-                    };
-                    let alpha = contact::limit_step(from_simple, c.closed, |alpha| {
-                        crate::geometry::unstack(&(initial + modes * modal(alpha)))
-                    });
-                    if alpha < 1.0 {
-                        for (e, b) in eqs.iter_mut().zip(&before) {
-                            e.cut_back(*b, alpha);
+                if let (Some(c), true) = (self.contact, self.simple) {
+                    // The self-contact, implicit: the step's end minimises the incremental
+                    // potential ([`contact::Incremental`]), and each mode is stepped again
+                    // from its start with the load that puts it there.
+                    let stiffness: Vec<f64> = eqs
+                        .iter()
+                        .map(|e| e.stiffness(&self.step, self.implicit_loads))
+                        .collect();
+                    let free = DVector::from_iterator(eqs.len(), eqs.iter().map(|e| e.motion.x));
+                    let start = DVector::from_iterator(eqs.len(), before.iter().map(|b| b.x));
+                    let end = contact::Incremental {
+                        modes,
+                        initial: &self.initial,
+                        stiffness: &stiffness,
+                        free: &free,
+                        kappa: self.k / self.system.mean_mass(),
+                        reach: c.reach,
+                        closed: c.closed,
+                    }
+                    .minimise(&start);
+                    if end != free {
+                        for (j, (e, b)) in eqs.iter_mut().zip(&before).enumerate() {
+                            e.motion = *b;
+                            let load = stiffness[j] * (end[j] - free[j]);
+                            e.advance_with(&self.step, self.dt, self.implicit_loads, load);
                         }
                     }
                 }

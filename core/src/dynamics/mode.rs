@@ -76,6 +76,17 @@ impl ModalEquation {
         self.advance_with(step, dt, implicit, 0.0);
     }
 
+    /// The effective stiffness k̂ of this coordinate's step (eq. 16), with the load explicit
+    /// or implicit: the end of the step moves by `extra` / k̂ under a further load `extra`
+    /// ([`ModalEquation::advance_with`]).
+    pub fn stiffness(&self, step: &Step, implicit: bool) -> f64 {
+        if implicit {
+            step.effective_stiffness(self.damping + self.dashpot, self.omega2 + self.spring)
+        } else {
+            step.effective_stiffness(self.damping, self.omega2)
+        }
+    }
+
     /// [`ModalEquation::advance`] with a further load `extra` held over the step (the
     /// self-contact's, [`super::contact`]).
     pub fn advance_with(&mut self, step: &Step, dt: f64, implicit: bool, extra: f64) {
@@ -89,8 +100,7 @@ impl ModalEquation {
             )
         } else {
             let felt = self.load(now.x, now.v) + extra;
-            let x = (felt + step.history(self.damping, now))
-                / step.effective_stiffness(self.damping, self.omega2);
+            let x = (felt + step.history(self.damping, now)) / self.stiffness(step, false);
             // The dashpot's velocity at t + Δt predicted from the acceleration at t (the new
             // acceleration is what is being solved for).
             let next = self.load(x, now.v + dt * now.a) + extra;

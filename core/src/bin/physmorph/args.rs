@@ -391,8 +391,8 @@ pub struct DynamicsArgs {
     pub no_settle: bool,
 
     /// No self-contact: let the in-betweens cross themselves. By default a barrier between
-    /// non-adjacent parts of the contour and a step limit keep every in-between simple
-    /// (consistent loads only).
+    /// non-adjacent parts of the contour, taken implicitly with each step ending simple,
+    /// keeps every in-between simple (consistent loads only).
     #[arg(long)]
     pub no_self_contact: bool,
 
