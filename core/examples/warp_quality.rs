@@ -3,7 +3,15 @@
 //!
 //! ```text
 //! cargo run --release -p physmorph --example warp_quality > docs/bench/warp_quality.txt
+//! cargo run --release -p physmorph --example warp_quality -- outlines
 //! ```
+//!
+//! With `outlines`, the pairs are instead all 56 ordered pairs of the eight different objects
+//! of [`physmorph::synth::outlines`] (block letters, cardioid, blob, superellipse, star; the
+//! different-object survey's), scaled by 1.2 about the canvas' centre, and the last lines
+//! count the pairs that meet each of issue #21's targets: grey ≤ 2 %, IoU ≥ 0.97, far ≤
+//! 0.5 %, first and last frame within 2 levels. With `WARP_DUMP=DIR` in the environment,
+//! each pair's middle frame is written to DIR/PAIR.png, to look at.
 //!
 //! Per pair, at the step nearest to t = ½ ([`physmorph::warp::score`]): the grey pixels as a
 //! share of the in-between's area (`grey`; `grey_a` is image A's own anti-aliased edge, for
@@ -25,32 +33,52 @@ const NODES: usize = 60;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let c = Point::new(256.0, 256.0);
-    let pairs: [(&str, Vec<Point>, Vec<Point>); 4] = [
-        (
-            "blob-to-cardioid",
-            polar(c, NODES, |t| {
-                140.0 * (1.0 + 0.1 * (2.0 * t).cos() + 0.05 * (3.0 * t).sin())
-            }),
-            polar(Point::new(200.0, 256.0), NODES, |t| {
-                100.0 * (1.0 + 0.8 * t.cos())
-            }),
-        ),
-        (
-            "ellipse-to-flower",
-            ellipse(c, 170.0, 100.0, 0.0, NODES),
-            flower(c, 140.0, 5, 0.25, NODES),
-        ),
-        (
-            "circle-to-moved-ellipse",
-            ellipse(Point::new(220.0, 240.0), 110.0, 110.0, 0.0, NODES),
-            ellipse(Point::new(290.0, 270.0), 150.0, 80.0, 0.3, NODES),
-        ),
-        (
-            "square-to-deep-flower",
-            rounded_square(c, 130.0, NODES),
-            flower(c, 150.0, 4, 0.4, NODES),
-        ),
-    ];
+    let outlines = std::env::args().any(|a| a == "outlines");
+    let pairs: Vec<(String, Vec<Point>, Vec<Point>)> = if outlines {
+        let shapes = physmorph::synth::outlines(NODES);
+        let placed = |s: &Shape| -> Vec<Point> {
+            s.nodes
+                .iter()
+                .map(|&p| c + (p - Point::new(200.0, 200.0)) * 1.2)
+                .collect()
+        };
+        let mut pairs = Vec::new();
+        for (na, a) in &shapes {
+            for (nb, b) in &shapes {
+                if na != nb {
+                    pairs.push((format!("{na}-to-{nb}"), placed(a), placed(b)));
+                }
+            }
+        }
+        pairs
+    } else {
+        vec![
+            (
+                "blob-to-cardioid".into(),
+                polar(c, NODES, |t| {
+                    140.0 * (1.0 + 0.1 * (2.0 * t).cos() + 0.05 * (3.0 * t).sin())
+                }),
+                polar(Point::new(200.0, 256.0), NODES, |t| {
+                    100.0 * (1.0 + 0.8 * t.cos())
+                }),
+            ),
+            (
+                "ellipse-to-flower".into(),
+                ellipse(c, 170.0, 100.0, 0.0, NODES),
+                flower(c, 140.0, 5, 0.25, NODES),
+            ),
+            (
+                "circle-to-moved-ellipse".into(),
+                ellipse(Point::new(220.0, 240.0), 110.0, 110.0, 0.0, NODES),
+                ellipse(Point::new(290.0, 270.0), 150.0, 80.0, 0.3, NODES),
+            ),
+            (
+                "square-to-deep-flower".into(),
+                rounded_square(c, 130.0, NODES),
+                flower(c, 150.0, 4, 0.4, NODES),
+            ),
+        ]
+    };
     println!(
         "{:<24} {:>5} {:>4} {:>5} {:>7} {:>7} {:>6} {:>8} {:>7} {:>7} {:>6} {:>8}",
         "pair",
@@ -66,6 +94,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "folds",
         "ms/frame"
     );
+    let mut met = [0usize; 4];
+    let total = pairs.len();
     for (name, a, b) in pairs {
         let (a, b) = (Shape::new(a)?, Shape::new(b)?);
         let (ia, ib) = (
@@ -87,6 +117,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|k| images.folds(&result.steps[k].nodes, k as f64 / (count - 1).max(1) as f64))
             .sum::<Result<usize, _>>()?;
         let s = score(&frames[mid], &ia, &ib, &result.steps[mid].nodes)?;
+        if let Ok(dir) = std::env::var("WARP_DUMP") {
+            frames[mid].save_png(format!("{dir}/{name}.png"))?;
+        }
         let own = score(&ia, &ia, &ia, &a.nodes)?;
         println!(
             "{:<24} {:>5} {:>4} {:>5.2} {:>7.2} {:>7.2} {:>6.3} {:>8.3} {:>7.2} {:>7.2} {:>6} {:>8.1}",
@@ -102,6 +135,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             mean_level_difference(&frames[count - 1], &ib),
             folds,
             ms
+        );
+        let (first, last) = (
+            mean_level_difference(&frames[0], &ia),
+            mean_level_difference(&frames[count - 1], &ib),
+        );
+        for (k, ok) in [
+            s.grey <= 0.02,
+            s.iou >= 0.97,
+            s.far <= 0.005,
+            first <= 2.0 && last <= 2.0,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            met[k] += usize::from(ok);
+        }
+    }
+    if outlines {
+        println!(
+            "of {total} pairs: grey <= 2 % {}, IoU >= 0.97 {}, far <= 0.5 % {}, ends within 2 levels {}",
+            met[0], met[1], met[2], met[3]
         );
     }
     Ok(())

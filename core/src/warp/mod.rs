@@ -331,15 +331,71 @@ struct Side {
     falloff: f64,
     /// The source polygon's centroid, pixels.
     centroid: (f32, f32),
+    /// Per source pixel, the index of the nearest pixel wholly inside the source polygon
+    /// ([`nearest_inside`]).
+    nearest_inside: Vec<u32>,
+}
+
+/// For every pixel of a `width` × `height` mask (row-major), the index of the nearest pixel
+/// where `inside` holds, by a breadth-first sweep from all of them at once over the
+/// 8-neighbourhood, each pixel taking the nearer (Euclidean) of its neighbours' seeds: within
+/// a pixel or so of the exact nearest (dead reckoning, Grevera 2004), in O(pixels). Every
+/// index is itself when nothing is inside.
+fn nearest_inside(inside: &[bool], width: usize, height: usize) -> Vec<u32> {
+    let n = width * height;
+    let mut seed: Vec<u32> = (0..n as u32).collect();
+    let mut reached: Vec<bool> = inside.to_vec();
+    let mut queue: std::collections::VecDeque<usize> = (0..n).filter(|&i| inside[i]).collect();
+    let d2 = |a: usize, b: usize| {
+        let (dx, dy) = (
+            (a % width) as i64 - (b % width) as i64,
+            (a / width) as i64 - (b / width) as i64,
+        );
+        dx * dx + dy * dy
+    };
+    while let Some(i) = queue.pop_front() {
+        let (x, y) = ((i % width) as i64, (i / width) as i64);
+        for (dx, dy) in [
+            (-1, -1),
+            (0, -1),
+            (1, -1),
+            (-1, 0),
+            (1, 0),
+            (-1, 1),
+            (0, 1),
+            (1, 1),
+        ] {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx >= width as i64 || ny >= height as i64 {
+                continue;
+            }
+            let j = ny as usize * width + nx as usize;
+            let s = seed[i] as usize;
+            if !reached[j] {
+                reached[j] = true;
+                seed[j] = s as u32;
+                queue.push_back(j);
+            } else if !inside[j] && d2(j, s) < d2(j, seed[j] as usize) {
+                seed[j] = s as u32;
+            }
+        }
+    }
+    seed
 }
 
 impl Side {
     fn new(image: &PixmapRef, source: Vec<Point>, falloff: f64) -> Result<Side, WarpError> {
         let (w, h) = (image.width(), image.height());
         let mask = score::filled_polygon(&source, w, h)?;
+        let inside: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] > 127).collect();
+        // The repair's pixels are taken wholly inside the polygon, off its anti-aliased edge
+        // (whose pixels mix the object with the background), unless none is.
+        let deep: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] == 255).collect();
+        let seeds = if deep.contains(&true) { &deep } else { &inside };
         Ok(Side {
             image: Image::new(image),
-            inside: mask.data().chunks_exact(4).map(|c| c[0] > 127).collect(),
+            nearest_inside: nearest_inside(seeds, w as usize, h as usize),
+            inside,
             falloff: falloff * Normalization::of(&source).scale,
             centroid: {
                 let c = crate::geometry::centroid(&source);
@@ -397,16 +453,17 @@ impl Side {
                 && inside_outline.get(i).copied().unwrap_or(false)
             {
                 // A pixel well inside the outline that would show the outside of the source
-                // (the mean-value map is not one-to-one in a deep pocket): drawn towards the
-                // source's centroid until it shows the inside.
-                let (c, q0) = (self.centroid, *q);
-                if let Some(r) = (1..=32)
-                    .map(|k| k as f32 / 32.0)
-                    .map(|s| (q0.0 + s * (c.0 - q0.0), q0.1 + s * (c.1 - q0.1)))
-                    .find(|&r| self.covers(r))
-                {
-                    *q = r;
-                    pixels.repaired += 1;
+                // (the mean-value map is not one-to-one in a deep pocket): it shows the
+                // nearest pixel inside the source instead. (Drawing it towards the source's
+                // centroid fails where that lies outside, as in a C.)
+                let w = self.image.width as usize;
+                let at = q.1 as usize * w + q.0 as usize;
+                if let Some(&k) = self.nearest_inside.get(at) {
+                    let k = k as usize;
+                    if self.inside[k] {
+                        *q = ((k % w) as f32 + 0.5, (k / w) as f32 + 0.5);
+                        pixels.repaired += 1;
+                    }
                 }
                 continue;
             }
@@ -901,6 +958,72 @@ mod tests {
             // rounding of the dissolve could differ, and t is exactly 0 and 1 there.
             assert!(mean_level_difference(&first, &ia) <= 2.0, "{name}");
             assert!(mean_level_difference(&last, &ib) <= 2.0, "{name}");
+        }
+    }
+
+    #[test]
+    fn a_deep_pocket_shows_the_object_not_the_background() {
+        // A blob into the block letter C: half-way the outline is a fat C whose middle the
+        // mean-value map of the thin C sends into the C's mouth, outside it, and the C's
+        // centroid lies in the mouth too. Measured before the nearest-inside repair: IoU
+        // 0.706, grey 31.8 %; after: 0.996, 1.62 %.
+        let shapes = crate::synth::outlines(60);
+        let placed = |name: &str| {
+            let (_, s) = shapes.iter().find(|(n, _)| *n == name).unwrap();
+            let c = Point::new(200.0, 200.0);
+            Shape::new(
+                s.nodes
+                    .iter()
+                    .map(|&p| Point::new(256.0, 256.0) + (p - c) * 1.2)
+                    .collect(),
+            )
+            .unwrap()
+        };
+        let (a, b) = (placed("blob"), placed("C"));
+        let ia = filled_polygon(&a.nodes, 512, 512).unwrap();
+        let ib = filled_polygon(&b.nodes, 512, 512).unwrap();
+        let result = morph(&a, &b, None, &MorphConfig::default()).unwrap();
+        let images = result
+            .image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())
+            .unwrap();
+        let mid = result.steps.len() / 2;
+        let frame = result.warped_frame(&images, mid).unwrap();
+        let s = score(&frame, &ia, &ib, &result.steps[mid].nodes).unwrap();
+        // Issue #21's targets, as in the test above.
+        assert!(s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005, "{s:?}");
+    }
+
+    #[test]
+    fn the_nearest_inside_pixel_is_nearest_to_within_a_pixel() {
+        // A ring-shaped mask (inside between radii 10 and 20 about (32, 32)) on 64 × 64,
+        // against brute force: dead reckoning's seeds are within about a pixel of the
+        // nearest (Grevera 2004), and exact on the inside itself.
+        let (w, h) = (64usize, 64usize);
+        let inside: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let (x, y) = ((i % w) as f64 - 32.0, (i / w) as f64 - 32.0);
+                (10.0..20.0).contains(&(x * x + y * y).sqrt())
+            })
+            .collect();
+        let seeds = nearest_inside(&inside, w, h);
+        let d = |a: usize, b: usize| {
+            let (dx, dy) = (
+                (a % w) as f64 - (b % w) as f64,
+                (a / w) as f64 - (b / w) as f64,
+            );
+            (dx * dx + dy * dy).sqrt()
+        };
+        for i in 0..w * h {
+            let k = seeds[i] as usize;
+            assert!(inside[k], "{i}");
+            if inside[i] {
+                assert_eq!(k, i);
+            }
+            let best = (0..w * h)
+                .filter(|&j| inside[j])
+                .map(|j| d(i, j))
+                .fold(f64::MAX, f64::min);
+            assert!(d(i, k) <= best + 1.0, "{i}: {} vs {best}", d(i, k));
         }
     }
 }
