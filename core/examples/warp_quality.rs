@@ -10,7 +10,10 @@
 //! of [`physmorph::synth::outlines`] (block letters, cardioid, blob, superellipse, star; the
 //! different-object survey's), scaled by 1.2 about the canvas' centre, and the last lines
 //! count the pairs that meet each of issue #21's targets: grey ≤ 2 %, IoU ≥ 0.97, far ≤
-//! 0.5 %, first and last frame within 2 levels. With `WARP_DUMP=DIR` in the environment,
+//! 0.5 %, first and last frame within 2 levels. With `moves`, each of those outlines at 0.8 of
+//! its size is instead moved by 1.2 of its RMS radius, scaled to 1.2, turned by 25°, or all
+//! three at once (1.1, −20°, moved diagonally): the elementary moves of issue #19, as images.
+//! With `WARP_DUMP=DIR` in the environment,
 //! each pair's middle frame is written to DIR/PAIR.png, to look at.
 //!
 //! Per pair, at the step nearest to t = ½ ([`physmorph::warp::score`]): the grey pixels as a
@@ -25,7 +28,7 @@ use physmorph::examples::{ellipse, flower, polar, rounded_square};
 use physmorph::morph::{morph, MorphConfig};
 use physmorph::warp::score::{filled_polygon, mean_level_difference, score};
 use physmorph::warp::WarpOptions;
-use physmorph::{Point, Shape};
+use physmorph::{Normalization, Point, Shape};
 use std::time::Instant;
 
 const SIDE: u32 = 512;
@@ -34,7 +37,39 @@ const NODES: usize = 60;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let c = Point::new(256.0, 256.0);
     let outlines = std::env::args().any(|a| a == "outlines");
-    let pairs: Vec<(String, Vec<Point>, Vec<Point>)> = if outlines {
+    let moves = std::env::args().any(|a| a == "moves");
+    let pairs: Vec<(String, Vec<Point>, Vec<Point>)> = if moves {
+        let shapes = physmorph::synth::outlines(NODES);
+        let mut pairs = Vec::new();
+        for (name, s) in &shapes {
+            let centre = physmorph::geometry::centroid(&s.nodes);
+            let size = Normalization::of(&s.nodes).scale;
+            let about = |p: Point, k: f64, turn: f64| {
+                let d = (p - centre) * k;
+                let (sn, cs) = turn.to_radians().sin_cos();
+                Point::new(d.x * cs - d.y * sn, d.x * sn + d.y * cs)
+            };
+            let start: Vec<Point> = s
+                .nodes
+                .iter()
+                .map(|&p| c + about(p, 0.8, 0.0) + Point::new(-size * 0.6, 0.0))
+                .collect();
+            for (what, k, turn, shift) in [
+                ("moved", 0.8, 0.0, Point::new(size * 1.2, 0.0)),
+                ("scaled", 1.2, 0.0, Point::new(0.0, 0.0)),
+                ("turned", 0.8, 25.0, Point::new(0.0, 0.0)),
+                ("all", 1.1, -20.0, Point::new(size * 1.0, size * 0.4)),
+            ] {
+                let end = s
+                    .nodes
+                    .iter()
+                    .map(|&p| c + about(p, k, turn) + Point::new(-size * 0.6, 0.0) + shift)
+                    .collect();
+                pairs.push((format!("{name}-{what}"), start.clone(), end));
+            }
+        }
+        pairs
+    } else if outlines {
         let shapes = physmorph::synth::outlines(NODES);
         let placed = |s: &Shape| -> Vec<Point> {
             s.nodes
@@ -152,7 +187,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             met[k] += usize::from(ok);
         }
     }
-    if outlines {
+    if outlines || moves {
         println!(
             "of {total} pairs: grey <= 2 % {}, IoU >= 0.97 {}, far <= 0.5 % {}, ends within 2 levels {}",
             met[0], met[1], met[2], met[3]
