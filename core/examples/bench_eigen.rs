@@ -5,7 +5,12 @@
 //! 1000, 2000; other node counts may be given as arguments), times `modal::solve` (median of
 //! a few runs), writes the matrices to a temporary directory and runs
 //! `scripts/bench_eigen_scipy.py` on them, once with one BLAS thread and once with the BLAS
-//! default, then prints a table with the ratios ours / scipy.
+//! default, then prints a table with the ratios ours / scipy. It also times the whole morph
+//! of that contour into an ellipse of as many nodes (`morph::morph` with the defaults and the
+//! result written as JSON, what `physmorph morph A.json B.json -q -o OUT` does after reading
+//! two small files; with the default features A's and B's solves run side by side,
+//! `physmorph::threads`) and prints it as a multiple of the single-threaded scipy solve
+//! (issue #23's goal: ≤ 2.5×).
 //!
 //! Run: `cargo run -p physmorph --release --example bench_eigen [-- 200 500 1000]`, and with
 //! `--features parallel` for multi-threaded kernels, `--features lapack` for the LAPACK backend
@@ -123,10 +128,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             model.element.condition_number(),
             solve.median
         );
-        ours.push((order, solve));
+        let b = Shape::new(examples::ellipse(
+            Point::new(210.0, 190.0),
+            120.0,
+            80.0,
+            0.3,
+            m,
+        ))?;
+        let (whole, result) = time(repeats_for(order).min(3), || {
+            physmorph::morph::morph(&shape, &b, None, &physmorph::morph::MorphConfig::default())
+                .map(|mut r| {
+                    // As the command line writes it: the affinity matrix only when asked.
+                    r.matches.affinity = None;
+                    serde_json::to_vec(&r).map(|json| (r.steps.len(), json.len()))
+                })
+        });
+        let (steps, bytes) = result??;
+        eprintln!(
+            "m = {m}: whole morph median {:.3} s ({} steps, {bytes} bytes of JSON)",
+            whole.median,
+            steps - 1
+        );
+        ours.push((order, solve, whole));
     }
 
-    let orders: Vec<usize> = ours.iter().map(|(o, _)| *o).collect();
+    let orders: Vec<usize> = ours.iter().map(|(o, _, _)| *o).collect();
     let runs = [1usize, 0].map(|threads| scipy(&dir, threads, &orders));
     fs::remove_dir_all(&dir)?;
 
@@ -154,9 +180,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "ratio",
         "scipy_default_s",
         "ratio",
-        "max_rel_dλ"
+        "max_rel_dλ",
     );
-    for (order, t) in &ours {
+    let mut wholes = Vec::new();
+    for (order, t, whole) in &ours {
         let one = median_of(&runs[0], *order);
         let all = median_of(&runs[1], *order);
         let cell = |x: Option<(f64, f64)>| match x {
@@ -171,6 +198,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "{order:>6} {:>11.3} {:>9.3} {:>9.3} {s1:>14} {r1:>8} {s0:>16} {r0:>8} {diff:>12}",
             t.median, t.min, t.max
+        );
+        wholes.push((*order, whole, one.map(|(s, _)| s)));
+    }
+    println!(
+        "whole morph, the rounded square into the ellipse (defaults, JSON written; A's and B's solves side by side: {})",
+        cfg!(feature = "threads")
+    );
+    println!(
+        "{:>6} {:>11} {:>9} {:>9} {:>14} {:>20}",
+        "order", "morph_med_s", "min_s", "max_s", "scipy_1thr_s", "morph / scipy_1thr"
+    );
+    for (order, whole, scipy_one) in wholes {
+        let (s1, r1) = match scipy_one {
+            Some(s) => (format!("{s:.3}"), format!("{:.2}x", whole.median / s)),
+            None => ("n/a".into(), "n/a".into()),
+        };
+        println!(
+            "{order:>6} {:>11.3} {:>9.3} {:>9.3} {s1:>14} {r1:>20}",
+            whole.median, whole.min, whole.max
         );
     }
     for run in &runs {

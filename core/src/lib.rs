@@ -25,6 +25,7 @@ pub mod schema;
 pub mod stretch;
 pub mod synth;
 pub mod synth_photo;
+pub mod threads;
 pub mod warp;
 
 pub use error::Error;

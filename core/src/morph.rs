@@ -334,8 +334,9 @@ pub fn prepare(
         None => {
             // As match_shapes: one σ relative to each shape's size on both.
             let (pa, pb) = common_sigma(a, b, &params);
-            let (ma, modes_a) = model_and_modes(a, &pa)?;
-            let (_, modes_b) = model_and_modes(b, &pb)?;
+            let (built_a, built_b) =
+                crate::threads::join(|| model_and_modes(a, &pa), || model_and_modes(b, &pb));
+            let ((ma, modes_a), (_, modes_b)) = (built_a?, built_b?);
             let found = match_modes(a, &modes_a, b, &modes_b, &config.matching)?;
             let own = params.sigma.pixels(a) / ma.frame.scale;
             if (ma.sigma - own).abs() <= 1e-12 * own {

@@ -316,9 +316,11 @@ pub fn match_shapes(
     params: &MatchParams,
 ) -> Result<Matches, MatchError> {
     let (pa, pb) = common_sigma(a, b, model);
-    let modes_a = Modes::of(&Model::build(a, &pa)?)?;
-    let modes_b = Modes::of(&Model::build(b, &pb)?)?;
-    match_modes(a, &modes_a, b, &modes_b, params)
+    let solve = |shape: &Shape, p: &ModelParams| -> Result<Modes, MatchError> {
+        Ok(Modes::of(&Model::build(shape, p)?)?)
+    };
+    let (modes_a, modes_b) = crate::threads::join(|| solve(a, &pa), || solve(b, &pb));
+    match_modes(a, &modes_a?, b, &modes_b?, params)
 }
 
 /// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
