@@ -273,18 +273,23 @@ mod tests {
     use super::*;
     use crate::geometry::stack;
 
-    #[test]
-    fn the_barrier_pushes_a_node_off_a_near_edge_and_sums_to_zero() {
-        // A thin U: node 5 (on the right arm) sits 0.1 from the edge 1-2 of the left arm.
-        let pts = [
+    /// A thin U whose node 5, on the right arm, sits `gap` from the edge 1-2 of the left arm
+    /// (x = 0).
+    fn thin_u(gap: f64) -> [Point; 7] {
+        [
             Point::new(0.0, 0.0),
             Point::new(0.0, 2.0),
             Point::new(0.0, 4.0),
             Point::new(1.0, 4.0),
             Point::new(1.0, 2.5),
-            Point::new(0.1, 3.0),
+            Point::new(gap, 3.0),
             Point::new(1.0, 0.0),
-        ];
+        ]
+    }
+
+    #[test]
+    fn the_barrier_pushes_a_node_off_a_near_edge_and_sums_to_zero() {
+        let pts = thin_u(0.1);
         let x = stack(&pts);
         let f = forces(&x, true, 1.0, 0.5);
         let m = pts.len();
@@ -312,17 +317,8 @@ mod tests {
 
     #[test]
     fn the_forces_are_minus_the_gradient_of_the_energy() {
-        // The thin U of the test above, every coordinate perturbed by central differences.
-        let pts = [
-            Point::new(0.0, 0.0),
-            Point::new(0.0, 2.0),
-            Point::new(0.0, 4.0),
-            Point::new(1.0, 4.0),
-            Point::new(1.0, 2.5),
-            Point::new(0.2, 3.0),
-            Point::new(1.0, 0.0),
-        ];
-        let (x, kappa, dhat) = (stack(&pts), 0.7, 0.5);
+        // The thin U, every coordinate perturbed by central differences.
+        let (x, kappa, dhat) = (stack(&thin_u(0.2)), 0.7, 0.5);
         let f = forces(&x, true, kappa, dhat);
         assert!(f.amax() > 0.1, "the barrier acts: {f}");
         let h = 1e-6;
@@ -345,9 +341,12 @@ mod tests {
         assert!(barrier(0.0, dhat).is_infinite());
     }
 
-    /// A unit square's nodal step problem in node coordinates (Φ = I, k̂ = 1), with the
-    /// free step `step` (stacked displacements).
-    fn square_step(step: &[f64]) -> (DVector<f64>, DMatrix<f64>, DVector<f64>) {
+    /// The step's end of [`Incremental::minimise`] from rest for a house-shaped pentagon
+    /// (a unit square with its apex, node 3, at (0.5, 1.2)) in node coordinates (Φ = I,
+    /// k̂ = 1, κ = 1, d̂ = 0.1), with the free step `step` (stacked displacements): the
+    /// initial nodes, the free step's and the minimised end's displacements, and E at the
+    /// start and at the end.
+    fn house_step(step: &[f64]) -> (DVector<f64>, DVector<f64>, DVector<f64>, f64, f64) {
         let base = [
             Point::new(0.0, 0.0),
             Point::new(1.0, 0.0),
@@ -355,41 +354,8 @@ mod tests {
             Point::new(0.5, 1.2),
             Point::new(0.0, 1.0),
         ];
-        let x = stack(&base);
-        (
-            x,
-            DMatrix::identity(10, 10),
-            DVector::from_column_slice(step),
-        )
-    }
-
-    #[test]
-    fn a_step_clear_of_contact_is_the_free_step() {
-        // Everything moves 3 to the right: no node nears an edge.
-        let step = [3.0, 3.0, 3.0, 3.0, 3.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        let (x, phi, free) = square_step(&step);
-        let problem = Incremental {
-            modes: &phi,
-            initial: &x,
-            stiffness: &[1.0; 10],
-            free: &free,
-            kappa: 1.0,
-            reach: 0.1,
-            closed: true,
-        };
-        assert_eq!(problem.minimise(&DVector::zeros(10)), free);
-    }
-
-    #[test]
-    fn a_crossing_step_ends_simple_and_lower_and_the_free_parts_take_their_step() {
-        // Node 3 (the roof's apex) is sent down through the floor 0-1, node 2 moves right
-        // by 0.3, and node 4 up by 0.2, clear of every barrier.
-        let mut step = [0.0; 10];
-        step[5 + 3] = -1.5;
-        step[2] = 0.3;
-        step[5 + 4] = 0.2;
-        let (x, phi, free) = square_step(&step);
-        assert!(polyline_self_intersects(&unstack(&(&x + &free)), true));
+        let (x, phi) = (stack(&base), DMatrix::identity(10, 10));
+        let free = DVector::from_column_slice(step);
         let problem = Incremental {
             modes: &phi,
             initial: &x,
@@ -401,8 +367,30 @@ mod tests {
         };
         let start = DVector::zeros(10);
         let end = problem.minimise(&start);
+        let (e0, e1) = (problem.energy(&start), problem.energy(&end));
+        (x, free, end, e0, e1)
+    }
+
+    #[test]
+    fn a_step_clear_of_contact_is_the_free_step() {
+        // Everything moves 3 to the right: no node nears an edge.
+        let step = [3.0, 3.0, 3.0, 3.0, 3.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let (_, free, end, _, _) = house_step(&step);
+        assert_eq!(end, free);
+    }
+
+    #[test]
+    fn a_crossing_step_ends_simple_and_lower_and_the_free_parts_take_their_step() {
+        // Node 3 (the roof's apex) is sent down through the floor 0-1, node 2 moves right
+        // by 0.3, and node 4 up by 0.2, clear of every barrier.
+        let mut step = [0.0; 10];
+        step[5 + 3] = -1.5;
+        step[2] = 0.3;
+        step[5 + 4] = 0.2;
+        let (x, free, end, e_start, e_end) = house_step(&step);
+        assert!(polyline_self_intersects(&unstack(&(&x + &free)), true));
         assert!(!polyline_self_intersects(&unstack(&(&x + &end)), true));
-        assert!(problem.energy(&end) < problem.energy(&start));
+        assert!(e_end < e_start, "{e_end} {e_start}");
         // The apex comes down as far as the floor's barrier lets it: below its start, above
         // the floor, which gives way a little under the barrier's reaction.
         let p = unstack(&(&x + &end));

@@ -694,7 +694,7 @@ impl MorphResult {
 
 #[cfg(test)]
 mod tests {
-    use super::score::{filled_polygon, mean_level_difference, score};
+    use super::score::{filled_polygon, mean_level_difference, score, FrameScore};
     use super::*;
     use crate::examples::{ellipse, flower, polar, rounded_square};
     use crate::morph::{morph, MorphConfig};
@@ -900,6 +900,39 @@ mod tests {
         );
     }
 
+    /// A morph of two shapes with the defaults, and its image morph of the two shapes filled
+    /// white on black at 512×512.
+    struct Morphed {
+        result: MorphResult,
+        images: ImageMorph,
+        ia: Pixmap,
+        ib: Pixmap,
+    }
+
+    impl Morphed {
+        fn of(a: &Shape, b: &Shape) -> Morphed {
+            let ia = filled_polygon(&a.nodes, 512, 512).unwrap();
+            let ib = filled_polygon(&b.nodes, 512, 512).unwrap();
+            let result = morph(a, b, None, &MorphConfig::default()).unwrap();
+            let images = result
+                .image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())
+                .unwrap();
+            Morphed {
+                result,
+                images,
+                ia,
+                ib,
+            }
+        }
+
+        /// The score of the middle step's frame ([`score`]).
+        fn middle(&self) -> FrameScore {
+            let mid = self.result.steps.len() / 2;
+            let frame = self.result.warped_frame(&self.images, mid).unwrap();
+            score(&frame, &self.ia, &self.ib, &self.result.steps[mid].nodes).unwrap()
+        }
+    }
+
     /// The pairs of issue #21 in a 256×256 frame: white objects on black.
     fn generated_pairs() -> Vec<(&'static str, Vec<Point>, Vec<Point>)> {
         let c = Point::new(128.0, 128.0);
@@ -932,19 +965,13 @@ mod tests {
             // At 512×512, the size of the issue's measures: the anti-aliased edge alone is
             // ~0.7 % of these objects' areas there (twice that at 256×256).
             let twice = |v: Vec<Point>| Shape::new(v.into_iter().map(|p| p * 2.0).collect());
-            let (a, b) = (twice(a).unwrap(), twice(b).unwrap());
-            let ia = filled_polygon(&a.nodes, 512, 512).unwrap();
-            let ib = filled_polygon(&b.nodes, 512, 512).unwrap();
-            let result = morph(&a, &b, None, &MorphConfig::default()).unwrap();
-            let images = result
-                .image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())
-                .unwrap();
-            let count = result.steps.len();
+            let morphed = Morphed::of(&twice(a).unwrap(), &twice(b).unwrap());
+            let count = morphed.result.steps.len();
             assert!(count > 2, "{name}: {count} steps");
-            let mid = count / 2;
-            let frame = result.warped_frame(&images, mid).unwrap();
-            let s = score(&frame, &ia, &ib, &result.steps[mid].nodes).unwrap();
+            let s = morphed.middle();
             println!("{name}: {s:?}");
+            let (result, images, ia, ib) =
+                (&morphed.result, &morphed.images, &morphed.ia, &morphed.ib);
             // The targets of issue #21: the two objects cover the same outline (grey only on
             // the anti-aliased edge, ~1 % of the area here), the frame's object is the
             // in-between's, and nothing of either object shows far from them.
@@ -952,12 +979,12 @@ mod tests {
                 s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005,
                 "{name}: {s:?}"
             );
-            let first = result.warped_frame(&images, 0).unwrap();
-            let last = result.warped_frame(&images, count - 1).unwrap();
+            let first = result.warped_frame(images, 0).unwrap();
+            let last = result.warped_frame(images, count - 1).unwrap();
             // The first and last maps are the identity (previous test): only the 8-bit
             // rounding of the dissolve could differ, and t is exactly 0 and 1 there.
-            assert!(mean_level_difference(&first, &ia) <= 2.0, "{name}");
-            assert!(mean_level_difference(&last, &ib) <= 2.0, "{name}");
+            assert!(mean_level_difference(&first, ia) <= 2.0, "{name}");
+            assert!(mean_level_difference(&last, ib) <= 2.0, "{name}");
         }
     }
 
@@ -979,16 +1006,7 @@ mod tests {
             )
             .unwrap()
         };
-        let (a, b) = (placed("blob"), placed("C"));
-        let ia = filled_polygon(&a.nodes, 512, 512).unwrap();
-        let ib = filled_polygon(&b.nodes, 512, 512).unwrap();
-        let result = morph(&a, &b, None, &MorphConfig::default()).unwrap();
-        let images = result
-            .image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())
-            .unwrap();
-        let mid = result.steps.len() / 2;
-        let frame = result.warped_frame(&images, mid).unwrap();
-        let s = score(&frame, &ia, &ib, &result.steps[mid].nodes).unwrap();
+        let s = Morphed::of(&placed("blob"), &placed("C")).middle();
         // Issue #21's targets, as in the test above.
         assert!(s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005, "{s:?}");
     }
