@@ -795,6 +795,44 @@ fn morph_examples_to_standard_output_and_warp_of_images() {
 }
 
 #[test]
+fn morph_writes_a_sheet_of_warped_images_side_by_side() {
+    let dir = Scratch::new("sheet");
+    let sheet = dir.path("sheet.png");
+    let morph = |frames: &str| {
+        vec![
+            "morph".to_string(),
+            fixture("ellipse.png"),
+            fixture("star.png"),
+            "--nodes".into(),
+            "30".into(),
+            "-o".into(),
+            dir.path("r.json"),
+            "--warp-sheet".into(),
+            sheet.clone(),
+            "--sheet-frames".into(),
+            frames.into(),
+            "-q".into(),
+        ]
+    };
+    let args = morph("3");
+    ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let picture = image::open(&sheet).unwrap().to_rgba8();
+    // Three images of 160 × 120 side by side; the first is A's image itself (the first
+    // warped frame is A, issue #21), so its pixels are the fixture's.
+    assert_eq!(picture.dimensions(), (480, 120));
+    let a = image::open(fixture("ellipse.png")).unwrap().to_rgba8();
+    let differ = (0..160)
+        .flat_map(|x| (0..120).map(move |y| (x, y)))
+        .filter(|&(x, y)| picture.get_pixel(x, y)[0].abs_diff(a.get_pixel(x, y)[0]) > 2)
+        .count();
+    assert_eq!(differ, 0);
+    // A count outside 2-12 is refused before the morph runs, with the range named.
+    let args = morph("1");
+    let line = fails(&args.iter().map(String::as_str).collect::<Vec<_>>(), 2);
+    assert!(line.contains("2 to 12"), "{line}");
+}
+
+#[test]
 fn morph_and_render_refuse_bad_usage_and_input() {
     let dir = Scratch::new("morph-bad");
     let (a, b) = small_pair(&dir);

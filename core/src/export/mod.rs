@@ -1,12 +1,15 @@
 //! Exports, each a one-liner for the CLI and the page: PNG bytes of a pixmap, an animated GIF
-//! of a frame sequence, an SVG of the contours and nodes, and JSON of any result value.
+//! of a frame sequence, a contact sheet of a few frames side by side, an SVG of the contours
+//! and nodes, and JSON of any result value.
 
 mod gif;
 mod png;
+mod sheet;
 mod svg;
 
 pub use self::gif::{gif, GifLoop, GifOptions, GifWriter, MAX_GIF_PIXELS};
 pub use self::png::{frame_file_name, png};
+pub use self::sheet::{sheet, sheet_steps, SHEET_FRAMES};
 pub use self::svg::svg;
 
 use crate::render::RenderError;
@@ -83,6 +86,24 @@ pub enum ExportError {
         max_mib: u64,
     },
     /// Serialisation to JSON failed.
+    /// A contact sheet of a number of frames outside [`SHEET_FRAMES`].
+    #[error("a sheet holds {least} to {most} frames, not {frames} (give a count in that range)")]
+    SheetFrames {
+        /// The count asked for.
+        frames: usize,
+        /// The fewest allowed.
+        least: usize,
+        /// The most allowed.
+        most: usize,
+    },
+    /// A contact sheet wider than a picture may be.
+    #[error("a sheet of {frames} frames {width} pixels wide is too wide (draw the frames smaller, or show fewer)")]
+    SheetTooWide {
+        /// Frames on the sheet.
+        frames: usize,
+        /// The width of one frame, pixels.
+        width: u32,
+    },
     #[error("could not write the JSON: {0} (report this as a bug)")]
     Json(String),
     /// The data to export could not be drawn.

@@ -602,6 +602,16 @@ pub struct MorphCommand {
     #[arg(long, value_name = "FILE", help_heading = "Pictures")]
     pub warp_gif: Option<PathBuf>,
 
+    /// With A and B images: write one PNG of a few warped, cross-dissolved images side by
+    /// side, from A to B (how many: --sheet-frames).
+    #[arg(long, value_name = "FILE", help_heading = "Pictures")]
+    pub warp_sheet: Option<PathBuf>,
+
+    /// How many images --warp-sheet shows, evenly spaced from the first step to the last
+    /// (2 to 12).
+    #[arg(long, value_name = "N", default_value_t = 5, help_heading = "Pictures")]
+    pub sheet_frames: usize,
+
     #[command(flatten)]
     pub contour: ContourArgs,
 }

@@ -80,6 +80,17 @@ impl Frames<'_> {
         writer.finish().map_err(failure)
     }
 
+    /// A contact sheet of `count` frames evenly spaced from the first to the last
+    /// ([`export::sheet`]), each drawn just before it is placed.
+    pub fn sheet(&self, count: usize) -> Result<Pixmap, Failure> {
+        let steps = export::sheet_steps(self.count, count).map_err(failure)?;
+        let frames = steps
+            .into_iter()
+            .map(|k| (self.draw)(k))
+            .collect::<Result<Vec<_>, _>>()?;
+        export::sheet(&frames).map_err(failure)
+    }
+
     /// Writes the GIF to `gif` and each frame to `frames` as `DIR/<prefix>_NNN.png`, in one
     /// pass over the frames.
     pub fn write(

@@ -15,14 +15,24 @@ use std::path::Path;
 pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
     let config = cmd.morph.config()?;
     let (a, b) = inputs(cmd)?;
-    let images = if cmd.warp || cmd.warp_gif.is_some() {
+    if cmd.warp_sheet.is_some() {
+        // The count is checked before the morph runs, not after.
+        export::sheet_steps(2, cmd.sheet_frames).map_err(|e| Failure::usage(e.to_string()))?;
+    }
+    let images = if cmd.warp || cmd.warp_gif.is_some() || cmd.warp_sheet.is_some() {
         Some(warp_images(&a, &b)?)
     } else {
         None
     };
-    for path in [&cmd.output, &cmd.export.gif, &cmd.export.svg, &cmd.warp_gif]
-        .into_iter()
-        .flatten()
+    for path in [
+        &cmd.output,
+        &cmd.export.gif,
+        &cmd.export.svg,
+        &cmd.warp_gif,
+        &cmd.warp_sheet,
+    ]
+    .into_iter()
+    .flatten()
     {
         check_folder(path)?;
     }
@@ -42,11 +52,21 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
     if let Some((ia, ib)) = &images {
         drawing.message(format!("warping {} steps", result.steps.len()));
         let pngs = cmd.export.frames.as_deref().filter(|_| cmd.warp);
-        pictures::warped_frames(&result, ia, ib)?.write(
-            cmd.warp_gif.as_deref(),
-            pngs.map(|dir| (dir, "warp")),
-            &cmd.export.picture,
-        )?;
+        let warped = pictures::warped_frames(&result, ia, ib)?;
+        if cmd.warp_gif.is_some() || pngs.is_some() {
+            warped.write(
+                cmd.warp_gif.as_deref(),
+                pngs.map(|dir| (dir, "warp")),
+                &cmd.export.picture,
+            )?;
+        }
+        if let Some(path) = &cmd.warp_sheet {
+            let sheet = warped.sheet(cmd.sheet_frames)?;
+            output::write_file(
+                path,
+                &export::png(&sheet).map_err(|e| Failure::new(e.to_string()))?,
+            )?;
+        }
     }
     drop(drawing);
     if !quiet {
@@ -81,7 +101,7 @@ fn warp_images(
     match (&a.image, &b.image) {
         (Some(pa), Some(pb)) => Ok((input::decode_image(pa)?, input::decode_image(pb)?)),
         _ => Err(Failure::usage(format!(
-            "--warp and --warp-gif need A and B to be images, got {} and {} (give two image files)",
+            "--warp, --warp-gif and --warp-sheet need A and B to be images, got {} and {} (give two image files)",
             a.name, b.name
         ))),
     }
