@@ -6,8 +6,9 @@
 //! functions h_i(X) = Σ_k A_ik g_k(X) (eq. 2) are 1 at node i and 0 at the others, and the
 //! displacement of any point of the plane is u(X) = Σ_i h_i(X) u_i, likewise v (eq. 4).
 //!
-//! G is never inverted blindly: it is factored by Cholesky, its condition number is computed
-//! from its eigenvalues, and the element is refused when that exceeds [`MAX_CONDITION`]: past
+//! G is never inverted blindly: it is factored by Cholesky, its condition number is estimated
+//! from G and the factor's inverse by the Lanczos process, and the element is refused when that exceeds
+//! [`MAX_CONDITION`]: past
 //! it A has too few correct digits to be an interpolant. method.md §1
 //! allows a ridge as a fallback; we refuse instead, because a ridge silently breaks
 //! h_i(X_j) = δ_ij, and say which parameter to change.
@@ -63,13 +64,13 @@ impl Element {
         }
         let g = gaussian_matrix(nodes, sigma);
         let ill = |condition| FemError::IllConditioned { sigma, condition };
-        let eigenvalues = linalg::symmetric_eigenvalues(&g).ok_or(ill(f64::INFINITY))?;
-        let (lo, hi) = (eigenvalues[0], eigenvalues[eigenvalues.len() - 1]);
-        let condition = if lo > 0.0 { hi / lo } else { f64::INFINITY };
-        if condition.is_nan() || condition > MAX_CONDITION {
+        // A Cholesky factor exists only for a positive definite G: one that fails is
+        // ill-conditioned past any bound.
+        let coefficients = Cholesky::new(&g).ok_or(ill(f64::INFINITY))?.inverse();
+        let condition = largest_eigenvalue(&g) * largest_eigenvalue(&coefficients);
+        if !(condition.is_finite() && condition <= MAX_CONDITION) {
             return Err(ill(condition));
         }
-        let coefficients = Cholesky::new(&g).ok_or(ill(condition))?.inverse();
         Ok(Element {
             nodes: nodes.to_vec(),
             sigma,
@@ -109,7 +110,8 @@ impl Element {
         self.sigma
     }
 
-    /// Condition number λ_max / λ_min of G (2-norm), at most [`MAX_CONDITION`].
+    /// Condition number λ_max / λ_min of G (2-norm), at most [`MAX_CONDITION`]: estimated as
+    /// λ_max(G) · λ_max(G⁻¹) by Lanczos ([`largest_eigenvalue`]).
     pub fn condition_number(&self) -> f64 {
         self.condition
     }
@@ -206,6 +208,48 @@ impl Element {
     }
 }
 
+/// Lanczos steps of [`largest_eigenvalue`] at most.
+const LANCZOS_STEPS: usize = 40;
+
+/// The largest eigenvalue of a symmetric positive definite matrix by the Lanczos process from
+/// a deterministic start, with full reorthogonalisation: the largest Ritz value of at most
+/// [`LANCZOS_STEPS`] steps, a lower bound that converges much faster than power iteration's
+/// (Kaniel-Paige), in O(steps · m²) where the eigenvalues themselves cost O(m³). The element's
+/// condition number needs it only to judge G against [`MAX_CONDITION`].
+fn largest_eigenvalue(a: &DMatrix<f64>) -> f64 {
+    let n = a.nrows();
+    let steps = LANCZOS_STEPS.min(n);
+    // Not orthogonal to the top eigenvector: irregular entries, all positive (G's top
+    // eigenvector is positive by Perron-Frobenius).
+    let start = DVector::from_fn(n, |i, _| 1.0 + 0.5 * ((i as f64 * 0.754_877).fract() - 0.5));
+    let mut basis: Vec<DVector<f64>> = vec![start.normalize()];
+    let (mut alpha, mut beta) = (Vec::new(), Vec::new());
+    for k in 0..steps {
+        let mut w = a * &basis[k];
+        alpha.push(basis[k].dot(&w));
+        // Full reorthogonalisation against the whole basis (twice is enough, Kahan).
+        for _ in 0..2 {
+            for q in &basis {
+                let c = q.dot(&w);
+                w.axpy(-c, q, 1.0);
+            }
+        }
+        let b = w.norm();
+        if !b.is_finite() || b <= 1e-14 * alpha[k].abs() || k + 1 == steps {
+            break;
+        }
+        beta.push(b);
+        basis.push(w / b);
+    }
+    let k = alpha.len();
+    let t = DMatrix::from_fn(k, k, |i, j| match i.abs_diff(j) {
+        0 => alpha[i],
+        1 => beta[i.min(j)],
+        _ => 0.0,
+    });
+    t.symmetric_eigenvalues().max()
+}
+
 fn gaussian_matrix(nodes: &[Point], sigma: f64) -> DMatrix<f64> {
     let s2 = 2.0 * sigma * sigma;
     DMatrix::from_fn(nodes.len(), nodes.len(), |i, j| {
@@ -217,6 +261,37 @@ fn gaussian_matrix(nodes: &[Point], sigma: f64) -> DMatrix<f64> {
 mod tests {
     use super::*;
     use crate::geometry::ShapeError;
+
+    #[test]
+    fn the_condition_estimate_agrees_with_the_eigenvalues() {
+        // Against the ratio of G's extreme eigenvalues from a full symmetric eigensolve, on
+        // irregular and symmetric contours (a circle's eigenvalues come in pairs) and σ from
+        // the node spacing to four times it (condition 1e1 to 1e11).
+        let circle = |m: usize| -> Vec<Point> {
+            (0..m)
+                .map(|i| {
+                    let t = std::f64::consts::TAU * i as f64 / m as f64;
+                    Point::new(t.cos(), t.sin())
+                })
+                .collect()
+        };
+        let mut worst: f64 = 0.0;
+        for nodes in [blob(12), blob(60), blob(200), circle(40), circle(150)] {
+            for factor in [1.0, 2.0, 4.0] {
+                let sigma = factor * spacing(&nodes);
+                let Ok(e) = Element::new(&nodes, sigma) else {
+                    continue;
+                };
+                let ev = linalg::symmetric_eigenvalues(&e.gaussian_matrix()).unwrap();
+                let exact = ev[ev.len() - 1] / ev[0];
+                let error = (e.condition_number() / exact - 1.0).abs();
+                worst = worst.max(error);
+            }
+        }
+        // Measured 6.6e-9 at worst: 40 Lanczos steps converge on both ends (power iteration,
+        // tried first, was 1 % off after 60 products where G's two smallest are close).
+        assert!(worst < 1e-6, "{worst}");
+    }
 
     /// An irregular closed contour of `m` nodes around the origin, RMS radius ≈ 1.
     fn blob(m: usize) -> Vec<Point> {

@@ -129,7 +129,9 @@ impl Cholesky {
 }
 
 /// Eigenvalues of a symmetric matrix (lower triangle read), ascending; `None` when the
-/// iteration fails to converge or the input is not finite.
+/// iteration fails to converge or the input is not finite. The tests' independent check of
+/// definiteness and of the element's condition estimate.
+#[cfg(test)]
 pub fn symmetric_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<f64>> {
     symmetric_evd(a, false).map(|(values, _)| values)
 }
