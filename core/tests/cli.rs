@@ -795,6 +795,34 @@ fn morph_examples_to_standard_output_and_warp_of_images() {
 }
 
 #[test]
+fn morph_writes_the_affinity_matrix_only_when_asked() {
+    let dir = Scratch::new("affinity");
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let out = dir.path("r.json");
+        let mut args = vec!["morph", "--example", "circle-to-ellipse", "-q", "-o", &out];
+        args.extend_from_slice(extra);
+        ok(&args);
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap()
+    };
+    let plain = run(&[]);
+    assert!(
+        plain["matches"]["affinity"].is_null(),
+        "left out by default"
+    );
+    let asked = run(&["--affinity"]);
+    let (m, n) = (
+        asked["a"]["nodes"].as_array().unwrap().len(),
+        asked["b"]["nodes"].as_array().unwrap().len(),
+    );
+    let z = asked["matches"]["affinity"].as_array().expect("Z");
+    assert_eq!(z.len(), m);
+    assert!(z.iter().all(|row| row.as_array().unwrap().len() == n));
+    // The rest of the result is the same.
+    assert_eq!(plain["matches"]["pairs"], asked["matches"]["pairs"]);
+    assert_eq!(plain["steps"], asked["steps"]);
+}
+
+#[test]
 fn morph_writes_a_sheet_of_warped_images_side_by_side() {
     let dir = Scratch::new("sheet");
     let sheet = dir.path("sheet.png");

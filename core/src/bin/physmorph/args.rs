@@ -453,6 +453,11 @@ pub enum MatchSource {
 /// The morph's parameters, all of `MorphConfig` and the matches.
 #[derive(Debug, Clone, Args)]
 pub struct MorphArgs {
+    /// Include the affinity matrix Z (eq. 9, m rows by n columns) in the result; left out by
+    /// default, as it is m × n numbers (about 20 MB of JSON at 1000 nodes).
+    #[arg(long, help_heading = "Matching")]
+    pub affinity: bool,
+
     #[command(flatten)]
     pub model: ModelArgs,
 

@@ -39,8 +39,11 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
     let matches = given_matches(&cmd.morph, &a, &b)?;
     let progress = Progress::bar(config.max_steps as u64, "steps", quiet);
     progress.message("matching, modes");
-    let result = run_morph(&a, &b, matches.as_ref(), &config, &progress)?;
+    let mut result = run_morph(&a, &b, matches.as_ref(), &config, &progress)?;
     drop(progress);
+    if !cmd.morph.affinity {
+        result.matches.affinity = None;
+    }
 
     let text = export::json(&result).map_err(|e| Failure::new(e.to_string()))?;
     output::write(cmd.output.as_deref(), text.as_bytes())?;
