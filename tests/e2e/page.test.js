@@ -469,7 +469,7 @@ test('a long GIF export shows its progress and stops on request, keeping the mor
   await ready();
   // 200 steps of the default pair: 201 frames of 560 × 480, seconds of encoding. Without the
   // settling phase, which would land the shape on B and at rest in under 30, and without the
-  // self-contact, whose step limit can hold a step still (an equilibrium even at 0 px).
+  // self-contact, whose contact steps can end where they began (an equilibrium even at 0 px).
   await setParams({ 'param-max_steps': '200', 'param-stop_mean': '', 'param-equilibrium': '0' });
   await page.uncheck('#param-settle');
   await page.uncheck('#param-self_contact');
@@ -994,9 +994,9 @@ test('a long morph shows its progress and can be cancelled', async () => {
     'param-stop_mean': '',
     'param-equilibrium': '0',
   });
-  // Without the settling phase and without the self-contact, whose step limit can hold a step
-  // still (an equilibrium even at 0 px: this pair's did after 25 steps), so that the morph runs
-  // long enough to be cancelled.
+  // Without the settling phase and without the self-contact, whose contact steps can end where
+  // they began (an equilibrium even at 0 px: this pair's did after 25 steps with the former
+  // step limit), so that the morph runs long enough to be cancelled.
   await page.uncheck('#param-settle');
   await page.uncheck('#param-self_contact');
   await page.click('#run');
