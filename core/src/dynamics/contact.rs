@@ -202,14 +202,19 @@ impl Incremental<'_> {
 
     /// E(q) (type docs), infinite where the outline X₁ + Φ q crosses itself.
     pub fn energy(&self, q: &DVector<f64>) -> f64 {
+        self.energy_at(q).0
+    }
+
+    /// E(q) and the positions X₁ + Φ q it was found at.
+    fn energy_at(&self, q: &DVector<f64>) -> (f64, DVector<f64>) {
         let x = self.positions(q);
         if polyline_self_intersects(&unstack(&x), self.closed) {
-            return f64::INFINITY;
+            return (f64::INFINITY, x);
         }
         let inertia: f64 = (0..q.len())
             .map(|j| 0.5 * self.stiffness[j] * (q[j] - self.free[j]).powi(2))
             .sum();
-        inertia + energy(&x, self.closed, self.kappa, self.reach)
+        (inertia + energy(&x, self.closed, self.kappa, self.reach), x)
     }
 
     /// The end of the step from `start` (the step's beginning, whose outline is simple): q̃
@@ -234,17 +239,14 @@ impl Incremental<'_> {
             return self.free.clone();
         }
         let mut q = start.clone();
-        let mut e = self.energy(&q);
+        let (mut e, mut x) = self.energy_at(&q);
         if !e.is_finite() {
             return q;
         }
         for _ in 0..ITERATIONS {
-            let pushes = self.modes.tr_mul(&forces(
-                &self.positions(&q),
-                self.closed,
-                self.kappa,
-                self.reach,
-            ));
+            let pushes = self
+                .modes
+                .tr_mul(&forces(&x, self.closed, self.kappa, self.reach));
             let dir = DVector::from_fn(q.len(), |j, _| {
                 self.free[j] - q[j] + pushes[j] / self.stiffness[j]
             });
@@ -252,9 +254,9 @@ impl Incremental<'_> {
             let mut moved = false;
             for _ in 0..=20 {
                 let trial = &q + &dir * s;
-                let et = self.energy(&trial);
+                let (et, xt) = self.energy_at(&trial);
                 if et < e {
-                    (q, e, moved) = (trial, et, true);
+                    (q, e, x, moved) = (trial, et, xt, true);
                     break;
                 }
                 s *= 0.5;

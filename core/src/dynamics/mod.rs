@@ -427,7 +427,9 @@ impl<'a> Integration<'a> {
         };
         self.displacement = modes * &next;
         self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
-        if self.contact.is_some() {
+        // A contact step from a simple outline ends simple by construction
+        // (contact::Incremental); only an outline not yet simple needs the test again.
+        if self.contact.is_some() && !self.simple {
             self.simple = self.outline_simple(&self.displacement);
         }
         self.time += self.dt;

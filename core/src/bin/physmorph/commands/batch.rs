@@ -170,10 +170,15 @@ fn morph_job(
     let b: Loaded = input::load(&job.b, &contour_b)?;
     let matches = given_matches(&cmd.morph, &a, &b)?;
     // Each pair is one unit of the batch's bar; its steps are not shown.
-    let mut result = run_morph(&a, &b, matches.as_ref(), config, &Progress::hidden())?;
-    if !cmd.morph.affinity {
-        result.matches.affinity = None;
-    }
+    let hidden = Progress::hidden();
+    let result = run_morph(
+        &a,
+        &b,
+        matches.as_ref(),
+        config,
+        &hidden,
+        cmd.morph.affinity,
+    )?;
     outcome.stop = Some(stop_name(result.stop));
     outcome.steps = Some(result.steps.len().saturating_sub(1));
     outcome.mean_distance = result.steps.last().map(|s| s.mean_distance);

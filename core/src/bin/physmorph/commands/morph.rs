@@ -39,11 +39,15 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
     let matches = given_matches(&cmd.morph, &a, &b)?;
     let progress = Progress::bar(config.max_steps as u64, "steps", quiet);
     progress.message("matching, modes");
-    let mut result = run_morph(&a, &b, matches.as_ref(), &config, &progress)?;
+    let result = run_morph(
+        &a,
+        &b,
+        matches.as_ref(),
+        &config,
+        &progress,
+        cmd.morph.affinity,
+    )?;
     drop(progress);
-    if !cmd.morph.affinity {
-        result.matches.affinity = None;
-    }
 
     let text = export::json(&result).map_err(|e| Failure::new(e.to_string()))?;
     output::write(cmd.output.as_deref(), text.as_bytes())?;
@@ -136,21 +140,27 @@ pub fn given_matches(args: &MorphArgs, a: &Loaded, b: &Loaded) -> Result<Option<
         .map_err(|e| Failure::about(path.display(), e))
 }
 
-/// The morph, its progress on the bar.
+/// The morph, its progress on the bar; the affinity matrix kept in the result only when
+/// `affinity` (`--affinity`: it is m × n numbers).
 pub fn run_morph(
     a: &Loaded,
     b: &Loaded,
     matches: Option<&Matches>,
     config: &MorphConfig,
     progress: &Progress,
+    affinity: bool,
 ) -> Result<MorphResult, Failure> {
     let mut report = |step: usize, mean: f64| {
         progress.set(step as u64);
         progress.message(format!("mean distance {mean:.1} px"));
         true
     };
-    morph::morph_with_progress(a.shape(), b.shape(), matches, config, &mut report)
-        .map_err(|e| Failure::about(format!("morphing {} into {}", a.name, b.name), e))
+    let mut result = morph::morph_with_progress(a.shape(), b.shape(), matches, config, &mut report)
+        .map_err(|e| Failure::about(format!("morphing {} into {}", a.name, b.name), e))?;
+    if !affinity {
+        result.matches.affinity = None;
+    }
+    Ok(result)
 }
 
 /// One line on how the morph went, with advice when it did not reach the target.
