@@ -667,6 +667,19 @@ test('the demo page shows the iframe and the custom element', async () => {
       selector === '#viewer' ? page.frameLocator('#viewer >> iframe') : page.frameLocator(selector);
     await frame.locator('main[data-state="ready"]').waitFor({ timeout: 120_000 });
     await frame.locator('#view[data-step]').waitFor();
+    // The status line lies whole inside the frame at the frame's default size (it was cut in
+    // half), and the view above it keeps a usable height.
+    const fits = await frame.locator('main').evaluate(() => {
+      const status = /** @type {HTMLElement} */ (document.querySelector('#status'));
+      const view = /** @type {HTMLElement} */ (document.querySelector('#view'));
+      return {
+        bottom: status.getBoundingClientRect().bottom,
+        height: window.innerHeight,
+        view: view.getBoundingClientRect().height,
+      };
+    });
+    assert.ok(fits.bottom <= fits.height, `${selector}: ${JSON.stringify(fits)}`);
+    assert.ok(fits.view >= 0.6 * fits.height, `${selector}: ${JSON.stringify(fits)}`);
   }
   await shot('09-demo');
 });
