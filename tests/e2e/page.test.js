@@ -176,6 +176,8 @@ test('the page loads both example shapes, their matches and the teaching views',
   await page.waitForFunction(() =>
     /\d+ pairs/.test(document.querySelector('#match-info')?.textContent ?? ''),
   );
+  // The teaching views are tabs under the morph; the mode animates while its tab is shown.
+  await page.click('#tab-modes');
   for (const canvas of ['#preview-a', '#preview-b', '#matches', '#mode', '#heatmap']) {
     const c = await census(canvas);
     assert.ok(c.ink > 0.005 * c.pixels, `${canvas} is blank`);
@@ -882,6 +884,7 @@ function nodeAt(rgb) {
 test('clicks and node numbers pair and unpair nodes in the matches view', async () => {
   await page.goto(server.url);
   await ready();
+  await page.click('#tab-matches');
   await page.waitForFunction(() =>
     /\d+ pairs, modal/.test(document.querySelector('#match-info')?.textContent ?? ''),
   );
@@ -968,6 +971,7 @@ test('parameters out of range are refused beside their field and change nothing'
     await page.waitForSelector(`#${id}-error[hidden]`, { state: 'attached' });
   }
   // A mode the shape does not have: the core's message beside the mode field.
+  await page.click('#tab-modes');
   await page.fill('#mode-index', '100000');
   await page.dispatchEvent('#mode-index', 'change');
   await page.waitForFunction(() =>
@@ -1012,6 +1016,8 @@ test('a long morph shows its progress and can be cancelled', async () => {
   // step limit), so that the morph runs long enough to be cancelled.
   await page.uncheck('#param-settle');
   await page.uncheck('#param-self_contact');
+  // The first morph of two images shows the Images tab; the mode's is the one watched here.
+  await page.click('#tab-modes');
   await page.click('#run');
   await page.waitForFunction(
     () => /** @type {HTMLProgressElement} */ (document.querySelector('#progress')).value > 0,
@@ -1169,4 +1175,132 @@ test('a contour drawn by hand becomes the shape of its pane', async () => {
     /\d+ pairs, modal/.test(document.querySelector('#match-info')?.textContent ?? ''),
   );
   await shot('16-drawn');
+});
+
+/** The page-space box of `selector`, or fails. @param {string} selector */
+async function boxOf(selector) {
+  const box = await page.locator(selector).boundingBox();
+  assert.ok(box, `${selector} has no box`);
+  return box;
+}
+
+test('at 1280 × 800 the first screen holds both inputs, a large morph, its controls and status', async () => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.goto(server.url);
+  await ready();
+  // The page runs the morph by itself at once.
+  await page.waitForSelector('#view[data-step]', { timeout: 60_000 });
+  const inside = async (/** @type {string} */ selector) => {
+    const b = await boxOf(selector);
+    assert.ok(b.y >= 0 && b.y + b.height <= 800, `${selector} is off the first screen: ${b.y}`);
+    assert.ok(b.x >= 0 && b.x + b.width <= 1280, `${selector} is off the first screen: ${b.x}`);
+    return b;
+  };
+  for (const s of ['#preview-a', '#preview-b', '#run', '#run-info', '#play', '#scrub', '#view'])
+    await inside(s);
+  const view = await inside('#view');
+  assert.ok(view.width >= 0.6 * 1280, `the morph view is ${view.width} px wide`);
+  assert.match((await page.textContent('#run-info')) ?? '', /steps?, stopped by/);
+  // The teaching views are tabs beside the morph: one click away, no scrolling down the page.
+  for (const [tab, panel] of [
+    ['#tab-energy', '#chart'],
+    ['#tab-matches', '#matches'],
+    ['#tab-modes', '#mode'],
+    ['#tab-affinity', '#heatmap'],
+  ]) {
+    await page.click(tab);
+    assert.equal(await page.isVisible(panel), true, `${tab} does not show ${panel}`);
+  }
+  // The tabs answer the arrow keys, Home and End.
+  await page.focus('#tab-energy');
+  await page.click('#tab-energy');
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await page.getAttribute('#tab-images', 'aria-selected'), 'true');
+  await page.keyboard.press('End');
+  assert.equal(await page.getAttribute('#tab-affinity', 'aria-selected'), 'true');
+  await page.keyboard.press('Home');
+  assert.equal(await page.getAttribute('#tab-energy', 'aria-selected'), 'true');
+  assert.equal(await page.isVisible('#panel-affinity'), false);
+  await shot('20-studio-1280x800');
+});
+
+test('at 390 px wide everything stacks and nothing overflows', async () => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.goto(server.url);
+  await ready();
+  await page.waitForSelector('#view[data-step]', { timeout: 60_000 });
+  const wide = await page.evaluate(() => {
+    const out = [];
+    for (const e of document.querySelectorAll('body *')) {
+      const r = e.getBoundingClientRect();
+      if (r.width > 0 && (r.right > window.innerWidth + 0.5 || r.left < -0.5))
+        out.push(`${e.tagName.toLowerCase()}#${e.id} ${r.left.toFixed(0)}..${r.right.toFixed(0)}`);
+    }
+    return { out, scroll: document.documentElement.scrollWidth };
+  });
+  assert.ok(wide.scroll <= 390, `the page scrolls sideways: ${wide.scroll} px`);
+  assert.deepEqual(wide.out, []);
+  // Stacked: the shapes, then the morph, then the parameters.
+  const [inputs, run, params] = [
+    await boxOf('.inputs'),
+    await boxOf('.run'),
+    await boxOf('.params'),
+  ];
+  assert.ok(inputs.y < run.y && run.y < params.y);
+  await shot('21-phone-390');
+});
+
+test('a changed parameter re-runs a quick morph by itself, keeping the step’s place in t', async () => {
+  await page.goto(server.url);
+  await ready();
+  // The page's own first run, counted on the view.
+  await page.waitForSelector('#view[data-run="1"]', { timeout: 60_000 });
+  await page.click('#play'); // pause the autoplay
+  const steps = Number(await page.getAttribute('#scrub', 'max'));
+  const half = Math.round(steps / 2);
+  await page.fill('#scrub', String(half));
+  await page.dispatchEvent('#scrub', 'input');
+  await page.waitForSelector(`#view[data-step="${half}"]`);
+  // k doubled, and no click on Run: the morph runs again once the change rests.
+  await page.fill('#param-k', String(2 * Number(await page.inputValue('#param-k'))));
+  await page.dispatchEvent('#param-k', 'change');
+  await page.waitForSelector('#view[data-run="2"]', { timeout: 30_000 });
+  const after = Number(await page.getAttribute('#scrub', 'max'));
+  await page.waitForSelector(`#view[data-step="${Math.round((half / steps) * after)}"]`);
+  assert.equal(await page.textContent('#play'), 'Play', 'a paused morph stays paused');
+  assert.match((await page.textContent('#run-info')) ?? '', /steps?, stopped by/);
+  // With Live off, a change drops the morph and waits for Run.
+  await page.uncheck('#live');
+  await page.fill('#param-k', String(Number(await page.inputValue('#param-k')) / 2));
+  await page.dispatchEvent('#param-k', 'change');
+  await page.waitForFunction(() => document.querySelector('#run-info')?.textContent === '');
+  assert.equal(await page.isDisabled('#play'), true);
+  assert.equal(await page.getAttribute('#view', 'data-run'), '2');
+});
+
+test('the views draw at the device pixel ratio', async () => {
+  await page.goto(server.url);
+  await ready();
+  const dense = await browser.newContext({
+    viewport: { width: 1280, height: 800 },
+    deviceScaleFactor: 2,
+  });
+  try {
+    const p = await dense.newPage();
+    await p.goto(server.url);
+    await p.waitForSelector('#view[data-step]', { timeout: 60_000 });
+    const sizes = await p.evaluate(() =>
+      ['#view', '#chart'].map((s) => {
+        const c = /** @type {HTMLCanvasElement} */ (document.querySelector(s));
+        const r = c.getBoundingClientRect();
+        return { s, bitmap: [c.width, c.height], css: [r.width, r.height] };
+      }),
+    );
+    for (const { s, bitmap, css } of sizes) {
+      assert.ok(Math.abs(bitmap[0] - 2 * css[0]) <= 1, `${s}: ${JSON.stringify({ bitmap, css })}`);
+      assert.ok(Math.abs(bitmap[1] - 2 * css[1]) <= 1, `${s}: ${JSON.stringify({ bitmap, css })}`);
+    }
+  } finally {
+    await dense.close();
+  }
 });

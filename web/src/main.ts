@@ -22,12 +22,14 @@ import { MatchesView } from './ui/matches';
 import { ParamsForm } from './ui/params';
 import { Pane } from './ui/pane';
 import { Player } from './ui/player';
+import { Tabs } from './ui/tabs';
 
 const ui = {
   main: element('main', HTMLElement),
   status: element('#status', HTMLParagraphElement),
   pair: element('#pair', HTMLSelectElement),
-  description: element('#description', HTMLParagraphElement),
+  description: element('#description', HTMLElement),
+  tabs: element('[role="tablist"]', HTMLElement),
   matches: element('#matches', HTMLCanvasElement),
   autoMatch: element('#auto-match', HTMLButtonElement),
   pairI: element('#pair-i', HTMLInputElement),
@@ -160,7 +162,7 @@ async function start(): Promise<void> {
       update({ pairs });
     }
     redrawMatches();
-    player.invalidate();
+    player.changed();
   }
 
   let matchRun = 0;
@@ -212,7 +214,12 @@ async function start(): Promise<void> {
   const modeView = new ModeAnimation(
     () => panes.a.shape,
     () => modelOf(state.config),
+    () => tabs.selected === 'tab-modes',
   );
+  // The mode animates only while its tab is shown: hidden, it would keep the worker busy.
+  const tabs = new Tabs(ui.tabs, (id) => {
+    if (id === 'tab-modes') modeView.restart();
+  });
   const host = {
     core,
     examples: names,
@@ -224,7 +231,7 @@ async function start(): Promise<void> {
       update({ [side]: pane, pairs: null } as Partial<SessionState>);
       showPair();
       modal = null;
-      player.invalidate();
+      player.changed();
       redrawMatches();
       void rematch();
       modeView.restart();
@@ -249,7 +256,7 @@ async function start(): Promise<void> {
     state.config,
     (config: MorphConfig) => {
       update({ config });
-      player.invalidate();
+      player.changed();
       void rematch();
       modeView.restart();
     },
@@ -257,7 +264,7 @@ async function start(): Promise<void> {
   ui.resetParams.addEventListener('click', () => {
     params.reset(fresh.config);
     update({ config: fresh.config });
-    player.invalidate();
+    player.changed();
     void rematch();
     modeView.restart();
   });
@@ -280,10 +287,10 @@ async function start(): Promise<void> {
     update({ pairs: null });
     say(ui.matchError, '');
     redrawMatches();
-    player.invalidate();
+    player.changed();
   });
 
-  ui.pair.add(new Option('— the panes’ own shapes —', ''));
+  ui.pair.add(new Option('— the panes’ own —', ''));
   for (const e of examples) ui.pair.add(new Option(e.name, e.name));
   showPair();
   ui.pair.disabled = false;
@@ -304,6 +311,7 @@ async function start(): Promise<void> {
       return a && b ? { a, b } : null;
     },
     session: () => writeSession(state),
+    imagesMorphed: () => tabs.show('tab-images'),
     restore: async (x: unknown) => {
       const read = readSession(x, fresh, names, paramList);
       if (!read)
@@ -322,6 +330,8 @@ async function start(): Promise<void> {
   player.showColor(state.color);
   ui.status.textContent = '';
   ui.main.dataset['state'] = 'ready';
+  // The first screen shows a morph at once, as a teaching demo should.
+  player.start();
 }
 
 /** The animated vibration mode of shape A (method.md §9). */
@@ -334,6 +344,7 @@ class ModeAnimation {
   constructor(
     private readonly shape: () => ShapeJson | null,
     private readonly model: () => ModelParams,
+    private readonly visible: () => boolean,
   ) {
     ui.modePlay.addEventListener('click', () => {
       this.playing = !this.playing;
@@ -352,7 +363,7 @@ class ModeAnimation {
   private async frame(): Promise<void> {
     const shape = this.shape();
     const index = Number(ui.modeIndex.value);
-    if (!shape || this.busy) return;
+    if (!shape || this.busy || !this.visible()) return;
     if (!Number.isInteger(index) || index < 0) {
       say(
         ui.modeError,

@@ -101,7 +101,7 @@ export const LAYOUT: readonly { readonly title: string; readonly params: readonl
       {
         path: 'loads',
         label: 'Loads',
-        labels: { consistent: 'consistent (body force)', nodal: 'nodal (the paper’s)' },
+        labels: { consistent: 'consistent (body force)', nodal: 'nodal (paper)' },
       },
       {
         path: 'unmatched',

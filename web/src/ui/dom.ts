@@ -64,3 +64,37 @@ export function bytesOfDataUrl(url: string): Uint8Array<ArrayBuffer> {
   for (let i = 0; i < text.length; i++) bytes[i] = text.charCodeAt(i);
   return bytes;
 }
+
+/** A canvas whose bitmap follows its CSS box (see [`fitCanvas`]). */
+export interface Fitted {
+  /** The bitmap size the canvas should be drawn at now, device pixels. */
+  size(): { width: number; height: number };
+}
+
+/** Largest side of a fitted canvas's bitmap, device pixels: a huge window or zoom does not ask
+ * the core for a frame of tens of megapixels. */
+const MOST_PIXELS = 2400;
+
+/**
+ * Keeps `canvas`'s bitmap at its CSS box times the device pixel ratio, so that what the core
+ * draws is shown pixel for pixel (sharp on a high-density screen), and calls `resized` after a
+ * change. A hidden canvas (an unselected tab) keeps its size until it is shown.
+ */
+export function fitCanvas(canvas: HTMLCanvasElement, resized: () => void): Fitted {
+  let size = { width: canvas.width, height: canvas.height };
+  const fit = () => {
+    const box = canvas.getBoundingClientRect();
+    if (box.width === 0 || box.height === 0) return;
+    const ratio = window.devicePixelRatio || 1;
+    const side = (css: number) => Math.max(1, Math.min(MOST_PIXELS, Math.round(css * ratio)));
+    const next = { width: side(box.width), height: side(box.height) };
+    if (next.width === size.width && next.height === size.height) return;
+    size = next;
+    canvas.width = next.width;
+    canvas.height = next.height;
+    resized();
+  };
+  new ResizeObserver(fit).observe(canvas);
+  fit();
+  return { size: () => size };
+}

@@ -42,6 +42,7 @@ export class Pane {
   /** "colour pick" chosen, the click that picks not yet made. */
   private pickMode = false;
   private tracing = false;
+  private wasTunable = false;
   private queued: Partial<ContourParams> | null = null;
   private readonly ui;
 
@@ -54,33 +55,34 @@ export class Pane {
     this.state = initial;
     const id = (name: string) => `${name}-${side}`;
     const options = host.examples.flatMap((e) => [
-      h('option', { value: `${e}:a` }, `${e} — shape A`),
-      h('option', { value: `${e}:b` }, `${e} — shape B`),
+      h('option', { value: `${e}:a` }, `${e}: A`),
+      h('option', { value: `${e}:b` }, `${e}: B`),
     ]);
     root.append(
-      h('h2', { id: id('title') }, SIDE_NAME[side]),
+      h(
+        'div',
+        { class: 'row pane-head' },
+        h('h2', { id: id('title') }, SIDE_NAME[side]),
+        h('label', { class: 'file-button', for: id('file') }, 'Open…'),
+        h('input', {
+          id: id('file'),
+          type: 'file',
+          accept: 'image/*,.json,.svg',
+          class: 'visually-hidden',
+          'aria-label': `${SIDE_NAME[side]}: open an image or a shape file`,
+        }),
+        h('button', { id: id('draw'), type: 'button', 'aria-pressed': 'false' }, 'Draw'),
+      ),
       h(
         'div',
         { class: 'row' },
-        h('label', { for: id('example') }, 'Example'),
+        h('label', { for: id('example'), class: 'visually-hidden' }, `${SIDE_NAME[side]} example`),
         h(
           'select',
           { id: id('example') },
           h('option', { value: '' }, '— image or drawing —'),
           ...options,
         ),
-      ),
-      h(
-        'div',
-        { class: 'row' },
-        h('label', { class: 'file-button', for: id('file') }, 'Image or shape file…'),
-        h('input', {
-          id: id('file'),
-          type: 'file',
-          accept: 'image/*,.json',
-          class: 'visually-hidden',
-        }),
-        h('button', { id: id('draw'), type: 'button', 'aria-pressed': 'false' }, 'Draw'),
       ),
       h('canvas', {
         id: id('preview'),
@@ -91,83 +93,85 @@ export class Pane {
         role: 'img',
         'aria-label': `${SIDE_NAME[side]} preview: drop or paste an image here; click an object to pick it`,
       }),
+      h('p', { class: 'hint' }, 'Drop or paste (Ctrl+V) an image here.'),
       h(
-        'p',
-        { class: 'hint' },
-        'Drop an image on this pane, or paste one (Ctrl+V) while a control of the pane has the focus; click an object in the preview to pick it.',
-      ),
-      h(
-        'div',
-        { class: 'row' },
+        'details',
+        { class: 'tracing', id: id('tracing') },
+        h('summary', {}, 'Tracing'),
         h(
-          'label',
-          {
-            for: id('nodes'),
-            title: 'Number of contour nodes N: the element is 2N × 2N (method.md §1)',
-          },
-          'Nodes',
+          'div',
+          { class: 'row' },
+          h(
+            'label',
+            {
+              for: id('nodes'),
+              title: 'Number of contour nodes N: the element is 2N × 2N (method.md §1)',
+            },
+            'Nodes',
+          ),
+          h('input', {
+            id: id('nodes'),
+            type: 'number',
+            min: '3',
+            max: String(host.maxNodes),
+            step: '1',
+            inputmode: 'numeric',
+          }),
+          h(
+            'label',
+            {
+              for: id('threshold-mode'),
+              title:
+                'Grey level separating object and background; Otsu picks it from the histogram',
+            },
+            'Threshold',
+          ),
+          h(
+            'select',
+            { id: id('threshold-mode') },
+            h('option', { value: 'otsu' }, 'Otsu'),
+            h('option', { value: 'level' }, 'level'),
+            h('option', { value: 'pick' }, 'colour pick'),
+          ),
+          h('input', {
+            id: id('threshold'),
+            type: 'range',
+            min: '0',
+            max: '255',
+            value: '128',
+            'aria-label': `${SIDE_NAME[side]} threshold level`,
+          }),
+          h('label', { for: id('invert') }, 'Object'),
+          h(
+            'select',
+            { id: id('invert') },
+            h('option', { value: 'auto' }, 'guess'),
+            h('option', { value: 'light' }, 'light on dark'),
+            h('option', { value: 'dark' }, 'dark on light'),
+          ),
         ),
-        h('input', {
-          id: id('nodes'),
-          type: 'number',
-          min: '3',
-          max: String(host.maxNodes),
-          step: '1',
-          inputmode: 'numeric',
-        }),
         h(
-          'label',
-          {
-            for: id('threshold-mode'),
-            title: 'Grey level separating object and background; Otsu picks it from the histogram',
-          },
-          'Threshold',
+          'div',
+          { class: 'row' },
+          h(
+            'label',
+            {
+              for: id('tolerance'),
+              title:
+                'Colour pick: how far in colour (ΔE, CIE76) the object may stray from the pixel clicked',
+            },
+            'Tolerance ΔE',
+          ),
+          h('input', {
+            id: id('tolerance'),
+            type: 'range',
+            min: '0',
+            max: String(host.tolerance.max),
+            step: '0.5',
+            value: String(host.tolerance.initial),
+          }),
+          h('output', { id: id('tolerance-value'), for: id('tolerance') }),
         ),
-        h(
-          'select',
-          { id: id('threshold-mode') },
-          h('option', { value: 'otsu' }, 'Otsu'),
-          h('option', { value: 'level' }, 'level'),
-          h('option', { value: 'pick' }, 'colour pick'),
-        ),
-        h('input', {
-          id: id('threshold'),
-          type: 'range',
-          min: '0',
-          max: '255',
-          value: '128',
-          'aria-label': `${SIDE_NAME[side]} threshold level`,
-        }),
-        h('label', { for: id('invert') }, 'Object'),
-        h(
-          'select',
-          { id: id('invert') },
-          h('option', { value: 'auto' }, 'guess'),
-          h('option', { value: 'light' }, 'light on dark'),
-          h('option', { value: 'dark' }, 'dark on light'),
-        ),
-      ),
-      h(
-        'div',
-        { class: 'row' },
-        h(
-          'label',
-          {
-            for: id('tolerance'),
-            title:
-              'Colour pick: how far in colour (ΔE, CIE76) the object may stray from the pixel clicked',
-          },
-          'Tolerance ΔE',
-        ),
-        h('input', {
-          id: id('tolerance'),
-          type: 'range',
-          min: '0',
-          max: String(host.tolerance.max),
-          step: '0.5',
-          value: String(host.tolerance.initial),
-        }),
-        h('output', { id: id('tolerance-value'), for: id('tolerance') }),
       ),
       h('p', { class: 'error', id: id('error'), role: 'alert', hidden: '' }),
       h('p', { class: 'pane-info', id: id('info'), 'aria-live': 'polite' }),
@@ -185,6 +189,7 @@ export class Pane {
       toleranceValue: element(`#${id('tolerance-value')}`, HTMLOutputElement, root),
       error: element(`#${id('error')}`, HTMLParagraphElement, root),
       info: element(`#${id('info')}`, HTMLParagraphElement, root),
+      tracing: element(`#${id('tracing')}`, HTMLDetailsElement, root),
     };
     this.listen();
     this.showControls();
@@ -312,15 +317,15 @@ export class Pane {
     if (contour.pick) this.ui.tolerance.value = String(contour.pick.tolerance);
     this.ui.toleranceValue.textContent = this.ui.tolerance.value;
     const tunable = this.traceable !== null;
+    // An image's tracing settings matter: they open when one is loaded (an example has none).
+    if (tunable && !this.wasTunable) this.ui.tracing.open = true;
+    this.wasTunable = tunable;
     for (const c of [this.ui.nodes, this.ui.thresholdMode]) c.disabled = !tunable;
     this.ui.threshold.disabled = !tunable || picking || !level;
     this.ui.invert.disabled = !tunable || picking;
     this.ui.tolerance.disabled = !tunable || !picking;
     const n = this.shape?.nodes.length;
-    this.ui.info.textContent =
-      n === undefined
-        ? ''
-        : `${n} nodes${input.kind === 'example' ? ' (example shapes have their own node count)' : ''}`;
+    this.ui.info.textContent = n === undefined ? '' : `${n} nodes`;
   }
 
   /**

@@ -11,7 +11,7 @@ import { describeQuality } from '../quality';
 import { describeDamping, describeRun } from '../run-status';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
-import { download, element, paint, say } from './dom';
+import { download, element, fitCanvas, paint, say, type Fitted } from './dom';
 
 export interface PlayerHost {
   shapes(): [ShapeJson, ShapeJson] | null;
@@ -20,7 +20,23 @@ export interface PlayerHost {
   images(): { a: Uint8Array<ArrayBuffer>; b: Uint8Array<ArrayBuffer> } | null;
   session(): object;
   restore(session: unknown): Promise<void>;
+  /** A run morphed the images too (the page shows them). */
+  imagesMorphed(): void;
 }
+
+/** Size of the exported frames, pixels: fixed, whatever the window's size. */
+const EXPORT_SIZE = { width: 560, height: 480 } as const;
+
+/** Longest run, ms, after which a change re-runs the morph by itself (issue #22): quicker runs
+ * answer a parameter at once, slower ones wait for Run. */
+const LIVE_MS = 300;
+
+/** The same bound for the page's first run, ms, which also compiles the wasm code it runs
+ * through: 525 ms for the default pair whose later runs take 72 ms (Chromium, this machine). */
+const LIVE_FIRST_MS = 1000;
+
+/** Wait after the last change before a live run, ms: a slider dragged runs once it rests. */
+const LIVE_DEBOUNCE_MS = 120;
 
 const FILE_NAMES: Record<ExportKind, string> = {
   gif: 'physmorph.gif',
@@ -44,7 +60,16 @@ export class Player {
   private drawing = false;
   private pending = false;
   private exporting = false;
+  private running = false;
+  /** A change came while a run ran: run again once it ends, and show that run instead. */
+  private again = false;
+  /** How long the last finished run took, ms (Infinity before the first). */
+  private lastMs = Number.POSITIVE_INFINITY;
+  private liveTimer = 0;
+  /** Runs finished, shown as the view's data-run (the browser tests read it). */
+  private runs = 0;
   private host: PlayerHost | null = null;
+  private readonly viewSize: Fitted;
   private readonly ui = {
     run: element('#run', HTMLButtonElement),
     cancel: element('#cancel', HTMLButtonElement),
@@ -70,6 +95,8 @@ export class Player {
     exportInfo: element('#export-info', HTMLSpanElement),
     stopExport: element('#stop-export', HTMLButtonElement),
     exports: [...document.querySelectorAll<HTMLButtonElement>('button[data-export]')],
+    live: element('#live', HTMLInputElement),
+    warpHint: element('#warp-hint', HTMLParagraphElement),
     save: element('#save-session', HTMLButtonElement),
     open: element('#open-session', HTMLInputElement),
   };
@@ -80,13 +107,42 @@ export class Player {
     private readonly colorChanged: (color: ColorMode) => void,
   ) {
     core.onRestart = () => this.invalidate();
+    this.viewSize = fitCanvas(this.ui.view, () => void this.draw());
+    fitCanvas(this.ui.chart, () => {
+      if (this.summary) void this.chart();
+    });
+  }
+
+  /**
+   * The inputs changed (a parameter, a match, a shape): with Live on and a last run quicker
+   * than [`LIVE_MS`], the morph runs again by itself once the changes rest, keeping the step's
+   * place in t; otherwise the shown morph is dropped and Run offered.
+   */
+  changed(): void {
+    const quick = this.lastMs < (this.runs === 1 ? LIVE_FIRST_MS : LIVE_MS);
+    if (this.ui.live.checked && quick && this.summary) {
+      clearTimeout(this.liveTimer);
+      this.liveTimer = window.setTimeout(() => void this.run(true), LIVE_DEBOUNCE_MS);
+      return;
+    }
+    this.invalidate();
+  }
+
+  /** Runs the morph now (the page's first run). */
+  start(): void {
+    void this.run();
   }
 
   attach(host: PlayerHost): void {
     this.host = host;
     const ui = this.ui;
     ui.run.addEventListener('click', () => void this.run());
-    ui.cancel.addEventListener('click', () => this.core.cancel());
+    ui.cancel.addEventListener('click', () => {
+      // Cancel stops the live re-runs waiting too: the worker is free again.
+      this.again = false;
+      clearTimeout(this.liveTimer);
+      this.core.cancel();
+    });
     ui.play.addEventListener('click', () => this.toggle());
     ui.back.addEventListener('click', () => this.go(Math.floor(this.step) - 1));
     ui.forward.addEventListener('click', () => this.go(Math.floor(this.step) + 1));
@@ -124,6 +180,7 @@ export class Player {
     this.summary = null;
     this.warped = false;
     this.ui.warp.hidden = true;
+    this.ui.warpHint.hidden = false;
     say(this.ui.warpError, '');
     this.playing = false;
     this.enable(false);
@@ -147,7 +204,13 @@ export class Player {
     ui.play.setAttribute('aria-pressed', String(this.playing));
   }
 
-  private async run(): Promise<void> {
+  /** Runs the morph; `live`: a re-run after a change, which keeps the shown step's place in t
+   * and the play state. */
+  private async run(live = false): Promise<void> {
+    if (this.running) {
+      this.again = true;
+      return;
+    }
     const host = this.host;
     const shapes = host?.shapes();
     if (!host || !shapes) {
@@ -157,6 +220,10 @@ export class Player {
     const ui = this.ui;
     const config = host.config();
     const pairs = host.pairs();
+    const place = this.summary ? this.step / Math.max(1, this.summary.steps - 1) : 0;
+    const wasPlaying = this.playing;
+    const began = performance.now();
+    this.running = true;
     ui.run.disabled = true;
     ui.cancel.disabled = false;
     ui.progress.value = 0;
@@ -184,25 +251,33 @@ export class Player {
           ui.runInfo.textContent = `step ${p.step}, mean distance ${(p.meanDistance ?? 0).toFixed(1)} px`;
         },
       );
+      if (this.again) return;
+      this.lastMs = performance.now() - began;
       this.summary = summary;
+      const newlyWarped = !this.warped && copies !== null && warpError === null;
       this.warped = copies !== null && warpError === null;
       ui.warp.hidden = !this.warped;
+      ui.warpHint.hidden = this.warped;
       say(ui.warpError, warpError === null ? '' : `The images cannot be morphed: ${warpError}`);
       ui.progress.value = 1;
       ui.runInfo.textContent = describeRun(summary);
       ui.dampingInfo.textContent = describeDamping(summary.damping);
       ui.quality.textContent = describeQuality(summary.quality);
       ui.scrub.max = String(summary.steps - 1);
-      this.step = 0;
+      ui.view.dataset['run'] = String(++this.runs);
+      this.step = live ? Math.round(place * (summary.steps - 1)) : 0;
       this.enable(true);
       await this.chart();
       await this.draw();
+      if (newlyWarped) host.imagesMorphed();
+      if (live && !wasPlaying) return;
       this.playing = true;
       this.enable(true);
       this.last = performance.now();
       requestAnimationFrame((t) => this.tick(t));
     } catch (thrown) {
       if (thrown instanceof CancelledError) {
+        this.again = false;
         ui.runInfo.textContent = 'cancelled';
         ui.progress.value = 0;
       } else {
@@ -210,8 +285,13 @@ export class Player {
         ui.runInfo.textContent = '';
       }
     } finally {
+      this.running = false;
       ui.run.disabled = false;
       ui.cancel.disabled = true;
+      if (this.again) {
+        this.again = false;
+        void this.run(true);
+      }
     }
   }
 
@@ -260,8 +340,7 @@ export class Player {
       const { picture } = await this.core.call('frame', {
         step,
         style: this.style(),
-        width: this.ui.view.width,
-        height: this.ui.view.height,
+        ...this.viewSize.size(),
       });
       paint(this.ui.view, picture);
       if (this.warped) paint(this.ui.warp, (await this.core.call('warp', { step })).picture);
@@ -307,8 +386,7 @@ export class Player {
           what,
           step: Math.floor(this.step),
           style: this.style(),
-          width: ui.view.width,
-          height: ui.view.height,
+          ...EXPORT_SIZE,
         },
         (p) => {
           ui.exportProgress.value = p.step / Math.max(1, p.maxSteps);
