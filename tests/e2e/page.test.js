@@ -1304,3 +1304,41 @@ test('the views draw at the device pixel ratio', async () => {
     await dense.close();
   }
 });
+
+/** axe-core's source, run in the page by the DevTools protocol (the page's CSP refuses inline
+ * scripts, rightly). */
+const AXE = readFileSync(fileURLToPath(import.meta.resolve('axe-core/axe.min.js')), 'utf8');
+
+/** The serious and critical accessibility violations axe-core finds in the page as shown. */
+async function axeViolations() {
+  await page.evaluate(AXE);
+  return page.evaluate(async () => {
+    // @ts-expect-error: axe is the global the source above defines.
+    const result = await window.axe.run(document, { resultTypes: ['violations'] });
+    return /** @type {{ id: string, impact: string, nodes: { target: string[] }[] }[]} */ (
+      result.violations
+    )
+      .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+      .map((v) => `${v.id} (${v.impact}): ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+  });
+}
+
+test('axe-core finds no serious or critical violation on the page, its tabs and the embed', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.waitForSelector('#view[data-run="1"]', { timeout: 60_000 });
+  const found = [];
+  for (const tab of ['#tab-energy', '#tab-images', '#tab-matches', '#tab-modes', '#tab-affinity']) {
+    await page.click(tab);
+    found.push(...(await axeViolations()).map((v) => `${tab}: ${v}`));
+  }
+  await page.goto(`${server.url}embed.html?example=circle-to-ellipse&controls=1`);
+  await page.waitForSelector('main[data-state="ready"]', { timeout: 60_000 });
+  found.push(...(await axeViolations()).map((v) => `embed: ${v}`));
+  await page.goto(`${server.url}demo.html`);
+  await page.frameLocator('#viewer >> iframe').locator('main[data-state="ready"]').waitFor({
+    timeout: 60_000,
+  });
+  found.push(...(await axeViolations()).map((v) => `demo: ${v}`));
+  assert.deepEqual(found, []);
+});
