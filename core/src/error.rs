@@ -48,6 +48,9 @@ pub enum Error {
     /// A shape file could not be read.
     #[error(transparent)]
     ShapeJson(#[from] ShapeJsonError),
+    /// An outline given point by point that gives no shape.
+    #[error(transparent)]
+    Outline(#[from] crate::io::outline::OutlineError),
     /// An SVG outline that gives no shape.
     #[cfg(feature = "svg")]
     #[error(transparent)]

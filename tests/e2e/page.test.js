@@ -1342,3 +1342,132 @@ test('axe-core finds no serious or critical violation on the page, its tabs and 
   found.push(...(await axeViolations()).map((v) => `demo: ${v}`));
   assert.deepEqual(found, []);
 });
+
+/** The nodes of pane `side`'s shape as the session keeps it. @param {string} side */
+function sessionNodes(side) {
+  return page.evaluate((s) => {
+    const session = JSON.parse(localStorage.getItem('physmorph.session') ?? 'null');
+    return /** @type {[number, number][]} */ (session?.[s]?.input?.shape?.nodes ?? []);
+  }, side);
+}
+
+/** The bounding box of `nodes`. @param {[number, number][]} nodes */
+function bounds(nodes) {
+  const xs = nodes.map((p) => p[0]);
+  const ys = nodes.map((p) => p[1]);
+  return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+}
+
+test('an SVG file, a pasted path and a pasted SVG become shapes; an SVG without an outline is refused', async () => {
+  await page.goto(server.url);
+  await ready();
+  // drop.svg: an open stem (passed over), then a drop drawn with two cubics about the origin,
+  // moved to (80, 60) and scaled 1.5 by its group: from y = 60 − 1.5·30 to 60 + 1.5·25.
+  await page.setInputFiles('#file-a', `${FIXTURES}drop.svg`);
+  await page.waitForFunction(
+    () =>
+      JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.a?.input?.name ===
+      'drop.svg',
+  );
+  let nodes = await sessionNodes('a');
+  // Node by node where the command line puts them (usvg): within 0.05 px, for usvg's f32
+  // coordinates and its 64 chords a cubic against the browser's 4096 samples (0.007 measured).
+  const cli = JSON.parse(readFileSync(`${FIXTURES}drop_svg_60.json`, 'utf8')).nodes;
+  assert.equal(nodes.length, cli.length);
+  nodes.forEach(([x, y], i) => {
+    const [u, v] = cli[i];
+    assert.ok(Math.hypot(x - u, y - v) < 0.05, `node ${i}: ${[x, y]} against ${[u, v]}`);
+  });
+  // Path data pasted on the preview: a 40 × 20 rectangle at (100, 50).
+  const paste = (/** @type {string} */ text) =>
+    page.evaluate((t) => {
+      const data = new DataTransfer();
+      data.setData('text/plain', t);
+      const target = /** @type {HTMLElement} */ (document.querySelector('#preview-b'));
+      target.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true }));
+    }, text);
+  await paste('M 100 50 h 40 v 20 h -40 z');
+  await page.waitForFunction(
+    () =>
+      JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.b?.input?.name ===
+      'pasted path',
+  );
+  nodes = await sessionNodes('b');
+  assert.deepEqual(
+    bounds(nodes).map((v) => Math.round(v)),
+    [100, 50, 140, 70],
+  );
+  // Both panes now hold SVG shapes: they morph.
+  await morph();
+  // A pasted SVG document, its circle under a viewBox that doubles it.
+  await paste(
+    '<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200" viewBox="0 0 100 100"><circle cx="50" cy="50" r="20"/></svg>',
+  );
+  await page.waitForFunction(
+    () =>
+      JSON.parse(localStorage.getItem('physmorph.session') ?? 'null')?.b?.input?.name ===
+      'pasted SVG',
+  );
+  nodes = await sessionNodes('b');
+  for (const [x, y] of nodes) assert.ok(Math.abs(Math.hypot(x - 100, y - 100) - 40) < 0.05);
+  // Nothing closed to take: said, and the pane keeps its shape.
+  await page.setInputFiles('#file-b', {
+    name: 'line.svg',
+    mimeType: 'image/svg+xml',
+    buffer: Buffer.from('<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 L 9 9"/></svg>'),
+  });
+  await page.waitForSelector('#error-b:not([hidden])');
+  assert.match((await page.textContent('#error-b')) ?? '', /line\.svg: .*no closed path/);
+  assert.equal((await sessionNodes('b')).length, nodes.length);
+  // Chromium's XML parser reports a broken document as a <parsererror> with inline styles of
+  // its own, which the page's CSP refuses on the console: expected here, and only here.
+  const seen = problems.length;
+  await page.setInputFiles('#file-b', {
+    name: 'broken.svg',
+    mimeType: 'image/svg+xml',
+    buffer: Buffer.from('<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 L 9 9 Z"'),
+  });
+  await page.waitForFunction(() =>
+    /broken\.svg: the SVG cannot be read/.test(
+      document.querySelector('#error-b')?.textContent ?? '',
+    ),
+  );
+  problems = [
+    ...problems.slice(0, seen),
+    ...problems.slice(seen).filter((p) => !/Applying inline style violates/.test(p)),
+  ];
+});
+
+test('the embed morphs two SVG paths given by the URL and by the element’s attributes', async () => {
+  const a = encodeURIComponent('M 0 0 H 120 V 80 H 0 Z');
+  const b = encodeURIComponent('M 60 -20 L 130 90 L -10 90 Z');
+  await page.goto(`${server.url}embed.html?shape-a=${a}&shape-b=${b}&nodes=40`);
+  await page.waitForSelector('main[data-state="ready"]', { timeout: 60_000 });
+  await page.waitForSelector('#view[data-step]');
+  assert.match((await page.textContent('#status')) ?? '', /steps?, stopped by/);
+  // One path alone, or a broken one: said on the status line.
+  await page.goto(`${server.url}embed.html?shape-a=${a}`);
+  await page.waitForSelector('main[data-state="error"]');
+  assert.match((await page.textContent('#status')) ?? '', /both shape-a and shape-b/);
+  await page.goto(`${server.url}embed.html?shape-a=${a}&shape-b=M0,0L5`);
+  await page.waitForSelector('main[data-state="error"]');
+  assert.match((await page.textContent('#status')) ?? '', /shape-b: .*closed path/);
+  // Chromium's own report of the malformed path data on the console, expected here.
+  problems = problems.filter((p) => !/<path> attribute d: .*"M0,0L5"/.test(p));
+  // The custom element passes its attributes on.
+  await page.goto(`${server.url}demo.html`);
+  await page.evaluate(
+    ([pa, pb]) => {
+      const v = document.createElement('physmorph-viewer');
+      v.id = 'paths';
+      v.setAttribute('shape-a', pa);
+      v.setAttribute('shape-b', pb);
+      v.setAttribute('nodes', '30');
+      document.body.append(v);
+    },
+    [decodeURIComponent(a), decodeURIComponent(b)],
+  );
+  const frame = page.frameLocator('#paths >> iframe');
+  await frame.locator('main[data-state="ready"]').waitFor({ timeout: 60_000 });
+  await frame.locator('#view[data-step]').waitFor();
+});

@@ -44,6 +44,14 @@ pub enum BindingError {
     /// A GIF frame or end asked for with no GIF begun.
     #[error("no GIF is being encoded (begin one with gifBegin or warpGifBegin)")]
     NoGif,
+    /// Outline coordinates that are not whole (x, y) pairs.
+    #[error(
+        "{len} outline coordinates cannot be split into (x, y) points (pass x and y for each)"
+    )]
+    Coordinates {
+        /// Length of the buffer given.
+        len: usize,
+    },
     /// The core refused the request.
     #[error(transparent)]
     Core(#[from] physmorph::Error),
@@ -67,7 +75,8 @@ from_core!(
     physmorph::matching::MatchError,
     physmorph::io::shape_json::ShapeJsonError,
     physmorph::export::ExportError,
-    physmorph::ShapeError
+    physmorph::ShapeError,
+    physmorph::io::outline::OutlineError
 );
 
 impl BindingError {

@@ -165,6 +165,28 @@ pub fn contour_rgba(
     Ok(ShapeFile::new(traced.shape, Some(source)).to_json())
 }
 
+/// A physmorph-shape/1 JSON value of `nodes` nodes evenly along the closed outline `xy`
+/// (x₀, y₀, x₁, y₁, … in pixels, y down): the page's SVG shapes, which the browser's SVG
+/// engine samples densely along the path with its transforms applied
+/// ([`physmorph::io::outline::shape_from_outline`]).
+#[wasm_bindgen(js_name = shapeFromOutline)]
+pub fn shape_from_outline_js(xy: &[f64], nodes: usize) -> Result<String, JsError> {
+    shape_from_outline(xy, nodes).map_err(js)
+}
+
+/// The JSON of [`shape_from_outline_js`].
+pub fn shape_from_outline(xy: &[f64], nodes: usize) -> Result<String, BindingError> {
+    if xy.len() % 2 != 0 {
+        return Err(BindingError::Coordinates { len: xy.len() });
+    }
+    let points: Vec<physmorph::Point> = xy
+        .chunks_exact(2)
+        .map(|p| physmorph::Point::new(p[0], p[1]))
+        .collect();
+    let shape = physmorph::io::outline::shape_from_outline(&points, nodes)?;
+    Ok(ShapeFile::new(shape, None).to_json())
+}
+
 /// The core's defaults, so that the page never repeats them: `{"contour": ContourParams,
 /// "morph": MorphConfig, "materials": [Material, ...], "max_nodes": N, "max_tolerance": ΔE,
 /// "default_tolerance": ΔE, "schema": [...]}`: the colour pick's bounds (contour/pick.rs) and
@@ -197,6 +219,19 @@ pub fn defaults() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_outline_becomes_a_shape_and_bad_outlines_are_refused() {
+        let square = [0.0, 0.0, 40.0, 0.0, 40.0, 40.0, 0.0, 40.0];
+        let file = shape_json::parse(&shape_from_outline(&square, 16).unwrap()).unwrap();
+        assert_eq!(file.shape.len(), 16);
+        let odd = shape_from_outline(&square[..7], 16)
+            .unwrap_err()
+            .to_string();
+        assert!(odd.contains("7 outline coordinates"), "{odd}");
+        let flat = shape_from_outline(&[0.0, 0.0, 1.0, 1.0, 2.0, 2.0], 16).unwrap_err();
+        assert!(flat.to_string().contains("no area"), "{flat}");
+    }
     use physmorph::io::shape_json;
 
     const RED_BLUE: [u8; 8] = [200, 0, 0, 255, 0, 0, 200, 255];

@@ -6,10 +6,12 @@
 //
 // The element shows the embed page (embed.html, beside this script) in a frame of its own, so
 // that the host page's scripts, styles and policy and the viewer's stay apart. Attributes:
-// example, data (a same-origin URL of a physmorph-session/1 file), color, autoplay, controls,
-// width and height, and any morph parameter as param-NAME (param-k="2").
+// example, data (a same-origin URL of a physmorph-session/1 file), shape-a and shape-b (two
+// SVG paths' d, the shapes morphed) with nodes, color, autoplay, controls, width and height,
+// and any morph parameter as param-NAME (param-k="2").
 
-const ATTRIBUTES = ['example', 'data', 'color', 'autoplay', 'controls', 'width', 'height'];
+const SHAPE_ATTRIBUTES = ['example', 'data', 'shape-a', 'shape-b', 'nodes', 'color'];
+const ATTRIBUTES = [...SHAPE_ATTRIBUTES, 'autoplay', 'controls', 'width', 'height'];
 const base = new URL('./embed.html', import.meta.url);
 
 class PhysmorphViewer extends HTMLElement {
@@ -38,7 +40,7 @@ class PhysmorphViewer extends HTMLElement {
   /** The embed page's URL for the current attributes. */
   url() {
     const url = new URL(base);
-    for (const name of ['example', 'data', 'color']) {
+    for (const name of SHAPE_ATTRIBUTES) {
       const value = this.getAttribute(name);
       if (value !== null) url.searchParams.set(name, value);
     }

@@ -44,6 +44,8 @@ describe('readEmbed', () => {
       '?example=star&autoplay=0&controls=0&color=charges&k=2.5&damping.1=0.1&rigid=remove&implicit_loads=1',
       defaults,
       PARAMS,
+      60,
+      5000,
     );
     expect(e).toMatchObject({
       example: 'star',
@@ -61,8 +63,29 @@ describe('readEmbed', () => {
     });
   });
 
+  it('reads two SVG paths and their node count, and refuses one path alone', () => {
+    const square = 'M 0 0 H 40 V 40 H 0 Z';
+    const e = readEmbed(
+      `?shape-a=${encodeURIComponent(square)}&shape-b=M0,0L9,0L4,7z&nodes=24`,
+      defaults,
+      PARAMS,
+      60,
+      5000,
+    );
+    expect(e.paths).toEqual({ a: square, b: 'M0,0L9,0L4,7z' });
+    expect(e.nodes).toBe(24);
+    expect(e.problems).toEqual([]);
+    expect(readEmbed('', defaults, PARAMS, 60, 5000)).toMatchObject({ paths: null, nodes: 60 });
+    const one = readEmbed(`?shape-a=${square}&nodes=2`, defaults, PARAMS, 60, 5000);
+    expect(one.paths).toBeNull();
+    expect(one.problems).toEqual([
+      'give both shape-a and shape-b (two SVG path strings), or neither',
+      'nodes must be a whole number from 3 to 5000, got “2”',
+    ]);
+  });
+
   it('defaults to playing with controls, and lists refused parameters', () => {
-    const e = readEmbed('?k=-1&rigid=sideways&color=rainbow', defaults, PARAMS);
+    const e = readEmbed('?k=-1&rigid=sideways&color=rainbow', defaults, PARAMS, 60, 5000);
     expect(e).toMatchObject({
       example: null,
       autoplay: true,
@@ -74,14 +97,20 @@ describe('readEmbed', () => {
   });
 
   it('takes the core’s bounds: k = 2000 (past the page’s old 1000), not ν = 0.5', () => {
-    const e = readEmbed('?k=2000&material.nu=0.5', full, PARAMS);
+    const e = readEmbed('?k=2000&material.nu=0.5', full, PARAMS, 60, 5000);
     expect(e.config.k).toBe(2000);
     expect(e.config.material.nu).toBe(full.material.nu);
     expect(e.problems).toEqual(['Poisson’s ratio ν must be a number > -1 and < 0.5, got 0.5']);
   });
 
   it('reads the method settings, and refuses a choice or a switch it does not know', () => {
-    const e = readEmbed('?loads=nodal&rigid_modes=element&settle=0&self_contact=0', full, PARAMS);
+    const e = readEmbed(
+      '?loads=nodal&rigid_modes=element&settle=0&self_contact=0',
+      full,
+      PARAMS,
+      60,
+      5000,
+    );
     expect(e.problems).toEqual([]);
     expect(e.config).toEqual({
       ...full,
@@ -90,8 +119,10 @@ describe('readEmbed', () => {
       settle: false,
       self_contact: false,
     });
-    expect(readEmbed('?settle=1', { ...full, settle: false }, PARAMS).config.settle).toBe(true);
-    const bad = readEmbed('?loads=magnetic&settle=maybe', full, PARAMS);
+    expect(readEmbed('?settle=1', { ...full, settle: false }, PARAMS, 60, 5000).config.settle).toBe(
+      true,
+    );
+    const bad = readEmbed('?loads=magnetic&settle=maybe', full, PARAMS, 60, 5000);
     expect(bad.config).toEqual(full);
     expect(bad.problems).toEqual([
       'Loads cannot be “magnetic” (use consistent, nodal)',
@@ -126,7 +157,7 @@ describe('readEmbed', () => {
     expect(query.toString()).toMatch(/(^|&)rigid_modes=element&/);
     expect(query.toString()).toMatch(/(^|&)settle=0&/);
     expect(query.toString()).toMatch(/(^|&)self_contact=0(&|$)/);
-    const back = readEmbed(`?${query}`, full, PARAMS);
+    const back = readEmbed(`?${query}`, full, PARAMS, 60, 5000);
     expect(back.problems).toEqual([]);
     expect(back.config).toEqual(config);
   });

@@ -12,6 +12,7 @@ import type { MorphSummary } from './protocol';
 import { describeRun } from './run-status';
 import { messageOf } from './service';
 import { spawnWorker } from './spawn';
+import { outlineOfPath } from './svg-shape';
 import { advance, readSession, initialState, COLOR_MODES, type ColorMode } from './state';
 import { bytesOfDataUrl, element, paint } from './ui/dom';
 
@@ -30,6 +31,8 @@ const core = new Core(spawnWorker);
 async function shapesOf(
   example: string | null,
   data: string | null,
+  paths: { readonly a: string; readonly b: string } | null,
+  nodes: number,
   names: readonly string[],
   fresh: ReturnType<typeof initialState>,
   params: readonly Param[],
@@ -63,6 +66,16 @@ async function shapesOf(
     };
     return { a: await side(session.a), b: await side(session.b), session };
   }
+  if (paths !== null) {
+    const shape = async (d: string, side: string) => {
+      try {
+        return (await core.call('outline', { xy: outlineOfPath(d), nodes })).shape;
+      } catch (thrown) {
+        throw new Error(`shape-${side}: ${messageOf(thrown)}`);
+      }
+    };
+    return { a: await shape(paths.a, 'a'), b: await shape(paths.b, 'b'), session: null };
+  }
   const name = example ?? names[0];
   if (name === undefined || !names.includes(name))
     throw new Error(`there is no example “${name}” (choose one of: ${names.join(', ')})`);
@@ -77,10 +90,24 @@ async function start(): Promise<void> {
   ]);
   const names = examples.map((e) => e.name);
   const params = flatten(bind(defaults.schema));
-  const embed = readEmbed(location.search, defaults.morph, params);
+  const embed = readEmbed(
+    location.search,
+    defaults.morph,
+    params,
+    defaults.contour.nodes,
+    defaults.max_nodes,
+  );
   if (embed.problems.length > 0) throw new Error(embed.problems.join('; '));
   const fresh = initialState(names[0] ?? '', defaults.contour, defaults.morph);
-  const { a, b, session } = await shapesOf(embed.example, embed.data, names, fresh, params);
+  const { a, b, session } = await shapesOf(
+    embed.example,
+    embed.data,
+    embed.paths,
+    embed.nodes,
+    names,
+    fresh,
+    params,
+  );
   const config = session?.config ?? embed.config;
   const matches = session?.pairs
     ? (

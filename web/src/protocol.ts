@@ -132,6 +132,12 @@ export interface Calls {
     };
     readonly result: { readonly shape: ShapeJson };
   };
+  /** A shape of `nodes` nodes evenly along a closed outline (an SVG path the browser
+   * sampled): x₀, y₀, x₁, y₁, … in pixels. */
+  outline: {
+    readonly args: { readonly xy: Float64Array<ArrayBuffer>; readonly nodes: number };
+    readonly result: { readonly shape: ShapeJson };
+  };
   match: {
     readonly args: {
       readonly a: ShapeJson;
@@ -232,6 +238,7 @@ export const KINDS: readonly Kind[] = [
   'drawExample',
   'examplePair',
   'contour',
+  'outline',
   'match',
   'givenMatches',
   'heatmap',
@@ -370,6 +377,7 @@ export function isReply(x: unknown): x is Reply {
     case 'examplePair':
       return isObject(x['a']) && isObject(x['b']);
     case 'contour':
+    case 'outline':
       return isObject(x['shape']);
     case 'match':
     case 'givenMatches':

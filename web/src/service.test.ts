@@ -29,6 +29,7 @@ function fake(overrides: Partial<Engine> = {}): Engine {
     examplePair: () => JSON.stringify({ a: shape, b: shape }),
     contourImage: () => JSON.stringify(shape),
     contourRgba: refuse('rgba'),
+    shapeFromOutline: refuse('outline'),
     matchShapes: refuse('match'),
     givenMatches: (pairs) =>
       JSON.stringify({ format: 'physmorph-matches/1', pairs: [[pairs[0], pairs[1]]] }),

@@ -70,6 +70,7 @@ export interface Engine {
     name: string,
     params: string,
   ): string;
+  shapeFromOutline(xy: Float64Array, nodes: number): string;
   matchShapes(a: string, b: string, model: string, params: string): string;
   givenMatches(pairs: Uint32Array, m: number, n: number): string;
   affinityHeatmap(matches: string, width: number, height: number): Pixels;
@@ -166,6 +167,12 @@ export function answer(
             : engine.contourRgba(image.rgba, image.width, image.height, name, params);
         return { id, kind: 'contour', shape: parse<ShapeJson>(json) };
       }
+      case 'outline':
+        return {
+          id,
+          kind: 'outline',
+          shape: parse<ShapeJson>(engine.shapeFromOutline(message.xy, message.nodes)),
+        };
       case 'match': {
         const { a, b, model, params } = message;
         const json = engine.matchShapes(
@@ -400,6 +407,7 @@ export interface WasmCore {
     name: string,
     params: string,
   ): string;
+  shapeFromOutline(xy: Float64Array, nodes: number): string;
   matchShapes(a: string, b: string, model: string, params: string): string;
   givenMatches(pairs: Uint32Array, m: number, n: number): string;
   affinityHeatmap(matches: string, width: number, height: number): Uint8ClampedArray;
@@ -449,6 +457,7 @@ export function wasmEngine(core: WasmCore): Engine {
         name,
         params,
       ),
+    shapeFromOutline: (xy, nodes) => core.shapeFromOutline(xy, nodes),
     matchShapes: (a, b, model, params) => core.matchShapes(a, b, model, params),
     givenMatches: (pairs, m, n) => core.givenMatches(pairs, m, n),
     affinityHeatmap: (matches, width, height) =>

@@ -10,13 +10,13 @@
 //! the rest, which would turn a typing error into a different shape.
 //!
 //! A closed subpath (ended by `Z`) is flattened into chords, [`CURVE_CHORDS`] to each curved
-//! segment, and the polyline resampled by the contour tracer's [`resample`]: N nodes
+//! segment, and the polyline resampled by [`outline::shape_from_outline`]: N nodes
 //! counter-clockwise on screen from three o'clock, evenly spaced (method.md §0). Coordinates
 //! are the document's user units after its transforms and viewBox, i.e. its pixels, y down.
 
-use crate::contour::resample::resample;
+use super::outline::{self, OutlineError};
 use crate::contour::MAX_NODES;
-use crate::geometry::{signed_area, Point, Shape, ShapeError};
+use crate::geometry::{Point, Shape, ShapeError};
 use tiny_skia::PathSegment;
 
 /// Chords each curved segment is cut into before the resampling. For a quarter circle,
@@ -195,24 +195,40 @@ fn first_closed(path: &usvg::Path) -> Option<Vec<Point>> {
     None
 }
 
-/// `nodes` nodes evenly along the closed polyline `ring`.
+/// `nodes` nodes evenly along the closed polyline `ring` ([`outline::shape_from_outline`]).
 fn sample(ring: &[Point], nodes: usize) -> Result<Shape, SvgError> {
-    let scale = ring.iter().map(|p| p.distance(ring[0])).fold(0.0, f64::max);
-    // No area: below rounding of the coordinates' own size (NaN counts as none).
-    let area = signed_area(ring).abs();
-    if area.is_nan() || area <= 1e-12 * scale * scale {
-        return Err(SvgError::NoArea);
-    }
-    Ok(Shape::new(resample(ring, nodes))?)
+    outline::shape_from_outline(ring, nodes).map_err(|e| match e {
+        OutlineError::NoArea => SvgError::NoArea,
+        OutlineError::Nodes(n) => SvgError::Nodes(n),
+        OutlineError::Shape(e) => SvgError::Shape(e),
+        // usvg's points are finite, and a closed subpath here has three distinct ones.
+        other => SvgError::Malformed(other.to_string()),
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::contour::resample::{perimeter, spacing_ratio};
+    use crate::geometry::signed_area;
 
     fn svg(body: &str) -> String {
         format!(r#"<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200">{body}</svg>"#)
+    }
+
+    /// tests/fixtures/drop_svg_60.json, which the page's SVG reading is checked against, is
+    /// what this reader gives for tests/fixtures/drop.svg (to the JSON's printed digits).
+    #[test]
+    fn the_drop_fixture_is_this_readers_shape() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/fixtures/");
+        let svg = std::fs::read_to_string(format!("{dir}drop.svg")).unwrap();
+        let json = std::fs::read_to_string(format!("{dir}drop_svg_60.json")).unwrap();
+        let want = crate::io::shape_json::parse(&json).unwrap().shape;
+        let got = shape_from_svg(&svg, None, 60).unwrap();
+        assert_eq!(got.len(), want.len());
+        for (p, q) in got.nodes.iter().zip(&want.nodes) {
+            assert!(p.distance(*q) < 1e-9, "{p:?} against {q:?}");
+        }
     }
 
     /// A circle of radius 40 about (100, 80): every node on it, within the f32 of usvg's

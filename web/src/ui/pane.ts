@@ -12,6 +12,7 @@ import { isShapeJson, type ContourParams, type Point, type ShapeJson } from '../
 import { readImage, type ReadImage } from '../image-file';
 import type { ImageInput } from '../protocol';
 import { messageOf } from '../service';
+import { outlineOfPath, outlineOfSvg, svgKind } from '../svg-shape';
 import { MAX_STORED_IMAGE, type PaneInput, type PaneState, type Side } from '../state';
 import { bytesOfDataUrl, element, h, say } from './dom';
 
@@ -93,7 +94,7 @@ export class Pane {
         role: 'img',
         'aria-label': `${SIDE_NAME[side]} preview: drop or paste an image here; click an object to pick it`,
       }),
-      h('p', { class: 'hint' }, 'Drop or paste (Ctrl+V) an image here.'),
+      h('p', { class: 'hint' }, 'Drop or paste (Ctrl+V) an image or SVG here.'),
       h(
         'details',
         { class: 'tracing', id: id('tracing') },
@@ -227,9 +228,13 @@ export class Pane {
     }
   }
 
-  /** Takes an image or shape file. */
+  /** Takes an image, SVG or shape file. */
   async open(file: Blob, name: string): Promise<void> {
     const bytes = new Uint8Array(await file.arrayBuffer());
+    if (name.toLowerCase().endsWith('.svg') || file.type === 'image/svg+xml') {
+      await this.fromSvg(new TextDecoder().decode(bytes), name);
+      return;
+    }
     if (name.toLowerCase().endsWith('.json') || file.type === 'application/json') {
       let shape: unknown;
       try {
@@ -250,6 +255,22 @@ export class Pane {
     // A colour pick's seed belongs to the old picture: the new one waits for its own click.
     const contour = { ...this.state.contour, pick: null };
     await this.traceFile(bytes, name, { contour, input: { kind: 'image', name, dataUrl } });
+  }
+
+  /** An SVG document or path data as the pane's shape: its first closed outline (or the
+   * path given) at the pane's node count ({@link outlineOfSvg}). */
+  private async fromSvg(text: string, name: string): Promise<void> {
+    try {
+      const xy = svgKind(text) === 'path' ? outlineOfPath(text) : outlineOfSvg(text);
+      const { shape } = await this.host.core.call('outline', {
+        xy,
+        nodes: this.state.contour.nodes,
+      });
+      this.traceable = null;
+      this.commit({ ...this.state, input: { kind: 'shape', name, shape } }, shape);
+    } catch (thrown) {
+      this.fail(`${name}: ${messageOf(thrown)}`);
+    }
   }
 
   /** Traces an image file's bytes, read for the core by {@link readImage}. */
@@ -383,6 +404,15 @@ export class Pane {
       if (file) {
         e.preventDefault();
         void this.open(file, file.name || 'pasted image');
+        return;
+      }
+      // SVG markup or path data pasted outside a text field is a shape.
+      const text = e.clipboardData?.getData('text/plain') ?? '';
+      const field = e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement;
+      const kind = svgKind(text);
+      if (!field && kind) {
+        e.preventDefault();
+        void this.fromSvg(text, kind === 'path' ? 'pasted path' : 'pasted SVG');
       }
     });
     ui.nodes.addEventListener('change', () => {
