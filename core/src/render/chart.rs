@@ -108,6 +108,11 @@ pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, Rende
         } else {
             format!("{} ({})", sr.label, sr.unit)
         };
+        // Past the picture's right margin a caption is shortened, and none is drawn after.
+        let caption = text::fit(&caption, width as f64 - kx - 24.0 * s, ts);
+        if caption.is_empty() {
+            break;
+        }
         let cy = (4.0 * s + lh / 2.0) as f32;
         draw::segments(
             &mut p,

@@ -129,8 +129,15 @@ pub fn heatmap(
         let x = x0 + (v + 0.5) * cell - text::width(&label, ts) as f64 / 2.0;
         text::draw(&mut p, x as i32, (y1 + 4.0 * s) as i32, &label, ts, ink);
     }
-    let caption = "rows: initial nodes, columns: target nodes, rings: matches";
-    text::draw(&mut p, x0 as i32, (4.0 * s) as i32, caption, ts, ink);
+    let room = width as f64 - x0 - 6.0 * s;
+    let long = "rows: initial nodes, columns: target nodes, rings: matches";
+    let short = "rows: A, columns: B, rings: matches";
+    let caption = if text::width(long, ts) as f64 <= room {
+        long.to_string()
+    } else {
+        text::fit(short, room, ts)
+    };
+    text::draw(&mut p, x0 as i32, (4.0 * s) as i32, &caption, ts, ink);
     let lg = Legend {
         title: map.title,
         unit: map.unit,

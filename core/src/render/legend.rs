@@ -41,6 +41,24 @@ impl Legend<'_> {
         }
     }
 
+    /// The caption as long as fits in `width` pixels at text scale `ts`: whole, else with the
+    /// unit cut at its first ':' or ',' (its name without the detail), else the title alone,
+    /// else the title cut with "...", so that a picture never shows text cut at its edge.
+    pub fn caption_within(&self, width: f64, ts: u32) -> String {
+        let fits = |t: &str| text::width(t, ts) as f64 <= width;
+        let whole = self.caption();
+        if fits(&whole) {
+            return whole;
+        }
+        if let Some(cut) = self.unit.find([':', ',']) {
+            let short = format!("{} ({})", self.title, self.unit[..cut].trim_end());
+            if fits(&short) {
+                return short;
+            }
+        }
+        text::fit(self.title, width, ts)
+    }
+
     /// About `count` nice ticks inside the bar's range; one tick at the middle for a range of
     /// a single value.
     pub fn ticks(&self, count: usize) -> Vec<Tick> {
@@ -71,7 +89,9 @@ pub(crate) fn height(ts: u32) -> u32 {
 /// Draws the legend into `area` (its height should be [`height`]), text in `ink`.
 pub(crate) fn draw(pixmap: &mut Pixmap, legend: &Legend, area: PixelRect, ink: [u8; 4], ts: u32) {
     let s = ts as f64;
-    let caption = legend.caption();
+    // The caption may run past the bar, up to the picture's right margin.
+    let room = pixmap.width() as f64 - area.x - 6.0 * s;
+    let caption = legend.caption_within(room, ts);
     text::draw(pixmap, area.x as i32, area.y as i32, &caption, ts, ink);
     let bar_top = area.y + 12.0 * s;
     let bar_h = 10.0 * s;
@@ -212,6 +232,32 @@ mod tests {
         assert_eq!(format_value(2.5e-6, 5e-7), "2.5e-6");
         assert_eq!(format_value(1e-17, 0.2), "0");
         assert_eq!(format_value(350000.0, 50000.0), "3.5e5");
+    }
+
+    #[test]
+    fn a_caption_too_long_for_its_picture_is_shortened_not_cut() {
+        let legend = Legend {
+            title: "local strain energy",
+            unit: "normalised: E = U'KU (eq. 23), U in units of the shape's size",
+            scale: Scale { min: 0.0, max: 1.0 },
+            palette: Palette::Viridis,
+        };
+        let whole = legend.caption();
+        let at = |w: f64| legend.caption_within(w, 1);
+        assert_eq!(at(10_000.0), whole);
+        assert_eq!(
+            at(text::width("local strain energy (normalised)", 1) as f64),
+            "local strain energy (normalised)"
+        );
+        assert_eq!(
+            at(text::width("local strain energy", 1) as f64),
+            "local strain energy"
+        );
+        let cut = at(text::width("local strain", 1) as f64 + 1.0);
+        assert!(cut.ends_with("...") && "local strain energy".starts_with(&cut[..cut.len() - 3]));
+        for w in [0.0, 5.0, 40.0, 100.0, 200.0, 400.0] {
+            assert!(text::width(&at(w), 1) as f64 <= w, "{w}: {}", at(w));
+        }
     }
 
     #[test]

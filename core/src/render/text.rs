@@ -59,6 +59,23 @@ pub(crate) fn width(text: &str, scale: u32) -> u32 {
     ascii(text).chars().count() as u32 * CELL * scale
 }
 
+/// `text` as drawn within `room` pixels at `scale`: whole when it fits, else cut and ended by
+/// "..." (empty when not even that fits), so that no picture shows text cut at its edge.
+pub(crate) fn fit(text: &str, room: f64, scale: u32) -> String {
+    if width(text, scale) as f64 <= room {
+        return text.to_string();
+    }
+    let mut cut = text.to_string();
+    while !cut.is_empty() && width(&format!("{cut}..."), scale) as f64 > room {
+        cut.pop();
+    }
+    if cut.is_empty() {
+        String::new()
+    } else {
+        format!("{}...", cut.trim_end())
+    }
+}
+
 /// Height of a line at `scale`, in pixels.
 pub(crate) fn height(scale: u32) -> u32 {
     CELL * scale
@@ -101,6 +118,18 @@ pub(crate) fn draw(pixmap: &mut Pixmap, x: i32, y: i32, text: &str, scale: u32, 
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn fit_keeps_what_fits_and_cuts_the_rest_within_its_room() {
+        let t = "rows: initial nodes, columns: target nodes";
+        assert_eq!(fit(t, 1e6, 1), t);
+        for room in [0.0, 10.0, 30.0, 100.0, 200.0] {
+            let f = fit(t, room, 2);
+            assert!(width(&f, 2) as f64 <= room, "{room}: {f}");
+            assert!(f.is_empty() || f.ends_with("..."), "{f}");
+            assert!(t.starts_with(f.trim_end_matches("...")), "{f}");
+        }
+    }
     use super::*;
 
     #[test]
