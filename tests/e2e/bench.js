@@ -32,6 +32,7 @@ try {
   failed = (await page.getAttribute('main', 'data-state')) !== 'ready';
   console.log(`wasm in ${browser.version()}:`);
   console.log((await page.textContent('#out')) ?? '');
+  console.log(await playback(await browser.newPage()));
 } finally {
   await browser.close();
   await server.stop();
@@ -39,3 +40,62 @@ try {
 console.log('\nshipped size (web/dist):');
 const size = spawnSync(process.execPath, [SIZE], { stdio: 'inherit' });
 process.exitCode = failed ? 1 : (size.status ?? 1);
+
+/**
+ * Plays a 512 × 512 image morph on the page at 30 steps/s for three passes and counts the steps
+ * it passed over without painting them (issue #21's playback goal): a white disc on black into
+ * a white rounded square, both drawn by the browser.
+ * @param {import('playwright-core').Page} page
+ */
+async function playback(page) {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.goto(server.url);
+  await page.waitForSelector('main[data-state="ready"]', { timeout: 60_000 });
+  const png = (/** @type {boolean} */ disc) =>
+    page.evaluate(async (round) => {
+      const canvas = new OffscreenCanvas(512, 512);
+      const c = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
+      c.fillStyle = '#000';
+      c.fillRect(0, 0, 512, 512);
+      c.fillStyle = '#fff';
+      c.beginPath();
+      if (round) c.arc(256, 256, 150, 0, 2 * Math.PI);
+      else c.roundRect(116, 136, 280, 240, 40);
+      c.fill();
+      const bytes = new Uint8Array(await (await canvas.convertToBlob()).arrayBuffer());
+      return [...bytes];
+    }, disc);
+  for (const [side, disc] of /** @type {const} */ ([
+    ['a', true],
+    ['b', false],
+  ])) {
+    await page.setInputFiles(`#file-${side}`, {
+      name: `${side}.png`,
+      mimeType: 'image/png',
+      buffer: Buffer.from(await png(disc)),
+    });
+    await page.waitForFunction(
+      (s) =>
+        /** @type {HTMLSelectElement} */ (document.querySelector(`#example-${s}`)).value === '',
+      side,
+    );
+  }
+  await page.selectOption('#speed', '30');
+  await page.uncheck('#live');
+  await page.click('#run');
+  await page.waitForSelector('#warp[data-kept]', { timeout: 120_000 });
+  const steps = Number(await page.getAttribute('#scrub', 'max')) + 1;
+  const kept = Number(await page.getAttribute('#warp', 'data-kept'));
+  // The run plays by itself once its frames are warped: three passes from the start.
+  if ((await page.textContent('#play')) === 'Pause') await page.click('#play');
+  await page.fill('#scrub', '0');
+  await page.dispatchEvent('#scrub', 'input');
+  await page.click('#play');
+  await page.waitForTimeout((3000 * steps) / 30);
+  await page.click('#play');
+  const dropped = Number(await page.getAttribute('#view', 'data-dropped'));
+  return (
+    `\nimage-morph playback (512×512, ${steps} steps at 30 steps/s, ${kept} frames kept): ` +
+    `${dropped} of about ${3 * steps} steps dropped in three passes`
+  );
+}

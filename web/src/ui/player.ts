@@ -35,6 +35,10 @@ const LIVE_MS = 300;
  * through: 525 ms for the default pair whose later runs take 72 ms (Chromium, this machine). */
 const LIVE_FIRST_MS = 1000;
 
+/** Most memory the warped frames kept for playback may take, bytes: 256 frames of 512 × 512.
+ * A longer or larger image morph keeps its first frames and warps the rest as they play. */
+const WARP_CACHE_BYTES = 256 << 20;
+
 /** Wait after the last change before a live run, ms: a slider dragged runs once it rests. */
 const LIVE_DEBOUNCE_MS = 120;
 
@@ -68,6 +72,16 @@ export class Player {
   private liveTimer = 0;
   /** Runs finished, shown as the view's data-run (the browser tests read it). */
   private runs = 0;
+  /** The warped frames of the run shown, by step, kept so that playback only paints them: a
+   * 512 × 512 frame takes 25-45 ms to warp in wasm, more than a step lasts at 30 steps/s. */
+  private warps: (Uint8ClampedArray<ArrayBuffer> | undefined)[] = [];
+  private warpBytes = 0;
+  /** The step painted last while playing, and the steps playback skipped since Play, shown as
+   * the view's data-dropped (the web benchmark reads it). */
+  private painted: number | null = null;
+  private dropped = 0;
+  /** The step a run showed first: autoplay waits for the warped frames unless it moved. */
+  private shownAt = 0;
   private host: PlayerHost | null = null;
   private readonly viewSize: Fitted;
   private readonly ui = {
@@ -179,6 +193,8 @@ export class Player {
   invalidate(): void {
     this.summary = null;
     this.warped = false;
+    this.warps = [];
+    this.warpBytes = 0;
     this.ui.warp.hidden = true;
     this.ui.warpHint.hidden = false;
     say(this.ui.warpError, '');
@@ -254,6 +270,8 @@ export class Player {
       if (this.again) return;
       this.lastMs = performance.now() - began;
       this.summary = summary;
+      this.warps = [];
+      this.warpBytes = 0;
       const newlyWarped = !this.warped && copies !== null && warpError === null;
       this.warped = copies !== null && warpError === null;
       ui.warp.hidden = !this.warped;
@@ -269,12 +287,22 @@ export class Player {
       this.enable(true);
       await this.chart();
       await this.draw();
+      this.shownAt = Math.floor(this.step);
       if (newlyWarped) host.imagesMorphed();
+      // The image frames are warped after the run, Run free meanwhile; the morph plays once
+      // they are, unless the user took the player over or ran again.
+      const run = this.runs;
+      const warming = this.warped ? this.warpAll(run) : Promise.resolve();
       if (live && !wasPlaying) return;
-      this.playing = true;
-      this.enable(true);
-      this.last = performance.now();
-      requestAnimationFrame((t) => this.tick(t));
+      void warming.then(() => {
+        if (run !== this.runs || this.playing || Math.floor(this.step) !== this.shownAt) return;
+        this.playing = true;
+        this.painted = null;
+        this.dropped = 0;
+        this.enable(true);
+        this.last = performance.now();
+        requestAnimationFrame((t) => this.tick(t));
+      });
     } catch (thrown) {
       if (thrown instanceof CancelledError) {
         this.again = false;
@@ -295,9 +323,37 @@ export class Player {
     }
   }
 
+  /**
+   * Warps every step of run `run` for playback, in order, while it is the run shown and the
+   * frames fit in [`WARP_CACHE_BYTES`], saying how far it got. Draws asked for meanwhile go
+   * between these requests.
+   */
+  private async warpAll(run: number): Promise<void> {
+    const steps = this.summary?.steps ?? 0;
+    for (let step = 0; step < steps; step++) {
+      if (run !== this.runs || !this.warped) return;
+      if (this.warps[step]) continue;
+      this.ui.runInfo.dataset['warping'] = `${step} / ${steps}`;
+      try {
+        const { picture } = await this.core.call('warp', { step });
+        if (run !== this.runs) return;
+        if (this.warpBytes + picture.rgba.byteLength > WARP_CACHE_BYTES) break;
+        this.warps[step] = picture.rgba;
+        this.warpBytes += picture.rgba.byteLength;
+      } catch (thrown) {
+        if (!(thrown instanceof CancelledError)) say(this.ui.warpError, messageOf(thrown));
+        break;
+      }
+    }
+    delete this.ui.runInfo.dataset['warping'];
+    this.ui.warp.dataset['kept'] = String(this.warps.filter(Boolean).length);
+  }
+
   private toggle(): void {
     if (!this.summary) return;
     this.playing = !this.playing;
+    this.painted = null;
+    this.dropped = 0;
     this.enable(true);
     if (this.playing) {
       this.last = performance.now();
@@ -343,7 +399,14 @@ export class Player {
         ...this.viewSize.size(),
       });
       paint(this.ui.view, picture);
-      if (this.warped) paint(this.ui.warp, (await this.core.call('warp', { step })).picture);
+      if (this.warped) {
+        const [width = 0, height = 0] = [this.ui.warp.width, this.ui.warp.height];
+        const kept = this.warps[step];
+        if (kept && kept.length === 4 * width * height)
+          paint(this.ui.warp, { width, height, rgba: kept });
+        else paint(this.ui.warp, (await this.core.call('warp', { step })).picture);
+      }
+      if (this.playing) this.count(step);
       this.ui.scrub.value = String(step);
       this.ui.stepLabel.textContent = `${step} / ${this.summary.steps - 1}`;
       this.ui.view.dataset['step'] = String(step);
@@ -356,6 +419,19 @@ export class Player {
       this.pending = false;
       void this.draw();
     }
+  }
+
+  /** Counts the steps playback passed over without painting them before `step`. */
+  private count(step: number): void {
+    const steps = this.summary?.steps ?? 0;
+    const last = this.painted;
+    if (last !== null && step !== last) {
+      // Playback loops: from the last step it goes on at step 0.
+      const gap = step > last ? step - last : steps - last + step;
+      this.dropped += gap - 1;
+    }
+    this.painted = step;
+    this.ui.view.dataset['dropped'] = String(this.dropped);
   }
 
   private async chart(): Promise<void> {
