@@ -682,6 +682,12 @@ test('the demo page shows the iframe and the custom element', async () => {
     });
     assert.ok(fits.bottom <= fits.height, `${selector}: ${JSON.stringify(fits)}`);
     assert.ok(fits.view >= 0.6 * fits.height, `${selector}: ${JSON.stringify(fits)}`);
+    const inner =
+      selector === '#viewer'
+        ? page.frames().find((f) => f.url().includes('circle-to-ellipse') && f !== page.mainFrame())
+        : page.frames().find((f) => f.url().includes('square-to-flower'));
+    assert.ok(inner, `${selector}: no frame`);
+    assert.deepEqual(await clippedText(inner), [], selector);
   }
   await shot('09-demo');
 });
@@ -1030,10 +1036,11 @@ test('a long morph shows its progress and can be cancelled', async () => {
     () => document.querySelector('#run-info')?.textContent === 'cancelled',
   );
   assert.equal(await page.isEnabled('#run'), true);
-  // The mode view, whose pending request the cancel dropped, moves on.
+  // The mode view, whose pending request the cancel dropped, moves on. The restarted worker
+  // solves the 300-node shape's modes again first: seconds on a loaded machine.
   const mode = (await census('#mode')).hash;
   let moved = false;
-  for (let i = 0; i < 25 && !moved; i++) {
+  for (let i = 0; i < 100 && !moved; i++) {
     await page.waitForTimeout(200);
     moved = (await census('#mode')).hash !== mode;
   }
@@ -1177,6 +1184,35 @@ test('a contour drawn by hand becomes the shape of its pane', async () => {
   await shot('16-drawn');
 });
 
+/**
+ * The visible text elements of the page (or of `frame`) whose text is cut: wider or taller
+ * than their box shows, or outside the section, panel or frame they belong to.
+ * @param {import('playwright-core').Page | import('playwright-core').Frame} [frame]
+ */
+function clippedText(frame = page) {
+  return frame.evaluate(() => {
+    const out = [];
+    const texts =
+      'h1, h2, label, button, p, span, output, legend, summary, figcaption, option:checked';
+    for (const e of /** @type {NodeListOf<HTMLElement>} */ (document.querySelectorAll(texts))) {
+      const r = e.getBoundingClientRect();
+      if (r.width === 0 || r.height === 0 || !e.textContent?.trim()) continue;
+      if (e.closest('.visually-hidden, [hidden], details:not([open]) > :not(summary)')) continue;
+      const name = `${e.tagName.toLowerCase()}${e.id ? `#${e.id}` : ''} “${e.textContent.trim().slice(0, 30)}”`;
+      if (e.scrollWidth > e.clientWidth + 1 && getComputedStyle(e).overflowX !== 'visible')
+        out.push(`${name}: ${e.scrollWidth} > ${e.clientWidth} px wide`);
+      const box = (
+        e.closest('main > section, main > aside, [role="tabpanel"], main') ?? document.body
+      ).getBoundingClientRect();
+      if (r.left < box.left - 0.5 || r.right > box.right + 0.5 || r.right > window.innerWidth + 0.5)
+        out.push(
+          `${name}: ${r.left.toFixed(0)}..${r.right.toFixed(0)} outside ${box.left.toFixed(0)}..${box.right.toFixed(0)}`,
+        );
+    }
+    return out;
+  });
+}
+
 /** The page-space box of `selector`, or fails. @param {string} selector */
 async function boxOf(selector) {
   const box = await page.locator(selector).boundingBox();
@@ -1200,6 +1236,13 @@ test('at 1280 × 800 the first screen holds both inputs, a large morph, its cont
     await inside(s);
   const view = await inside('#view');
   assert.ok(view.width >= 0.6 * 1280, `the morph view is ${view.width} px wide`);
+  // Playing by itself: the step shown moves without a click.
+  const shown = await page.getAttribute('#view', 'data-step');
+  await page.waitForFunction(
+    (s) => document.querySelector('#view')?.getAttribute('data-step') !== s,
+    shown,
+  );
+  assert.deepEqual(await clippedText(), []);
   assert.match((await page.textContent('#run-info')) ?? '', /steps?, stopped by/);
   // The teaching views are tabs beside the morph: one click away, no scrolling down the page.
   for (const [tab, panel] of [
@@ -1240,6 +1283,7 @@ test('at 390 px wide everything stacks and nothing overflows', async () => {
   });
   assert.ok(wide.scroll <= 390, `the page scrolls sideways: ${wide.scroll} px`);
   assert.deepEqual(wide.out, []);
+  assert.deepEqual(await clippedText(), []);
   // Stacked: the shapes, then the morph, then the parameters.
   const [inputs, run, params] = [
     await boxOf('.inputs'),
@@ -1261,17 +1305,19 @@ test('a changed parameter re-runs a quick morph by itself, keeping the step’s 
   await page.fill('#scrub', String(half));
   await page.dispatchEvent('#scrub', 'input');
   await page.waitForSelector(`#view[data-step="${half}"]`);
-  // k doubled, and no click on Run: the morph runs again once the change rests.
-  await page.fill('#param-k', String(2 * Number(await page.inputValue('#param-k'))));
+  // k four times larger, and no click on Run: the morph runs again once the change rests.
+  const status = await page.textContent('#run-info');
+  await page.fill('#param-k', String(4 * Number(await page.inputValue('#param-k'))));
   await page.dispatchEvent('#param-k', 'change');
   await page.waitForSelector('#view[data-run="2"]', { timeout: 30_000 });
+  assert.notEqual(await page.textContent('#run-info'), status, 'the stop status did not change');
   const after = Number(await page.getAttribute('#scrub', 'max'));
   await page.waitForSelector(`#view[data-step="${Math.round((half / steps) * after)}"]`);
   assert.equal(await page.textContent('#play'), 'Play', 'a paused morph stays paused');
   assert.match((await page.textContent('#run-info')) ?? '', /steps?, stopped by/);
   // With Live off, a change drops the morph and waits for Run.
   await page.uncheck('#live');
-  await page.fill('#param-k', String(Number(await page.inputValue('#param-k')) / 2));
+  await page.fill('#param-k', String(Number(await page.inputValue('#param-k')) / 4));
   await page.dispatchEvent('#param-k', 'change');
   await page.waitForFunction(() => document.querySelector('#run-info')?.textContent === '');
   assert.equal(await page.isDisabled('#play'), true);
@@ -1470,4 +1516,51 @@ test('the embed morphs two SVG paths given by the URL and by the element’s att
   const frame = page.frameLocator('#paths >> iframe');
   await frame.locator('main[data-state="ready"]').waitFor({ timeout: 60_000 });
   await frame.locator('#view[data-step]').waitFor();
+});
+
+test('a pinned run plays beside the next one; the paper’s experiments replay as comparisons', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.waitForSelector('#view[data-run="1"]', { timeout: 60_000 });
+  const k = await page.inputValue('#param-k');
+  await page.click('#pin');
+  await page.waitForSelector('#pinned-figure:not([hidden])');
+  assert.equal(await page.getAttribute('#pin', 'aria-pressed'), 'true');
+  assert.match(
+    (await page.textContent('#pinned-info')) ?? '',
+    /^Pinned: \d+ steps?, stopped by .*the same parameters/,
+  );
+  // A changed parameter runs again beside the pinned run, which says how it differs.
+  await page.fill('#param-k', String(2 * Number(k)));
+  await page.dispatchEvent('#param-k', 'change');
+  await page.waitForSelector('#view[data-run="2"]', { timeout: 30_000 });
+  await page.waitForFunction(
+    (old) => (document.querySelector('#pinned-info')?.textContent ?? '').includes(`k = ${old}`),
+    k,
+  );
+  const pinned = await census('#view-pinned');
+  assert.ok(pinned.ink > 0.005 * pinned.pixels, 'the pinned run is not drawn');
+  const [view, other] = [await boxOf('#view'), await boxOf('#view-pinned')];
+  assert.ok(other.x + other.width <= view.x + 1, 'the pinned run is not beside the current one');
+  await shot('22-compare');
+  await page.click('#pin');
+  await page.waitForSelector('#pinned-figure', { state: 'hidden' });
+  // The paper's figs. 11-12: k = 30 pinned against k = 60, on the square into the flower.
+  await page.selectOption('#experiment', 'figs-11-12');
+  await page.waitForFunction(
+    () => (document.querySelector('#pinned-info')?.textContent ?? '').includes('k = 30'),
+    undefined,
+    { timeout: 60_000 },
+  );
+  await page.waitForFunction(
+    () => !(/** @type {HTMLSelectElement} */ (document.querySelector('#experiment')).disabled),
+  );
+  assert.equal(await page.inputValue('#param-k'), '60');
+  assert.equal(await page.inputValue('#pair'), 'square-to-flower');
+  const current = /^(\d+) steps?, stopped by/.exec((await page.textContent('#run-info')) ?? '');
+  const before = /^Pinned: (\d+) steps?/.exec((await page.textContent('#pinned-info')) ?? '');
+  assert.ok(current && before, 'no step counts shown');
+  assert.notEqual(current[1], before[1], 'k = 30 and k = 60 took as many steps');
+  assert.deepEqual(await clippedText(), []);
+  await shot('23-figs-11-12');
 });

@@ -196,6 +196,27 @@ impl Morph {
             .map_err(|e| js(e.into()))
     }
 
+    /// [`Morph::chart`] with the curves of `pinned`, another morph, dashed on the same axes:
+    /// two runs compared on one chart.
+    #[wasm_bindgen(js_name = chartWith)]
+    pub fn chart_with(
+        &self,
+        pinned: &Morph,
+        width: u32,
+        height: u32,
+    ) -> Result<Clamped<Vec<u8>>, JsError> {
+        let (steps, other) = (self.result.step_data(), pinned.result.step_data());
+        let traj = self
+            .result
+            .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
+        let pinned_traj = pinned
+            .result
+            .trajectory(&other, &pinned.result.energy_unit, LOAD_UNIT);
+        render::compared_energy_displacement_chart(&traj, Some(&pinned_traj), width, height)
+            .map(|p| Clamped(straight_rgba(&p)))
+            .map_err(|e| js(e.into()))
+    }
+
     /// An animated GIF of every step drawn with `style` at `width` × `height`, `delay_ms`
     /// between frames.
     pub fn gif(

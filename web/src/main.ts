@@ -7,6 +7,7 @@ import { CancelledError, Core } from './core';
 import type { MatchesJson, ModelParams, MorphConfig, ShapeJson } from './formats';
 import { spawnWorker } from './spawn';
 import { bind, flatten } from './params';
+import { EXPERIMENTS } from './presets';
 import { messageOf } from './service';
 import {
   initialState,
@@ -30,6 +31,8 @@ const ui = {
   pair: element('#pair', HTMLSelectElement),
   description: element('#description', HTMLElement),
   tabs: element('[role="tablist"]', HTMLElement),
+  experiment: element('#experiment', HTMLSelectElement),
+  experimentHelp: element('#experiment-help', HTMLElement),
   matches: element('#matches', HTMLCanvasElement),
   autoMatch: element('#auto-match', HTMLButtonElement),
   pairI: element('#pair-i', HTMLInputElement),
@@ -326,6 +329,36 @@ async function start(): Promise<void> {
       if (read.pairs) await useGivenPairs(read.pairs.map(([i, j]) => [i, j]));
       player.showColor(read.color);
     },
+  });
+  // The paper's experiments: the pair, then each run; the first of two pinned beside the
+  // second, which the chart and the status lines compare.
+  for (const e of EXPERIMENTS) ui.experiment.add(new Option(e.label, e.id));
+  ui.experiment.addEventListener('change', () => {
+    const e = EXPERIMENTS.find((x) => x.id === ui.experiment.value);
+    ui.experimentHelp.textContent = e?.help ?? '';
+    if (!e) return;
+    void (async () => {
+      ui.experiment.disabled = true;
+      try {
+        ui.pair.value = e.pair;
+        describe();
+        await Promise.all([
+          panes.a.load({ ...panes.a.state, input: { kind: 'example', name: e.pair, side: 'a' } }),
+          panes.b.load({ ...panes.b.state, input: { kind: 'example', name: e.pair, side: 'b' } }),
+        ]);
+        await player.pin(false);
+        const runs = e.runs(fresh.config);
+        for (const [k, config] of runs.entries()) {
+          params.reset(config);
+          update({ config });
+          await player.runNow();
+          if (k < runs.length - 1) await player.pin(true);
+        }
+        void rematch();
+      } finally {
+        ui.experiment.disabled = false;
+      }
+    })();
   });
   player.showColor(state.color);
   ui.status.textContent = '';

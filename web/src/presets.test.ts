@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { MorphConfig } from './formats';
 import { PARAMS } from './test-schema';
-import { METHODS, methodOf, withMethod } from './presets';
+import { EXPERIMENTS, METHODS, methodOf, withMethod } from './presets';
 
 const defaults = {
   k: 1,
@@ -63,5 +63,26 @@ describe('method presets', () => {
         if (p?.kind === 'choice') expect(p.options).toContain(value);
         else expect(p?.kind, path).toBe('flag');
       }
+  });
+});
+
+describe('the paper’s experiments', () => {
+  it('replay its settings, and each comparison changes one parameter between its two runs', () => {
+    const d = { ...defaults, k: 2, modes_fraction: 1, damping: [0.1, 0.1], stop_mean: null };
+    const runs = new Map(EXPERIMENTS.map((e) => [e.id, e.runs(d as unknown as MorphConfig)]));
+    const [first] = runs.get('figs-6-9') ?? [];
+    expect(first).toMatchObject({ k: 1, dt: 1, damping: [0.005, 0.03], stop_mean: 3.7 });
+    expect(methodOf(first as MorphConfig, d as unknown as MorphConfig)?.id).toBe('paper-literal');
+    const changed = (a: MorphConfig, b: MorphConfig) =>
+      Object.keys(a).filter(
+        (k) =>
+          JSON.stringify(a[k as keyof MorphConfig]) !== JSON.stringify(b[k as keyof MorphConfig]),
+      );
+    const [k30, k60] = runs.get('figs-11-12') ?? [];
+    expect([k30?.k, k60?.k]).toEqual([30, 60]);
+    expect(changed(k30 as MorphConfig, k60 as MorphConfig)).toEqual(['k']);
+    const [twoThirds, all] = runs.get('figs-14-15') ?? [];
+    expect([twoThirds?.modes_fraction, all?.modes_fraction]).toEqual([2 / 3, 1]);
+    expect(changed(twoThirds as MorphConfig, all as MorphConfig)).toEqual(['modes_fraction']);
   });
 });

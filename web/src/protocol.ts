@@ -196,12 +196,20 @@ export interface Calls {
       readonly style: FrameStyle;
       readonly width: number;
       readonly height: number;
+      /** Drawn from the pinned run instead of the last one. */
+      readonly pinned?: boolean;
     };
     readonly result: { readonly picture: Picture };
   };
   chart: {
-    readonly args: { readonly width: number; readonly height: number };
+    /** `pinned`: with the pinned run's curves dashed on the same axes. */
+    readonly args: { readonly width: number; readonly height: number; readonly pinned?: boolean };
     readonly result: { readonly picture: Picture };
+  };
+  /** Pins the last run (`on`), kept beside the next ones for comparison, or lets it go. */
+  pin: {
+    readonly args: { readonly on: boolean };
+    readonly result: { readonly pinned: boolean };
   };
   warp: {
     readonly args: { readonly step: number };
@@ -246,6 +254,7 @@ export const KINDS: readonly Kind[] = [
   'morph',
   'frame',
   'chart',
+  'pin',
   'warp',
   'export',
   'stopExport',
@@ -374,6 +383,8 @@ export function isReply(x: unknown): x is Reply {
       return isPicture(x['picture']);
     case 'defaults':
       return isObject(x['defaults']);
+    case 'pin':
+      return typeof x['pinned'] === 'boolean';
     case 'examplePair':
       return isObject(x['a']) && isObject(x['b']);
     case 'contour':

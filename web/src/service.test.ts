@@ -52,6 +52,7 @@ function fake(overrides: Partial<Engine> = {}): Engine {
         },
         pixels: () => pixmap,
         chart: (w, h) => new Uint8ClampedArray(w * h * 4),
+        chartWith: (_p, w, h) => new Uint8ClampedArray(w * h * 4).fill(7),
         ...gifEncoder(3),
         png: () => new Uint8Array([137, 80]),
         warpPng: () => new Uint8Array([137, 80, 78]),
@@ -370,6 +371,57 @@ describe('the morph', () => {
     expect(reply.kind === 'error' && reply.message).toMatch(
       /^the physics core failed internally: unreachable \(reload the page/,
     );
+  });
+
+  it('keeps a pinned run beside the next ones, draws from it, and frees it once let go', async () => {
+    const freed: number[] = [];
+    let made = 0;
+    const base = fake();
+    const session = new Session(
+      fake({
+        morph: (...args) => {
+          const run = base.morph(...args);
+          const n = made++;
+          return { ...run, frame: (...f) => run.frame(...f), free: () => freed.push(n) };
+        },
+      }),
+    );
+    const morph = {
+      kind: 'morph',
+      a: {},
+      b: {},
+      matches: null,
+      config: { max_steps: 3 },
+      images: null,
+    };
+    expect(await answer({ id: 1, kind: 'pin', on: true }, session)).toMatchObject({
+      kind: 'error',
+      message: expect.stringMatching(/no morph yet/),
+    });
+    await answer({ id: 2, ...morph }, session);
+    expect(await answer({ id: 3, kind: 'pin', on: true }, session)).toMatchObject({ pinned: true });
+    await answer({ id: 4, ...morph }, session);
+    expect(freed).toEqual([]); // the pinned run 0 was not freed by run 1
+    const pinnedFrame = await answer(
+      { id: 5, kind: 'frame', step: 1, style: {}, width: 2, height: 1, pinned: true },
+      session,
+    );
+    expect(pinnedFrame).toMatchObject({ kind: 'frame' });
+    const chart = await answer(
+      { id: 6, kind: 'chart', width: 2, height: 1, pinned: true },
+      session,
+    );
+    expect(chart.kind === 'chart' && chart.picture.rgba[0]).toBe(7);
+    await answer({ id: 7, ...morph }, session);
+    expect(freed).toEqual([1]);
+    await answer({ id: 8, kind: 'pin', on: false }, session);
+    expect(freed).toEqual([1, 0]);
+    expect(
+      await answer(
+        { id: 9, kind: 'frame', step: 0, style: {}, width: 1, height: 1, pinned: true },
+        session,
+      ),
+    ).toMatchObject({ kind: 'error', message: expect.stringMatching(/no run is pinned/) });
   });
 
   it('says to run the morph before asking for frames', async () => {

@@ -39,6 +39,8 @@ export interface MorphHandle {
   /** A view of wasm memory, valid until the next call into the core. */
   pixels(): Uint8ClampedArray;
   chart(width: number, height: number): Uint8ClampedArray;
+  /** The chart with `pinned`'s curves dashed on the same axes. */
+  chartWith(pinned: MorphHandle, width: number, height: number): Uint8ClampedArray;
   gifBegin(style: string, width: number, height: number, delayMs: number): number;
   warpGifBegin(delayMs: number): number;
   /** Draws or warps the next frame into the GIF begun; returns the frames encoded so far. */
@@ -94,6 +96,8 @@ export function messageOf(thrown: unknown): string {
 export class Session {
   private modal: { key: string; shape: ModalShape } | null = null;
   morph: MorphHandle | null = null;
+  /** A run kept for comparison (`pin`); it may be the last run itself. */
+  pinned: MorphHandle | null = null;
   /** The animation being exported, and whether it was asked to stop. */
   exporting: { stop: boolean } | null = null;
 
@@ -201,7 +205,7 @@ export function answer(
       }
       case 'morph': {
         const { a, b, matches, config, images } = message;
-        session.morph?.free();
+        if (session.morph !== session.pinned) session.morph?.free();
         session.morph = null;
         const run = engine.morph(
           JSON.stringify(a),
@@ -224,7 +228,7 @@ export function answer(
       }
       case 'frame': {
         const { step, style, width, height } = message;
-        const run = ready(session);
+        const run = message.pinned ? pinnedRun(session) : ready(session);
         run.frame(step, JSON.stringify(style), width, height);
         // Copied at once: the view into wasm memory dies with the next allocation.
         const rgba = new Uint8ClampedArray(run.pixels());
@@ -232,8 +236,18 @@ export function answer(
       }
       case 'chart': {
         const { width, height } = message;
-        const rgba = owned(ready(session).chart(width, height));
+        const run = ready(session);
+        const rgba = owned(
+          message.pinned
+            ? run.chartWith(pinnedRun(session), width, height)
+            : run.chart(width, height),
+        );
         return { id, kind: 'chart', picture: { width, height, rgba } };
+      }
+      case 'pin': {
+        if (session.pinned !== session.morph) session.pinned?.free();
+        session.pinned = message.on ? ready(session) : null;
+        return { id, kind: 'pin', pinned: session.pinned !== null };
       }
       case 'warp': {
         const run = ready(session);
@@ -272,6 +286,11 @@ function refusal(thrown: unknown): string {
 function ready(session: Session): MorphHandle {
   if (!session.morph) throw new Error('there is no morph yet (run the morph first)');
   return session.morph;
+}
+
+function pinnedRun(session: Session): MorphHandle {
+  if (!session.pinned) throw new Error('no run is pinned (pin a run first)');
+  return session.pinned;
 }
 
 const MIME: Record<ExportKind, string> = {

@@ -3,7 +3,7 @@
 //! morphing", is [`energy_displacement_chart`].
 
 use super::draw::{self, Marker};
-use super::legend::nice_ticks;
+use super::legend::{self, nice_ticks};
 use super::trajectory::{ColorMode, Trajectory};
 use super::{canvas, text, RenderError};
 use tiny_skia::Pixmap;
@@ -64,11 +64,24 @@ impl Axis {
 /// Plots one or two series against the step number on a white background; the first uses the
 /// left axis, the second the right one, each axis labelled in its series' colour.
 pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, RenderError> {
-    if series.is_empty() || series.len() > 2 {
+    chart_with(series, &[], width, height)
+}
+
+/// [`chart`] with the same quantities of a second, pinned run (`pinned`, one per series or
+/// none) drawn dashed on the same axes, so that two runs compare on one chart.
+pub fn chart_with(
+    series: &[Series],
+    pinned: &[Series],
+    width: u32,
+    height: u32,
+) -> Result<Pixmap, RenderError> {
+    if series.is_empty() || series.len() > 2 || !(pinned.is_empty() || pinned.len() == series.len())
+    {
         return Err(RenderError::SeriesCount(series.len()));
     }
     if series
         .iter()
+        .chain(pinned)
         .any(|s| s.values.iter().any(|v| !v.is_finite()))
     {
         return Err(RenderError::NonFinite {
@@ -81,6 +94,7 @@ pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, Rende
     let lh = text::height(ts) as f64;
     let steps = series
         .iter()
+        .chain(pinned)
         .map(|s| s.values.len())
         .max()
         .unwrap_or(0)
@@ -88,7 +102,16 @@ pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, Rende
     let y_count = ((height as f64 / (60.0 * s)) as usize).clamp(2, 8);
     let axes: Vec<Axis> = series
         .iter()
-        .map(|s| Axis::for_values(s.values, y_count))
+        .enumerate()
+        .map(|(k, s)| {
+            let both: Vec<f64> = s
+                .values
+                .iter()
+                .chain(pinned.get(k).map_or(&[][..], |p| p.values))
+                .copied()
+                .collect();
+            Axis::for_values(&both, y_count)
+        })
         .collect();
     let left = axes[0].widest_label(ts) as f64 + 12.0 * s;
     let right = axes
@@ -100,16 +123,15 @@ pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, Rende
         (height as f64 - 2.0 * lh - 14.0 * s).max(lh + 15.0 * s),
     );
 
-    // Key: one swatch and caption per series.
+    // Key: one swatch and caption per series (and one for the pinned run), each given an
+    // equal share of the width; a caption too long for it loses its unit's detail after a
+    // ':' or ',' (a legend's rule, legend.rs), then its unit, then is cut.
+    let entries = series.len() + usize::from(!pinned.is_empty());
+    let share = (width as f64 - x0 - 8.0 * s) / entries as f64 - 38.0 * s;
     let mut kx = x0;
     for (k, sr) in series.iter().enumerate() {
-        let caption = if sr.unit.is_empty() {
-            sr.label.to_string()
-        } else {
-            format!("{} ({})", sr.label, sr.unit)
-        };
-        // Past the picture's right margin a caption is shortened, and none is drawn after.
-        let caption = text::fit(&caption, width as f64 - kx - 24.0 * s, ts);
+        let room = share.min(width as f64 - kx - 24.0 * s);
+        let caption = legend::caption_within(sr.label, sr.unit, room, ts);
         if caption.is_empty() {
             break;
         }
@@ -129,6 +151,23 @@ pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, Rende
             INK,
         );
         kx += 18.0 * s + text::width(&caption, ts) as f64 + 20.0 * s;
+    }
+    if !pinned.is_empty() {
+        let caption = text::fit("dashed: pinned run", width as f64 - kx - 24.0 * s, ts);
+        if !caption.is_empty() {
+            let cy = (4.0 * s + lh / 2.0) as f32;
+            let dash = Some((4.0 * s as f32, 3.0 * s as f32));
+            let swatch = [(kx as f32, cy), ((kx + 14.0 * s) as f32, cy)];
+            draw::polyline(&mut p, &swatch, false, INK, 1.5 * s as f32, dash);
+            text::draw(
+                &mut p,
+                (kx + 18.0 * s) as i32,
+                (4.0 * s) as i32,
+                &caption,
+                ts,
+                INK,
+            );
+        }
     }
 
     let x_of = |i: f64| x0 + (x1 - x0) * i / (steps - 1) as f64;
@@ -222,6 +261,16 @@ pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, Rende
         );
     }
 
+    for (k, (sr, a)) in pinned.iter().zip(&axes).enumerate() {
+        let pts: Vec<(f32, f32)> = sr
+            .values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| (x_of(i as f64) as f32, y_of(a, v) as f32))
+            .collect();
+        let dash = Some((5.0 * s as f32, 3.0 * s as f32));
+        draw::polyline(&mut p, &pts, false, COLORS[k], 1.5 * s as f32, dash);
+    }
     for (k, (sr, a)) in series.iter().zip(&axes).enumerate() {
         let pts: Vec<(f32, f32)> = sr
             .values
@@ -243,25 +292,44 @@ pub fn energy_displacement_chart(
     width: u32,
     height: u32,
 ) -> Result<Pixmap, RenderError> {
-    traj.validate(ColorMode::EnergyGlobal)?;
-    let energy: Vec<f64> = traj.steps.iter().map(|s| s.energy_global).collect();
-    let displacement = traj.step_displacements();
-    chart(
-        &[
+    compared_energy_displacement_chart(traj, None, width, height)
+}
+
+/// [`energy_displacement_chart`] with a pinned run's curves drawn dashed on the same axes.
+pub fn compared_energy_displacement_chart(
+    traj: &Trajectory,
+    pinned: Option<&Trajectory>,
+    width: u32,
+    height: u32,
+) -> Result<Pixmap, RenderError> {
+    let curves = |t: &Trajectory| -> Result<(Vec<f64>, Vec<f64>), RenderError> {
+        t.validate(ColorMode::EnergyGlobal)?;
+        let energy = t.steps.iter().map(|s| s.energy_global).collect();
+        Ok((energy, t.step_displacements()))
+    };
+    let (energy, displacement) = curves(traj)?;
+    fn series<'a>(energy: &'a [f64], displacement: &'a [f64], unit: &'a str) -> [Series<'a>; 2] {
+        [
             Series {
                 label: "global strain energy",
-                unit: traj.energy_unit,
-                values: &energy,
+                unit,
+                values: energy,
             },
             Series {
                 label: "displacement per step",
                 unit: "px",
-                values: &displacement,
+                values: displacement,
             },
-        ],
-        width,
-        height,
-    )
+        ]
+    }
+    let current = series(&energy, &displacement, traj.energy_unit);
+    match pinned {
+        Some(t) => {
+            let (pe, pd) = curves(t)?;
+            chart_with(&current, &series(&pe, &pd, t.energy_unit), width, height)
+        }
+        None => chart_with(&current, &[], width, height),
+    }
 }
 
 #[cfg(test)]
@@ -313,6 +381,33 @@ mod tests {
         // y grows downwards: a rising line is higher (smaller y) on the right.
         assert!(up_r + 50 < up_l, "{up_l} {up_r}");
         assert!(dn_l + 50 < dn_r, "{dn_l} {dn_r}");
+    }
+
+    #[test]
+    fn a_pinned_run_shares_the_axes() {
+        let up = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let twice = [0.0, 2.0, 4.0, 6.0, 8.0];
+        let one = |values| Series {
+            label: "up",
+            unit: "",
+            values,
+        };
+        let alone = chart(&[one(&up)], 400, 300).unwrap();
+        let compared = chart_with(&[one(&up)], &[one(&twice)], 400, 300).unwrap();
+        // The axis now reaches 8: the current run's line (the lower of the two, the pinned
+        // one dashed above it) sits at about half the height it had.
+        let bottom_of = |p: &Pixmap| {
+            (0..p.height()).rev().find(|&y| {
+                let q = p.pixel(330, y).unwrap();
+                let c = COLORS[0];
+                q.red().abs_diff(c[0]) < 40
+                    && q.green().abs_diff(c[1]) < 40
+                    && q.blue().abs_diff(c[2]) < 40
+            })
+        };
+        let (high, low) = (bottom_of(&alone).unwrap(), bottom_of(&compared).unwrap());
+        assert!(low > high + 60, "{high} {low}");
+        assert!(chart_with(&[one(&up)], &[one(&up), one(&up)], 400, 300).is_err());
     }
 
     #[test]

@@ -382,6 +382,27 @@ mod tests {
         }
     }
 
+    /// A frame's text stays inside it: with a unit as long as the page's, at any width, no ink
+    /// (the text's dark grey) reaches the frame's last columns, where a cut caption ended.
+    #[test]
+    fn no_text_runs_off_the_frame() {
+        let o = circle_to_flower(40, 6);
+        let steps = o.steps();
+        let mut t = o.trajectory(&steps);
+        t.energy_unit =
+            "normalised: E = U'KU (eq. 23, no factor 1/2), U in units of the shape's size";
+        for width in [160, 240, 320, 480, 640] {
+            let p = frame(&t, &FrameStyle::default(), width, 200, None).unwrap();
+            let inked = (width - 3..width).any(|x| {
+                (0..200).any(|y| {
+                    let c = p.pixel(x, y).unwrap();
+                    c.red() < 90 && c.red() == c.green() && c.green() == c.blue()
+                })
+            });
+            assert!(!inked, "text reaches the right edge at width {width}");
+        }
+    }
+
     #[test]
     fn colour_mode_changes_the_picture() {
         let o = circle_to_flower(40, 6);

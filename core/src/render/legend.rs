@@ -41,22 +41,9 @@ impl Legend<'_> {
         }
     }
 
-    /// The caption as long as fits in `width` pixels at text scale `ts`: whole, else with the
-    /// unit cut at its first ':' or ',' (its name without the detail), else the title alone,
-    /// else the title cut with "...", so that a picture never shows text cut at its edge.
+    /// The caption as long as fits in `width` pixels at text scale `ts` ([`caption_within`]).
     pub fn caption_within(&self, width: f64, ts: u32) -> String {
-        let fits = |t: &str| text::width(t, ts) as f64 <= width;
-        let whole = self.caption();
-        if fits(&whole) {
-            return whole;
-        }
-        if let Some(cut) = self.unit.find([':', ',']) {
-            let short = format!("{} ({})", self.title, self.unit[..cut].trim_end());
-            if fits(&short) {
-                return short;
-            }
-        }
-        text::fit(self.title, width, ts)
+        caption_within(self.title, self.unit, width, ts)
     }
 
     /// About `count` nice ticks inside the bar's range; one tick at the middle for a range of
@@ -79,6 +66,28 @@ impl Legend<'_> {
             })
             .collect()
     }
+}
+
+/// "title (unit)" as long as fits in `width` pixels at text scale `ts`: whole, else with the
+/// unit cut at its first ':' or ',' (its name without the detail), else the title alone, else
+/// the title cut with "...", so that a picture never shows text cut at its edge.
+pub(crate) fn caption_within(title: &str, unit: &str, width: f64, ts: u32) -> String {
+    let fits = |t: &str| text::width(t, ts) as f64 <= width;
+    let whole = if unit.is_empty() {
+        title.to_string()
+    } else {
+        format!("{title} ({unit})")
+    };
+    if fits(&whole) {
+        return whole;
+    }
+    if let Some(cut) = unit.find([':', ',']) {
+        let short = format!("{title} ({})", unit[..cut].trim_end());
+        if fits(&short) {
+            return short;
+        }
+    }
+    text::fit(title, width, ts)
 }
 
 /// Height of a drawn legend at text scale `ts`, in pixels.

@@ -31,7 +31,9 @@ mod view;
 #[cfg(test)]
 pub(crate) mod test_support;
 
-pub use chart::{chart, energy_displacement_chart, Series};
+pub use chart::{
+    chart, chart_with, compared_energy_displacement_chart, energy_displacement_chart, Series,
+};
 pub use colormap::{lightness, Palette, Scale};
 pub(crate) use draw::mix;
 pub(crate) use frame::{content_bounds, ink_for, TARGET};

@@ -82,6 +82,11 @@ export class Player {
   private dropped = 0;
   /** The step a run showed first: autoplay waits for the warped frames unless it moved. */
   private shownAt = 0;
+  /** The configuration of the run shown. */
+  private shownConfig: MorphConfig | null = null;
+  /** The run pinned for comparison (kept by the worker), and its configuration. */
+  private pinned: { summary: MorphSummary; config: MorphConfig } | null = null;
+  private readonly pinnedSize: Fitted;
   private host: PlayerHost | null = null;
   private readonly viewSize: Fitted;
   private readonly ui = {
@@ -110,6 +115,11 @@ export class Player {
     stopExport: element('#stop-export', HTMLButtonElement),
     exports: [...document.querySelectorAll<HTMLButtonElement>('button[data-export]')],
     live: element('#live', HTMLInputElement),
+    pin: element('#pin', HTMLButtonElement),
+    stage: element('#stage', HTMLDivElement),
+    pinnedFigure: element('#pinned-figure', HTMLElement),
+    viewPinned: element('#view-pinned', HTMLCanvasElement),
+    pinnedInfo: element('#pinned-info', HTMLElement),
     warpHint: element('#warp-hint', HTMLParagraphElement),
     save: element('#save-session', HTMLButtonElement),
     open: element('#open-session', HTMLInputElement),
@@ -120,8 +130,13 @@ export class Player {
     private readonly state: () => SessionState,
     private readonly colorChanged: (color: ColorMode) => void,
   ) {
-    core.onRestart = () => this.invalidate();
+    core.onRestart = () => {
+      // A restarted worker keeps no run: the pinned one is gone with it.
+      this.showPinned(null);
+      this.invalidate();
+    };
     this.viewSize = fitCanvas(this.ui.view, () => void this.draw());
+    this.pinnedSize = fitCanvas(this.ui.viewPinned, () => void this.draw());
     fitCanvas(this.ui.chart, () => {
       if (this.summary) void this.chart();
     });
@@ -147,10 +162,66 @@ export class Player {
     void this.run();
   }
 
+  /** Runs the morph now, once any run in progress is over, and resolves when it is shown. */
+  async runNow(): Promise<void> {
+    clearTimeout(this.liveTimer);
+    while (this.running) await new Promise((r) => setTimeout(r, 50));
+    this.again = false;
+    await this.run();
+  }
+
+  /**
+   * Pins the run shown (`on`), kept beside the next runs, both played at the same place in t
+   * with their energy curves on one chart; or lets the pinned run go.
+   */
+  async pin(on: boolean): Promise<void> {
+    while (this.running) await new Promise((r) => setTimeout(r, 50));
+    const shown =
+      this.summary && this.shownConfig ? { summary: this.summary, config: this.shownConfig } : null;
+    if (on && !shown) return;
+    try {
+      await this.core.call('pin', { on });
+      this.showPinned(on ? shown : null);
+      if (this.summary) await this.chart();
+      await this.draw();
+    } catch (thrown) {
+      if (!(thrown instanceof CancelledError)) say(this.ui.runError, messageOf(thrown));
+    }
+  }
+
+  private showPinned(pinned: { summary: MorphSummary; config: MorphConfig } | null): void {
+    this.pinned = pinned;
+    const ui = this.ui;
+    ui.pinnedFigure.hidden = pinned === null;
+    ui.stage.classList.toggle('compare', pinned !== null);
+    ui.pin.setAttribute('aria-pressed', String(pinned !== null));
+    ui.pin.textContent = pinned ? 'Unpin' : 'Pin';
+    this.describePinned();
+  }
+
+  /** The pinned run's status, and how its parameters differ from the run shown. */
+  private describePinned(): void {
+    const pinned = this.pinned;
+    if (!pinned) {
+      this.ui.pinnedInfo.textContent = '';
+      return;
+    }
+    const now = this.shownConfig;
+    const differs = Object.entries(pinned.config)
+      .filter(([k, v]) => !now || JSON.stringify(v) !== JSON.stringify(now[k as keyof MorphConfig]))
+      .map(
+        ([k, v]) =>
+          `${k} = ${typeof v === 'number' ? String(Number(v.toPrecision(4))) : JSON.stringify(v)}`,
+      );
+    const what = differs.length > 0 ? differs.join(', ') : 'the same parameters';
+    this.ui.pinnedInfo.textContent = `Pinned: ${describeRun(pinned.summary)}; ${what}`;
+  }
+
   attach(host: PlayerHost): void {
     this.host = host;
     const ui = this.ui;
     ui.run.addEventListener('click', () => void this.run());
+    ui.pin.addEventListener('click', () => void this.pin(this.pinned === null));
     ui.cancel.addEventListener('click', () => {
       // Cancel stops the live re-runs waiting too: the worker is free again.
       this.again = false;
@@ -212,6 +283,7 @@ export class Player {
   private enable(on: boolean): void {
     const ui = this.ui;
     for (const c of [ui.play, ui.back, ui.forward, ui.scrub]) c.disabled = !on;
+    ui.pin.disabled = !on && this.pinned === null;
     for (const b of ui.exports) {
       b.disabled = !on || this.exporting;
       if (isImageExport(b.dataset['export'] as ExportKind)) b.hidden = !this.warped;
@@ -270,6 +342,8 @@ export class Player {
       if (this.again) return;
       this.lastMs = performance.now() - began;
       this.summary = summary;
+      this.shownConfig = config;
+      this.describePinned();
       this.warps = [];
       this.warpBytes = 0;
       const newlyWarped = !this.warped && copies !== null && warpError === null;
@@ -399,6 +473,17 @@ export class Player {
         ...this.viewSize.size(),
       });
       paint(this.ui.view, picture);
+      const pinned = this.pinned;
+      if (pinned) {
+        const t = step / Math.max(1, this.summary.steps - 1);
+        const other = await this.core.call('frame', {
+          step: Math.round(t * (pinned.summary.steps - 1)),
+          style: this.style(),
+          ...this.pinnedSize.size(),
+          pinned: true,
+        });
+        paint(this.ui.viewPinned, other.picture);
+      }
       if (this.warped) {
         const [width = 0, height = 0] = [this.ui.warp.width, this.ui.warp.height];
         const kept = this.warps[step];
@@ -438,6 +523,7 @@ export class Player {
     const { picture } = await this.core.call('chart', {
       width: this.ui.chart.width,
       height: this.ui.chart.height,
+      pinned: this.pinned !== null,
     });
     paint(this.ui.chart, picture);
   }
