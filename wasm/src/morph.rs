@@ -185,6 +185,21 @@ impl Morph {
         unsafe { js_sys::Uint8ClampedArray::view(data) }
     }
 
+    /// The colour bar that [`Morph::frame`] draws for `style` (JSON of `FrameStyle`), for the
+    /// page to draw in HTML when it asks for frames without labels: `{"caption", "min",
+    /// "max", "ticks": [{"t", "value", "label"}], "colors": [[r, g, b], ...]}`, about `ticks`
+    /// ticks.
+    #[wasm_bindgen(js_name = legendInfo)]
+    pub fn legend_info(&self, style: &str, ticks: usize) -> Result<String, JsError> {
+        let style = frame_style(style).map_err(js)?;
+        let steps = self.result.step_data();
+        let traj = self
+            .result
+            .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
+        let info = render::legend_info(&traj, &style, ticks).map_err(|e| js(e.into()))?;
+        serde_json::to_string(&info).map_err(|e| JsError::new(&e.to_string()))
+    }
+
     /// The energy and displacement chart (the paper's figure 9), straight RGBA.
     pub fn chart(&self, width: u32, height: u32) -> Result<Clamped<Vec<u8>>, JsError> {
         let steps = self.result.step_data();

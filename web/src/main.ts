@@ -314,7 +314,10 @@ async function start(): Promise<void> {
       return a && b ? { a, b } : null;
     },
     session: () => writeSession(state),
-    imagesMorphed: () => tabs.show('tab-images'),
+    // The image morph comes forward unless the reader chose another view than the first.
+    imagesMorphed: () => {
+      if (tabs.selected === 'tab-energy') tabs.show('tab-images');
+    },
     restore: async (x: unknown) => {
       const read = readSession(x, fresh, names, paramList);
       if (!read)

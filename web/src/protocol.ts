@@ -53,6 +53,18 @@ export interface FrameStyle {
   readonly markers?: boolean;
   readonly matches?: boolean;
   readonly legend?: boolean;
+  /** Any text at all; the page writes its own (`legend` request). */
+  readonly labels?: boolean;
+}
+
+/** A frame's colour bar as the core would draw it (the core's `LegendInfo`). */
+export interface LegendInfo {
+  readonly caption: string;
+  readonly short_caption: string;
+  readonly min: number;
+  readonly max: number;
+  readonly ticks: readonly { readonly t: number; readonly value: number; readonly label: string }[];
+  readonly colors: readonly (readonly [number, number, number])[];
 }
 
 /** What the page needs to play a morph without holding its (large) result. */
@@ -206,6 +218,11 @@ export interface Calls {
     readonly args: { readonly width: number; readonly height: number; readonly pinned?: boolean };
     readonly result: { readonly picture: Picture };
   };
+  /** The colour bar of the last run's frames drawn with `style`, about `ticks` ticks. */
+  legend: {
+    readonly args: { readonly style: FrameStyle; readonly ticks: number };
+    readonly result: { readonly legend: LegendInfo };
+  };
   /** Pins the last run (`on`), kept beside the next ones for comparison, or lets it go. */
   pin: {
     readonly args: { readonly on: boolean };
@@ -254,6 +271,7 @@ export const KINDS: readonly Kind[] = [
   'morph',
   'frame',
   'chart',
+  'legend',
   'pin',
   'warp',
   'export',
@@ -385,6 +403,8 @@ export function isReply(x: unknown): x is Reply {
       return isObject(x['defaults']);
     case 'pin':
       return typeof x['pinned'] === 'boolean';
+    case 'legend':
+      return isObject(x['legend']);
     case 'examplePair':
       return isObject(x['a']) && isObject(x['b']);
     case 'contour':

@@ -53,6 +53,15 @@ function fake(overrides: Partial<Engine> = {}): Engine {
         pixels: () => pixmap,
         chart: (w, h) => new Uint8ClampedArray(w * h * 4),
         chartWith: (_p, w, h) => new Uint8ClampedArray(w * h * 4).fill(7),
+        legendInfo: () =>
+          JSON.stringify({
+            caption: 'load',
+            short_caption: 'load',
+            min: 0,
+            max: 1,
+            ticks: [],
+            colors: [[0, 0, 0]],
+          }),
         ...gifEncoder(3),
         png: () => new Uint8Array([137, 80]),
         warpPng: () => new Uint8Array([137, 80, 78]),

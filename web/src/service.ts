@@ -18,6 +18,7 @@ import {
   type Reply,
   type Rgba,
   type ExampleSummary,
+  type LegendInfo,
 } from './protocol';
 
 /** A picture's pixels as the core returns them. */
@@ -39,6 +40,8 @@ export interface MorphHandle {
   /** A view of wasm memory, valid until the next call into the core. */
   pixels(): Uint8ClampedArray;
   chart(width: number, height: number): Uint8ClampedArray;
+  /** The colour bar of frames drawn with `style` (JSON), as the core's `LegendInfo` JSON. */
+  legendInfo(style: string, ticks: number): string;
   /** The chart with `pinned`'s curves dashed on the same axes. */
   chartWith(pinned: MorphHandle, width: number, height: number): Uint8ClampedArray;
   gifBegin(style: string, width: number, height: number, delayMs: number): number;
@@ -243,6 +246,10 @@ export function answer(
             : run.chart(width, height),
         );
         return { id, kind: 'chart', picture: { width, height, rgba } };
+      }
+      case 'legend': {
+        const json = ready(session).legendInfo(JSON.stringify(message.style), message.ticks);
+        return { id, kind: 'legend', legend: parse<LegendInfo>(json) };
       }
       case 'pin': {
         if (session.pinned !== session.morph) session.pinned?.free();

@@ -43,6 +43,10 @@ pub struct FrameStyle {
     pub matches: bool,
     /// Draw the colour bar with its caption, and the marker key.
     pub legend: bool,
+    /// Draw text at all: the step label, and with `legend` the key and the colour bar. The
+    /// page sets it false and writes these in HTML, in the browser's own fonts
+    /// ([`legend_info`] gives it the bar's caption, ticks and colours).
+    pub labels: bool,
     /// Background RGBA; `None` takes the palette's own ([`Palette::background`]).
     pub background: Option<[u8; 4]>,
     /// Width of the contour lines in pixels, at text scale 1 (larger frames scale it).
@@ -58,6 +62,7 @@ impl Default for FrameStyle {
             markers: true,
             matches: true,
             legend: true,
+            labels: true,
             background: None,
             line_width: 2.0,
         }
@@ -133,6 +138,58 @@ pub struct FrameRenderer {
     ts: u32,
     line_width: f32,
     key_end: f32,
+    labels: bool,
+}
+
+/// Stops of [`LegendInfo::colors`]: enough that a CSS gradient through them matches the
+/// palette's own interpolation to a grey level.
+pub const LEGEND_STOPS: usize = 32;
+
+/// A frame's colour bar for a page to draw itself ([`FrameStyle::labels`] false): the same
+/// caption, scale, ticks and colours as the bar the frame would draw.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LegendInfo {
+    /// "quantity (unit)".
+    pub caption: String,
+    /// The caption with the unit's detail after its first ':' or ',' left out.
+    pub short_caption: String,
+    /// The values at the bar's two ends.
+    pub min: f64,
+    /// See `min`.
+    pub max: f64,
+    /// About `count` labelled positions on the bar ([`Legend::ticks`]).
+    pub ticks: Vec<super::legend::Tick>,
+    /// [`LEGEND_STOPS`] RGB colours evenly along the bar, low end first.
+    pub colors: Vec<[u8; 3]>,
+}
+
+/// The colour bar of `traj` drawn with `style`, about `count` ticks.
+pub fn legend_info(
+    traj: &Trajectory,
+    style: &FrameStyle,
+    count: usize,
+) -> Result<LegendInfo, RenderError> {
+    traj.validate(style.color)?;
+    let legend = Legend {
+        title: style.color.title(),
+        unit: traj.unit(style.color),
+        scale: traj.scale(style.color),
+        palette: style.palette,
+    };
+    let colors = (0..LEGEND_STOPS)
+        .map(|k| {
+            let [r, g, b, _] = style.palette.color(k as f64 / (LEGEND_STOPS - 1) as f64);
+            [r, g, b]
+        })
+        .collect();
+    Ok(LegendInfo {
+        caption: legend.caption(),
+        short_caption: super::legend::short_caption(legend.title, legend.unit),
+        min: legend.scale.min,
+        max: legend.scale.max,
+        ticks: legend.ticks(count),
+        colors,
+    })
 }
 
 /// One step, in pixels and colour levels.
@@ -159,8 +216,13 @@ impl FrameRenderer {
         let s = ts as f32;
         let ink = ink_for(bg);
         let faint = draw::mix(ink, bg, 0.7);
-        let top = (text::height(ts) + 8 * ts) as f64;
-        let bottom = if style.legend {
+        let top = if style.labels {
+            (text::height(ts) + 8 * ts) as f64
+        } else {
+            8.0 * ts as f64
+        };
+        let legend = style.legend && style.labels;
+        let bottom = if legend {
             (legend::height(ts) + 8 * ts) as f64
         } else {
             0.0
@@ -199,13 +261,13 @@ impl FrameRenderer {
             draw::markers(&mut base, &a_px, Marker::Ring, 3.5 * s, ink);
             draw::markers(&mut base, &b_px, Marker::Square, 2.5 * s, TARGET);
         }
-        let key_end = if style.legend && style.markers {
+        let key_end = if legend && style.markers {
             draw_key(&mut base, style.matches, ink, faint, ts)
         } else {
             0.0
         };
         let scale = traj.scale(style.color);
-        if style.legend {
+        if legend {
             let lg = Legend {
                 title: style.color.title(),
                 unit: traj.unit(style.color),
@@ -253,6 +315,7 @@ impl FrameRenderer {
             ts,
             line_width: style.line_width.max(0.1) * s,
             key_end,
+            labels: style.labels,
         })
     }
 
@@ -312,7 +375,7 @@ impl FrameRenderer {
         };
         let ts = self.ts;
         let lx = w as i32 - text::width(&label, ts) as i32 - (10 * ts) as i32;
-        if lx as f32 > self.key_end + 20.0 * ts as f32 {
+        if self.labels && lx as f32 > self.key_end + 20.0 * ts as f32 {
             text::draw(target, lx, (4 * ts) as i32, &label, ts, self.ink);
         }
         Ok(())
@@ -401,6 +464,55 @@ mod tests {
             });
             assert!(!inked, "text reaches the right edge at width {width}");
         }
+    }
+
+    /// Without labels a frame has no text: its header rows, where the key and the step label
+    /// go, are background, and no colour bar is drawn; legend_info describes the bar instead.
+    #[test]
+    fn without_labels_the_page_gets_the_bar_to_draw_itself() {
+        let o = circle_to_flower(40, 6);
+        let steps = o.steps();
+        let t = o.trajectory(&steps);
+        let style = FrameStyle {
+            labels: false,
+            view: ViewMode::Step(3),
+            ..FrameStyle::default()
+        };
+        let bare = frame(&t, &style, 320, 240, None).unwrap();
+        let bg = Palette::Viridis.background();
+        for y in 0..6 {
+            for x in 0..320 {
+                let c = bare.pixel(x, y).unwrap();
+                assert_eq!(
+                    [c.red(), c.green(), c.blue()],
+                    [bg[0], bg[1], bg[2]],
+                    "({x}, {y})"
+                );
+            }
+        }
+        let labelled = frame(
+            &t,
+            &FrameStyle {
+                labels: true,
+                ..style
+            },
+            320,
+            240,
+            None,
+        )
+        .unwrap();
+        assert_ne!(bare.data(), labelled.data());
+        let info = legend_info(&t, &style, 5).unwrap();
+        let scale = t.scale(style.color);
+        assert_eq!((info.min, info.max), (scale.min, scale.max));
+        assert!(info.caption.starts_with("local strain energy"));
+        assert!(info
+            .caption
+            .starts_with(&info.short_caption[..info.short_caption.len() - 1]));
+        assert_eq!(info.colors.len(), LEGEND_STOPS);
+        let [r, g, b, _] = Palette::Viridis.color(0.0);
+        assert_eq!(info.colors[0], [r, g, b]);
+        assert!(!info.ticks.is_empty() && info.ticks.iter().all(|k| (0.0..=1.0).contains(&k.t)));
     }
 
     #[test]

@@ -21,7 +21,7 @@ pub struct Legend<'a> {
 }
 
 /// A labelled position on a colour bar or an axis.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Tick {
     /// Position along the bar, 0 at the low end, 1 at the high end.
     pub t: f64,
@@ -81,13 +81,21 @@ pub(crate) fn caption_within(title: &str, unit: &str, width: f64, ts: u32) -> St
     if fits(&whole) {
         return whole;
     }
-    if let Some(cut) = unit.find([':', ',']) {
-        let short = format!("{title} ({})", unit[..cut].trim_end());
-        if fits(&short) {
-            return short;
-        }
+    let short = short_caption(title, unit);
+    if short != whole && fits(&short) {
+        return short;
     }
     text::fit(title, width, ts)
+}
+
+/// "title (unit)" with the unit cut at its first ':' or ',': its name without the detail
+/// ("local strain energy (normalised)"); the whole caption when the unit has neither.
+pub(crate) fn short_caption(title: &str, unit: &str) -> String {
+    match unit.find([':', ',']) {
+        Some(cut) => format!("{title} ({})", unit[..cut].trim_end()),
+        None if unit.is_empty() => title.to_string(),
+        None => format!("{title} ({unit})"),
+    }
 }
 
 /// Height of a drawn legend at text scale `ts`, in pixels.

@@ -37,7 +37,10 @@ pub use chart::{
 pub use colormap::{lightness, Palette, Scale};
 pub(crate) use draw::mix;
 pub(crate) use frame::{content_bounds, ink_for, TARGET};
-pub use frame::{draw_frame, frame, frame_sequence, Backdrop, FrameRenderer, FrameStyle, ViewMode};
+pub use frame::{
+    draw_frame, frame, frame_sequence, legend_info, Backdrop, FrameRenderer, FrameStyle,
+    LegendInfo, ViewMode, LEGEND_STOPS,
+};
 pub use heatmap::{heatmap, HeatMap};
 pub use legend::{format_value, nice_ticks, Legend, Tick};
 pub use mode_view::{mode_view, ModeView};

@@ -11,7 +11,7 @@ import { describeQuality } from '../quality';
 import { describeDamping, describeRun } from '../run-status';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
-import { download, element, fitCanvas, paint, say, type Fitted } from './dom';
+import { download, element, fitCanvas, h, paint, say, type Fitted } from './dom';
 
 export interface PlayerHost {
   shapes(): [ShapeJson, ShapeJson] | null;
@@ -116,6 +116,9 @@ export class Player {
     exports: [...document.querySelectorAll<HTMLButtonElement>('button[data-export]')],
     live: element('#live', HTMLInputElement),
     pin: element('#pin', HTMLButtonElement),
+    legendCaption: element('#legend-caption', HTMLElement),
+    legendBar: element('#legend-bar', HTMLDivElement),
+    legendTicks: element('#legend-ticks', HTMLDivElement),
     stage: element('#stage', HTMLDivElement),
     pinnedFigure: element('#pinned-figure', HTMLElement),
     viewPinned: element('#view-pinned', HTMLCanvasElement),
@@ -236,6 +239,7 @@ export class Player {
       const color = ui.color.value as ColorMode;
       if (!COLOR_MODES.includes(color)) return;
       this.colorChanged(color);
+      void this.showLegend();
       void this.draw();
     });
     for (const b of ui.exports)
@@ -257,6 +261,7 @@ export class Player {
 
   showColor(color: ColorMode): void {
     this.ui.color.value = color;
+    void this.showLegend();
     void this.draw();
   }
 
@@ -274,10 +279,49 @@ export class Player {
     this.ui.runInfo.textContent = '';
     this.ui.dampingInfo.textContent = '';
     this.ui.quality.textContent = '';
+    void this.showLegend();
   }
 
+  /** The page's frames: no text, which the page writes itself ({@link showLegend}). */
   private style(): FrameStyle {
-    return { color: this.state().color, markers: true, matches: true, legend: true };
+    return { color: this.state().color, markers: true, matches: true, legend: true, labels: false };
+  }
+
+  /** Exported frames carry their own legend, key and step label. */
+  private exportStyle(): FrameStyle {
+    return { ...this.style(), labels: true };
+  }
+
+  /** The colour bar of the run shown, in HTML: caption, gradient and ticks. */
+  private async showLegend(): Promise<void> {
+    const ui = this.ui;
+    if (!this.summary) {
+      ui.legendCaption.textContent = '';
+      ui.legendBar.style.background = '';
+      ui.legendTicks.replaceChildren();
+      return;
+    }
+    try {
+      const { legend } = await this.core.call('legend', { style: this.style(), ticks: 5 });
+      // The quantity and its unit's name; what the unit means is a hover away.
+      ui.legendCaption.textContent = legend.short_caption;
+      ui.legendCaption.title = legend.caption;
+      const n = Math.max(1, legend.colors.length - 1);
+      const stops = legend.colors.map(([r, g, b], k) => `rgb(${r} ${g} ${b}) ${(100 * k) / n}%`);
+      ui.legendBar.style.background = `linear-gradient(to right, ${stops.join(', ')})`;
+      ui.legendTicks.replaceChildren(
+        ...legend.ticks.map((tick) => {
+          const label = h('span', {}, tick.label);
+          label.style.left = `${100 * tick.t}%`;
+          // The end labels stay inside the bar's width.
+          const shift = tick.t < 0.08 ? 0 : tick.t > 0.92 ? -100 : -50;
+          label.style.transform = `translateX(${shift}%)`;
+          return label;
+        }),
+      );
+    } catch (thrown) {
+      if (!(thrown instanceof CancelledError)) say(ui.runError, messageOf(thrown));
+    }
   }
 
   private enable(on: boolean): void {
@@ -360,6 +404,7 @@ export class Player {
       this.step = live ? Math.round(place * (summary.steps - 1)) : 0;
       this.enable(true);
       await this.chart();
+      await this.showLegend();
       await this.draw();
       this.shownAt = Math.floor(this.step);
       if (newlyWarped) host.imagesMorphed();
@@ -493,7 +538,10 @@ export class Player {
       }
       if (this.playing) this.count(step);
       this.ui.scrub.value = String(step);
-      this.ui.stepLabel.textContent = `${step} / ${this.summary.steps - 1}`;
+      const mean = this.summary.meanDistance[step];
+      this.ui.stepLabel.textContent =
+        `${step} / ${this.summary.steps - 1}` +
+        (mean === undefined ? '' : ` · mean distance ${mean.toFixed(1)} px`);
       this.ui.view.dataset['step'] = String(step);
     } catch (thrown) {
       if (!(thrown instanceof CancelledError)) say(this.ui.runError, messageOf(thrown));
@@ -547,7 +595,7 @@ export class Player {
         {
           what,
           step: Math.floor(this.step),
-          style: this.style(),
+          style: this.exportStyle(),
           ...EXPORT_SIZE,
         },
         (p) => {
