@@ -128,6 +128,14 @@ pub fn chart_with(
     // ':' or ',' (a legend's rule, legend.rs), then its unit, then is cut.
     let entries = series.len() + usize::from(!pinned.is_empty());
     let share = (width as f64 - x0 - 8.0 * s) / entries as f64 - 38.0 * s;
+    let cy = (4.0 * s + lh / 2.0) as f32;
+    // One key entry at x: a swatch of `colour` (dashed or not), then its caption.
+    let entry = |p: &mut Pixmap, x: f64, caption: &str, colour, dash| {
+        let swatch = [(x as f32, cy), ((x + 14.0 * s) as f32, cy)];
+        draw::polyline(p, &swatch, false, colour, 2.0 * s as f32, dash);
+        text::draw(p, (x + 18.0 * s) as i32, (4.0 * s) as i32, caption, ts, INK);
+        x + 18.0 * s + text::width(caption, ts) as f64 + 20.0 * s
+    };
     let mut kx = x0;
     for (k, sr) in series.iter().enumerate() {
         let room = share.min(width as f64 - kx - 24.0 * s);
@@ -135,37 +143,17 @@ pub fn chart_with(
         if caption.is_empty() {
             break;
         }
-        let cy = (4.0 * s + lh / 2.0) as f32;
-        draw::segments(
-            &mut p,
-            &[((kx as f32, cy), ((kx + 14.0 * s) as f32, cy))],
-            COLORS[k],
-            2.0 * s as f32,
-        );
-        text::draw(
-            &mut p,
-            (kx + 18.0 * s) as i32,
-            (4.0 * s) as i32,
-            &caption,
-            ts,
-            INK,
-        );
-        kx += 18.0 * s + text::width(&caption, ts) as f64 + 20.0 * s;
+        kx = entry(&mut p, kx, &caption, COLORS[k], None);
     }
     if !pinned.is_empty() {
         let caption = text::fit("dashed: pinned run", width as f64 - kx - 24.0 * s, ts);
         if !caption.is_empty() {
-            let cy = (4.0 * s + lh / 2.0) as f32;
-            let dash = Some((4.0 * s as f32, 3.0 * s as f32));
-            let swatch = [(kx as f32, cy), ((kx + 14.0 * s) as f32, cy)];
-            draw::polyline(&mut p, &swatch, false, INK, 1.5 * s as f32, dash);
-            text::draw(
+            entry(
                 &mut p,
-                (kx + 18.0 * s) as i32,
-                (4.0 * s) as i32,
+                kx,
                 &caption,
-                ts,
                 INK,
+                Some((4.0 * s as f32, 3.0 * s as f32)),
             );
         }
     }
