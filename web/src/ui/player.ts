@@ -6,7 +6,13 @@
 
 import { CancelledError, type Core } from '../core';
 import type { MorphConfig, ShapeJson } from '../formats';
-import { isAnimation, type ExportKind, type FrameStyle, type MorphSummary } from '../protocol';
+import {
+  isAnimation,
+  type ExportKind,
+  type FrameStyle,
+  type MorphSummary,
+  type Picture,
+} from '../protocol';
 import { describeQuality } from '../quality';
 import { describeDamping, describeRun } from '../run-status';
 import { messageOf } from '../service';
@@ -74,7 +80,7 @@ export class Player {
   private runs = 0;
   /** The warped frames of the run shown, by step, kept so that playback only paints them: a
    * 512 × 512 frame takes 25-45 ms to warp in wasm, more than a step lasts at 30 steps/s. */
-  private warps: (Uint8ClampedArray<ArrayBuffer> | undefined)[] = [];
+  private warps: (Picture | undefined)[] = [];
   private warpBytes = 0;
   /** The step painted last while playing, and the steps playback skipped since Play, shown as
    * the view's data-dropped (the web benchmark reads it). */
@@ -168,7 +174,7 @@ export class Player {
   /** Runs the morph now, once any run in progress is over, and resolves when it is shown. */
   async runNow(): Promise<void> {
     clearTimeout(this.liveTimer);
-    while (this.running) await new Promise((r) => setTimeout(r, 50));
+    await this.idle();
     this.again = false;
     await this.run();
   }
@@ -178,7 +184,7 @@ export class Player {
    * with their energy curves on one chart; or lets the pinned run go.
    */
   async pin(on: boolean): Promise<void> {
-    while (this.running) await new Promise((r) => setTimeout(r, 50));
+    await this.idle();
     const shown =
       this.summary && this.shownConfig ? { summary: this.summary, config: this.shownConfig } : null;
     if (on && !shown) return;
@@ -451,21 +457,39 @@ export class Player {
     const steps = this.summary?.steps ?? 0;
     for (let step = 0; step < steps; step++) {
       if (run !== this.runs || !this.warped) return;
-      if (this.warps[step]) continue;
       this.ui.runInfo.dataset['warping'] = `${step} / ${steps}`;
       try {
-        const { picture } = await this.core.call('warp', { step });
-        if (run !== this.runs) return;
-        if (this.warpBytes + picture.rgba.byteLength > WARP_CACHE_BYTES) break;
-        this.warps[step] = picture.rgba;
-        this.warpBytes += picture.rgba.byteLength;
+        await this.warpOf(step);
       } catch (thrown) {
         if (!(thrown instanceof CancelledError)) say(this.ui.warpError, messageOf(thrown));
         break;
       }
+      if (run !== this.runs) return;
+      // Past the memory allowed the rest are warped as they play.
+      if (!this.warps[step]) break;
     }
     delete this.ui.runInfo.dataset['warping'];
     this.ui.warp.dataset['kept'] = String(this.warps.filter(Boolean).length);
+  }
+
+  /** Step `step`'s warped frame: the one kept, else warped now and kept while the frames fit
+   * in [`WARP_CACHE_BYTES`], so that no step is warped twice. */
+  private async warpOf(step: number): Promise<Picture> {
+    const kept = this.warps[step];
+    if (kept) return kept;
+    const run = this.runs;
+    const { picture } = await this.core.call('warp', { step });
+    const fits = this.warpBytes + picture.rgba.byteLength <= WARP_CACHE_BYTES;
+    if (run === this.runs && this.warped && fits) {
+      this.warps[step] = picture;
+      this.warpBytes += picture.rgba.byteLength;
+    }
+    return picture;
+  }
+
+  /** Resolves once no run is in progress. */
+  private async idle(): Promise<void> {
+    while (this.running) await new Promise((r) => setTimeout(r, 50));
   }
 
   private toggle(): void {
@@ -529,13 +553,7 @@ export class Player {
         });
         paint(this.ui.viewPinned, other.picture);
       }
-      if (this.warped) {
-        const [width = 0, height = 0] = [this.ui.warp.width, this.ui.warp.height];
-        const kept = this.warps[step];
-        if (kept && kept.length === 4 * width * height)
-          paint(this.ui.warp, { width, height, rgba: kept });
-        else paint(this.ui.warp, (await this.core.call('warp', { step })).picture);
-      }
+      if (this.warped) paint(this.ui.warp, await this.warpOf(step));
       if (this.playing) this.count(step);
       this.ui.scrub.value = String(step);
       const mean = this.summary.meanDistance[step];
