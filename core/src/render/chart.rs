@@ -249,23 +249,27 @@ pub fn chart_with(
         );
     }
 
-    for (k, (sr, a)) in pinned.iter().zip(&axes).enumerate() {
-        let pts: Vec<(f32, f32)> = sr
-            .values
+    // A series' points in the picture, on its axis.
+    let points = |sr: &Series, a: &Axis| -> Vec<(f32, f32)> {
+        sr.values
             .iter()
             .enumerate()
             .map(|(i, &v)| (x_of(i as f64) as f32, y_of(a, v) as f32))
-            .collect();
+            .collect()
+    };
+    for (k, (sr, a)) in pinned.iter().zip(&axes).enumerate() {
         let dash = Some((5.0 * s as f32, 3.0 * s as f32));
-        draw::polyline(&mut p, &pts, false, COLORS[k], 1.5 * s as f32, dash);
+        draw::polyline(
+            &mut p,
+            &points(sr, a),
+            false,
+            COLORS[k],
+            1.5 * s as f32,
+            dash,
+        );
     }
     for (k, (sr, a)) in series.iter().zip(&axes).enumerate() {
-        let pts: Vec<(f32, f32)> = sr
-            .values
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| (x_of(i as f64) as f32, y_of(a, v) as f32))
-            .collect();
+        let pts = points(sr, a);
         draw::polyline(&mut p, &pts, false, COLORS[k], 2.0 * s as f32, None);
         let marker = if k == 0 { Marker::Ring } else { Marker::Square };
         draw::markers(&mut p, &pts, marker, 3.0 * s as f32, COLORS[k]);
