@@ -8,6 +8,8 @@
  * for the next element: a later subpath's relative start cannot be read without parsing `d`.
  */
 
+import './svg-outline.css';
+
 /** Points sampled along the outline: a circle's 4096 chords fall short of it by
  * 1 − cos(π / 4096) ≈ 3e-7 of its radius, far below a node's rounding. */
 export const OUTLINE_SAMPLES = 4096;
