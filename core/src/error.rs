@@ -12,7 +12,7 @@ use crate::io::shape_json::ShapeJsonError;
 #[cfg(feature = "svg")]
 use crate::io::svg::SvgError;
 use crate::matching::MatchError;
-use crate::modal::ModalError;
+use crate::modal::{ModalError, PrepareError};
 use crate::render::RenderError;
 use crate::rigid::RigidError;
 use crate::warp::WarpError;
@@ -74,6 +74,15 @@ pub enum Error {
         /// "A" or "B".
         which: &'static str,
     },
+}
+
+impl From<PrepareError> for Error {
+    fn from(e: PrepareError) -> Error {
+        match e {
+            PrepareError::Fem(e) => Error::Fem(e),
+            PrepareError::Modal(e) => Error::Modal(e),
+        }
+    }
 }
 
 /// Longest piece of outside text (a decoder's message, a name from a file) quoted in an error,

@@ -36,10 +36,10 @@ use crate::dynamics::{
 };
 use crate::energy;
 use crate::fem::damping::DampingFit;
-use crate::fem::{Material, Model, ModelParams, RigidModes, Sigma};
+use crate::fem::{Material, ModelParams, RigidModes, Sigma};
 use crate::geometry::{centroid, stack, Point, Shape};
-use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
-use crate::modal::Modes;
+use crate::matching::{match_shapes_in, MatchParams, Matches};
+use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
 pub use crate::record::Step;
 use crate::record::{distance_of, shown, Recorder};
@@ -47,6 +47,7 @@ use crate::rigid::{self, Similarity};
 use crate::schema;
 use crate::Error;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// The `"format"` of a morph result.
 pub const FORMAT: &str = "physmorph-result/1";
@@ -293,6 +294,20 @@ pub fn morph_with_progress(
     integrate(&prepare(a, b, matches, config)?, config, progress)
 }
 
+/// [`morph_with_progress`] with the shapes' models and modes taken from `kept` when it has
+/// them, and kept there when solved: a morph run again with other loads, steps, damping or
+/// matches solves nothing (issue #23).
+pub fn morph_in(
+    kept: &mut PreparedShapes,
+    a: &Shape,
+    b: &Shape,
+    matches: Option<&Matches>,
+    config: &MorphConfig,
+    progress: &mut dyn FnMut(usize, f64) -> bool,
+) -> Result<MorphResult, Error> {
+    integrate(&prepare_in(kept, a, b, matches, config)?, config, progress)
+}
+
 /// A morph made ready to integrate (stages 1-4 of the module docs): the matches, the rigid
 /// part, the initial shape with its model and all its modes, and the targets.
 #[derive(Clone, Debug)]
@@ -305,13 +320,25 @@ pub struct Prepared {
     from: Vec<Point>,
     start: Shape,
     targets: Targets,
-    model: Model,
-    modes: Modes,
+    /// The initial shape's model and all its modes.
+    solved: Arc<PreparedShape>,
 }
 
 /// Stages 1-4 of the module docs for `a` into `b` under `config`: `matches` given, or found
 /// by modal matching; the rigid part; the model and modes of the initial shape; the targets.
 pub fn prepare(
+    a: &Shape,
+    b: &Shape,
+    matches: Option<&Matches>,
+    config: &MorphConfig,
+) -> Result<Prepared, Error> {
+    prepare_in(&mut PreparedShapes::new(usize::MAX), a, b, matches, config)
+}
+
+/// [`prepare`] with the models and modes of A (and of B for the matching) taken from `kept`
+/// when it has them, and kept there when solved.
+pub fn prepare_in(
+    kept: &mut PreparedShapes,
     a: &Shape,
     b: &Shape,
     matches: Option<&Matches>,
@@ -327,23 +354,11 @@ pub fn prepare(
         }
     }
     let params = config.model();
-    // A's model and modes, kept when the matching builds them with the σ the dynamics uses.
-    let mut model_a = None;
+    // Matching builds A's model with the σ the dynamics uses when A has the denser nodes
+    // (common_sigma); `kept` then gives it to the dynamics below without a second solve.
     let matches = match matches {
         Some(m) => m.clone(),
-        None => {
-            // As match_shapes: one σ relative to each shape's size on both.
-            let (pa, pb) = common_sigma(a, b, &params);
-            let (built_a, built_b) =
-                crate::threads::join(|| model_and_modes(a, &pa), || model_and_modes(b, &pb));
-            let ((ma, modes_a), (_, modes_b)) = (built_a?, built_b?);
-            let found = match_modes(a, &modes_a, b, &modes_b, &config.matching)?;
-            let own = params.sigma.pixels(a) / ma.frame.scale;
-            if (ma.sigma - own).abs() <= 1e-12 * own {
-                model_a = Some((ma, modes_a));
-            }
-            found
-        }
+        None => match_shapes_in(kept, a, b, &params, &config.matching)?,
     };
 
     // Method.md §8: the similarity of the matched pairs, applied to A.
@@ -367,14 +382,24 @@ pub fn prepare(
     let targets =
         Targets::new(&start, b, &matches.pairs, config.unmatched).map_err(DynamicsError::from)?;
 
-    let (model, modes) = match (&similarity, model_a) {
-        (None, Some(built)) => built,
+    let own = kept.get(a, &params)?;
+    let solved = match &similarity {
+        None => own,
         // A similarity of A: its model and modes are A's turned, with no second eigensolve.
-        (Some(s), Some((ma, modes_a))) => (
-            ma.turned(s.turn(), start.normalization()),
-            modes_a.turned(s.turn()),
-        ),
-        _ => model_and_modes(&start, &params)?,
+        // The turned model is A's scaled by s: so is σ in pixels.
+        Some(s) => {
+            let sigma_px = s.scale * own.sigma_px;
+            Arc::new(PreparedShape {
+                shape: start.clone(),
+                params: ModelParams {
+                    sigma: Sigma::Absolute(sigma_px),
+                    ..own.params.clone()
+                },
+                sigma_px,
+                model: own.model.turned(s.turn(), start.normalization()),
+                modes: own.modes.turned(s.turn()),
+            })
+        }
     };
     Ok(Prepared {
         a: a.clone(),
@@ -384,8 +409,7 @@ pub fn prepare(
         from,
         start,
         targets,
-        model,
-        modes,
+        solved,
     })
 }
 
@@ -405,9 +429,9 @@ pub fn integrate(
         from,
         start,
         targets,
-        model,
-        modes,
+        solved,
     } = prepared;
+    let (model, modes) = (&solved.model, &solved.modes);
     let (matches, similarity) = (matches.clone(), *similarity);
     let criteria = config.criteria();
     let settings = config.settings();
@@ -588,13 +612,6 @@ fn check_work(max_steps: usize, nodes: usize) -> Result<(), DynamicsError> {
     Ok(())
 }
 
-/// A shape's model and all its modes.
-fn model_and_modes(shape: &Shape, params: &ModelParams) -> Result<(Model, Modes), Error> {
-    let model = Model::build(shape, params)?;
-    let modes = Modes::of(&model)?;
-    Ok((model, modes))
-}
-
 /// (De)serialises a [`Shape`] as a `physmorph-shape/1` object inside the result.
 mod shape_file {
     use crate::geometry::{Point, Shape};
@@ -687,23 +704,20 @@ mod tests {
 
     #[test]
     fn removing_the_rigid_part_turns_a_s_modes_into_the_morph_a_fresh_solve_gives() {
-        // With matches found, the morph of A's similar shape turns the model and modes the
-        // matching built for A; with the same matches given it builds and solves them afresh.
+        // The morph of A's similar shape turns A's model and modes; the morph of that similar
+        // shape itself, with the rigid part left in, builds and solves its own afresh.
         for (name, angle) in [("rotated-ellipse", 0.0), ("square-to-flower", 35.0)] {
             let p = crate::examples::pair(name).unwrap();
             let c = p.b.centroid();
             let turn = Turn::new(f64::to_radians(angle));
             let b = Shape::new(p.b.nodes.iter().map(|&q| turn.apply(q - c) + c).collect()).unwrap();
-            // The turned path is taken only when the matching models A with its own σ.
-            let (sigma_a, _) = common_sigma(&p.a, &b, &MorphConfig::default().model());
-            let own = MorphConfig::default().model().sigma.pixels(&p.a);
-            assert_eq!(sigma_a.sigma, Sigma::Absolute(own), "{name}");
             let config = MorphConfig {
                 rigid: RigidMode::Remove,
                 ..MorphConfig::default()
             };
             let found = morph(&p.a, &b, None, &config).unwrap();
-            let given = morph(&p.a, &b, Some(&found.matches), &config).unwrap();
+            let start = Shape::new(found.steps[0].nodes.clone()).unwrap();
+            let given = morph(&start, &b, Some(&found.matches), &MorphConfig::default()).unwrap();
             assert_eq!(found.steps.len(), given.steps.len(), "{name}");
             // M, K and Φ agree to ~1e-13 relative (fem::model's test); over the few steps of
             // the integration that stays far below 1e-6 px.

@@ -23,9 +23,9 @@ pub mod signature;
 
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
-use crate::fem::{FemError, Model, ModelParams, Sigma};
+use crate::fem::{FemError, ModelParams, Sigma};
 use crate::geometry::{Point, Shape};
-use crate::modal::{ModalError, Modes};
+use crate::modal::{ModalError, Modes, PrepareError, PreparedShapes};
 use crate::schema;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -278,6 +278,15 @@ pub enum MatchError {
     Modal(#[from] ModalError),
 }
 
+impl From<PrepareError> for MatchError {
+    fn from(e: PrepareError) -> MatchError {
+        match e {
+            PrepareError::Fem(e) => MatchError::Fem(e),
+            PrepareError::Modal(e) => MatchError::Modal(e),
+        }
+    }
+}
+
 /// One shape as modal matching sees it: its nodes, whether closed, and its modes.
 #[derive(Clone, Copy, Debug)]
 pub struct ModalShape<'a> {
@@ -315,12 +324,21 @@ pub fn match_shapes(
     model: &ModelParams,
     params: &MatchParams,
 ) -> Result<Matches, MatchError> {
+    match_shapes_in(&mut PreparedShapes::new(usize::MAX), a, b, model, params)
+}
+
+/// [`match_shapes`] with the shapes' models and modes taken from `kept` when it has them, and
+/// kept there when solved (issue #23: a rematch solves nothing).
+pub fn match_shapes_in(
+    kept: &mut PreparedShapes,
+    a: &Shape,
+    b: &Shape,
+    model: &ModelParams,
+    params: &MatchParams,
+) -> Result<Matches, MatchError> {
     let (pa, pb) = common_sigma(a, b, model);
-    let solve = |shape: &Shape, p: &ModelParams| -> Result<Modes, MatchError> {
-        Ok(Modes::of(&Model::build(shape, p)?)?)
-    };
-    let (modes_a, modes_b) = crate::threads::join(|| solve(a, &pa), || solve(b, &pb));
-    match_modes(a, &modes_a?, b, &modes_b?, params)
+    let (ka, kb) = kept.pair((a, &pa), (b, &pb))?;
+    match_modes(a, &ka.modes, b, &kb.modes, params)
 }
 
 /// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
@@ -462,6 +480,7 @@ fn whole_runs(wa: &[f64], wb: &[f64], skip: usize, count: usize) -> std::ops::Ra
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fem::Model;
     use crate::synth;
     use std::f64::consts::TAU;
 

@@ -6,16 +6,19 @@
 //! lowest ("rigid") modes have small but non-zero frequencies (method.md §1).
 
 pub mod eigen;
+pub mod prepared;
 pub mod report;
 
 /// The dense kernels the solve runs on: "faer", or "LAPACK (OpenBLAS)" with the `lapack` feature.
 pub use crate::linalg::BACKEND;
+pub use prepared::{PrepareError, PreparedShape, PreparedShapes};
 pub use report::{ModesReport, NormalizedNodes, MODES_FORMAT};
 
 use crate::fem::model::turn_displacements;
 use crate::fem::Model;
 use crate::geometry::Turn;
 use nalgebra::DMatrix;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Why the modal problem could not be solved.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -59,8 +62,18 @@ pub struct Modes {
     pub vectors: DMatrix<f64>,
 }
 
+/// Modal solves begun in this process, by every caller on every thread ([`solve`]).
+static SOLVES: AtomicUsize = AtomicUsize::new(0);
+
+/// The number of modal solves ([`solve`]) begun in this process so far: the counter by which
+/// a test shows that a flow of requests solves no unchanged shape twice (issue #23).
+pub fn solves() -> usize {
+    SOLVES.load(Ordering::Relaxed)
+}
+
 /// Solves K Φ = M Φ Ω for all 2m modes (see [`eigen::generalized_eigen`]).
 pub fn solve(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<Modes, ModalError> {
+    SOLVES.fetch_add(1, Ordering::Relaxed);
     let (eigenvalues, vectors) = eigen::generalized_eigen(mass, stiffness)?;
     Ok(Modes {
         eigenvalues,
