@@ -699,11 +699,14 @@ test('the benchmark page prints the wasm timings', async () => {
   });
   const text = (await page.textContent('#out')) ?? '';
   assert.equal(await page.getAttribute('main', 'data-state'), 'ready', text);
-  for (const line of ['whole morph', 'one frame', 'one warped frame'])
+  for (const line of ['whole morph', 'morph of the traced shapes', 'one frame', 'one warped frame'])
     assert.match(text, new RegExp(line));
   const json = JSON.parse((await page.getAttribute('#out', 'data-json')) ?? '{}');
-  assert.equal(json.runs.length, 3);
+  assert.equal(json.runs.length, 4);
   assert.ok(json.runs.every((/** @type {{ ms: number }} */ r) => r.ms > 0));
+  // The traced pair, which make bench-web hands to the native CLI: two 30-node shape files.
+  assert.equal(json.shapes.length, 1);
+  for (const side of ['a', 'b']) assert.equal(JSON.parse(json.shapes[0][side]).nodes.length, 30);
 });
 
 /** The share of a canvas's pixels of colour `rgb` in its left and right halves. */
@@ -1322,6 +1325,34 @@ test('a changed parameter re-runs a quick morph by itself, keeping the step’s 
   await page.waitForFunction(() => document.querySelector('#run-info')?.textContent === '');
   assert.equal(await page.isDisabled('#play'), true);
   assert.equal(await page.getAttribute('#view', 'data-run'), '2');
+});
+
+test('no unchanged shape is solved twice: rematch, re-runs, the mode view and an export', async () => {
+  await page.goto(server.url);
+  await ready();
+  await page.waitForSelector('#view[data-run="1"]', { timeout: 60_000 });
+  // Loading solved A and B for the matching, and A again only if the dynamics' σ differs.
+  const loaded = Number(await page.getAttribute('#view', 'data-solves'));
+  assert.ok(loaded >= 2 && loaded <= 3, `${loaded} solves to load`);
+  // The mode view of A, drawn from the modes the run prepared.
+  await page.click('#tab-modes');
+  for (let tries = 0; ; tries++) {
+    const c = await census('#mode');
+    if (c.ink > 0.005 * c.pixels) break;
+    assert.ok(tries < 100, 'the mode view stays blank');
+    await page.waitForTimeout(100);
+  }
+  // Another matching method: a rematch and a live re-run.
+  await page.selectOption('#param-matching-method', 'optimal');
+  await page.waitForSelector('#view[data-run="2"]', { timeout: 30_000 });
+  // Another k: a live re-run.
+  await page.fill('#param-k', String(2 * Number(await page.inputValue('#param-k'))));
+  await page.dispatchEvent('#param-k', 'change');
+  await page.waitForSelector('#view[data-run="3"]', { timeout: 30_000 });
+  await downloaded('button[data-export="gif"]');
+  await page.click('#run');
+  await page.waitForSelector('#view[data-run="4"]', { timeout: 30_000 });
+  assert.equal(Number(await page.getAttribute('#view', 'data-solves')), loaded);
 });
 
 test('the views draw at the device pixel ratio', async () => {

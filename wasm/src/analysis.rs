@@ -2,14 +2,16 @@
 //! of two shapes with its affinity matrix (method.md §3, eq. 9).
 
 use crate::error::{js, BindingError};
+use crate::prepared::with_prepared;
 use crate::straight_rgba;
-use physmorph::fem::{Material, Model, ModelParams, RigidModes, Sigma};
+use physmorph::fem::{Material, ModelParams, RigidModes, Sigma};
 use physmorph::io::shape_json;
 use physmorph::matching::{self, MatchParams, Matches};
-use physmorph::modal::{Modes, ModesReport};
+use physmorph::modal::{ModesReport, PreparedShape};
 use physmorph::render::{self, HeatMap, ModeView, Palette};
-use physmorph::Shape;
+use physmorph::{Error, Shape};
 use serde::Deserialize;
+use std::sync::Arc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
 
@@ -57,9 +59,7 @@ pub(crate) fn model_params(json: &str) -> Result<ModelParams, BindingError> {
 /// by mode and phase by phase for the animated mode view.
 #[wasm_bindgen]
 pub struct ModalShape {
-    shape: Shape,
-    model: Model,
-    modes: Modes,
+    prepared: Arc<PreparedShape>,
 }
 
 #[wasm_bindgen]
@@ -75,17 +75,22 @@ impl ModalShape {
     /// Number of modes, 2m.
     #[wasm_bindgen(getter)]
     pub fn count(&self) -> usize {
-        self.modes.len()
+        self.prepared.modes.len()
     }
 
     /// ω² of each mode, ascending (normalised units).
     pub fn eigenvalues(&self) -> Vec<f64> {
-        self.modes.eigenvalues.clone()
+        self.prepared.modes.eigenvalues.clone()
     }
 
     /// The physmorph-modes/1 JSON of the shape (without the matrices).
     pub fn report(&self) -> String {
-        let report = ModesReport::of(&self.shape.nodes, &self.model, &self.modes, false);
+        let report = ModesReport::of(
+            &self.prepared.shape.nodes,
+            &self.prepared.model,
+            &self.prepared.modes,
+            false,
+        );
         // A report holds only finite numbers and strings, which JSON always represents.
         physmorph::export::json(&report).unwrap_or_default()
     }
@@ -109,14 +114,9 @@ impl ModalShape {
 impl ModalShape {
     /// [`ModalShape::new_js`] with the binding's error.
     pub fn new(shape_json: &str, params: &str) -> Result<ModalShape, BindingError> {
-        let shape = shape(shape_json)?;
-        let model = Model::build(&shape, &model_params(params)?)?;
-        let modes = Modes::of(&model)?;
-        Ok(ModalShape {
-            shape,
-            model,
-            modes,
-        })
+        let (shape, params) = (shape(shape_json)?, model_params(params)?);
+        let prepared = with_prepared(|kept| kept.get(&shape, &params)).map_err(Error::from)?;
+        Ok(ModalShape { prepared })
     }
 
     /// The pixels of [`ModalShape::view`].
@@ -128,18 +128,25 @@ impl ModalShape {
         width: u32,
         height: u32,
     ) -> Result<Vec<u8>, BindingError> {
-        let count = self.modes.len();
+        let count = self.prepared.modes.len();
         if index >= count {
             return Err(BindingError::ModeOutOfRange { index, count });
         }
-        let mode: Vec<f64> = self.modes.vectors.column(index).iter().copied().collect();
+        let mode: Vec<f64> = self
+            .prepared
+            .modes
+            .vectors
+            .column(index)
+            .iter()
+            .copied()
+            .collect();
         let label = format!(
             "mode {index} of {count}, omega^2 = {:.4}",
-            self.modes.eigenvalues[index]
+            self.prepared.modes.eigenvalues[index]
         );
         let view = ModeView {
-            nodes: &self.shape.nodes,
-            closed: self.shape.closed,
+            nodes: &self.prepared.shape.nodes,
+            closed: self.prepared.shape.closed,
             mode: &mode,
             amplitude,
             phase,
@@ -169,7 +176,8 @@ pub fn match_shapes(a: &str, b: &str, model: &str, params: &str) -> Result<Strin
     let params: MatchParams =
         serde_json::from_str(params).map_err(|e| BindingError::json("matching parameters", e))?;
     let model = model_params(model)?;
-    let matches = matching::match_shapes(&shape(a)?, &shape(b)?, &model, &params)?;
+    let (a, b) = (shape(a)?, shape(b)?);
+    let matches = with_prepared(|kept| matching::match_shapes_in(kept, &a, &b, &model, &params))?;
     Ok(matches.to_json())
 }
 

@@ -8,11 +8,13 @@
 mod analysis;
 mod error;
 mod morph;
+mod prepared;
 mod shapes;
 
 pub use analysis::{affinity_heatmap, match_shapes, ModalShape};
 pub use error::BindingError;
 pub use morph::{run as run_morph, Morph};
+pub use prepared::solve_count;
 pub use shapes::{
     contour_image, contour_rgba, defaults, draw_example_pair, example_canvas_side, example_pair,
     example_pairs, ExampleInfo,

@@ -3,6 +3,7 @@
 
 use crate::analysis::shape;
 use crate::error::{js, BindingError};
+use crate::prepared::with_prepared;
 use crate::straight_rgba;
 use physmorph::dynamics::Stop;
 use physmorph::export::{self, GifOptions, GifWriter};
@@ -120,7 +121,8 @@ pub fn run(
     } else {
         Some(Matches::from_json(matches, a.len(), b.len())?)
     };
-    let result = morph::morph_with_progress(&a, &b, matches.as_ref(), &config, progress)?;
+    let result =
+        with_prepared(|kept| morph::morph_in(kept, &a, &b, matches.as_ref(), &config, progress))?;
     Ok(Morph {
         result,
         renderer: None,

@@ -199,8 +199,14 @@ export interface Calls {
         readonly b: Uint8Array<ArrayBuffer>;
       } | null;
     };
-    /** `warpError` says why the images could not be morphed; the shapes' morph stands. */
-    readonly result: { readonly summary: MorphSummary; readonly warpError: string | null };
+    /** `warpError` says why the images could not be morphed; the shapes' morph stands.
+     * `solves` counts the modal solves the worker has made since it started (issue #23: an
+     * unchanged shape is never solved twice). */
+    readonly result: {
+      readonly summary: MorphSummary;
+      readonly warpError: string | null;
+      readonly solves: number;
+    };
   };
   frame: {
     readonly args: {
@@ -415,7 +421,9 @@ export function isReply(x: unknown): x is Reply {
       return isObject(x['matches']);
     case 'morph':
       return (
-        isObject(x['summary']) && (x['warpError'] === null || typeof x['warpError'] === 'string')
+        isObject(x['summary']) &&
+        (x['warpError'] === null || typeof x['warpError'] === 'string') &&
+        typeof x['solves'] === 'number'
       );
     case 'export':
       return (

@@ -72,6 +72,7 @@ function fake(overrides: Partial<Engine> = {}): Engine {
         free: () => {},
       };
     },
+    solveCount: () => 2,
     ...overrides,
   };
 }
@@ -212,7 +213,8 @@ describe('the morph', () => {
       session,
       (p) => progress.push(p.step),
     );
-    expect(run).toMatchObject({ kind: 'morph', summary: { steps: 3 } });
+    // The reply carries the worker's modal solves so far.
+    expect(run).toMatchObject({ kind: 'morph', summary: { steps: 3 }, solves: 2 });
     expect(progress).toEqual([0, 1, 2]);
     const frame = await answer(
       { id: 2, kind: 'frame', step: 2, style: {}, width: 2, height: 1 },

@@ -87,6 +87,8 @@ export interface Engine {
     config: string,
     progress: (step: number, meanDistance: number) => boolean,
   ): MorphHandle;
+  /** Modal solves made since the module was loaded (the core's counter). */
+  solveCount(): number;
 }
 
 /** The message of anything thrown: the core throws `Error`s with its one-line message. */
@@ -227,7 +229,13 @@ export function answer(
         } catch (thrown) {
           warpError = messageOf(thrown);
         }
-        return { id, kind: 'morph', summary: parse<MorphSummary>(run.summary()), warpError };
+        return {
+          id,
+          kind: 'morph',
+          summary: parse<MorphSummary>(run.summary()),
+          warpError,
+          solves: engine.solveCount(),
+        };
       }
       case 'frame': {
         const { step, style, width, height } = message;
@@ -458,6 +466,7 @@ export interface WasmCore {
     config: string,
     progress: (step: number, mean: number) => boolean,
   ): MorphHandle;
+  solveCount(): number;
 }
 
 /** Adapts the wasm-bindgen exports to an [`Engine`]. */
@@ -500,6 +509,7 @@ export function wasmEngine(core: WasmCore): Engine {
       };
     },
     morph: (a, b, matches, config, progress) => core.morph(a, b, matches, config, progress),
+    solveCount: () => core.solveCount(),
   };
 }
 

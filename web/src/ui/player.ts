@@ -381,7 +381,7 @@ export class Player {
       // Copies: the panes keep their own bytes.
       const images = host.images();
       const copies = images ? { a: images.a.slice(), b: images.b.slice() } : null;
-      const { summary, warpError } = await this.core.call(
+      const { summary, warpError, solves } = await this.core.call(
         'morph',
         { a: shapes[0], b: shapes[1], matches, config, images: copies },
         (p) => {
@@ -407,6 +407,8 @@ export class Player {
       ui.quality.textContent = describeQuality(summary.quality);
       ui.scrub.max = String(summary.steps - 1);
       ui.view.dataset['run'] = String(++this.runs);
+      // The worker's modal solves so far: the browser tests show none is repeated.
+      ui.view.dataset['solves'] = String(solves);
       this.step = live ? Math.round(place * (summary.steps - 1)) : 0;
       this.enable(true);
       await this.chart();
