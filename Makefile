@@ -87,7 +87,9 @@ test-e2e: $(PAGE) $(E2E_DEPS) chromium
 # The web benchmark, not a step of `make test`: wasm timings in Chromium and the shipped size.
 .PHONY: bench-web wasm-package
 
+# The native CLI is timed beside the page on the same shapes (issue #23's ratio).
 bench-web: $(PAGE) $(E2E_DEPS) chromium
+	cargo build --release -p physmorph
 	node tests/e2e/bench.js
 
 # The npm package of the wasm layer as it would be published (wasm/pkg: package.json with the

@@ -1,9 +1,14 @@
 // @ts-check
 // The web benchmark (not part of `make test`): serves the built page, runs bench.html in
-// headless Chromium and prints its wasm timings, then the shipped size gzipped. `make
-// bench-web`; NODES=60,200 picks the node counts.
+// headless Chromium and prints its wasm timings, then the native CLI's on the same traced
+// shapes and the ratio (issue #23), then the shipped size gzipped. `make bench-web`;
+// NODES=60,200 picks the node counts, PHYSMORPH the CLI (default target/release/physmorph).
 
 import { spawnSync } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { performance } from 'node:perf_hooks';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { startServer } from './serve.js';
@@ -11,6 +16,11 @@ import { startServer } from './serve.js';
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const NODES = process.env.NODES || '60,200,1000';
 const SIZE = fileURLToPath(new URL('../../web/scripts/size.js', import.meta.url));
+const CLI =
+  process.env.PHYSMORPH ||
+  fileURLToPath(new URL('../../target/release/physmorph', import.meta.url));
+/** Issue #23: the page's morph within 2.5× of the native CLI's on the same pair. */
+const RATIO_GOAL = 2.5;
 
 const server = await startServer();
 const browser = await chromium.launch({
@@ -32,6 +42,10 @@ try {
   failed = (await page.getAttribute('main', 'data-state')) !== 'ready';
   console.log(`wasm in ${browser.version()}:`);
   console.log((await page.textContent('#out')) ?? '');
+  if (!failed) {
+    const json = JSON.parse((await page.getAttribute('#out', 'data-json')) ?? '{}');
+    console.log(versusCli(json));
+  }
   console.log(await playback(await browser.newPage()));
 } finally {
   await browser.close();
@@ -98,4 +112,47 @@ async function playback(page) {
     `\nimage-morph playback (512×512, ${steps} steps at 30 steps/s, ${kept} frames kept): ` +
     `${dropped} of about ${3 * steps} steps dropped in three passes`
   );
+}
+
+/**
+ * Times `physmorph morph A.json B.json -q -o OUT` on the very shapes the page traced, as many
+ * runs as the page made (median), and prints the page's morph of those shapes against it.
+ * @param {{ runs: { what: string, nodes: number, ms: number }[],
+ *   shapes: { nodes: number, a: string, b: string }[] }} json
+ */
+function versusCli(json) {
+  const dir = mkdtempSync(join(tmpdir(), 'physmorph-bench-'));
+  const lines = [`\npage against the native CLI on the same shapes (${CLI}):`];
+  lines.push('nodes   page (wasm) ms   CLI ms   ratio   goal');
+  try {
+    for (const { nodes, a, b } of json.shapes) {
+      const [fa, fb, out] = ['a.json', 'b.json', 'out.json'].map((f) => join(dir, f));
+      writeFileSync(fa, a);
+      writeFileSync(fb, b);
+      const runs = nodes >= 1000 ? 1 : 5;
+      const times = [];
+      for (let r = 0; r < runs; r++) {
+        const t0 = performance.now();
+        const run = spawnSync(CLI, ['morph', fa, fb, '-q', '-o', out], { encoding: 'utf8' });
+        times.push(performance.now() - t0);
+        if (run.status !== 0) throw new Error(`${CLI} failed: ${run.stderr || run.error}`);
+      }
+      times.sort((x, y) => x - y);
+      const cli = times[Math.floor(runs / 2)] ?? NaN;
+      const page =
+        json.runs.find((r) => r.nodes === nodes && r.what === 'morph of the traced shapes')?.ms ??
+        NaN;
+      const ratio = page / cli;
+      lines.push(
+        `${String(nodes).padStart(5)} ${page.toFixed(1).padStart(16)} ${cli
+          .toFixed(1)
+          .padStart(
+            8,
+          )} ${ratio.toFixed(2).padStart(6)}×  ${ratio <= RATIO_GOAL ? 'met' : 'not met'} (≤ ${RATIO_GOAL}×)`,
+      );
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  return lines.join('\n');
 }

@@ -11,6 +11,8 @@ const out = document.querySelector('#out') as HTMLPreElement;
 const main = document.querySelector('main') as HTMLElement;
 const lines: string[] = [];
 const rows: { what: string; nodes: number; ms: number }[] = [];
+/** The traced pair at each node count, for timing the native CLI on the very same shapes. */
+const shapes: { nodes: number; a: string; b: string }[] = [];
 
 function print(what: string, nodes: number, ms: number): void {
   rows.push({ what, nodes, ms });
@@ -74,14 +76,18 @@ async function run(): Promise<void> {
   // contour's minimum 0.5 px.
   const side = 512;
   const [ea, fb] = await Promise.all([picture('ellipse', side), picture('flower', side)]);
-  const wholeMorph = (nodes: number) => {
+  const trace = (nodes: number) => {
     const params = JSON.stringify({ nodes });
-    return time(() => {
-      const a = core.contourRgba(ea.rgba, side, side, 'ellipse', params);
-      const b = core.contourRgba(fb.rgba, side, side, 'flower', params);
+    return {
+      a: core.contourRgba(ea.rgba, side, side, 'ellipse', params),
+      b: core.contourRgba(fb.rgba, side, side, 'flower', params),
+    };
+  };
+  const wholeMorph = (nodes: number) =>
+    time(() => {
+      const { a, b } = trace(nodes);
       return core.morph(a, b, '', '{}', () => true);
     });
-  };
   // Chromium first runs wasm in its baseline compiler and moves hot functions to the
   // optimising one as they run: a first, unmeasured morph lets the figures be those a
   // visitor's second and later morphs see (the first at 60 nodes took 10× longer).
@@ -99,6 +105,17 @@ async function run(): Promise<void> {
     }
     times.sort((x, y) => x - y);
     print('whole morph', nodes, times[Math.floor(times.length / 2)] ?? NaN);
+    // What `physmorph morph A.json B.json` does, on the traced shapes: matching and dynamics.
+    const pair = trace(nodes);
+    shapes.push({ nodes, ...pair });
+    const given: number[] = [];
+    for (let r = 0; r < runs; r++) {
+      const [m, ms] = time(() => core.morph(pair.a, pair.b, '', '{}', () => true));
+      m.free();
+      given.push(ms);
+    }
+    given.sort((x, y) => x - y);
+    print('morph of the traced shapes', nodes, given[Math.floor(given.length / 2)] ?? NaN);
     const last = morph.steps - 1;
     const { width, height } = FRAME;
     morph.frame(0, '{}', width, height);
@@ -127,7 +144,7 @@ async function run(): Promise<void> {
     }
     morph.free();
   }
-  out.dataset['json'] = JSON.stringify({ format: 'physmorph-bench-web/1', runs: rows });
+  out.dataset['json'] = JSON.stringify({ format: 'physmorph-bench-web/1', runs: rows, shapes });
   main.dataset['state'] = 'ready';
 }
 
