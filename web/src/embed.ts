@@ -14,7 +14,8 @@ import { messageOf } from './service';
 import { spawnWorker } from './spawn';
 import { outlineOfPath } from './svg-shape';
 import { advance, readSession, initialState, COLOR_MODES, type ColorMode } from './state';
-import { bytesOfDataUrl, element, paint } from './ui/dom';
+import { bytesOfDataUrl, element, fitCanvas, paint } from './ui/dom';
+import { legendParts, showLegend } from './ui/legend';
 
 const ui = {
   main: element('main', HTMLElement),
@@ -24,6 +25,7 @@ const ui = {
   scrub: element('#scrub', HTMLInputElement),
   color: element('#color', HTMLSelectElement),
   status: element('#status', HTMLParagraphElement),
+  legend: legendParts(),
 };
 
 const core = new Core(spawnWorker);
@@ -138,13 +140,27 @@ function play(
   ui.controls.hidden = !controls;
   ui.scrub.max = String(summary.steps - 1);
   ui.color.value = color;
+  // Frames without text: the colour bar's caption and ticks are the browser's.
+  const style = () => ({ color, legend: true, markers: true, matches: true, labels: false });
+  const legend = () =>
+    core.call('legend', { style: style(), ticks: 4 }).then(
+      (reply) => showLegend(ui.legend, reply.legend),
+      (thrown: unknown) => {
+        ui.status.textContent = messageOf(thrown);
+      },
+    );
+  // A draw asked for while one is under way (a resize clears the canvas) follows it.
+  let again = false;
   const draw = async () => {
-    if (busy) return;
+    if (busy) {
+      again = true;
+      return;
+    }
     busy = true;
     try {
       const { picture } = await core.call('frame', {
         step: Math.floor(step),
-        style: { color, legend: true, markers: true, matches: true },
+        style: style(),
         width: ui.view.width,
         height: ui.view.height,
       });
@@ -153,6 +169,10 @@ function play(
       ui.view.dataset['step'] = String(Math.floor(step));
     } finally {
       busy = false;
+      if (again) {
+        again = false;
+        void draw();
+      }
     }
   };
   const label = () => {
@@ -182,11 +202,15 @@ function play(
   ui.color.addEventListener('change', () => {
     if (COLOR_MODES.includes(ui.color.value as ColorMode)) color = ui.color.value as ColorMode;
     void draw();
+    void legend();
   });
   label();
   ui.status.textContent = describeRun(summary);
   ui.main.dataset['state'] = 'ready';
+  // The frame is drawn at the view's size in device pixels, and again when it changes.
+  fitCanvas(ui.view, () => void draw());
   void draw();
+  void legend();
   if (playing) requestAnimationFrame(tick);
 }
 

@@ -17,7 +17,8 @@ import { describeQuality } from '../quality';
 import { describeDamping, describeRun } from '../run-status';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
-import { download, element, fitCanvas, h, paint, say, type Fitted } from './dom';
+import { download, element, fitCanvas, paint, say, type Fitted } from './dom';
+import { legendParts, showLegend } from './legend';
 
 export interface PlayerHost {
   shapes(): [ShapeJson, ShapeJson] | null;
@@ -122,9 +123,7 @@ export class Player {
     exports: [...document.querySelectorAll<HTMLButtonElement>('button[data-export]')],
     live: element('#live', HTMLInputElement),
     pin: element('#pin', HTMLButtonElement),
-    legendCaption: element('#legend-caption', HTMLElement),
-    legendBar: element('#legend-bar', HTMLDivElement),
-    legendTicks: element('#legend-ticks', HTMLDivElement),
+    legend: legendParts(),
     stage: element('#stage', HTMLDivElement),
     pinnedFigure: element('#pinned-figure', HTMLElement),
     viewPinned: element('#view-pinned', HTMLCanvasElement),
@@ -300,33 +299,15 @@ export class Player {
 
   /** The colour bar of the run shown, in HTML: caption, gradient and ticks. */
   private async showLegend(): Promise<void> {
-    const ui = this.ui;
     if (!this.summary) {
-      ui.legendCaption.textContent = '';
-      ui.legendBar.style.background = '';
-      ui.legendTicks.replaceChildren();
+      showLegend(this.ui.legend, null);
       return;
     }
     try {
       const { legend } = await this.core.call('legend', { style: this.style(), ticks: 5 });
-      // The quantity and its unit's name; what the unit means is a hover away.
-      ui.legendCaption.textContent = legend.short_caption;
-      ui.legendCaption.title = legend.caption;
-      const n = Math.max(1, legend.colors.length - 1);
-      const stops = legend.colors.map(([r, g, b], k) => `rgb(${r} ${g} ${b}) ${(100 * k) / n}%`);
-      ui.legendBar.style.background = `linear-gradient(to right, ${stops.join(', ')})`;
-      ui.legendTicks.replaceChildren(
-        ...legend.ticks.map((tick) => {
-          const label = h('span', {}, tick.label);
-          label.style.left = `${100 * tick.t}%`;
-          // The end labels stay inside the bar's width.
-          const shift = tick.t < 0.08 ? 0 : tick.t > 0.92 ? -100 : -50;
-          label.style.transform = `translateX(${shift}%)`;
-          return label;
-        }),
-      );
+      showLegend(this.ui.legend, legend);
     } catch (thrown) {
-      if (!(thrown instanceof CancelledError)) say(ui.runError, messageOf(thrown));
+      if (!(thrown instanceof CancelledError)) say(this.ui.runError, messageOf(thrown));
     }
   }
 
