@@ -689,6 +689,27 @@ test('the demo page shows the iframe and the custom element', async () => {
     assert.ok(inner, `${selector}: no frame`);
     assert.deepEqual(await clippedText(inner), [], selector);
   }
+  // Each example lies inside its own section, and the sections do not overlap (the studio's
+  // columns once squeezed the iframe under the element's section).
+  const boxes = await page.evaluate(() =>
+    ['#embed-frame', '#viewer'].map((sel) => {
+      const box = (/** @type {Element} */ e) => e.getBoundingClientRect().toJSON();
+      const el = /** @type {HTMLElement} */ (document.querySelector(sel));
+      return { el: box(el), section: box(/** @type {Element} */ (el.closest('section'))) };
+    }),
+  );
+  for (const { el, section } of boxes) {
+    assert.ok(el.left >= section.left && el.right <= section.right + 0.5, JSON.stringify(boxes));
+  }
+  assert.ok(
+    await page.evaluate(() => document.documentElement.scrollWidth <= window.innerWidth),
+    'the demo page overflows horizontally',
+  );
+  const [first, second] = boxes.map((b) => b.section);
+  assert.ok(
+    first && second && (first.right <= second.left || first.bottom <= second.top),
+    JSON.stringify(boxes),
+  );
   await shot('09-demo');
 });
 
