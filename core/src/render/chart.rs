@@ -3,9 +3,10 @@
 //! morphing", is [`energy_displacement_chart`].
 
 use super::draw::{self, Marker};
-use super::legend::{self, nice_ticks};
+use super::legend::{self, nice_ticks, Tick};
 use super::trajectory::{ColorMode, Trajectory};
 use super::{canvas, text, RenderError};
+use serde::Serialize;
 use tiny_skia::Pixmap;
 
 /// One quantity to plot against the step number.
@@ -61,6 +62,141 @@ impl Axis {
     }
 }
 
+/// Checks the series of [`chart_with`]: one or two, the pinned run's as many or none, all
+/// finite.
+fn check(series: &[Series], pinned: &[Series]) -> Result<(), RenderError> {
+    if series.is_empty() || series.len() > 2 || !(pinned.is_empty() || pinned.len() == series.len())
+    {
+        return Err(RenderError::SeriesCount(series.len()));
+    }
+    if series
+        .iter()
+        .chain(pinned)
+        .any(|s| s.values.iter().any(|v| !v.is_finite()))
+    {
+        return Err(RenderError::NonFinite {
+            what: "chart values",
+        });
+    }
+    Ok(())
+}
+
+/// Steps along the horizontal axis: the longest series, at least 2.
+fn step_count(series: &[Series], pinned: &[Series]) -> usize {
+    series
+        .iter()
+        .chain(pinned)
+        .map(|s| s.values.len())
+        .max()
+        .unwrap_or(0)
+        .max(2)
+}
+
+/// Each series' axis, over its values and the pinned run's, about `count` ticks.
+fn axes_of(series: &[Series], pinned: &[Series], count: usize) -> Vec<Axis> {
+    series
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let both: Vec<f64> = s
+                .values
+                .iter()
+                .chain(pinned.get(k).map_or(&[][..], |p| p.values))
+                .copied()
+                .collect();
+            Axis::for_values(&both, count)
+        })
+        .collect()
+}
+
+/// A chart's content for a page that draws it itself, with the browser's text ([`chart_info`]):
+/// the same axes, ticks, colours and captions as [`chart_with`] draws.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ChartInfo {
+    /// Steps along the horizontal axis, numbered 0 to `steps` − 1.
+    pub steps: usize,
+    /// Whole step numbers to label on the horizontal axis.
+    pub step_ticks: Vec<Tick>,
+    /// One or two series: the first on the left axis, the second on the right.
+    pub series: Vec<SeriesInfo>,
+    /// The key's entry for the pinned run's dashed curves, when there is one.
+    pub pinned_caption: Option<String>,
+}
+
+/// One series of a [`ChartInfo`], on its own vertical axis.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SeriesInfo {
+    /// "quantity (unit)".
+    pub caption: String,
+    /// The caption with the unit's detail after its first ':' or ',' left out.
+    pub short_caption: String,
+    /// Its line and labels' colour, RGB.
+    pub color: [u8; 3],
+    /// The axis' ends: values at the bottom and the top of the plot.
+    pub min: f64,
+    /// See `min`.
+    pub max: f64,
+    /// Labelled values on the axis.
+    pub ticks: Vec<Tick>,
+    /// One value per step, step 0 first.
+    pub values: Vec<f64>,
+    /// The pinned run's values, dashed on the same axis.
+    pub pinned: Option<Vec<f64>>,
+}
+
+/// Ticks at `(value, label)` on an axis from `lo` to `hi`.
+fn ticks_on(ticks: &[(f64, String)], lo: f64, hi: f64) -> Vec<Tick> {
+    ticks
+        .iter()
+        .map(|(v, label)| Tick {
+            t: (v - lo) / (hi - lo),
+            value: *v,
+            label: label.clone(),
+        })
+        .collect()
+}
+
+/// What [`chart_with`] would draw, as data: about `y_count` ticks on each vertical axis and
+/// `x_count` on the step axis.
+pub fn chart_info(
+    series: &[Series],
+    pinned: &[Series],
+    y_count: usize,
+    x_count: usize,
+) -> Result<ChartInfo, RenderError> {
+    check(series, pinned)?;
+    let steps = step_count(series, pinned);
+    let axes = axes_of(series, pinned, y_count.clamp(2, 8));
+    let last = (steps - 1) as f64;
+    let whole: Vec<(f64, String)> = nice_ticks(0.0, last, x_count.clamp(2, 10))
+        .into_iter()
+        .filter(|(v, _)| v.fract() == 0.0)
+        .collect();
+    Ok(ChartInfo {
+        steps,
+        step_ticks: ticks_on(&whole, 0.0, last),
+        series: series
+            .iter()
+            .zip(&axes)
+            .enumerate()
+            .map(|(k, (sr, a))| SeriesInfo {
+                caption: legend::caption(sr.label, sr.unit),
+                short_caption: legend::short_caption(sr.label, sr.unit),
+                color: [COLORS[k][0], COLORS[k][1], COLORS[k][2]],
+                min: a.lo,
+                max: a.hi,
+                ticks: ticks_on(&a.ticks, a.lo, a.hi),
+                values: sr.values.to_vec(),
+                pinned: pinned.get(k).map(|p| p.values.to_vec()),
+            })
+            .collect(),
+        pinned_caption: (!pinned.is_empty()).then(|| PINNED_CAPTION.to_string()),
+    })
+}
+
+/// The key's entry for a pinned run.
+const PINNED_CAPTION: &str = "dashed: pinned run";
+
 /// Plots one or two series against the step number on a white background; the first uses the
 /// left axis, the second the right one, each axis labelled in its series' colour.
 pub fn chart(series: &[Series], width: u32, height: u32) -> Result<Pixmap, RenderError> {
@@ -75,44 +211,14 @@ pub fn chart_with(
     width: u32,
     height: u32,
 ) -> Result<Pixmap, RenderError> {
-    if series.is_empty() || series.len() > 2 || !(pinned.is_empty() || pinned.len() == series.len())
-    {
-        return Err(RenderError::SeriesCount(series.len()));
-    }
-    if series
-        .iter()
-        .chain(pinned)
-        .any(|s| s.values.iter().any(|v| !v.is_finite()))
-    {
-        return Err(RenderError::NonFinite {
-            what: "chart values",
-        });
-    }
+    check(series, pinned)?;
     let mut p = canvas(width, height, BACKGROUND)?;
     let ts = text::scale_for(width, height);
     let s = ts as f64;
     let lh = text::height(ts) as f64;
-    let steps = series
-        .iter()
-        .chain(pinned)
-        .map(|s| s.values.len())
-        .max()
-        .unwrap_or(0)
-        .max(2);
+    let steps = step_count(series, pinned);
     let y_count = ((height as f64 / (60.0 * s)) as usize).clamp(2, 8);
-    let axes: Vec<Axis> = series
-        .iter()
-        .enumerate()
-        .map(|(k, s)| {
-            let both: Vec<f64> = s
-                .values
-                .iter()
-                .chain(pinned.get(k).map_or(&[][..], |p| p.values))
-                .copied()
-                .collect();
-            Axis::for_values(&both, y_count)
-        })
-        .collect();
+    let axes = axes_of(series, pinned, y_count);
     let left = axes[0].widest_label(ts) as f64 + 12.0 * s;
     let right = axes
         .get(1)
@@ -146,7 +252,7 @@ pub fn chart_with(
         kx = entry(&mut p, kx, &caption, COLORS[k], None);
     }
     if !pinned.is_empty() {
-        let caption = text::fit("dashed: pinned run", width as f64 - kx - 24.0 * s, ts);
+        let caption = text::fit(PINNED_CAPTION, width as f64 - kx - 24.0 * s, ts);
         if !caption.is_empty() {
             entry(
                 &mut p,
@@ -294,6 +400,31 @@ pub fn compared_energy_displacement_chart(
     width: u32,
     height: u32,
 ) -> Result<Pixmap, RenderError> {
+    with_energy_displacement(traj, pinned, |current, pinned| {
+        chart_with(current, pinned, width, height)
+    })
+}
+
+/// What [`compared_energy_displacement_chart`] would draw, as data ([`chart_info`]), for a
+/// page that draws the chart with the browser's text.
+pub fn energy_displacement_chart_info(
+    traj: &Trajectory,
+    pinned: Option<&Trajectory>,
+    y_count: usize,
+    x_count: usize,
+) -> Result<ChartInfo, RenderError> {
+    with_energy_displacement(traj, pinned, |current, pinned| {
+        chart_info(current, pinned, y_count, x_count)
+    })
+}
+
+/// Calls `f` with the global strain energy and the displacement per step of `traj`, and of
+/// `pinned` when given (else no pinned series).
+fn with_energy_displacement<T>(
+    traj: &Trajectory,
+    pinned: Option<&Trajectory>,
+    f: impl FnOnce(&[Series], &[Series]) -> Result<T, RenderError>,
+) -> Result<T, RenderError> {
     let curves = |t: &Trajectory| -> Result<(Vec<f64>, Vec<f64>), RenderError> {
         t.validate(ColorMode::EnergyGlobal)?;
         let energy = t.steps.iter().map(|s| s.energy_global).collect();
@@ -318,9 +449,9 @@ pub fn compared_energy_displacement_chart(
     match pinned {
         Some(t) => {
             let (pe, pd) = curves(t)?;
-            chart_with(&current, &series(&pe, &pd, t.energy_unit), width, height)
+            f(&current, &series(&pe, &pd, t.energy_unit))
         }
-        None => chart_with(&current, &[], width, height),
+        None => f(&current, &[]),
     }
 }
 
@@ -400,6 +531,52 @@ mod tests {
         let (high, low) = (bottom_of(&alone).unwrap(), bottom_of(&compared).unwrap());
         assert!(low > high + 60, "{high} {low}");
         assert!(chart_with(&[one(&up)], &[one(&up), one(&up)], 400, 300).is_err());
+    }
+
+    #[test]
+    fn the_chart_as_data_has_the_drawn_axes_ticks_and_key() {
+        let up = [0.0, 1.0, 2.5, 3.0, 4.2];
+        let twice = [0.0, 2.0, 4.0, 6.0, 8.0, 9.1];
+        let down = [5.0, 4.0, 3.0, 2.0, 1.0];
+        let series = |label, unit, values| Series {
+            label,
+            unit,
+            values,
+        };
+        let current = [series("up", "m", &up[..]), series("down", "", &down[..])];
+        let pinned = [series("up", "m", &twice[..]), series("down", "", &down[..])];
+        let info = chart_info(&current, &pinned, 5, 6).unwrap();
+        // The steps of the longest series, whole step ticks inside them.
+        assert_eq!(info.steps, 6);
+        assert!(info
+            .step_ticks
+            .iter()
+            .all(|t| t.value.fract() == 0.0 && (0.0..=1.0).contains(&t.t) && t.value <= 5.0));
+        assert_eq!(info.pinned_caption.as_deref(), Some(PINNED_CAPTION));
+        // Each axis is the one the drawn chart uses: its values and the pinned run's inside.
+        for (k, sr) in info.series.iter().enumerate() {
+            let axis = &axes_of(&current, &pinned, 5)[k];
+            assert_eq!((sr.min, sr.max), (axis.lo, axis.hi));
+            assert_eq!(sr.values, current[k].values);
+            assert_eq!(sr.pinned.as_deref(), Some(pinned[k].values));
+            let all = sr.values.iter().chain(sr.pinned.iter().flatten());
+            assert!(all.into_iter().all(|v| (sr.min..=sr.max).contains(v)));
+            assert!(sr.ticks.iter().all(|t| (0.0..=1.0).contains(&t.t)
+                && (t.value - (sr.min + t.t * (sr.max - sr.min))).abs() < 1e-12));
+            assert_eq!(sr.color, [COLORS[k][0], COLORS[k][1], COLORS[k][2]]);
+        }
+        assert_eq!(info.series[0].caption, "up (m)");
+        assert_eq!(info.series[1].caption, "down");
+        // Without a pinned run, no pinned curves and no key entry for them; the same errors
+        // as the drawn chart.
+        let alone = chart_info(&current, &[], 5, 6).unwrap();
+        assert!(alone.pinned_caption.is_none() && alone.series.iter().all(|s| s.pinned.is_none()));
+        assert_eq!(
+            chart_info(&[], &[], 5, 6).unwrap_err(),
+            RenderError::SeriesCount(0)
+        );
+        let bad = [f64::INFINITY];
+        assert!(chart_info(&[series("x", "", &bad[..])], &[], 5, 6).is_err());
     }
 
     #[test]

@@ -176,20 +176,27 @@ pub fn legend_info(
         scale: traj.scale(style.color),
         palette: style.palette,
     };
-    let colors = (0..LEGEND_STOPS)
-        .map(|k| {
-            let [r, g, b, _] = style.palette.color(k as f64 / (LEGEND_STOPS - 1) as f64);
-            [r, g, b]
-        })
-        .collect();
-    Ok(LegendInfo {
-        caption: legend.caption(),
-        short_caption: super::legend::short_caption(legend.title, legend.unit),
-        min: legend.scale.min,
-        max: legend.scale.max,
-        ticks: legend.ticks(count),
-        colors,
-    })
+    Ok(LegendInfo::of(&legend, count))
+}
+
+impl LegendInfo {
+    /// The colour bar `legend` for a page to draw itself, about `count` ticks.
+    pub fn of(legend: &Legend, count: usize) -> LegendInfo {
+        let colors = (0..LEGEND_STOPS)
+            .map(|k| {
+                let [r, g, b, _] = legend.palette.color(k as f64 / (LEGEND_STOPS - 1) as f64);
+                [r, g, b]
+            })
+            .collect();
+        LegendInfo {
+            caption: legend.caption(),
+            short_caption: super::legend::short_caption(legend.title, legend.unit),
+            min: legend.scale.min,
+            max: legend.scale.max,
+            ticks: legend.ticks(count),
+            colors,
+        }
+    }
 }
 
 /// One step, in pixels and colour levels.

@@ -22,6 +22,21 @@ pub struct HeatMap<'a> {
     pub title: &'a str,
     /// Its unit; empty for none.
     pub unit: &'a str,
+    /// Whether to draw any text: the indices, the caption and the colour bar
+    /// ([`heatmap_legend`]). Without, the cells take the whole picture and a page writes its
+    /// own.
+    pub labels: bool,
+}
+
+/// The colour bar of a heat map: its quantity over the range of its values.
+pub fn heatmap_legend<'a>(map: &HeatMap<'a>, palette: Palette) -> Legend<'a> {
+    Legend {
+        title: map.title,
+        unit: map.unit,
+        scale: Scale::of(map.values.iter().flatten().copied())
+            .unwrap_or(Scale { min: 0.0, max: 0.0 }),
+        palette,
+    }
 }
 
 /// Draws the matrix with square cells as large as fit, row 0 at the top, labelled with row
@@ -56,8 +71,8 @@ pub fn heatmap(
             n: cols,
         });
     }
-    let scale =
-        Scale::of(map.values.iter().flatten().copied()).unwrap_or(Scale { min: 0.0, max: 0.0 });
+    let lg = heatmap_legend(map, palette);
+    let scale = lg.scale;
     let bg = palette.background();
     let ink = ink_for(bg);
     let mut p = canvas(width, height, bg)?;
@@ -70,10 +85,17 @@ pub fn heatmap(
         .map(|(_, l)| text::width(l, ts))
         .max()
         .unwrap_or(0) as f64;
-    let left = label_w + 10.0 * s;
-    let top = lh + 12.0 * s;
-    let bottom = legend::height(ts) as f64 + lh + 22.0 * s;
-    let avail_w = (width as f64 - left - 10.0 * s).max(1.0);
+    let (left, top, bottom, right) = if map.labels {
+        (
+            label_w + 10.0 * s,
+            lh + 12.0 * s,
+            legend::height(ts) as f64 + lh + 22.0 * s,
+            10.0 * s,
+        )
+    } else {
+        (0.0, 0.0, 0.0, 0.0)
+    };
+    let avail_w = (width as f64 - left - right).max(1.0);
     let avail_h = (height as f64 - top - bottom).max(1.0);
     let cell = (avail_w / cols as f64).min(avail_h / rows as f64);
     let (x0, y0) = (left, top);
@@ -114,6 +136,9 @@ pub fn heatmap(
         TARGET,
     );
 
+    if !map.labels {
+        return Ok(p);
+    }
     for (v, label) in &row_ticks {
         if v.fract() != 0.0 || *v as usize >= rows {
             continue;
@@ -138,12 +163,6 @@ pub fn heatmap(
         text::fit(short, room, ts)
     };
     text::draw(&mut p, x0 as i32, (4.0 * s) as i32, &caption, ts, ink);
-    let lg = Legend {
-        title: map.title,
-        unit: map.unit,
-        scale,
-        palette,
-    };
     let la = PixelRect {
         x: 12.0 * s,
         y: height as f64 - legend::height(ts) as f64 - 6.0 * s,
@@ -167,6 +186,7 @@ mod tests {
             marks: &[],
             title: "z",
             unit: "",
+            labels: true,
         };
         let p = heatmap(&map, Palette::Grey, 300, 260).unwrap();
         // At this size the cells are about 86 px square, from y = 20 to 193: rows 60 and 150
@@ -189,6 +209,27 @@ mod tests {
     }
 
     #[test]
+    fn without_labels_the_cells_take_the_whole_picture_and_the_legend_is_the_values_range() {
+        let values = vec![vec![0.0, 1.0], vec![2.0, 5.0]];
+        let map = HeatMap {
+            values: &values,
+            marks: &[],
+            title: "z",
+            unit: "",
+            labels: false,
+        };
+        // 200 × 200 in 2 × 2 cells of 100 px: each quarter is its value's grey, corner to
+        // corner, with no margin, index, caption or colour bar.
+        let p = heatmap(&map, Palette::Grey, 200, 200).unwrap();
+        let grey = |v: f64| Palette::Grey.color(v / 5.0)[0];
+        for (x, y, v) in [(1, 1, 0.0), (198, 1, 1.0), (1, 198, 2.0), (198, 198, 5.0)] {
+            assert_eq!(p.pixel(x, y).unwrap().red(), grey(v), "({x}, {y})");
+        }
+        let lg = heatmap_legend(&map, Palette::Grey);
+        assert_eq!((lg.scale.min, lg.scale.max, lg.title), (0.0, 5.0, "z"));
+    }
+
+    #[test]
     fn refuses_bad_matrices() {
         let ragged = vec![vec![0.0, 1.0], vec![2.0]];
         let map = HeatMap {
@@ -196,6 +237,7 @@ mod tests {
             marks: &[],
             title: "",
             unit: "",
+            labels: true,
         };
         assert!(matches!(
             heatmap(&map, Palette::Viridis, 100, 100),

@@ -34,11 +34,7 @@ pub struct Tick {
 impl Legend<'_> {
     /// "title (unit)", or the title alone without a unit.
     pub fn caption(&self) -> String {
-        if self.unit.is_empty() {
-            self.title.to_string()
-        } else {
-            format!("{} ({})", self.title, self.unit)
-        }
+        caption(self.title, self.unit)
     }
 
     /// The caption as long as fits in `width` pixels at text scale `ts` ([`caption_within`]).
@@ -86,6 +82,15 @@ pub(crate) fn caption_within(title: &str, unit: &str, width: f64, ts: u32) -> St
         return short;
     }
     text::fit(title, width, ts)
+}
+
+/// "title (unit)", or the title alone without a unit.
+pub(crate) fn caption(title: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        title.to_string()
+    } else {
+        format!("{title} ({unit})")
+    }
 }
 
 /// "title (unit)" with the unit cut at its first ':' or ',': its name without the detail

@@ -32,7 +32,8 @@ mod view;
 pub(crate) mod test_support;
 
 pub use chart::{
-    chart, chart_with, compared_energy_displacement_chart, energy_displacement_chart, Series,
+    chart, chart_info, chart_with, compared_energy_displacement_chart, energy_displacement_chart,
+    energy_displacement_chart_info, ChartInfo, Series, SeriesInfo,
 };
 pub use colormap::{lightness, Palette, Scale};
 pub(crate) use draw::mix;
@@ -41,9 +42,9 @@ pub use frame::{
     draw_frame, frame, frame_sequence, legend_info, Backdrop, FrameRenderer, FrameStyle,
     LegendInfo, ViewMode, LEGEND_STOPS,
 };
-pub use heatmap::{heatmap, HeatMap};
+pub use heatmap::{heatmap, heatmap_legend, HeatMap};
 pub use legend::{format_value, nice_ticks, Legend, Tick};
-pub use mode_view::{mode_view, ModeView};
+pub use mode_view::{mode_legend, mode_view, ModeView};
 pub use outline::outline;
 pub use trajectory::{ColorMode, StepData, Trajectory};
 pub use view::{Bounds, PixelRect, View};

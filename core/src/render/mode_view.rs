@@ -26,6 +26,19 @@ pub struct ModeView<'a> {
     pub phase: f64,
     /// A line describing the mode (e.g. "mode 7, ω² = 0.12"), printed at the top.
     pub label: &'a str,
+    /// Whether to draw any text: the label and the colour bar ([`mode_legend`]). Without, the
+    /// mode takes the whole picture and a page writes both itself.
+    pub labels: bool,
+}
+
+/// The colour bar of a mode view: each node's share of the largest displacement, 0 to 1.
+pub fn mode_legend(palette: Palette) -> Legend<'static> {
+    Legend {
+        title: "share of the largest displacement",
+        unit: "",
+        scale: Scale { min: 0.0, max: 1.0 },
+        palette,
+    }
 }
 
 /// Draws the mode: the rest shape dashed and faint, a faint line from each node at rest to
@@ -80,13 +93,19 @@ pub fn mode_view(
     let mut p = canvas(width, height, bg)?;
     let ts = text::scale_for(width, height);
     let s = ts as f32;
-    let top = (text::height(ts) + 8 * ts) as f64;
-    let lh = legend::height(ts) as f64;
+    let (top, lh) = if mv.labels {
+        (
+            (text::height(ts) + 8 * ts) as f64,
+            legend::height(ts) as f64 + 8.0 * s as f64,
+        )
+    } else {
+        (0.0, 0.0)
+    };
     let area = PixelRect {
         x: 0.0,
         y: top,
         width: width as f64,
-        height: (height as f64 - top - lh - 8.0 * s as f64).max(1.0),
+        height: (height as f64 - top - lh).max(1.0),
     };
     let view = View::fit(content, area, 12.0 * ts as f64);
     let px =
@@ -101,20 +120,18 @@ pub fn mode_view(
     splat::polyline(&mut p, &moved, &colors, mv.closed, 2.0 * s);
     splat::discs(&mut p, &moved, &colors, 2.0 * s);
     draw::markers(&mut p, &rest, Marker::Ring, 2.0 * s, faint);
+    if !mv.labels {
+        return Ok(p);
+    }
     text::draw(&mut p, (10 * ts) as i32, (4 * ts) as i32, mv.label, ts, ink);
-    let lg = Legend {
-        title: "share of the largest displacement",
-        unit: "",
-        scale: Scale { min: 0.0, max: 1.0 },
-        palette,
-    };
+    let bar = legend::height(ts) as f64;
     let la = PixelRect {
         x: 12.0 * ts as f64,
-        y: height as f64 - lh - 6.0 * ts as f64,
+        y: height as f64 - bar - 6.0 * ts as f64,
         width: (width as f64 * 0.6).clamp(1.0, 480.0 * ts as f64),
-        height: lh,
+        height: bar,
     };
-    legend::draw(&mut p, &lg, la, ink, ts);
+    legend::draw(&mut p, &mode_legend(palette), la, ink, ts);
     Ok(p)
 }
 
@@ -123,6 +140,50 @@ mod tests {
     use super::*;
     use crate::examples::ellipse;
     use crate::render::test_support::changed_pixels;
+
+    #[test]
+    fn without_labels_the_mode_takes_the_whole_picture() {
+        // A tall ellipse, so that the picture's height sets the scale.
+        let nodes = ellipse(Point::new(100.0, 100.0), 30.0, 50.0, 0.0, 24);
+        let mode: Vec<f64> = nodes
+            .iter()
+            .map(|p| p.x - 100.0)
+            .chain(nodes.iter().map(|p| p.y - 100.0))
+            .collect();
+        let draw = |labels| {
+            let mv = ModeView {
+                nodes: &nodes,
+                closed: true,
+                mode: &mode,
+                amplitude: 10.0,
+                phase: 0.0,
+                labels,
+                label: "a label",
+            };
+            mode_view(&mv, Palette::Viridis, 200, 200).unwrap()
+        };
+        // Rows with any ink: with the label above and the colour bar below, the first and
+        // the last rows are text; without, only the shape is drawn, and it spans the height
+        // but for the view's 12 px margins (less the nodes' discs).
+        let inked = |p: &Pixmap| -> Vec<u32> {
+            (0..200)
+                .filter(|&y| {
+                    (0..200).any(|x| {
+                        let q = p.pixel(x, y).unwrap();
+                        q.red().min(q.green()).min(q.blue()) < 240
+                    })
+                })
+                .collect()
+        };
+        let (with, without) = (inked(&draw(true)), inked(&draw(false)));
+        assert!(with[0] < 8 && *with.last().unwrap() > 185, "{with:?}");
+        let (top, bottom) = (without[0], *without.last().unwrap());
+        assert!(
+            top >= 8 && bottom <= 192 && bottom - top >= 170,
+            "{top} {bottom}"
+        );
+        assert_eq!(mode_legend(Palette::Viridis).scale.max, 1.0);
+    }
 
     #[test]
     fn phase_moves_the_shape_and_half_a_period_mirrors_it() {
@@ -137,6 +198,7 @@ mod tests {
                 mode: &mode,
                 amplitude: 20.0,
                 phase,
+                labels: true,
                 label: "stretch",
             };
             mode_view(&mv, Palette::Viridis, 200, 200).unwrap()
@@ -169,6 +231,7 @@ mod tests {
             mode: &[0.0; 6],
             amplitude: 1.0,
             phase: 0.0,
+            labels: true,
             label: "",
         };
         assert!(matches!(
