@@ -187,6 +187,11 @@ test('the page loads both example shapes, their matches and the teaching views',
   const before = await census('#mode');
   await page.waitForTimeout(400);
   assert.notEqual((await census('#mode')).hash, before.hash, 'the mode does not move');
+  // The views' text is the page's: the mode's caption and the colour bars of both views.
+  assert.match((await page.textContent('#mode-caption')) ?? '', /^mode \d+ of \d+, ω² = \S+$/);
+  assert.equal(await page.textContent('#mode-legend-caption'), 'share of the largest displacement');
+  assert.match((await page.textContent('#affinity-legend-caption')) ?? '', /^affinity Z/);
+  assert.ok((await page.locator('#affinity-legend-ticks span').count()) >= 2);
   await shot('01-loaded');
 });
 

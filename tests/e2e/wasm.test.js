@@ -124,6 +124,7 @@ test('modes and matching: bad shapes, parameters, indices and pairs are refused'
   refused('mode out of range', () => modal.view(modal.count, 0, 10, 50, 50));
   refused('mode view of zero size', () => modal.view(0, 0, 10, 0, 0));
   survives('non-finite phase and amplitude', () => modal.view(6, NaN, Infinity, 50, 50));
+  refused('caption of a mode out of range', () => modal.info(modal.count, 3));
   modal.free();
   refused('unknown criterion', () => core.matchShapes(sa, sb, '{}', '{"method": "best"}'));
   refused('matching parameters not JSON', () => core.matchShapes(sa, sb, '{}', '['));
@@ -133,6 +134,9 @@ test('modes and matching: bad shapes, parameters, indices and pairs are refused'
     core.affinityHeatmap(core.givenMatches(Uint32Array.of(0, 0, 1, 1), 10, 10), 40, 40),
   );
   refused('matches not JSON', () => core.affinityHeatmap('{', 40, 40));
+  refused('colour bar of matches without affinity', () =>
+    core.affinityLegend(core.givenMatches(Uint32Array.of(0, 0, 1, 1), 10, 10), 4),
+  );
   refused('affinity of the wrong shape', () =>
     core.affinityHeatmap(
       '{"format": "physmorph-matches/1", "pairs": [[5, 5]], "affinity": [[1, 2], [3]]}',
@@ -175,7 +179,6 @@ test('the morph: bad matches and parameters are refused; its frames and exports 
   refused('unknown colour mode', () => run.frame(0, '{"color": "rainbow"}', 40, 40));
   refused('frame of zero size', () => run.frame(0, '{}', 0, 0));
   refused('frame too large', () => run.frame(0, '{}', 100000, 100000));
-  refused('chart of zero size', () => run.chart(0, 10));
   refused('GIF of zero size', () => run.gif('{}', 0, 0, 50));
   refused('PNG of a step beyond the morph', () => run.png(999, '{}', 40, 40));
   refused('SVG style not JSON', () => run.svg('['));

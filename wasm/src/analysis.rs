@@ -8,9 +8,9 @@ use physmorph::fem::{Material, ModelParams, RigidModes, Sigma};
 use physmorph::io::shape_json;
 use physmorph::matching::{self, MatchParams, Matches};
 use physmorph::modal::{ModesReport, PreparedShape};
-use physmorph::render::{self, HeatMap, ModeView, Palette};
+use physmorph::render::{self, format_value, HeatMap, LegendInfo, ModeView, Palette};
 use physmorph::{Error, Shape};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
@@ -96,7 +96,8 @@ impl ModalShape {
     }
 
     /// Draws mode `index` at phase `phase` (radians), its node moving most displaced by
-    /// `amplitude` pixels at phase 0, on a `width` × `height` picture (straight RGBA).
+    /// `amplitude` pixels at phase 0, on a `width` × `height` picture (straight RGBA), without
+    /// text: [`ModalShape::info_js`] gives its caption and colour bar.
     pub fn view(
         &self,
         index: usize,
@@ -109,6 +110,13 @@ impl ModalShape {
             .map(Clamped)
             .map_err(js)
     }
+
+    /// Mode `index`'s caption and the view's colour bar, about `ticks` ticks, as JSON
+    /// `{"caption": "mode 6 of 120, ω² = 0.0123", "legend": LegendInfo}`.
+    #[wasm_bindgen(js_name = info)]
+    pub fn info_js(&self, index: usize, ticks: usize) -> Result<String, JsError> {
+        self.info(index, ticks).map_err(js)
+    }
 }
 
 impl ModalShape {
@@ -117,6 +125,31 @@ impl ModalShape {
         let (shape, params) = (shape(shape_json)?, model_params(params)?);
         let prepared = with_prepared(|kept| kept.get(&shape, &params)).map_err(Error::from)?;
         Ok(ModalShape { prepared })
+    }
+
+    /// The JSON of [`ModalShape::info_js`].
+    pub fn info(&self, index: usize, ticks: usize) -> Result<String, BindingError> {
+        let count = self.prepared.modes.len();
+        let omega2 = *self
+            .prepared
+            .modes
+            .eigenvalues
+            .get(index)
+            .ok_or(BindingError::ModeOutOfRange { index, count })?;
+        #[derive(Serialize)]
+        struct Info {
+            caption: String,
+            legend: LegendInfo,
+        }
+        let info = Info {
+            caption: format!(
+                "mode {index} of {count}, ω² = {}",
+                // Four significant digits.
+                format_value(omega2, omega2.abs() * 1e-3)
+            ),
+            legend: LegendInfo::of(&render::mode_legend(Palette::Viridis), ticks),
+        };
+        Ok(physmorph::export::json(&info)?)
     }
 
     /// The pixels of [`ModalShape::view`].
@@ -140,17 +173,15 @@ impl ModalShape {
             .iter()
             .copied()
             .collect();
-        let label = format!(
-            "mode {index} of {count}, omega^2 = {:.4}",
-            self.prepared.modes.eigenvalues[index]
-        );
+        // No text: the page writes the caption and the colour bar (ModalShape::info).
         let view = ModeView {
             nodes: &self.prepared.shape.nodes,
             closed: self.prepared.shape.closed,
             mode: &mode,
             amplitude,
             phase,
-            label: &label,
+            label: "",
+            labels: false,
         };
         Ok(straight_rgba(&render::mode_view(
             &view,
@@ -215,18 +246,40 @@ pub fn affinity_heatmap(matches: &str, width: u32, height: u32) -> Result<Vec<u8
     let matches: Matches =
         serde_json::from_str(matches).map_err(|e| BindingError::json("matches", e))?;
     let values = matches.affinity.as_ref().ok_or(BindingError::NoAffinity)?;
-    let map = HeatMap {
-        values,
-        marks: &matches.pairs,
-        title: "affinity Z (eq. 9)",
-        unit: "",
-    };
+    // No text: the page writes the caption and the colour bar (affinity_legend).
     Ok(straight_rgba(&render::heatmap(
-        &map,
+        &affinity_map(&matches, values),
         Palette::Viridis,
         width,
         height,
     )?))
+}
+
+/// The heat map of `matches`' affinity matrix `values`, drawn without text.
+fn affinity_map<'a>(matches: &'a Matches, values: &'a [Vec<f64>]) -> HeatMap<'a> {
+    HeatMap {
+        values,
+        marks: &matches.pairs,
+        title: "affinity Z (eq. 9)",
+        unit: "",
+        labels: false,
+    }
+}
+
+/// The colour bar of [`affinity_heatmap_js`] as the JSON of the core's `LegendInfo`, about
+/// `ticks` ticks, for the page to write.
+#[wasm_bindgen(js_name = affinityLegend)]
+pub fn affinity_legend_js(matches: &str, ticks: usize) -> Result<String, JsError> {
+    affinity_legend(matches, ticks).map_err(js)
+}
+
+/// The JSON of [`affinity_legend_js`].
+pub fn affinity_legend(matches: &str, ticks: usize) -> Result<String, BindingError> {
+    let matches: Matches =
+        serde_json::from_str(matches).map_err(|e| BindingError::json("matches", e))?;
+    let values = matches.affinity.as_ref().ok_or(BindingError::NoAffinity)?;
+    let legend = render::heatmap_legend(&affinity_map(&matches, values), Palette::Viridis);
+    Ok(physmorph::export::json(&LegendInfo::of(&legend, ticks))?)
 }
 
 #[cfg(test)]
@@ -262,6 +315,15 @@ mod tests {
         assert_ne!(still, turned);
         let err = modal.draw(modal.count(), 0.0, 1.0, 10, 10).unwrap_err();
         assert!(matches!(err, BindingError::ModeOutOfRange { .. }), "{err}");
+        // The caption and colour bar the page writes beside the view.
+        let info: serde_json::Value = serde_json::from_str(&modal.info(6, 3).unwrap()).unwrap();
+        let caption = info["caption"].as_str().unwrap();
+        assert!(
+            caption.starts_with(&format!("mode 6 of {}, ω² = ", modal.count())),
+            "{caption}"
+        );
+        assert_eq!(info["legend"]["max"], 1.0);
+        assert!(modal.info(modal.count(), 3).is_err());
     }
 
     #[test]
@@ -275,6 +337,17 @@ mod tests {
         assert_eq!((z.len(), z[0].len()), (m, n));
         let picture = affinity_heatmap(&json, 300, 320).unwrap();
         assert_eq!(picture.len(), 300 * 320 * 4);
+        // Its colour bar spans Z's values.
+        let legend: serde_json::Value =
+            serde_json::from_str(&affinity_legend(&json, 4).unwrap()).unwrap();
+        let (lo, hi) = z
+            .iter()
+            .flatten()
+            .fold((f64::MAX, f64::MIN), |(l, h), &v| (l.min(v), h.max(v)));
+        assert_eq!(
+            (legend["min"].as_f64(), legend["max"].as_f64()),
+            (Some(lo), Some(hi))
+        );
     }
 
     #[test]

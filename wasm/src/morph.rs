@@ -202,36 +202,24 @@ impl Morph {
         serde_json::to_string(&info).map_err(|e| JsError::new(&e.to_string()))
     }
 
-    /// The energy and displacement chart (the paper's figure 9), straight RGBA.
-    pub fn chart(&self, width: u32, height: u32) -> Result<Clamped<Vec<u8>>, JsError> {
-        let steps = self.result.step_data();
-        let traj = self
-            .result
-            .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
-        render::energy_displacement_chart(&traj, width, height)
-            .map(|p| Clamped(straight_rgba(&p)))
-            .map_err(|e| js(e.into()))
+    /// The energy and displacement chart (the paper's figure 9) as the JSON of the core's
+    /// `ChartInfo`, for the page to draw with the browser's text: about `y_ticks` ticks on
+    /// each vertical axis and `x_ticks` on the steps.
+    #[wasm_bindgen(js_name = chartInfo)]
+    pub fn chart_info_js(&self, y_ticks: usize, x_ticks: usize) -> Result<String, JsError> {
+        self.chart_info(None, y_ticks, x_ticks).map_err(js)
     }
 
-    /// [`Morph::chart`] with the curves of `pinned`, another morph, dashed on the same axes:
+    /// [`Morph::chart_info_js`] with the curves of `pinned`, another morph, on the same axes:
     /// two runs compared on one chart.
-    #[wasm_bindgen(js_name = chartWith)]
-    pub fn chart_with(
+    #[wasm_bindgen(js_name = chartInfoWith)]
+    pub fn chart_info_with_js(
         &self,
         pinned: &Morph,
-        width: u32,
-        height: u32,
-    ) -> Result<Clamped<Vec<u8>>, JsError> {
-        let (steps, other) = (self.result.step_data(), pinned.result.step_data());
-        let traj = self
-            .result
-            .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
-        let pinned_traj = pinned
-            .result
-            .trajectory(&other, &pinned.result.energy_unit, LOAD_UNIT);
-        render::compared_energy_displacement_chart(&traj, Some(&pinned_traj), width, height)
-            .map(|p| Clamped(straight_rgba(&p)))
-            .map_err(|e| js(e.into()))
+        y_ticks: usize,
+        x_ticks: usize,
+    ) -> Result<String, JsError> {
+        self.chart_info(Some(pinned), y_ticks, x_ticks).map_err(js)
     }
 
     /// An animated GIF of every step drawn with `style` at `width` × `height`, `delay_ms`
@@ -373,6 +361,26 @@ fn pixmap_of(bytes: &[u8]) -> Result<Pixmap, BindingError> {
 }
 
 impl Morph {
+    /// The JSON of [`Morph::chart_info_js`], with `pinned`'s curves when given.
+    pub fn chart_info(
+        &self,
+        pinned: Option<&Morph>,
+        y_ticks: usize,
+        x_ticks: usize,
+    ) -> Result<String, BindingError> {
+        let steps = self.result.step_data();
+        let traj = self
+            .result
+            .trajectory(&steps, &self.result.energy_unit, LOAD_UNIT);
+        let other = pinned.map(|p| p.result.step_data());
+        let pinned_traj = pinned
+            .zip(other.as_ref())
+            .map(|(p, steps)| p.result.trajectory(steps, &p.result.energy_unit, LOAD_UNIT));
+        let info =
+            render::energy_displacement_chart_info(&traj, pinned_traj.as_ref(), y_ticks, x_ticks)?;
+        Ok(physmorph::export::json(&info)?)
+    }
+
     /// The result.
     pub fn result(&self) -> &MorphResult {
         &self.result
@@ -535,6 +543,30 @@ mod tests {
         let q = &summary["quality"];
         assert!(q["halfway_area_ratio"].as_f64().unwrap() > 0.0);
         assert_eq!(q, &serde_json::to_value(&m.result().quality).unwrap());
+    }
+
+    #[test]
+    fn the_chart_comes_as_data_for_the_page_with_a_pinned_run_on_the_same_axes() {
+        let (a, b) = pair();
+        let long = run(&a, &b, "", r#"{"max_steps": 12}"#, &mut |_, _| true).unwrap();
+        let short = run(&a, &b, "", r#"{"max_steps": 4}"#, &mut |_, _| true).unwrap();
+        let info: serde_json::Value =
+            serde_json::from_str(&short.chart_info(Some(&long), 5, 6).unwrap()).unwrap();
+        // The step axis spans the longer run; each series has its run's values and the other's.
+        assert_eq!(info["steps"], long.steps().max(short.steps()));
+        let series = info["series"].as_array().unwrap();
+        assert_eq!(series.len(), 2);
+        for s in series {
+            assert_eq!(s["values"].as_array().unwrap().len(), short.steps());
+            assert_eq!(s["pinned"].as_array().unwrap().len(), long.steps());
+        }
+        assert!(series[0]["caption"]
+            .as_str()
+            .unwrap()
+            .starts_with("global strain energy"));
+        let alone: serde_json::Value =
+            serde_json::from_str(&short.chart_info(None, 5, 6).unwrap()).unwrap();
+        assert!(alone["pinned_caption"].is_null() && alone["series"][0]["pinned"].is_null());
     }
 
     #[test]

@@ -19,6 +19,7 @@ import {
   type Side,
 } from './state';
 import { element, paint, say } from './ui/dom';
+import { legendParts, showLegend } from './ui/legend';
 import { MatchesView } from './ui/matches';
 import { ParamsForm } from './ui/params';
 import { Pane } from './ui/pane';
@@ -44,6 +45,9 @@ const ui = {
   heatmapCaption: element('#heatmap-caption', HTMLElement),
   mode: element('#mode', HTMLCanvasElement),
   modeIndex: element('#mode-index', HTMLInputElement),
+  modeCaption: element('#mode-caption', HTMLOutputElement),
+  modeLegend: legendParts('mode-legend'),
+  affinityLegend: legendParts('affinity-legend'),
   modePlay: element('#mode-play', HTMLButtonElement),
   modeError: element('#mode-error', HTMLSpanElement),
   form: element('#param-form', HTMLFormElement),
@@ -183,12 +187,15 @@ async function start(): Promise<void> {
       if (run !== matchRun) return;
       modal = matches;
       say(ui.matchError, '');
-      const { picture } = await core.call('heatmap', {
+      const { picture, legend } = await core.call('heatmap', {
         matches,
         width: ui.heatmap.width,
         height: ui.heatmap.height,
       });
-      if (run === matchRun) paint(ui.heatmap, picture);
+      if (run === matchRun) {
+        paint(ui.heatmap, picture);
+        showLegend(ui.affinityLegend, legend);
+      }
     } catch (thrown) {
       if (run !== matchRun) return;
       // A cancelled morph restarted the worker and dropped this request: ask again.
@@ -409,7 +416,7 @@ class ModeAnimation {
     }
     this.busy = true;
     try {
-      const { picture, count } = await core.call('modeView', {
+      const { picture, count, caption, legend } = await core.call('modeView', {
         shape,
         model: this.model(),
         index,
@@ -420,6 +427,8 @@ class ModeAnimation {
       });
       ui.modeIndex.max = String(count - 1);
       paint(ui.mode, picture);
+      ui.modeCaption.textContent = caption;
+      showLegend(ui.modeLegend, legend);
       say(ui.modeError, '');
       this.phase = (this.phase + Math.PI / 12) % (2 * Math.PI);
       if (this.playing) this.timer = window.setTimeout(() => void this.frame(), 60);

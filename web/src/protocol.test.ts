@@ -46,6 +46,10 @@ describe('isRequest', () => {
     };
     expect(isRequest(gif)).toBe(true);
     expect(isRequest({ ...gif, what: 'mp4' })).toBe(false);
+    const chart = { id: 3, kind: 'chart', yTicks: 5, xTicks: 8 };
+    expect(isRequest(chart)).toBe(true);
+    expect(isRequest({ ...chart, yTicks: 1 })).toBe(false);
+    expect(isRequest({ ...chart, xTicks: 4.5 })).toBe(false);
   });
 });
 
@@ -91,7 +95,13 @@ describe('isReply', () => {
     expect(isReply(gif)).toBe(false);
     expect(isReply({ id: 7, kind: 'stopExport', stopping: true })).toBe(true);
     expect(isReply({ id: 7, kind: 'stopExport' })).toBe(false);
-    expect(isReply({ id: 5, kind: 'heatmap', picture: picture(2, 2) })).toBe(true);
+    const legend = { caption: 'z', ticks: [], colors: [] };
+    expect(isReply({ id: 5, kind: 'heatmap', picture: picture(2, 2), legend })).toBe(true);
+    // The heat map's and the mode view's text comes beside the picture.
+    expect(isReply({ id: 5, kind: 'heatmap', picture: picture(2, 2) })).toBe(false);
+    const mode = { id: 6, kind: 'modeView', picture: picture(2, 2), count: 4, legend };
+    expect(isReply({ ...mode, caption: 'mode 1 of 4' })).toBe(true);
+    expect(isReply(mode)).toBe(false);
     expect(isReply({ id: 5, kind: 'contour', shape: null })).toBe(false);
   });
 });

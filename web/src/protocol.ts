@@ -63,8 +63,32 @@ export interface LegendInfo {
   readonly short_caption: string;
   readonly min: number;
   readonly max: number;
-  readonly ticks: readonly { readonly t: number; readonly value: number; readonly label: string }[];
+  readonly ticks: readonly Tick[];
   readonly colors: readonly (readonly [number, number, number])[];
+}
+
+/** A labelled position on an axis or a colour bar: `t` from 0 at its low end to 1. */
+export interface Tick {
+  readonly t: number;
+  readonly value: number;
+  readonly label: string;
+}
+
+/** A chart's content for the page to draw with the browser's text (the core's `ChartInfo`). */
+export interface ChartInfo {
+  readonly steps: number;
+  readonly step_ticks: readonly Tick[];
+  readonly series: readonly {
+    readonly caption: string;
+    readonly short_caption: string;
+    readonly color: readonly [number, number, number];
+    readonly min: number;
+    readonly max: number;
+    readonly ticks: readonly Tick[];
+    readonly values: readonly number[];
+    readonly pinned: readonly number[] | null;
+  }[];
+  readonly pinned_caption: string | null;
 }
 
 /** What the page needs to play a morph without holding its (large) result. */
@@ -173,7 +197,8 @@ export interface Calls {
       readonly width: number;
       readonly height: number;
     };
-    readonly result: { readonly picture: Picture };
+    /** The matrix without text, and its colour bar for the page to write. */
+    readonly result: { readonly picture: Picture; readonly legend: LegendInfo };
   };
   modeView: {
     readonly args: {
@@ -185,7 +210,13 @@ export interface Calls {
       readonly width: number;
       readonly height: number;
     };
-    readonly result: { readonly picture: Picture; readonly count: number };
+    /** The mode without text; its caption and colour bar for the page to write. */
+    readonly result: {
+      readonly picture: Picture;
+      readonly count: number;
+      readonly caption: string;
+      readonly legend: LegendInfo;
+    };
   };
   morph: {
     readonly args: {
@@ -219,10 +250,15 @@ export interface Calls {
     };
     readonly result: { readonly picture: Picture };
   };
+  /** The energy chart's content, about `yTicks` ticks on each vertical axis and `xTicks` on the
+   * steps; `pinned`: with the pinned run's curves on the same axes. */
   chart: {
-    /** `pinned`: with the pinned run's curves dashed on the same axes. */
-    readonly args: { readonly width: number; readonly height: number; readonly pinned?: boolean };
-    readonly result: { readonly picture: Picture };
+    readonly args: {
+      readonly yTicks: number;
+      readonly xTicks: number;
+      readonly pinned?: boolean;
+    };
+    readonly result: { readonly chart: ChartInfo };
   };
   /** The colour bar of the last run's frames drawn with `style`, about `ticks` ticks. */
   legend: {
@@ -327,6 +363,11 @@ function isSide(x: unknown): x is number {
   return Number.isSafeInteger(x) && (x as number) > 0;
 }
 
+/** A number of ticks on an axis: a whole number from 2 to 20. */
+function isTickCount(x: unknown): x is number {
+  return Number.isSafeInteger(x) && (x as number) >= 2 && (x as number) <= 20;
+}
+
 function isByte(x: unknown): x is number {
   return Number.isInteger(x) && (x as number) >= 0 && (x as number) <= 255;
 }
@@ -368,10 +409,11 @@ export function isRequest(x: unknown): x is Request {
         x['colors'].every(isRgba)
       );
     case 'frame':
-    case 'chart':
     case 'heatmap':
     case 'modeView':
       return isSide(x['width']) && isSide(x['height']);
+    case 'chart':
+      return isTickCount(x['yTicks']) && isTickCount(x['xTicks']);
     case 'export':
       return (
         (EXPORT_KINDS as readonly unknown[]).includes(x['what']) &&
@@ -399,12 +441,15 @@ export function isReply(x: unknown): x is Reply {
         Array.isArray(x['examples']) && x['examples'].every(isExampleSummary) && isSide(x['side'])
       );
     case 'drawExample':
-    case 'heatmap':
-    case 'modeView':
     case 'frame':
-    case 'chart':
     case 'warp':
       return isPicture(x['picture']);
+    case 'heatmap':
+      return isPicture(x['picture']) && isObject(x['legend']);
+    case 'modeView':
+      return isPicture(x['picture']) && typeof x['caption'] === 'string' && isObject(x['legend']);
+    case 'chart':
+      return isObject(x['chart']) && Array.isArray(x['chart']['series']);
     case 'defaults':
       return isObject(x['defaults']);
     case 'pin':

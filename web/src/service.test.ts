@@ -34,9 +34,11 @@ function fake(overrides: Partial<Engine> = {}): Engine {
     givenMatches: (pairs) =>
       JSON.stringify({ format: 'physmorph-matches/1', pairs: [[pairs[0], pairs[1]]] }),
     affinityHeatmap: (_m, w, h) => new Uint8ClampedArray(w * h * 4),
+    affinityLegend: () => JSON.stringify({ caption: 'affinity Z (eq. 9)', ticks: [] }),
     modalShape: () => ({
       count: 6,
       view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
+      info: (i) => JSON.stringify({ caption: `mode ${i} of 6`, legend: { ticks: [] } }),
       free: () => {},
     }),
     morph: (_a, _b, _m, _c, progress) => {
@@ -51,8 +53,9 @@ function fake(overrides: Partial<Engine> = {}): Engine {
           pixmap = new Uint8ClampedArray(w * h * 4).fill(step);
         },
         pixels: () => pixmap,
-        chart: (w, h) => new Uint8ClampedArray(w * h * 4),
-        chartWith: (_p, w, h) => new Uint8ClampedArray(w * h * 4).fill(7),
+        chartInfo: () => JSON.stringify({ steps: 3, series: [{ values: [1, 2, 3] }] }),
+        chartInfoWith: () =>
+          JSON.stringify({ steps: 3, series: [{ values: [1, 2, 3], pinned: [3, 2, 1] }] }),
         legendInfo: () =>
           JSON.stringify({
             caption: 'load',
@@ -175,6 +178,7 @@ describe('answer', () => {
           return {
             count: 6,
             view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
+            info: () => JSON.stringify({ caption: 'mode', legend: {} }),
             free: () => freed++,
           };
         },
@@ -419,10 +423,10 @@ describe('the morph', () => {
     );
     expect(pinnedFrame).toMatchObject({ kind: 'frame' });
     const chart = await answer(
-      { id: 6, kind: 'chart', width: 2, height: 1, pinned: true },
+      { id: 6, kind: 'chart', yTicks: 5, xTicks: 6, pinned: true },
       session,
     );
-    expect(chart.kind === 'chart' && chart.picture.rgba[0]).toBe(7);
+    expect(chart.kind === 'chart' && chart.chart.series[0]?.pinned).toEqual([3, 2, 1]);
     await answer({ id: 7, ...morph }, session);
     expect(freed).toEqual([1]);
     await answer({ id: 8, kind: 'pin', on: false }, session);
@@ -436,7 +440,7 @@ describe('the morph', () => {
   });
 
   it('says to run the morph before asking for frames', async () => {
-    const reply = await answer({ id: 1, kind: 'chart', width: 2, height: 2 }, new Session(fake()));
+    const reply = await answer({ id: 1, kind: 'chart', yTicks: 5, xTicks: 6 }, new Session(fake()));
     expect(reply).toMatchObject({
       kind: 'error',
       message: 'there is no morph yet (run the morph first)',

@@ -12,6 +12,7 @@ import type { VideoTrack, VideoWriter } from './video';
 import {
   isAnimation,
   isRequest,
+  type ChartInfo,
   type Defaults,
   type ExportKind,
   type ProgressReply,
@@ -28,6 +29,8 @@ type Pixels = Uint8ClampedArray<ArrayBuffer>;
 export interface ModalShape {
   readonly count: number;
   view(index: number, phase: number, amplitude: number, width: number, height: number): Pixels;
+  /** Mode `index`'s caption and the view's colour bar: `{caption, legend}` JSON. */
+  info(index: number, ticks: number): string;
   free(): void;
 }
 
@@ -39,11 +42,12 @@ export interface MorphHandle {
   frame(step: number, style: string, width: number, height: number): void;
   /** A view of wasm memory, valid until the next call into the core. */
   pixels(): Uint8ClampedArray;
-  chart(width: number, height: number): Uint8ClampedArray;
+  /** The energy chart's content, the core's `ChartInfo` JSON. */
+  chartInfo(yTicks: number, xTicks: number): string;
   /** The colour bar of frames drawn with `style` (JSON), as the core's `LegendInfo` JSON. */
   legendInfo(style: string, ticks: number): string;
-  /** The chart with `pinned`'s curves dashed on the same axes. */
-  chartWith(pinned: MorphHandle, width: number, height: number): Uint8ClampedArray;
+  /** The chart's content with `pinned`'s curves on the same axes. */
+  chartInfoWith(pinned: MorphHandle, yTicks: number, xTicks: number): string;
   gifBegin(style: string, width: number, height: number, delayMs: number): number;
   warpGifBegin(delayMs: number): number;
   /** Draws or warps the next frame into the GIF begun; returns the frames encoded so far. */
@@ -79,6 +83,8 @@ export interface Engine {
   matchShapes(a: string, b: string, model: string, params: string): string;
   givenMatches(pairs: Uint32Array, m: number, n: number): string;
   affinityHeatmap(matches: string, width: number, height: number): Pixels;
+  /** The heat map's colour bar, the core's `LegendInfo` JSON. */
+  affinityLegend(matches: string, ticks: number): string;
   modalShape(shape: string, model: string): ModalShape;
   morph(
     a: string,
@@ -199,14 +205,26 @@ export function answer(
       }
       case 'heatmap': {
         const { matches, width, height } = message;
-        const rgba = engine.affinityHeatmap(JSON.stringify(matches), width, height);
-        return { id, kind: 'heatmap', picture: { width, height, rgba } };
+        const json = JSON.stringify(matches);
+        const rgba = engine.affinityHeatmap(json, width, height);
+        const legend = parse<LegendInfo>(engine.affinityLegend(json, 4));
+        return { id, kind: 'heatmap', picture: { width, height, rgba }, legend };
       }
       case 'modeView': {
         const { shape, model, index, phase, amplitude, width, height } = message;
         const modal = session.modalShape(shape, model);
         const rgba = modal.view(index, phase, amplitude, width, height);
-        return { id, kind: 'modeView', picture: { width, height, rgba }, count: modal.count };
+        const { caption, legend } = parse<{ caption: string; legend: LegendInfo }>(
+          modal.info(index, 3),
+        );
+        return {
+          id,
+          kind: 'modeView',
+          picture: { width, height, rgba },
+          count: modal.count,
+          caption,
+          legend,
+        };
       }
       case 'morph': {
         const { a, b, matches, config, images } = message;
@@ -246,14 +264,12 @@ export function answer(
         return { id, kind: 'frame', picture: { width, height, rgba } };
       }
       case 'chart': {
-        const { width, height } = message;
+        const { yTicks, xTicks } = message;
         const run = ready(session);
-        const rgba = owned(
-          message.pinned
-            ? run.chartWith(pinnedRun(session), width, height)
-            : run.chart(width, height),
-        );
-        return { id, kind: 'chart', picture: { width, height, rgba } };
+        const json = message.pinned
+          ? run.chartInfoWith(pinnedRun(session), yTicks, xTicks)
+          : run.chartInfo(yTicks, xTicks);
+        return { id, kind: 'chart', chart: parse<ChartInfo>(json) };
       }
       case 'legend': {
         const json = ready(session).legendInfo(JSON.stringify(message.style), message.ticks);
@@ -445,6 +461,7 @@ export interface WasmCore {
   matchShapes(a: string, b: string, model: string, params: string): string;
   givenMatches(pairs: Uint32Array, m: number, n: number): string;
   affinityHeatmap(matches: string, width: number, height: number): Uint8ClampedArray;
+  affinityLegend(matches: string, ticks: number): string;
   ModalShape: new (
     shape: string,
     params: string,
@@ -457,6 +474,7 @@ export interface WasmCore {
       width: number,
       height: number,
     ): Uint8ClampedArray;
+    info(index: number, ticks: number): string;
     free(): void;
   };
   morph(
@@ -497,6 +515,7 @@ export function wasmEngine(core: WasmCore): Engine {
     givenMatches: (pairs, m, n) => core.givenMatches(pairs, m, n),
     affinityHeatmap: (matches, width, height) =>
       owned(core.affinityHeatmap(matches, width, height)),
+    affinityLegend: (matches, ticks) => core.affinityLegend(matches, ticks),
     modalShape: (shape, model) => {
       const modal = new core.ModalShape(shape, model);
       return {
@@ -505,6 +524,7 @@ export function wasmEngine(core: WasmCore): Engine {
         },
         view: (index, phase, amplitude, width, height) =>
           owned(modal.view(index, phase, amplitude, width, height)),
+        info: (index, ticks) => modal.info(index, ticks),
         free: () => modal.free(),
       };
     },

@@ -8,19 +8,19 @@ import type { LegendInfo } from '../protocol';
 import { element, h } from './dom';
 import './legend.css';
 
-/** The elements of a colour bar: `#legend-caption`, `#legend-bar`, `#legend-ticks`. */
+/** The elements of a colour bar: `#P-caption`, `#P-bar`, `#P-ticks` for a prefix P. */
 export interface LegendParts {
   readonly caption: HTMLElement;
   readonly bar: HTMLDivElement;
   readonly ticks: HTMLDivElement;
 }
 
-/** The colour bar's elements of this page. */
-export function legendParts(): LegendParts {
+/** The elements of this page's colour bar `prefix` (`legend`, the morph view's, by default). */
+export function legendParts(prefix = 'legend'): LegendParts {
   return {
-    caption: element('#legend-caption', HTMLElement),
-    bar: element('#legend-bar', HTMLDivElement),
-    ticks: element('#legend-ticks', HTMLDivElement),
+    caption: element(`#${prefix}-caption`, HTMLElement),
+    bar: element(`#${prefix}-bar`, HTMLDivElement),
+    ticks: element(`#${prefix}-ticks`, HTMLDivElement),
   };
 }
 

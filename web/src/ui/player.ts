@@ -18,6 +18,7 @@ import { describeDamping, describeRun } from '../run-status';
 import { messageOf } from '../service';
 import { advance, COLOR_MODES, type ColorMode, type SessionState } from '../state';
 import { download, element, fitCanvas, paint, say, type Fitted } from './dom';
+import { drawChart, tickCounts } from './chart';
 import { legendParts, showLegend } from './legend';
 
 export interface PlayerHost {
@@ -568,13 +569,19 @@ export class Player {
     this.ui.view.dataset['dropped'] = String(this.dropped);
   }
 
+  /** The energy chart, drawn by the browser from the core's content at the canvas's size. */
   private async chart(): Promise<void> {
-    const { picture } = await this.core.call('chart', {
-      width: this.ui.chart.width,
-      height: this.ui.chart.height,
+    const canvas = this.ui.chart;
+    const box = canvas.getBoundingClientRect();
+    // A hidden tab's canvas has no box: its bitmap is drawn at 1:1 until it is shown.
+    const ratio = box.width > 0 ? canvas.width / box.width : 1;
+    const ticks = tickCounts(canvas.width / ratio, canvas.height / ratio);
+    const { chart } = await this.core.call('chart', {
+      yTicks: ticks.y,
+      xTicks: ticks.x,
       pinned: this.pinned !== null,
     });
-    paint(this.ui.chart, picture);
+    drawChart(canvas, chart, ratio);
   }
 
   /** Exports; an animation is encoded frame by frame in the worker, with its progress shown
