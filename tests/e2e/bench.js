@@ -116,14 +116,19 @@ async function playback(page) {
 
 /**
  * Times `physmorph morph A.json B.json -q -o OUT` on the very shapes the page traced, as many
- * runs as the page made (median), and prints the page's morph of those shapes against it.
+ * runs as the page made (median), and prints the page's cold morph of those shapes (both
+ * solved) and its Run once they are loaded (matched at loading) against it.
  * @param {{ runs: { what: string, nodes: number, ms: number }[],
  *   shapes: { nodes: number, a: string, b: string }[] }} json
  */
 function versusCli(json) {
   const dir = mkdtempSync(join(tmpdir(), 'physmorph-bench-'));
-  const lines = [`\npage against the native CLI on the same shapes (${CLI}):`];
-  lines.push('nodes   page (wasm) ms   CLI ms   ratio   goal');
+  const lines = [
+    `\npage against the native CLI on the same shapes (${CLI}), goal ≤ ${RATIO_GOAL}×:`,
+  ];
+  lines.push('nodes   CLI ms   page cold ms  ratio   page Run, loaded ms  ratio');
+  const page = (/** @type {number} */ nodes, /** @type {string} */ what) =>
+    json.runs.find((r) => r.nodes === nodes && r.what === what)?.ms ?? NaN;
   try {
     for (const { nodes, a, b } of json.shapes) {
       const [fa, fb, out] = ['a.json', 'b.json', 'out.json'].map((f) => join(dir, f));
@@ -139,16 +144,14 @@ function versusCli(json) {
       }
       times.sort((x, y) => x - y);
       const cli = times[Math.floor(runs / 2)] ?? NaN;
-      const page =
-        json.runs.find((r) => r.nodes === nodes && r.what === 'morph of the traced shapes')?.ms ??
-        NaN;
-      const ratio = page / cli;
+      const [coldMs, loadedMs] = [
+        page(nodes, 'morph of the shapes, cold'),
+        page(nodes, 'Run, shapes loaded'),
+      ];
+      const cell = (/** @type {number} */ ms, /** @type {number} */ width) =>
+        `${ms.toFixed(1).padStart(width)} ${(ms / cli).toFixed(2).padStart(6)}×`;
       lines.push(
-        `${String(nodes).padStart(5)} ${page.toFixed(1).padStart(16)} ${cli
-          .toFixed(1)
-          .padStart(
-            8,
-          )} ${ratio.toFixed(2).padStart(6)}×  ${ratio <= RATIO_GOAL ? 'met' : 'not met'} (≤ ${RATIO_GOAL}×)`,
+        `${String(nodes).padStart(5)} ${cli.toFixed(1).padStart(8)} ${cell(coldMs, 13)} ${cell(loadedMs, 20)}`,
       );
     }
   } finally {

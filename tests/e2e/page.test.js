@@ -725,10 +725,16 @@ test('the benchmark page prints the wasm timings', async () => {
   });
   const text = (await page.textContent('#out')) ?? '';
   assert.equal(await page.getAttribute('main', 'data-state'), 'ready', text);
-  for (const line of ['whole morph', 'morph of the traced shapes', 'one frame', 'one warped frame'])
-    assert.match(text, new RegExp(line));
+  const lines = [
+    'whole morph, cold',
+    'morph of the shapes, cold',
+    'Run, shapes loaded',
+    'one frame',
+    'one warped frame',
+  ];
+  for (const line of lines) assert.match(text, new RegExp(line));
   const json = JSON.parse((await page.getAttribute('#out', 'data-json')) ?? '{}');
-  assert.equal(json.runs.length, 4);
+  assert.equal(json.runs.length, lines.length);
   assert.ok(json.runs.every((/** @type {{ ms: number }} */ r) => r.ms > 0));
   // The traced pair, which make bench-web hands to the native CLI: two 30-node shape files.
   assert.equal(json.shapes.length, 1);

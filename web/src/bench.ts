@@ -83,11 +83,25 @@ async function run(): Promise<void> {
       b: core.contourRgba(fb.rgba, side, side, 'flower', params),
     };
   };
+  // The module keeps each shape's model and modes (issue #23): a morph of shapes met before
+  // solves nothing. The cold figures move both shapes by another whole pixel each run, the
+  // same work on other nodes, so that every run solves them as a first Run would.
+  let shift = 0;
+  const moved = (json: string) => {
+    const shape = JSON.parse(json) as { nodes: [number, number][] };
+    return JSON.stringify({ ...shape, nodes: shape.nodes.map(([x, y]) => [x + shift, y]) });
+  };
+  const cold = (a: string, b: string) => {
+    shift += 1;
+    return core.morph(moved(a), moved(b), '', '{}', () => true);
+  };
   const wholeMorph = (nodes: number) =>
     time(() => {
       const { a, b } = trace(nodes);
-      return core.morph(a, b, '', '{}', () => true);
+      return cold(a, b);
     });
+  const medianOf = (times: number[]) =>
+    times.sort((x, y) => x - y)[Math.floor(times.length / 2)] ?? NaN;
   // Chromium first runs wasm in its baseline compiler and moves hot functions to the
   // optimising one as they run: a first, unmeasured morph lets the figures be those a
   // visitor's second and later morphs see (the first at 60 nodes took 10× longer).
@@ -103,19 +117,28 @@ async function run(): Promise<void> {
       [morph, ms] = wholeMorph(nodes);
       times.push(ms);
     }
-    times.sort((x, y) => x - y);
-    print('whole morph', nodes, times[Math.floor(times.length / 2)] ?? NaN);
-    // What `physmorph morph A.json B.json` does, on the traced shapes: matching and dynamics.
+    print('whole morph, cold', nodes, medianOf(times));
+    // What `physmorph morph A.json B.json` does, on the traced shapes: matching and dynamics,
+    // both shapes solved.
     const pair = trace(nodes);
     shapes.push({ nodes, ...pair });
     const given: number[] = [];
     for (let r = 0; r < runs; r++) {
-      const [m, ms] = time(() => core.morph(pair.a, pair.b, '', '{}', () => true));
+      const [m, ms] = time(() => cold(pair.a, pair.b));
       m.free();
       given.push(ms);
     }
-    given.sort((x, y) => x - y);
-    print('morph of the traced shapes', nodes, given[Math.floor(given.length / 2)] ?? NaN);
+    print('morph of the shapes, cold', nodes, medianOf(given));
+    // The page's Run once both shapes are loaded: loading matched them (solving both), and
+    // Run morphs with those matches.
+    const matches = core.matchShapes(pair.a, pair.b, '{}', '{}');
+    const loaded: number[] = [];
+    for (let r = 0; r < runs; r++) {
+      const [m, ms] = time(() => core.morph(pair.a, pair.b, matches, '{}', () => true));
+      m.free();
+      loaded.push(ms);
+    }
+    print('Run, shapes loaded', nodes, medianOf(loaded));
     const last = morph.steps - 1;
     const { width, height } = FRAME;
     morph.frame(0, '{}', width, height);
