@@ -330,7 +330,14 @@ test('inputs and parameters survive a reload', async () => {
 
 /** Runs the morph and waits for its first frame. */
 async function morph() {
+  // The page's own first run may be under way or done: wait for the run this click makes.
+  const before = Number((await page.getAttribute('#view', 'data-run')) ?? 0);
   await page.click('#run');
+  await page.waitForFunction(
+    (n) => Number(document.querySelector('#view')?.getAttribute('data-run') ?? 0) > n,
+    before,
+    { timeout: 120_000 },
+  );
   await page.waitForSelector('#view[data-step]', { timeout: 120_000 });
   await page.waitForFunction(() =>
     /steps?, stopped by/.test(document.querySelector('#run-info')?.textContent ?? ''),
