@@ -388,7 +388,7 @@ export class Player {
       ui.dampingInfo.textContent = describeDamping(summary.damping);
       ui.quality.textContent = describeQuality(summary.quality);
       ui.scrub.max = String(summary.steps - 1);
-      ui.view.dataset['run'] = String(++this.runs);
+      ++this.runs;
       // The worker's modal solves so far: the browser tests show none is repeated.
       ui.view.dataset['solves'] = String(solves);
       this.step = live ? Math.round(place * (summary.steps - 1)) : 0;
@@ -402,6 +402,9 @@ export class Player {
       // they are, unless the user took the player over or ran again.
       const run = this.runs;
       const warming = this.warped ? this.warpAll(run) : Promise.resolve();
+      // Counted once shown, with its autoplay under way: a click that follows meets the
+      // player as the run left it.
+      ui.view.dataset['run'] = String(run);
       if (live && !wasPlaying) return;
       void warming.then(() => {
         if (run !== this.runs || this.playing || Math.floor(this.step) !== this.shownAt) return;
