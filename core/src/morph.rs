@@ -38,7 +38,7 @@ use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
 use crate::geometry::{centroid, stack, Point, Shape};
-use crate::matching::{match_shapes_in, MatchParams, Matches};
+use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
 pub use crate::record::Step;
@@ -358,7 +358,13 @@ pub fn prepare_in(
     // (common_sigma); `kept` then gives it to the dynamics below without a second solve.
     let matches = match matches {
         Some(m) => m.clone(),
-        None => match_shapes_in(kept, a, b, &params, &config.matching)?,
+        None => {
+            // As match_shapes_in, but a model that cannot be built is the morph's own error
+            // (Error::Fem, naming the parameter), not a matching error.
+            let (pa, pb) = common_sigma(a, b, &params);
+            let (ka, kb) = kept.pair((a, &pa), (b, &pb))?;
+            match_modes(a, &ka.modes, b, &kb.modes, &config.matching)?
+        }
     };
 
     // Method.md §8: the similarity of the matched pairs, applied to A.
