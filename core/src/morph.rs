@@ -38,7 +38,7 @@ use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
 use crate::geometry::{centroid, stack, Point, Shape};
-use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
+use crate::matching::{match_modes, prepared_for_matching, MatchParams, Matches};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
 pub use crate::record::Step;
@@ -361,8 +361,7 @@ pub fn prepare_in(
         None => {
             // As match_shapes_in, but a model that cannot be built is the morph's own error
             // (Error::Fem, naming the parameter), not a matching error.
-            let (pa, pb) = common_sigma(a, b, &params);
-            let (ka, kb) = kept.pair((a, &pa), (b, &pb))?;
+            let (ka, kb) = prepared_for_matching(kept, a, b, &params)?;
             match_modes(a, &ka.modes, b, &kb.modes, &config.matching)?
         }
     };

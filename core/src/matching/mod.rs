@@ -25,10 +25,11 @@ pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
 use crate::fem::{FemError, ModelParams, Sigma};
 use crate::geometry::{Point, Shape};
-use crate::modal::{ModalError, Modes, PrepareError, PreparedShapes};
+use crate::modal::{ModalError, Modes, PrepareError, PreparedShape, PreparedShapes};
 use crate::schema;
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Number of lowest modes skipped by default: the two translations and the rotation, which
 /// carry the rigid part of a change and say nothing about which node is which (paper §3).
@@ -336,9 +337,20 @@ pub fn match_shapes_in(
     model: &ModelParams,
     params: &MatchParams,
 ) -> Result<Matches, MatchError> {
-    let (pa, pb) = common_sigma(a, b, model);
-    let (ka, kb) = kept.pair((a, &pa), (b, &pb))?;
+    let (ka, kb) = prepared_for_matching(kept, a, b, model)?;
     match_modes(a, &ka.modes, b, &kb.modes, params)
+}
+
+/// A and B prepared as the matching models them, with one σ relative to their size
+/// ([`common_sigma`]), from `kept` when it has them.
+pub fn prepared_for_matching(
+    kept: &mut PreparedShapes,
+    a: &Shape,
+    b: &Shape,
+    model: &ModelParams,
+) -> Result<(Arc<PreparedShape>, Arc<PreparedShape>), PrepareError> {
+    let (pa, pb) = common_sigma(a, b, model);
+    kept.pair((a, &pa), (b, &pb))
 }
 
 /// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
