@@ -25,6 +25,12 @@ import {
 /** A picture's pixels as the core returns them. */
 type Pixels = Uint8ClampedArray<ArrayBuffer>;
 
+/** A mode's caption and the mode view's colour bar (`ModalShape.info`). */
+interface ModeInfo {
+  readonly caption: string;
+  readonly legend: LegendInfo;
+}
+
 /** A shape whose modes were solved once, drawn mode by mode. */
 export interface ModalShape {
   readonly count: number;
@@ -124,9 +130,21 @@ export class Session {
       const fresh = this.engine.modalShape(JSON.stringify(shape), JSON.stringify(model));
       this.modal?.shape.free();
       this.modal = { key, shape: fresh };
+      this.modeInfo = null;
     }
     return this.modal.shape;
   }
+
+  /** Mode `index`'s caption and colour bar, asked of the core once per mode, not per frame of
+   * its animation. */
+  modeCaption(modal: ModalShape, index: number): ModeInfo {
+    if (this.modeInfo?.index !== index) {
+      this.modeInfo = { index, info: JSON.parse(modal.info(index, 3)) as ModeInfo };
+    }
+    return this.modeInfo.info;
+  }
+
+  private modeInfo: { index: number; info: ModeInfo } | null = null;
 }
 
 const parse = <T>(json: string): T => JSON.parse(json) as T;
@@ -214,9 +232,7 @@ export function answer(
         const { shape, model, index, phase, amplitude, width, height } = message;
         const modal = session.modalShape(shape, model);
         const rgba = modal.view(index, phase, amplitude, width, height);
-        const { caption, legend } = parse<{ caption: string; legend: LegendInfo }>(
-          modal.info(index, 3),
-        );
+        const { caption, legend } = session.modeCaption(modal, index);
         return {
           id,
           kind: 'modeView',
