@@ -22,7 +22,7 @@ WASM_PACK_VERSION := 0.15.1
 NODE_MIN := 20.19.0
 
 SUDO := $(if $(filter 0,$(shell id -u)),,sudo)
-RUST_SOURCES := Cargo.toml Cargo.lock $(wildcard */Cargo.toml) $(shell find core/src wasm/src -name '*.rs')
+RUST_SOURCES := Cargo.toml Cargo.lock $(wildcard */Cargo.toml) $(shell find core/src wasm/src -name '*.rs') $(wildcard core/assets/*)
 WEB_SOURCES := $(shell find web/src web/public web/scripts -type f) \
 	$(wildcard web/*.html) web/vite.config.ts web/tsconfig.json
 WASM := web/pkg/physmorph_wasm_bg.wasm

@@ -53,7 +53,8 @@ export interface FrameStyle {
   readonly markers?: boolean;
   readonly matches?: boolean;
   readonly legend?: boolean;
-  /** Any text at all; the page writes its own (`legend` request). */
+  /** Any text at all; the page writes its own (`legend` request), and its wasm, built without
+   * the core's typeface, draws none. */
   readonly labels?: boolean;
 }
 

@@ -45,7 +45,8 @@ pub struct FrameStyle {
     pub legend: bool,
     /// Draw text at all: the step label, and with `legend` the key and the colour bar. The
     /// page sets it false and writes these in HTML, in the browser's own fonts
-    /// ([`legend_info`] gives it the bar's caption, ticks and colours).
+    /// ([`legend_info`] gives it the bar's caption, ticks and colours). Without the `font`
+    /// feature (the wasm layer's build) no frame has text, whatever this says.
     pub labels: bool,
     /// Background RGBA; `None` takes the palette's own ([`Palette::background`]).
     pub background: Option<[u8; 4]>,
@@ -223,12 +224,13 @@ impl FrameRenderer {
         let s = ts as f32;
         let ink = ink_for(bg);
         let faint = draw::mix(ink, bg, 0.7);
-        let top = if style.labels {
+        let labels = style.labels && text::AVAILABLE;
+        let top = if labels {
             (text::height(ts) + 8 * ts) as f64
         } else {
             8.0 * ts as f64
         };
-        let legend = style.legend && style.labels;
+        let legend = style.legend && labels;
         let bottom = if legend {
             (legend::height(ts) + 8 * ts) as f64
         } else {
@@ -322,7 +324,7 @@ impl FrameRenderer {
             ts,
             line_width: style.line_width.max(0.1) * s,
             key_end,
-            labels: style.labels,
+            labels,
         })
     }
 
@@ -404,33 +406,38 @@ pub(crate) fn content_bounds(traj: &Trajectory, backdrop: Option<Backdrop>) -> B
     }
 }
 
-/// The marker key at the top left; returns where it ends (x, pixels).
+/// The marker key at the top left, as much of it as fits in the picture's width: "initial" and
+/// "target", then "match"; returns where it ends (x, pixels; 0 when nothing fits).
 fn draw_key(target: &mut Pixmap, matches: bool, ink: [u8; 4], faint: [u8; 4], ts: u32) -> f32 {
     let s = ts as f32;
     let y = (4 * ts) as i32;
-    let cy = y as f32 + 3.5 * s;
-    let mut x = 10.0 * s;
-    draw::markers(target, &[(x, cy)], Marker::Ring, 3.5 * s, ink);
-    text::draw(target, (x + 8.0 * s) as i32, y, "initial", ts, ink);
-    x += 8.0 * s + text::width("initial", ts) as f32 + 14.0 * s;
-    draw::markers(target, &[(x, cy)], Marker::Square, 2.5 * s, TARGET);
-    text::draw(target, (x + 8.0 * s) as i32, y, "target", ts, ink);
-    x += 8.0 * s + text::width("target", ts) as f32;
-    if matches {
-        x += 14.0 * s;
-        draw::segments(target, &[((x - 4.0 * s, cy), (x + 8.0 * s, cy))], faint, s);
-        text::draw(target, (x + 12.0 * s) as i32, y, "match", ts, ink);
-        x += 12.0 * s + text::width("match", ts) as f32;
+    let cy = y as f32 + text::height(ts) as f32 / 2.0;
+    let x0 = 10.0 * s;
+    let x_target = x0 + 8.0 * s + text::width("initial", ts) as f32 + 14.0 * s;
+    let end_target = x_target + 8.0 * s + text::width("target", ts) as f32;
+    let x_match = end_target + 14.0 * s;
+    let end_match = x_match + 12.0 * s + text::width("match", ts) as f32;
+    let room = target.width() as f32 - 10.0 * s;
+    if end_target > room {
+        return 0.0;
     }
-    x
+    draw::markers(target, &[(x0, cy)], Marker::Ring, 3.5 * s, ink);
+    text::draw(target, (x0 + 8.0 * s) as i32, y, "initial", ts, ink);
+    draw::markers(target, &[(x_target, cy)], Marker::Square, 2.5 * s, TARGET);
+    text::draw(target, (x_target + 8.0 * s) as i32, y, "target", ts, ink);
+    if !matches || end_match > room {
+        return end_target;
+    }
+    let segment = ((x_match - 4.0 * s, cy), (x_match + 8.0 * s, cy));
+    draw::segments(target, &[segment], faint, s);
+    text::draw(target, (x_match + 12.0 * s) as i32, y, "match", ts, ink);
+    end_match
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::test_support::{
-        changed_pixels, circle_to_flower, mean_abs_difference, Owned,
-    };
+    use crate::render::test_support::{changed_pixels, circle_to_flower, Owned};
 
     #[test]
     fn successive_frames_differ() {
@@ -475,6 +482,8 @@ mod tests {
 
     /// Without labels a frame has no text: its header rows, where the key and the step label
     /// go, are background, and no colour bar is drawn; legend_info describes the bar instead.
+    // Compares labelled pictures: the typeface is needed.
+    #[cfg(feature = "font")]
     #[test]
     fn without_labels_the_page_gets_the_bar_to_draw_itself() {
         let o = circle_to_flower(40, 6);
@@ -568,13 +577,14 @@ mod tests {
     /// `PHYSMORPH_BLESS=1 cargo test`, then look at it). The tolerance absorbs anti-aliasing
     /// differences between tiny-skia's SIMD and scalar pipelines: on average under one grey
     /// level, and at most 0.5 % of the pixels off by more than 48 levels.
+    #[cfg(feature = "font")]
     fn assert_like_reference(p: &Pixmap, name: &str) {
         let path = format!("{}/src/render/testdata/{name}", env!("CARGO_MANIFEST_DIR"));
         if std::env::var_os("PHYSMORPH_BLESS").is_some() {
             p.save_png(&path).unwrap();
         }
         let reference = Pixmap::load_png(&path).unwrap();
-        let mean = mean_abs_difference(p, &reference);
+        let mean = crate::render::test_support::mean_abs_difference(p, &reference);
         let off = changed_pixels(p, &reference, 48);
         let allowed = (p.width() * p.height()) as usize / 200;
         assert!(
@@ -583,6 +593,8 @@ mod tests {
         );
     }
 
+    // Compares labelled pictures: the typeface is needed.
+    #[cfg(feature = "font")]
     #[test]
     fn onion_skin_matches_its_reference_image() {
         let o = circle_to_flower(40, 6);
@@ -635,6 +647,26 @@ mod tests {
         ));
     }
 
+    /// Without the typeface (the wasm layer's build) a frame that asks for labels is drawn as
+    /// one that does not, pixel for pixel: no room kept for text that will not come.
+    #[cfg(not(feature = "font"))]
+    #[test]
+    fn without_the_typeface_labels_change_nothing() {
+        let o = circle_to_flower(40, 6);
+        let steps = o.steps();
+        let t = o.trajectory(&steps);
+        let with = FrameStyle::default();
+        let without = FrameStyle {
+            labels: false,
+            ..FrameStyle::default()
+        };
+        let (a, b) = (
+            frame(&t, &with, 320, 240, None).unwrap(),
+            frame(&t, &without, 320, 240, None).unwrap(),
+        );
+        assert_eq!(a.data(), b.data());
+    }
+
     #[test]
     fn backdrop_shows_behind_the_shapes() {
         let o = circle_to_flower(40, 3);
@@ -651,8 +683,9 @@ mod tests {
             ..FrameStyle::default()
         };
         let p = frame(&t, &style, 200, 200, Some(backdrop)).unwrap();
-        // The image fills the fitted view; far from every contour it shows through.
-        let c = p.pixel(100, 30).unwrap();
+        // The image fills the fitted view; far from every contour (below the header's row of
+        // text, above the circle) it shows through.
+        let c = p.pixel(100, 45).unwrap();
         assert_eq!((c.red(), c.green(), c.blue()), (200, 30, 30));
     }
 }

@@ -24,7 +24,7 @@ pub struct HeatMap<'a> {
     pub unit: &'a str,
     /// Whether to draw any text: the indices, the caption and the colour bar
     /// ([`heatmap_legend`]). Without, the cells take the whole picture and a page writes its
-    /// own.
+    /// own. Without the `font` feature no picture has text, whatever this says.
     pub labels: bool,
 }
 
@@ -85,7 +85,8 @@ pub fn heatmap(
         .map(|(_, l)| text::width(l, ts))
         .max()
         .unwrap_or(0) as f64;
-    let (left, top, bottom, right) = if map.labels {
+    let labels = map.labels && text::AVAILABLE;
+    let (left, top, bottom, right) = if labels {
         (
             label_w + 10.0 * s,
             lh + 12.0 * s,
@@ -136,7 +137,7 @@ pub fn heatmap(
         TARGET,
     );
 
-    if !map.labels {
+    if !labels {
         return Ok(p);
     }
     for (v, label) in &row_ticks {

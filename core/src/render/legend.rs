@@ -105,7 +105,7 @@ pub(crate) fn short_caption(title: &str, unit: &str) -> String {
 
 /// Height of a drawn legend at text scale `ts`, in pixels.
 pub(crate) fn height(ts: u32) -> u32 {
-    37 * ts
+    2 * text::height(ts) + 19 * ts
 }
 
 /// Draws the legend into `area` (its height should be [`height`]), text in `ink`.
@@ -115,7 +115,7 @@ pub(crate) fn draw(pixmap: &mut Pixmap, legend: &Legend, area: PixelRect, ink: [
     let room = pixmap.width() as f64 - area.x - 6.0 * s;
     let caption = legend.caption_within(room, ts);
     text::draw(pixmap, area.x as i32, area.y as i32, &caption, ts, ink);
-    let bar_top = area.y + 12.0 * s;
+    let bar_top = area.y + text::height(ts) as f64 + 4.0 * s;
     let bar_h = 10.0 * s;
     let (x0, x1) = (area.x, area.x + area.width);
     // The bar is written pixel by pixel: one column of one colour each.
@@ -256,6 +256,8 @@ mod tests {
         assert_eq!(format_value(350000.0, 50000.0), "3.5e5");
     }
 
+    // Compares labelled pictures: the typeface is needed.
+    #[cfg(feature = "font")]
     #[test]
     fn a_caption_too_long_for_its_picture_is_shortened_not_cut() {
         let legend = Legend {
@@ -301,8 +303,12 @@ mod tests {
             height: height(1) as f64,
         };
         draw(&mut p, &legend, area, [255, 0, 0, 255], 1);
-        // Along the middle of the bar the grey grows from left to right.
-        let row: Vec<u8> = (10..190).map(|x| p.pixel(x, 17).unwrap().green()).collect();
+        // Along the middle of the bar (below the caption's line) the grey grows from left to
+        // right.
+        let middle = text::height(1) + 4 + 5;
+        let row: Vec<u8> = (10..190)
+            .map(|x| p.pixel(x, middle).unwrap().green())
+            .collect();
         assert!(row.windows(2).all(|w| w[1] >= w[0]));
         assert!(row[0] < 60 && row[179] > 250);
     }

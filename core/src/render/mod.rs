@@ -11,8 +11,8 @@
 //!   [`heatmap`] (the affinity matrix), [`chart`] and [`energy_displacement_chart`] (figure 9).
 //! - Shared pieces: [`View`] fits content into a frame; [`Scale`] and [`Palette`] turn values
 //!   into colours; [`Legend`] is a colour bar whose [`Tick`]s and caption are public so that
-//!   the page and the SVG export can set them in real type. In pixmaps, labels use a built-in
-//!   8×8 bitmap font (printable ASCII).
+//!   the page and the SVG export can set them in real type. In pixmaps, labels are set in an
+//!   embedded subset of DejaVu Sans, rasterised by fontdue (`text.rs`).
 
 mod chart;
 mod colormap;

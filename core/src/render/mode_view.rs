@@ -27,7 +27,8 @@ pub struct ModeView<'a> {
     /// A line describing the mode (e.g. "mode 7, ω² = 0.12"), printed at the top.
     pub label: &'a str,
     /// Whether to draw any text: the label and the colour bar ([`mode_legend`]). Without, the
-    /// mode takes the whole picture and a page writes both itself.
+    /// mode takes the whole picture and a page writes both itself. Without the `font` feature
+    /// no picture has text, whatever this says.
     pub labels: bool,
 }
 
@@ -93,7 +94,8 @@ pub fn mode_view(
     let mut p = canvas(width, height, bg)?;
     let ts = text::scale_for(width, height);
     let s = ts as f32;
-    let (top, lh) = if mv.labels {
+    let labels = mv.labels && text::AVAILABLE;
+    let (top, lh) = if labels {
         (
             (text::height(ts) + 8 * ts) as f64,
             legend::height(ts) as f64 + 8.0 * s as f64,
@@ -120,7 +122,7 @@ pub fn mode_view(
     splat::polyline(&mut p, &moved, &colors, mv.closed, 2.0 * s);
     splat::discs(&mut p, &moved, &colors, 2.0 * s);
     draw::markers(&mut p, &rest, Marker::Ring, 2.0 * s, faint);
-    if !mv.labels {
+    if !labels {
         return Ok(p);
     }
     text::draw(&mut p, (10 * ts) as i32, (4 * ts) as i32, mv.label, ts, ink);
@@ -141,6 +143,8 @@ mod tests {
     use crate::examples::ellipse;
     use crate::render::test_support::changed_pixels;
 
+    // Compares labelled pictures: the typeface is needed.
+    #[cfg(feature = "font")]
     #[test]
     fn without_labels_the_mode_takes_the_whole_picture() {
         // A tall ellipse, so that the picture's height sets the scale.
@@ -212,11 +216,11 @@ mod tests {
         assert!(changed_pixels(&p0, &p_half, 32) > 200);
         // At phase 0 the shape is stretched sideways: the coloured line reaches further left
         // than at phase π, where it is squeezed. Viridis colours have blue < 160, unlike the
-        // white background and the faint grey (189) of the rest shape; rows 30-150 avoid the
+        // white background and the faint grey (189) of the rest shape; rows 30-140 avoid the
         // label and the legend.
         let leftmost = |p: &Pixmap| {
             (0..200)
-                .find(|&x| (30..150).any(|y| p.pixel(x, y).unwrap().blue() < 160))
+                .find(|&x| (30..140).any(|y| p.pixel(x, y).unwrap().blue() < 160))
                 .unwrap()
         };
         assert!(leftmost(&p0) + 10 < leftmost(&p_half));

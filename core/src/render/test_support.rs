@@ -95,7 +95,9 @@ pub(crate) fn changed_pixels(p: &Pixmap, q: &Pixmap, tol: u8) -> usize {
         .count()
 }
 
-/// Mean absolute difference of two same-size pixmaps over all RGB channels, in grey levels.
+/// Mean absolute difference of two same-size pixmaps over all RGB channels, in grey levels
+/// (for the reference-image comparisons, whose pictures carry text: `font` feature).
+#[cfg(feature = "font")]
 pub(crate) fn mean_abs_difference(p: &Pixmap, q: &Pixmap) -> f64 {
     assert_eq!((p.width(), p.height()), (q.width(), q.height()));
     let sum: u64 = p

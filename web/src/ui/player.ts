@@ -288,14 +288,11 @@ export class Player {
     void this.showLegend();
   }
 
-  /** The page's frames: no text, which the page writes itself ({@link showLegend}). */
+  /** The page's frames, shown and exported: no text, which the page writes itself
+   * ({@link showLegend}). The page's wasm has no typeface (the core's `font` feature, 50 kB
+   * gzipped), so its PNG and GIF exports carry none; the SVG export sets its legend in type. */
   private style(): FrameStyle {
     return { color: this.state().color, markers: true, matches: true, legend: true, labels: false };
-  }
-
-  /** Exported frames carry their own legend, key and step label. */
-  private exportStyle(): FrameStyle {
-    return { ...this.style(), labels: true };
   }
 
   /** The colour bar of the run shown, in HTML: caption, gradient and ticks. */
@@ -606,7 +603,7 @@ export class Player {
         {
           what,
           step: Math.floor(this.step),
-          style: this.exportStyle(),
+          style: this.style(),
           ...EXPORT_SIZE,
         },
         (p) => {
