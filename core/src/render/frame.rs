@@ -468,15 +468,21 @@ mod tests {
         let mut t = o.trajectory(&steps);
         t.energy_unit =
             "normalised: E = U'KU (eq. 23, no factor 1/2), U in units of the shape's size";
-        for width in [160, 240, 320, 480, 640] {
-            let p = frame(&t, &FrameStyle::default(), width, 200, None).unwrap();
-            let inked = (width - 3..width).any(|x| {
-                (0..200).any(|y| {
-                    let c = p.pixel(x, y).unwrap();
-                    c.red() < 90 && c.red() == c.green() && c.green() == c.blue()
-                })
-            });
-            assert!(!inked, "text reaches the right edge at width {width}");
+        let ink = |p: &Pixmap, x: u32, y: u32| {
+            let c = p.pixel(x, y).unwrap();
+            c.red() < 90 && c.red() == c.green() && c.green() == c.blue()
+        };
+        for width in [120, 160, 240, 320, 480, 640] {
+            for height in [120, 200, 480] {
+                let p = frame(&t, &FrameStyle::default(), width, height, None).unwrap();
+                let right = (width - 3..width).any(|x| (0..height).any(|y| ink(&p, x, y)));
+                assert!(!right, "text reaches the right edge at {width} x {height}");
+                let bottom = (height - 2..height).any(|y| (0..width).any(|x| ink(&p, x, y)));
+                assert!(
+                    !bottom,
+                    "text reaches the bottom edge at {width} x {height}"
+                );
+            }
         }
     }
 
