@@ -32,7 +32,9 @@
 mod components;
 mod grey;
 mod interior;
+mod maxflow;
 mod pick;
+mod refine;
 pub mod resample;
 mod smooth;
 mod threshold;

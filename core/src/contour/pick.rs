@@ -193,6 +193,16 @@ pub(crate) fn pick(
     pick: &ColourPick,
     drawn: Option<&[bool]>,
 ) -> Result<Picked, ContourError> {
+    pick_with(colours, pick, drawn, true)
+}
+
+/// [`pick`], with the graph cut's refinement of the flood (step 4) or without it.
+fn pick_with(
+    colours: &LabField,
+    pick: &ColourPick,
+    drawn: Option<&[bool]>,
+    refine: bool,
+) -> Result<Picked, ContourError> {
     let (w, h) = (colours.width as usize, colours.height as usize);
     let p = pick.at;
     // Written so that NaN coordinates fail too.
@@ -237,26 +247,22 @@ pub(crate) fn pick(
         }
         region = flood(w, h, seed, &|i| region[i], true);
     }
-    // Holes: flood the outside from every border pixel that is not on the region.
-    let mut outside = vec![false; w * h];
-    let mut stack: Vec<usize> = (0..w * h)
-        .filter(|&i| {
-            let (x, y) = (i % w, i / w);
-            (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && !region[i]
-        })
-        .collect();
-    for &i in &stack {
-        outside[i] = true;
-    }
-    while let Some(i) = stack.pop() {
-        for n in neighbours(w, h, i, false) {
-            if !region[n] && !outside[n] {
-                outside[n] = true;
-                stack.push(n);
+    let mut data = fill_holes(w, h, &region);
+    if refine {
+        let mut fixed = vec![false; w * h];
+        fixed[seed] = true;
+        if let Some(drawn) = drawn {
+            for (f, &d) in fixed.iter_mut().zip(drawn) {
+                *f |= d;
             }
         }
+        if let Some(refined) =
+            super::refine::refine(w, h, &colours.lab, &data, &fixed, &super::refine::SETTINGS)
+        {
+            let kept = flood(w, h, seed, &|i| refined[i], true);
+            data = fill_holes(w, h, &kept);
+        }
     }
-    let data: Vec<bool> = outside.iter().map(|&o| !o).collect();
     let mask = Mask {
         width: colours.width,
         height: colours.height,
@@ -292,6 +298,30 @@ pub(crate) fn pick(
         mask,
         first,
     })
+}
+
+/// The region with its holes filled: every pixel the image border cannot reach through
+/// 4-connected pixels off the region.
+fn fill_holes(w: usize, h: usize, region: &[bool]) -> Vec<bool> {
+    let mut outside = vec![false; w * h];
+    let mut stack: Vec<usize> = (0..w * h)
+        .filter(|&i| {
+            let (x, y) = (i % w, i / w);
+            (x == 0 || y == 0 || x + 1 == w || y + 1 == h) && !region[i]
+        })
+        .collect();
+    for &i in &stack {
+        outside[i] = true;
+    }
+    while let Some(i) = stack.pop() {
+        for n in neighbours(w, h, i, false) {
+            if !region[n] && !outside[n] {
+                outside[n] = true;
+                stack.push(n);
+            }
+        }
+    }
+    outside.iter().map(|&o| !o).collect()
 }
 
 /// The pixels connected to `seed` through pixels where `inside` holds (4- or 8-connected).
@@ -497,6 +527,71 @@ mod tests {
                 .sum::<f64>();
         let ratio = mask.count() as f64 / area;
         assert!((ratio - 1.0).abs() < 0.03, "{ratio}");
+    }
+
+    /// A striped, noisy object (the blob) on an out-of-focus background whose colour near the
+    /// object lies within the tolerance of the object's and drifts away from it with the
+    /// distance d from the boundary (smoothly, as a blurred wall behind a cat does).
+    fn leaky_picture(w: u32, h: u32, blob: Blob) -> Vec<u8> {
+        let mut noise = crate::synth_photo::Noise(0x2545_f491);
+        let mut rgba = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                let p = Point::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+                let d = blob.outside(p);
+                let stripes = 18.0 * ((f64::from(x) + 0.6 * f64::from(y)) / 3.0).sin();
+                let fg = [205.0, 120.0, 55.0].map(|c| c + stripes + 4.0 * noise.normal());
+                let drift = (d / 30.0).clamp(0.0, 1.0);
+                let bg = [
+                    210.0 - 20.0 * drift,
+                    135.0 - 10.0 * drift,
+                    85.0 + 70.0 * drift,
+                ]
+                .map(|c| c + 1.5 * noise.normal());
+                let t = ((d + 1.5) / 3.0).clamp(0.0, 1.0);
+                let t = t * t * (3.0 - 2.0 * t);
+                for k in 0..3 {
+                    rgba.push((fg[k] * (1.0 - t) + bg[k] * t).round().clamp(0.0, 255.0) as u8);
+                }
+                rgba.push(255);
+            }
+        }
+        rgba
+    }
+
+    #[test]
+    fn refinement_recovers_the_boundary_where_the_flood_leaks() {
+        let (w, h) = (200, 170);
+        let blob = Blob {
+            c: Point::new(101.4, 86.2),
+            r0: 50.0,
+            a3: 0.1,
+            a5: 0.05,
+        };
+        let rgba = leaky_picture(w, h, blob);
+        let colours = LabField::from_samples(&rgba, 4, w, h, 0.0);
+        let click = at(95.0, 80.0, 25.0);
+        let area = |m: &Mask| m.count() as f64 / (std::f64::consts::PI * 50.0 * 50.0);
+        let plain = pick_with(&colours, &click, None, false).unwrap().mask;
+        let params = crate::contour::ContourParams::default();
+        let traced = crate::contour::pick_rgba(&rgba, w, h, &click, None, &params).unwrap();
+        let truth = blob.boundary(2000);
+        let nodes = &traced.shape.nodes;
+        let out = share_within(nodes, &truth, 1.0);
+        let back = share_within(&truth, nodes, 1.0);
+        let refined = &traced.pick.as_ref().unwrap().1;
+        // The flood at 25 ΔE leaks some 10 px into the background all round (the background
+        // at the edge is 11.7 ΔE from the object's mean colour and drifts away by about 1.3 ΔE
+        // a px, reaching 25 at 10 px): observed 1.40 times the blob's area.
+        assert!(area(&plain) > 1.3, "{}", area(&plain));
+        // The cut puts the outline back on the edge: within 1 px of the true boundary all along
+        // both ways (observed 100 %; 1 px is a third of the edge's 3 px blend), the area
+        // within 2 % (observed +0.5 %).
+        assert!(out >= 0.95 && back >= 0.95, "{out} {back}");
+        assert!((area(refined) - 1.0).abs() < 0.02, "{}", area(refined));
+        // Deterministic: the same picture gives the same mask.
+        let again = crate::contour::pick_rgba(&rgba, w, h, &click, None, &params).unwrap();
+        assert_eq!(&again.pick.unwrap().1, refined);
     }
 
     #[test]
