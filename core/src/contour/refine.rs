@@ -14,6 +14,9 @@ const COVARIANCE_FLOOR: f64 = 1.0;
 /// covariance); below that (tiny images, a region of a few pixels) the flood is kept as it is.
 const MIN_SAMPLES: usize = 50;
 
+/// Most colours a mixture is fitted to (more are strided down to about this many).
+const FIT_SAMPLES: usize = 20_000;
+
 /// A Gaussian in L\*a\*b\*: weight, mean, inverse covariance, and −log of its normalisation
 /// (½ log det Σ − log weight, the constant (3/2) log 2π dropped).
 #[derive(Clone, Debug)]
@@ -34,7 +37,13 @@ impl Mixture {
     /// colours evenly spaced in the order of L\*, so deterministic), then one Gaussian per
     /// cluster.
     pub(crate) fn fit(colours: &[[f32; 3]]) -> Mixture {
-        let mut sorted: Vec<[f64; 3]> = colours.iter().map(|c| c.map(f64::from)).collect();
+        // At most FIT_SAMPLES colours, evenly strided: as good a fit, at a fraction of the cost.
+        let step = colours.len().div_ceil(FIT_SAMPLES).max(1);
+        let mut sorted: Vec<[f64; 3]> = colours
+            .iter()
+            .step_by(step)
+            .map(|c| c.map(f64::from))
+            .collect();
         sorted.sort_by(|a, b| a[0].total_cmp(&b[0]));
         let k = COMPONENTS.min(sorted.len()).max(1);
         let mut centres: Vec<[f64; 3]> = (0..k)
@@ -254,14 +263,13 @@ pub(crate) fn refine(
         return None;
     }
     let beta = if sum > 0.0 { count / (2.0 * sum) } else { 0.0 };
-    // Node numbers of the band's pixels; source and sink after them.
+    // Node numbers of the band's pixels.
     let mut node = vec![usize::MAX; w * h];
     let mut band_pixels = Vec::new();
     for i in (0..w * h).filter(|&i| in_band[i]) {
         node[i] = band_pixels.len();
         band_pixels.push(i);
     }
-    let (src, sink) = (band_pixels.len(), band_pixels.len() + 1);
     for _ in 0..s.rounds {
         let fg: Vec<[f32; 3]> = (0..w * h).filter(|&i| label[i]).map(|i| lab[i]).collect();
         let bg: Vec<[f32; 3]> = (0..w * h)
@@ -272,15 +280,11 @@ pub(crate) fn refine(
             return None;
         }
         let (object, ground) = (Mixture::fit(&fg), Mixture::fit(&bg));
-        let mut g = FlowGraph::new(band_pixels.len() + 2);
+        let mut g = FlowGraph::new(band_pixels.len());
         for (k, &i) in band_pixels.iter().enumerate() {
-            // s → p: paid when p is cut to the background; p → t: when p stays on the object.
-            let (mut to_bg, mut to_fg) = (ground.cost(lab[i]), object.cost(lab[i]));
-            let least = to_bg.min(to_fg);
-            to_bg -= least;
-            to_fg -= least;
-            g.add(src, k, to_bg, 0.0);
-            g.add(k, sink, to_fg, 0.0);
+            // From the source: paid when p is cut to the background; to the sink: paid when p
+            // stays on the object.
+            g.terminal(k, ground.cost(lab[i]), object.cost(lab[i]));
         }
         for (k, &i) in band_pixels.iter().enumerate() {
             for (n, f) in pairs(i).chain(
@@ -299,21 +303,23 @@ pub(crate) fn refine(
                 if in_band[n] {
                     g.add(k, node[n], weight, weight);
                 } else if label[n] {
-                    g.add(src, k, weight, 0.0);
+                    g.terminal(k, weight, 0.0);
                 } else {
-                    g.add(k, sink, weight, 0.0);
+                    g.terminal(k, 0.0, weight);
                 }
             }
         }
-        let (_, side) = g.max_flow(src, sink);
-        let mut changed = false;
+        let (_, side) = g.max_flow();
+        let mut changed = 0;
         for (k, &i) in band_pixels.iter().enumerate() {
             if label[i] != side[k] {
                 label[i] = side[k];
-                changed = true;
+                changed += 1;
             }
         }
-        if !changed {
+        // Settled: refitting to a cut that moved a pixel in a thousand of the band would
+        // change the models by about as little.
+        if changed * 1000 <= band_pixels.len() {
             break;
         }
     }
