@@ -20,7 +20,8 @@
 //!    so that sharp corners do not leave one short chord).
 //!
 //! Instead of steps 1-3, `pick` selects the object by colour from a seed pixel (a flood fill in
-//! CIE L\*a\*b\* within a tolerance ΔE, holes filled): [`ContourParams::pick`].
+//! CIE L\*a\*b\* within a tolerance ΔE, holes filled, its boundary refined by a graph cut,
+//! `refine` and `maxflow`): [`ContourParams::pick`].
 //!
 //! Coordinates are pixels, y down, pixel (i, j) covering [i, i+1] × [j, j+1] with its value at
 //! its centre (method.md §0). [`interior_points`] optionally adds a grid of inner points.

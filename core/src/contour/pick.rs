@@ -22,9 +22,23 @@
 //!    is every pixel the image border cannot reach through 4-connected pixels outside the
 //!    region, which is what the tracer's outer boundary encloses (trace.rs). A mask of the seed
 //!    pixel alone is "nothing picked", one of every pixel "the whole image": both are refused.
-//! 4. The field traced (marching squares, trace.rs) is the tolerance margin T − ΔE, clamped to
+//! 4. Refine: the flood's boundary is moved by a graph cut, GrabCut-style (refine.rs): within
+//!    15 px of it on either side, each pixel goes to the object or the background by a minimum
+//!    cut of the −log densities of its colour under two Gaussian mixtures (5 components in
+//!    L\*a\*b\*; the object's fitted to the region, the background's to a 20 px ring around
+//!    it) plus GrabCut's contrast-sensitive term between neighbours (γ = 50, weight
+//!    γ exp(−β ‖Δc‖²)/distance, 8 neighbours), refitted to the cut and cut again up to 4 times.
+//!    The flood fills only the part of a colour gradient within the tolerance; the cut moves
+//!    the boundary to where the colours' distributions and the strongest edges separate. The
+//!    seed and the pixels drawn by hand stay on the object; the result is kept to the part
+//!    8-connected to the seed and its holes filled again. A region or ring of fewer than 50
+//!    pixels (too few for the mixtures) keeps the flood as it was. The tolerance thus sets the
+//!    region the object's colours are learnt from and the band the cut may move in, no longer
+//!    the boundary itself.
+//! 5. The field traced (marching squares, trace.rs) is the tolerance margin T − ΔE, clamped to
 //!    at least +0.01 on the mask and at most −0.01 off it: the outline runs through the mask's
-//!    boundary pixels at the sub-pixel place where the colour crosses the tolerance.
+//!    boundary pixels at the sub-pixel place where the colour crosses the tolerance (where the
+//!    cut moved the boundary, within a pixel of the mask's edge).
 
 use super::grey::GreyField;
 use super::ContourError;
@@ -47,8 +61,9 @@ const MARGIN: f32 = 0.01;
 pub struct ColourPick {
     /// The seed, in pixels (x to the right, y down): the pixel (⌊x⌋, ⌊y⌋) is on the object.
     pub at: Point,
-    /// The tolerance, ΔE\*ab (CIE76), 0 to [`MAX_TOLERANCE`]: a pixel joins the region when its
-    /// colour lies within it of the reference colour.
+    /// The tolerance, ΔE\*ab (CIE76), 0 to [`MAX_TOLERANCE`]: a pixel joins the flood's region
+    /// when its colour lies within it of the reference colour; the graph cut then moves that
+    /// region's boundary by up to 15 px (module documentation, step 4).
     pub tolerance: f64,
 }
 
@@ -186,7 +201,7 @@ pub(crate) struct Picked {
     pub first: usize,
 }
 
-/// Pick the region of `pick` on `colours` (steps 2-4 of the module documentation), with the
+/// Pick the region of `pick` on `colours` (steps 2-5 of the module documentation), with the
 /// pixels flagged in `drawn` (one a pixel, row-major) added. The tolerance is validated.
 pub(crate) fn pick(
     colours: &LabField,
