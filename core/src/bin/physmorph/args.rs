@@ -104,7 +104,8 @@ pub struct ContourArgs {
     pub blur: f32,
 
     /// Pick the object by colour instead of a threshold: a flood fill from the pixel X,Y
-    /// through the colours within --tolerance of its own (CIE Lab), holes filled. Given once,
+    /// through the colours within --tolerance of its own (CIE Lab), holes filled, its boundary
+    /// then refined by a graph cut of the colours and edges within 15 px of it. Given once,
     /// the same pixel is picked in A and B; given twice (`--pick AX,AY --pick BX,BY`), the
     /// first is A's and the second B's.
     #[arg(long, value_name = "X,Y", value_parser = parse_point, action = clap::ArgAction::Append,
