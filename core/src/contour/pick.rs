@@ -362,7 +362,7 @@ fn flood(
 }
 
 /// The 4 (or 8) neighbours of pixel i that lie on the w × h image.
-fn neighbours(w: usize, h: usize, i: usize, eight: bool) -> impl Iterator<Item = usize> {
+pub(super) fn neighbours(w: usize, h: usize, i: usize, eight: bool) -> impl Iterator<Item = usize> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
     const STEPS: [(i64, i64); 8] = [
         (1, 0),

@@ -3,6 +3,7 @@
 //! method.md §10 for what it measures.
 
 use super::maxflow::FlowGraph;
+use super::pick::neighbours;
 
 /// Components of each Gaussian mixture.
 const COMPONENTS: usize = 5;
@@ -193,18 +194,10 @@ fn distance(w: usize, h: usize, from: &[bool], cap: u32) -> Vec<u32> {
         if d[i] + 1 >= cap {
             continue;
         }
-        let (x, y) = ((i % w) as i64, (i / w) as i64);
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                let (nx, ny) = (x + dx, y + dy);
-                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
-                    continue;
-                }
-                let n = ny as usize * w + nx as usize;
-                if d[n] > d[i] + 1 {
-                    d[n] = d[i] + 1;
-                    queue.push(n);
-                }
+        for n in neighbours(w, h, i, true) {
+            if d[n] > d[i] + 1 {
+                d[n] = d[i] + 1;
+                queue.push(n);
             }
         }
     }
