@@ -46,7 +46,9 @@ pub struct FrameStyle {
     /// Draw text at all: the step label, and with `legend` the key and the colour bar. The
     /// page sets it false and writes these in HTML, in the browser's own fonts
     /// ([`legend_info`] gives it the bar's caption, ticks and colours). Without the `font`
-    /// feature (the wasm layer's build) no frame has text, whatever this says.
+    /// feature (the wasm layer's build) no frame has text, whatever this says. Text takes at
+    /// most half a frame's height: in a small frame the colour bar is left out first, then
+    /// the header's text.
     pub labels: bool,
     /// Background RGBA; `None` takes the palette's own ([`Palette::background`]).
     pub background: Option<[u8; 4]>,
@@ -224,18 +226,16 @@ impl FrameRenderer {
         let s = ts as f32;
         let ink = ink_for(bg);
         let faint = draw::mix(ink, bg, 0.7);
-        let labels = style.labels && text::AVAILABLE;
-        let top = if labels {
-            (text::height(ts) + 8 * ts) as f64
-        } else {
-            8.0 * ts as f64
-        };
-        let legend = style.legend && labels;
-        let bottom = if legend {
-            (legend::height(ts) + 8 * ts) as f64
-        } else {
-            0.0
-        };
+        // The text's rows take what they need, but never more than half the picture: in a small
+        // frame the colour bar goes first, then the header's text, so that the morph itself
+        // stays visible (a 120 × 100 frame would keep 20 px for it with both).
+        let half = height as f64 / 2.0;
+        let header = (text::height(ts) + 8 * ts) as f64;
+        let band = (legend::height(ts) + 8 * ts) as f64;
+        let labels = style.labels && text::AVAILABLE && header <= half;
+        let top = if labels { header } else { 8.0 * ts as f64 };
+        let legend = style.legend && labels && header + band <= half;
+        let bottom = if legend { band } else { 0.0 };
         let area = PixelRect {
             x: 0.0,
             y: top,
@@ -671,6 +671,36 @@ mod tests {
             frame(&t, &without, 320, 240, None).unwrap(),
         );
         assert_eq!(a.data(), b.data());
+    }
+
+    /// A frame too small for its text rows leaves out the colour bar (then the header) rather
+    /// than squeeze the morph: at 120 × 100 the labelled frame is the one without a legend,
+    /// and its first and last steps differ.
+    #[cfg(feature = "font")]
+    #[test]
+    fn a_small_frame_keeps_room_for_the_morph() {
+        let o = circle_to_flower(40, 6);
+        let steps = o.steps();
+        let t = o.trajectory(&steps);
+        let at = |step, legend| {
+            let style = FrameStyle {
+                view: ViewMode::Step(step),
+                legend,
+                ..FrameStyle::default()
+            };
+            frame(&t, &style, 120, 100, None).unwrap()
+        };
+        assert_eq!(at(0, true).data(), at(0, false).data());
+        assert!(changed_pixels(&at(0, true), &at(5, true), 16) > 100);
+        // A large frame keeps both.
+        let big = |legend| {
+            let style = FrameStyle {
+                legend,
+                ..FrameStyle::default()
+            };
+            frame(&t, &style, 640, 480, None).unwrap()
+        };
+        assert_ne!(big(true).data(), big(false).data());
     }
 
     #[test]

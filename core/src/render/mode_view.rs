@@ -94,15 +94,14 @@ pub fn mode_view(
     let mut p = canvas(width, height, bg)?;
     let ts = text::scale_for(width, height);
     let s = ts as f32;
-    let labels = mv.labels && text::AVAILABLE;
-    let (top, lh) = if labels {
-        (
-            (text::height(ts) + 8 * ts) as f64,
-            legend::height(ts) as f64 + 8.0 * s as f64,
-        )
-    } else {
-        (0.0, 0.0)
-    };
+    let (header, band) = (
+        (text::height(ts) + 8 * ts) as f64,
+        legend::height(ts) as f64 + 8.0 * s as f64,
+    );
+    // The label and the colour bar take at most half the picture, else neither is drawn: the
+    // mode itself stays visible in a small view.
+    let labels = mv.labels && text::AVAILABLE && header + band <= height as f64 / 2.0;
+    let (top, lh) = if labels { (header, band) } else { (0.0, 0.0) };
     let area = PixelRect {
         x: 0.0,
         y: top,
