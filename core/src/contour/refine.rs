@@ -235,10 +235,12 @@ pub(crate) fn refine(
         (1, 1, std::f64::consts::FRAC_1_SQRT_2),
         (-1, 1, std::f64::consts::FRAC_1_SQRT_2),
     ];
-    let pairs = |i: usize| {
+    // The neighbours of pixel i one step along each of STEPS (sign 1) or against it (−1), with
+    // the step's length factor: each pair of neighbours is met once going forward.
+    let pairs = |i: usize, sign: i64| {
         let (x, y) = ((i % w) as i64, (i / w) as i64);
         STEPS.iter().filter_map(move |&(dx, dy, f)| {
-            let (nx, ny) = (x + dx, y + dy);
+            let (nx, ny) = (x + sign * dx, y + sign * dy);
             (nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
                 .then(|| (ny as usize * w + nx as usize, f))
         })
@@ -247,7 +249,7 @@ pub(crate) fn refine(
         |a: [f32; 3], b: [f32; 3]| -> f64 { (0..3).map(|k| f64::from(a[k] - b[k]).powi(2)).sum() };
     let (mut sum, mut count) = (0.0, 0.0);
     for i in (0..w * h).filter(|&i| in_band[i]) {
-        for (n, _) in pairs(i) {
+        for (n, _) in pairs(i, 1) {
             sum += sq(lab[i], lab[n]);
             count += 1.0;
         }
@@ -263,6 +265,18 @@ pub(crate) fn refine(
         node[i] = band_pixels.len();
         band_pixels.push(i);
     }
+    // The contrast term's links, (band node, neighbour, weight): the colours alone set them, so
+    // they are weighed once for every round. Forward to every neighbour, and back to the
+    // neighbours outside the band (above and to the left), which no forward step reaches.
+    let links: Vec<(usize, usize, f64)> = band_pixels
+        .iter()
+        .enumerate()
+        .flat_map(|(k, &i)| {
+            pairs(i, 1)
+                .chain(pairs(i, -1).filter(|&(n, _)| !in_band[n]))
+                .map(move |(n, f)| (k, n, s.gamma * f * (-beta * sq(lab[i], lab[n])).exp()))
+        })
+        .collect();
     for _ in 0..s.rounds {
         let fg: Vec<[f32; 3]> = (0..w * h).filter(|&i| label[i]).map(|i| lab[i]).collect();
         let bg: Vec<[f32; 3]> = (0..w * h)
@@ -279,27 +293,13 @@ pub(crate) fn refine(
             // stays on the object.
             g.terminal(k, ground.cost(lab[i]), object.cost(lab[i]));
         }
-        for (k, &i) in band_pixels.iter().enumerate() {
-            for (n, f) in pairs(i).chain(
-                // Links to fixed neighbours above and to the left.
-                {
-                    let (x, y) = ((i % w) as i64, (i / w) as i64);
-                    STEPS.iter().filter_map(move |&(dx, dy, f)| {
-                        let (nx, ny) = (x - dx, y - dy);
-                        (nx >= 0 && ny >= 0 && nx < w as i64 && ny < h as i64)
-                            .then(|| (ny as usize * w + nx as usize, f))
-                    })
-                }
-                .filter(|&(n, _)| !in_band[n]),
-            ) {
-                let weight = s.gamma * f * (-beta * sq(lab[i], lab[n])).exp();
-                if in_band[n] {
-                    g.add(k, node[n], weight, weight);
-                } else if label[n] {
-                    g.terminal(k, weight, 0.0);
-                } else {
-                    g.terminal(k, 0.0, weight);
-                }
+        for &(k, n, weight) in &links {
+            if in_band[n] {
+                g.add(k, node[n], weight, weight);
+            } else if label[n] {
+                g.terminal(k, weight, 0.0);
+            } else {
+                g.terminal(k, 0.0, weight);
             }
         }
         let (_, side) = g.max_flow();
