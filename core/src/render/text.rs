@@ -27,17 +27,17 @@ use {
 /// draw nothing.
 pub(crate) const AVAILABLE: bool = cfg!(feature = "font");
 
-#[cfg(feature = "font")]
 /// The embedded typeface's file.
+#[cfg(feature = "font")]
 const TYPEFACE: &[u8] = include_bytes!("../../assets/DejaVuSans-labels.ttf");
 
-#[cfg(feature = "font")]
 /// Em size of the type at text scale 1, in pixels: as tall as the browser's small print, read
 /// comfortably on a picture of a few hundred pixels.
+#[cfg(feature = "font")]
 const EM_PX: f32 = 12.0;
 
-#[cfg(feature = "font")]
 /// The typeface, parsed once.
+#[cfg(feature = "font")]
 fn typeface() -> &'static Font {
     static FONT: OnceLock<Font> = OnceLock::new();
     FONT.get_or_init(|| {
@@ -56,14 +56,14 @@ pub(crate) fn scale_for(width: u32, height: u32) -> u32 {
     (width.min(height) / 1000 + 1).min(8)
 }
 
-#[cfg(feature = "font")]
 /// Em size at `scale`, in pixels.
+#[cfg(feature = "font")]
 fn em(scale: u32) -> f32 {
     EM_PX * scale.max(1) as f32
 }
 
-#[cfg(feature = "font")]
 /// `ch`, or `?` where the typeface has no glyph for it.
+#[cfg(feature = "font")]
 fn drawable(ch: char) -> char {
     if typeface().lookup_glyph_index(ch) == 0 {
         '?'
@@ -72,16 +72,15 @@ fn drawable(ch: char) -> char {
     }
 }
 
+/// Width of `text` at `scale`, in pixels: the sum of its glyphs' advances, each rounded to the
+/// pixel as [`draw`] steps its pen.
 #[cfg(feature = "font")]
-/// Width of `text` at `scale`, in pixels: the sum of its glyphs' advances, rounded up.
 pub(crate) fn width(text: &str, scale: u32) -> u32 {
     let px = em(scale);
     let font = typeface();
-    let advance: f32 = text
-        .chars()
-        .map(|ch| font.metrics(drawable(ch), px).advance_width.round())
-        .sum();
-    advance.ceil() as u32
+    text.chars()
+        .map(|ch| font.metrics(drawable(ch), px).advance_width.round() as u32)
+        .sum()
 }
 
 /// `text` as drawn within `room` pixels at `scale`: whole when it fits, else cut and ended by
@@ -101,9 +100,9 @@ pub(crate) fn fit(text: &str, room: f64, scale: u32) -> String {
     }
 }
 
-#[cfg(feature = "font")]
 /// The ascent and the height of a line at `scale`, in pixels: from the top of the tallest
 /// glyph to the bottom of the deepest (the typeface's ascender and descender), rounded up.
+#[cfg(feature = "font")]
 fn line(scale: u32) -> (i32, u32) {
     let px = em(scale);
     match typeface().horizontal_line_metrics(px) {
@@ -116,15 +115,15 @@ fn line(scale: u32) -> (i32, u32) {
     }
 }
 
-#[cfg(feature = "font")]
 /// Height of a line at `scale`, in pixels.
+#[cfg(feature = "font")]
 pub(crate) fn height(scale: u32) -> u32 {
     line(scale).1
 }
 
-#[cfg(feature = "font")]
 /// Draws `text` with the top-left corner of its line at (x, y), blending the opaque `color`
 /// over the pixmap by each glyph's coverage; whatever falls outside the pixmap is clipped.
+#[cfg(feature = "font")]
 pub(crate) fn draw(pixmap: &mut Pixmap, x: i32, y: i32, text: &str, scale: u32, color: [u8; 4]) {
     let (w, h) = (pixmap.width() as i32, pixmap.height() as i32);
     let [r, g, b, _] = color;
