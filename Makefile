@@ -56,7 +56,7 @@ fmt: rust-tools $(WEB_DEPS)
 	cargo fmt --all --check
 	prettier --check $(PRETTIER_FILES)
 
-# Again without default features: the core as the wasm layer builds it (PNG only, no CLI).
+# Again without default features: the core as the wasm layer builds it (no image codec, no CLI).
 clippy: rust-tools
 	cargo clippy --workspace --all-targets -- -D warnings
 	cargo clippy -p physmorph --no-default-features --all-targets -- -D warnings

@@ -227,7 +227,47 @@ test('an image file in each pane is traced with the node count asked for', async
   assert.equal(await page.inputValue('#nodes-a'), '40');
 });
 
-test('a corrupt file shows the core’s error and the previous shape stays', async () => {
+test('the browser decodes the fixtures into the pixels the CLI traces: the same shapes', async () => {
+  // The wasm decodes no image: the worker hands it the pixels of Chromium's PNG decoder. The
+  // committed result of `physmorph morph ellipse.png star.png --nodes 16` (the core's own
+  // decoder, tests/fixtures/README.md) holds the shapes the CLI traced with the defaults.
+  await page.goto(server.url);
+  await ready();
+  await page.setInputFiles('#file-a', `${FIXTURES}ellipse.png`);
+  await page.setInputFiles('#file-b', `${FIXTURES}star.png`);
+  for (const side of ['a', 'b']) {
+    await page.waitForSelector(`#nodes-${side}:not([disabled])`);
+    await page.fill(`#nodes-${side}`, '16');
+    await page.dispatchEvent(`#nodes-${side}`, 'change');
+  }
+  await page.waitForFunction(() =>
+    ['a', 'b'].every((s) => {
+      const example = /** @type {HTMLSelectElement} */ (document.querySelector(`#example-${s}`));
+      const info = document.querySelector(`#info-${s}`)?.textContent ?? '';
+      return example.value === '' && info.startsWith('16 nodes');
+    }),
+  );
+  await morph();
+  const page_ = JSON.parse((await downloaded('button[data-export="json"]')).bytes.toString());
+  const cli = JSON.parse(readFileSync(`${FIXTURES}result_ellipse_star.json`, 'utf8'));
+  for (const side of ['a', 'b']) {
+    /** @type {[number, number][]} */
+    const ours = page_[side].nodes;
+    /** @type {[number, number][]} */
+    const theirs = cli[side].nodes;
+    assert.equal(ours.length, 16);
+    // The same pixels give the same arithmetic: the shapes agree to the last bits (1e-9 px
+    // leaves room for the JSON's decimal round trip only).
+    const worst = Math.max(
+      ...ours.map(([x, y], i) =>
+        Math.hypot(x - (theirs[i]?.[0] ?? NaN), y - (theirs[i]?.[1] ?? NaN)),
+      ),
+    );
+    assert.ok(worst < 1e-9, `${side}: nodes differ by up to ${worst} px`);
+  }
+});
+
+test('a corrupt file is refused with what to do, and the previous shape stays', async () => {
   await page.goto(server.url);
   await ready();
   const before = await census('#preview-a');
@@ -242,7 +282,10 @@ test('a corrupt file shows the core’s error and the previous shape stays', asy
   });
   await page.waitForSelector('#error-a:not([hidden])');
   const message = (await page.textContent('#error-a')) ?? '';
-  assert.match(message, /\(.+\)/, `not a "what (what to do)" message: ${message}`);
+  assert.match(
+    message,
+    /^the PNG image broken\.png is damaged or truncated: .+ \(re-export or re-download it\)$/,
+  );
   assert.equal(await nodesOf('a'), nodes);
   assert.equal((await census('#preview-a')).hash, before.hash, 'the preview changed');
   assert.notEqual(await page.inputValue('#example-a'), '', 'the example choice was lost');
@@ -515,7 +558,7 @@ test('a long GIF export shows its progress and stops on request, keeping the mor
 test('the browser decodes what the wasm does not: a WebP is traced, a JPEG cut short refused', async () => {
   await page.goto(server.url);
   await ready();
-  // A dark disc on white, encoded as WebP by this Chromium: the wasm decodes PNG only.
+  // A dark disc on white, encoded as WebP by this Chromium: the wasm decodes no file.
   const webp = await page.evaluate(async () => {
     const canvas = new OffscreenCanvas(160, 120);
     const context = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
@@ -558,18 +601,24 @@ test('the browser decodes what the wasm does not: a WebP is traced, a JPEG cut s
   assert.equal((await census('#preview-b')).hash, kept.hash, 'the preview changed');
   await shot('07b-browser-decoded');
 
-  // Past the core's 8192-pixel side, and no image at all: refused the same way.
-  const wide = await page.evaluate(async () => {
-    const canvas = new OffscreenCanvas(9000, 4);
-    const context = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
-    context.fillRect(0, 0, 9, 4);
-    const blob = await canvas.convertToBlob({ type: 'image/webp' });
-    return [...new Uint8Array(await blob.arrayBuffer())];
-  });
+  // Past the core's 8192-pixel side, as WebP or PNG (whose header is read before decoding),
+  // and no image at all: refused the same way.
+  const wide = (/** @type {string} */ type) =>
+    page.evaluate(async (type) => {
+      const canvas = new OffscreenCanvas(9000, 4);
+      const context = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d'));
+      context.fillRect(0, 0, 9, 4);
+      const blob = await canvas.convertToBlob({ type });
+      return [...new Uint8Array(await blob.arrayBuffer())];
+    }, type);
   /** @type {[{ name: string, mimeType: string, buffer: Buffer }, RegExp][]} */
   const refusals = [
     [
-      { name: 'wide.webp', mimeType: 'image/webp', buffer: Buffer.from(wide) },
+      { name: 'wide.webp', mimeType: 'image/webp', buffer: Buffer.from(await wide('image/webp')) },
+      /^the image is 9000×4 pixels, more than the 8192×8192 allowed \(scale it down\)$/,
+    ],
+    [
+      { name: 'wide.png', mimeType: 'image/png', buffer: Buffer.from(await wide('image/png')) },
       /^the image is 9000×4 pixels, more than the 8192×8192 allowed \(scale it down\)$/,
     ],
     [

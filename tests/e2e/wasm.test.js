@@ -9,7 +9,6 @@ import { readFileSync } from 'node:fs';
 import { before, test } from 'node:test';
 
 const PKG = new URL('../../web/pkg/', import.meta.url);
-const FIXTURES = new URL('../fixtures/', import.meta.url);
 
 /** @type {typeof import('../../web/pkg/physmorph_wasm.js')} */
 let core;
@@ -51,27 +50,40 @@ function survives(what, f) {
   }
 }
 
-const png = () => new Uint8Array(readFileSync(new URL('star.png', FIXTURES)));
-const jpeg = () => new Uint8Array(readFileSync(new URL('dark_blob_noisy.jpg', FIXTURES)));
+/**
+ * A dark disc on white, 64 × 48, as straight RGBA: what the page's worker hands the module
+ * once the browser decoded an image file (the module decodes none, web/src/codec.ts).
+ */
+function disc() {
+  const [width, height] = [64, 48];
+  const rgba = new Uint8Array(4 * width * height).fill(255);
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      if ((x - 32) ** 2 + (y - 24) ** 2 < 15 ** 2)
+        rgba.fill(20, 4 * (y * width + x), 4 * (y * width + x) + 3);
+    }
+  }
+  return { rgba, width, height };
+}
+/** Traces the disc with the contour settings `params` (JSON). @param {string} params */
+const traceDisc = (params) => {
+  const { rgba, width, height } = disc();
+  return core.contourRgba(rgba, width, height, 'disc', params);
+};
 const pair = () =>
   /** @type {{ a: object, b: object }} */ (JSON.parse(core.examplePair('circle-to-ellipse')));
 
 test('shapes: unknown examples, broken images and bad contour settings are refused', () => {
   refused('unknown example', () => core.examplePair('no-such-pair'));
-  refused('empty image', () => core.contourImage(new Uint8Array(0), 'x.png', '{}'));
-  refused('truncated PNG', () => core.contourImage(png().subarray(0, 80), 'x.png', '{}'));
-  // The module decodes PNG only; the page has the browser decode the rest (web/src/image-file.ts).
-  refused('JPEG', () => core.contourImage(jpeg(), 'x.jpg', '{}'));
-  assert.throws(() => core.contourImage(jpeg(), 'x.jpg', '{}'), {
-    message: 'JPG images are not supported here (convert the image to PNG)',
-  });
-  refused('parameters not JSON', () => core.contourImage(png(), 'x.png', '{nodes'));
-  survives('unknown parameter', () => core.contourImage(png(), 'x.png', '{"noodles": 3}'));
-  refused('too few nodes', () => core.contourImage(png(), 'x.png', '{"nodes": 1}'));
-  refused('too many nodes', () => core.contourImage(png(), 'x.png', '{"nodes": 1000000000}'));
-  refused('no object there', () =>
-    core.contourImage(png(), 'x.png', '{"object": {"at": [1e9, 1e9]}}'),
-  );
+  // The module decodes no image file: the page has the browser decode every one.
+  assert.equal('contourImage' in core, false);
+  assert.equal(JSON.parse(traceDisc('{"nodes": 24}')).nodes.length, 24);
+  refused('empty image', () => core.contourRgba(new Uint8Array(0), 0, 0, 'x.png', '{}'));
+  refused('parameters not JSON', () => traceDisc('{nodes'));
+  survives('unknown parameter', () => traceDisc('{"noodles": 3}'));
+  refused('too few nodes', () => traceDisc('{"nodes": 1}'));
+  refused('too many nodes', () => traceDisc('{"nodes": 1000000000}'));
+  refused('no object there', () => traceDisc('{"object": {"at": [1e9, 1e9]}}'));
   refused('blank picture', () =>
     core.contourRgba(new Uint8Array(4 * 16 * 16).fill(255), 16, 16, 'blank', '{}'),
   );
@@ -180,21 +192,23 @@ test('the morph: bad matches and parameters are refused; its frames and exports 
   refused('frame of zero size', () => run.frame(0, '{}', 0, 0));
   refused('frame too large', () => run.frame(0, '{}', 100000, 100000));
   refused('GIF of zero size', () => run.gif('{}', 0, 0, 50));
-  refused('PNG of a step beyond the morph', () => run.png(999, '{}', 40, 40));
   refused('SVG style not JSON', () => run.svg('['));
   refused('warp before the images', () => run.warp(0));
   refused('images GIF before the images', () => run.warpGifBegin(50));
-  refused('images PNG before the images', () => run.warpPng(0));
   refused('GIF frame with no GIF begun', () => run.gifAdd());
   refused('GIF end with no GIF begun', () => run.gifEnd());
   refused('GIF begun with a bad style', () => run.gifBegin('{"color": 1}', 40, 40, 50));
   run.gifBegin('{}', 40, 40, 50);
   run.gifAdd();
   refused('GIF ended before its last frame', () => run.gifEnd());
-  refused('images not images', () => run.setImages(new Uint8Array(5), png()));
-  run.setImages(png(), png());
+  const { rgba, width, height } = disc();
+  refused('images not RGBA of their size', () =>
+    run.setImages(new Uint8Array(5), 4, 4, rgba, width, height),
+  );
+  refused('images of no pixels', () => run.setImages(rgba, 0, 0, rgba, width, height));
+  run.setImages(rgba, width, height, rgba, width, height);
+  assert.deepEqual([...run.warpSize()], [width, height]);
   refused('warp of a step beyond the morph', () => run.warp(999));
-  refused('images PNG of a step beyond the morph', () => run.warpPng(999));
   const frames = run.warpGifBegin(50);
   for (let k = 0; k < frames; k++) run.gifAdd();
   refused('GIF frame past the last', () => run.gifAdd());

@@ -16,8 +16,8 @@ pub use error::BindingError;
 pub use morph::{run as run_morph, Morph};
 pub use prepared::solve_count;
 pub use shapes::{
-    contour_image, contour_rgba, defaults, draw_example_pair, example_canvas_side, example_pair,
-    example_pairs, ExampleInfo,
+    contour_rgba, defaults, draw_example_pair, example_canvas_side, example_pair, example_pairs,
+    ExampleInfo,
 };
 
 pub(crate) use physmorph::export::straight_rgba;

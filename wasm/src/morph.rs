@@ -1,5 +1,6 @@
 //! The morph (method.md §0-8) and everything drawn or exported from its result: frames into
-//! a pixmap that JavaScript views in place, the energy chart, GIF, PNG, SVG and JSON.
+//! a pixmap that JavaScript views in place, the energy chart, GIF, SVG and JSON. PNG is the
+//! page's to encode from the pixels (its worker has the browser's codec, web/src/codec.ts).
 
 use crate::analysis::shape;
 use crate::error::{js, BindingError};
@@ -8,14 +9,13 @@ use crate::straight_rgba;
 use physmorph::dynamics::Stop;
 use physmorph::export::{self, GifOptions, GifWriter};
 use physmorph::fem::damping::DampingFit;
-use physmorph::io::image::{decode, DecodeLimits};
 use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
 use physmorph::quality::Quality;
 use physmorph::render::{self, FrameRenderer, FrameStyle, RenderError, ViewMode};
 use physmorph::warp::{ImageMorph, WarpOptions};
 use serde::Serialize;
-use tiny_skia::{ColorU8, IntSize, Pixmap};
+use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::Clamped;
 
@@ -281,22 +281,21 @@ impl Morph {
         self.gif = None;
     }
 
-    /// A PNG of step `step`.
-    pub fn png(
-        &mut self,
-        step: usize,
-        style: &str,
-        width: u32,
-        height: u32,
-    ) -> Result<Vec<u8>, JsError> {
-        let pixmap = self.draw(step, style, width, height).map_err(js)?;
-        export::png(pixmap).map_err(|e| js(e.into()))
-    }
-
-    /// Takes the encoded images the two shapes were traced on, for [`Morph::warp`].
+    /// Takes the images the two shapes were traced on, for [`Morph::warp`]: straight RGBA
+    /// bytes, row by row (a canvas's `ImageData`), `a_width` × `a_height` and `b_width` ×
+    /// `b_height` pixels.
     #[wasm_bindgen(js_name = setImages)]
-    pub fn set_images(&mut self, a: &[u8], b: &[u8]) -> Result<(), JsError> {
-        self.prepare_images(a, b).map_err(js)
+    pub fn set_images(
+        &mut self,
+        a: &[u8],
+        a_width: u32,
+        a_height: u32,
+        b: &[u8],
+        b_width: u32,
+        b_height: u32,
+    ) -> Result<(), JsError> {
+        self.prepare_images((a, a_width, a_height), (b, b_width, b_height))
+            .map_err(js)
     }
 
     /// Image A warped to step `step`'s shape, cross-dissolved with image B warped back from
@@ -304,13 +303,6 @@ impl Morph {
     /// [`Morph::warp_size`].
     pub fn warp(&self, step: usize) -> Result<Clamped<Vec<u8>>, JsError> {
         self.warp_frame(step).map(Clamped).map_err(js)
-    }
-
-    /// A PNG of the warped, cross-dissolved images at step `step`.
-    #[wasm_bindgen(js_name = warpPng)]
-    pub fn warp_png(&self, step: usize) -> Result<Vec<u8>, JsError> {
-        let frame = self.warped(step).map_err(js)?;
-        export::png(&frame).map_err(|e| js(e.into()))
     }
 
     /// Width and height of the warped frames, `[0, 0]` before [`Morph::set_images`].
@@ -332,32 +324,6 @@ impl Morph {
         )
         .map_err(|e| js(e.into()))
     }
-}
-
-/// A decoded image as a premultiplied pixmap, as tiny-skia stores pixels.
-fn pixmap_of(bytes: &[u8]) -> Result<Pixmap, BindingError> {
-    let rgba = decode(bytes, &DecodeLimits::default())
-        .map_err(physmorph::Error::from)?
-        .to_rgba8();
-    let (w, h) = rgba.dimensions();
-    let size = IntSize::from_wh(w, h).ok_or(RenderError::BadSize {
-        width: w,
-        height: h,
-    })?;
-    let data = rgba
-        .pixels()
-        .flat_map(|p| {
-            let c = ColorU8::from_rgba(p[0], p[1], p[2], p[3]).premultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect();
-    Pixmap::from_vec(data, size).ok_or(BindingError::Core(
-        RenderError::BadSize {
-            width: w,
-            height: h,
-        }
-        .into(),
-    ))
 }
 
 impl Morph {
@@ -417,9 +383,15 @@ impl Morph {
         Ok(self.pixmap.insert(pixmap))
     }
 
-    /// [`Morph::set_images`] with the binding's error.
-    pub fn prepare_images(&mut self, a: &[u8], b: &[u8]) -> Result<(), BindingError> {
-        let (pa, pb) = (pixmap_of(a)?, pixmap_of(b)?);
+    /// [`Morph::set_images`] with the binding's error: each image as its straight RGBA bytes,
+    /// width and height.
+    pub fn prepare_images(
+        &mut self,
+        (a, a_width, a_height): (&[u8], u32, u32),
+        (b, b_width, b_height): (&[u8], u32, u32),
+    ) -> Result<(), BindingError> {
+        let pa = render::pixmap_from_rgba(a, a_width, a_height)?;
+        let pb = render::pixmap_from_rgba(b, b_width, b_height)?;
         self.images = Some(self.result.image_morph(
             pa.as_ref(),
             pb.as_ref(),
@@ -600,33 +572,44 @@ mod tests {
         assert!(k.to_string().starts_with("the morph parameters"), "{k}");
     }
 
-    /// The 6-step morph of the traced fixtures ellipse.png → star.png, with their bytes.
-    fn fixture_morph() -> (Morph, Vec<u8>, Vec<u8>) {
-        let read = |n: &str| {
-            std::fs::read(format!(
-                "{}/../tests/fixtures/{n}",
-                env!("CARGO_MANIFEST_DIR")
-            ))
-            .unwrap()
+    /// A fixture's straight RGBA pixels, width and height, as the browser decodes them.
+    type Rgba = (Vec<u8>, u32, u32);
+
+    /// The 6-step morph of the traced fixtures ellipse.png → star.png, with their pixels.
+    fn fixture_morph() -> (Morph, Rgba, Rgba) {
+        use crate::shapes::tests::fixture_rgba;
+        let (ea, sb) = (fixture_rgba("ellipse.png"), fixture_rgba("star.png"));
+        let trace = |(rgba, w, h): &Rgba, name| {
+            crate::shapes::contour_rgba(rgba, *w, *h, name, r#"{"nodes": 30}"#).unwrap()
         };
-        let (ea, sb) = (read("ellipse.png"), read("star.png"));
-        let a = crate::shapes::contour_image(&ea, "ellipse.png", r#"{"nodes": 30}"#).unwrap();
-        let b = crate::shapes::contour_image(&sb, "star.png", r#"{"nodes": 30}"#).unwrap();
+        let (a, b) = (trace(&ea, "ellipse.png"), trace(&sb, "star.png"));
         let m = run(&a, &b, "", r#"{"max_steps": 6}"#, &mut |_, _| true).unwrap();
         (m, ea, sb)
+    }
+
+    fn both<'a>(a: &'a Rgba, b: &'a Rgba) -> [(&'a [u8], u32, u32); 2] {
+        [(&a.0, a.1, a.2), (&b.0, b.1, b.2)]
     }
 
     #[test]
     fn warps_the_fixture_images_along_the_morph() {
         let (mut m, ea, sb) = fixture_morph();
         assert!(matches!(m.warp_frame(0), Err(BindingError::NoImages)));
-        m.prepare_images(&ea, &sb).unwrap();
+        let [a, b] = both(&ea, &sb);
+        m.prepare_images(a, b).unwrap();
         assert_eq!(m.warp_size(), vec![160, 120]);
         let first = m.warp_frame(0).unwrap();
         let last = m.warp_frame(m.steps() - 1).unwrap();
         assert_eq!(first.len(), 160 * 120 * 4);
         assert_ne!(first, last);
-        assert!(m.prepare_images(b"not an image", &sb).is_err());
+        // Pixels that are not width × height × 4 bytes are refused with what they should be.
+        let short = m.prepare_images((&ea.0[..40], 160, 120), b).unwrap_err();
+        assert!(
+            short.to_string().contains("but 160×120 pixels need 76800"),
+            "{short}"
+        );
+        let empty = m.prepare_images((&[], 0, 120), b).unwrap_err();
+        assert!(empty.to_string().contains("1 to 16384 pixels"), "{empty}");
     }
 
     /// Every frame of a GIF: (width, height, delay in centiseconds, RGBA).
@@ -642,13 +625,14 @@ mod tests {
     }
 
     #[test]
-    fn the_warped_images_export_as_a_gif_of_every_step_and_a_png_of_one() {
+    fn the_warped_images_export_as_a_gif_of_every_step() {
         let (mut m, ea, sb) = fixture_morph();
         assert!(matches!(
             m.begin_gif(None, 100),
             Err(BindingError::NoImages)
         ));
-        m.prepare_images(&ea, &sb).unwrap();
+        let [a, b] = both(&ea, &sb);
+        m.prepare_images(a, b).unwrap();
         let frames = gif_frames(&m.gif_bytes(None, 100).unwrap());
         assert_eq!(frames.len(), m.steps());
         assert!(frames.iter().all(|f| (f.0, f.1) == (160, 120)));
@@ -673,8 +657,6 @@ mod tests {
             "{}",
             mean_diff(&first, &last)
         );
-        let png = image::load_from_memory(&m.warp_png(m.steps() - 1).unwrap()).unwrap();
-        assert_eq!(png.to_rgba8().into_raw(), last);
     }
 
     #[test]

@@ -5,7 +5,6 @@ use crate::straight_rgba;
 use physmorph::contour::{self, ContourParams};
 use physmorph::examples;
 use physmorph::fem::Material;
-use physmorph::io::image::DecodeLimits;
 use physmorph::io::shape_json::ShapeFile;
 use physmorph::morph::MorphConfig;
 use physmorph::render;
@@ -121,25 +120,12 @@ fn contour_params(json: &str) -> Result<ContourParams, BindingError> {
     Ok(params)
 }
 
-/// Traces the object of a PNG image into a physmorph-shape/1 JSON value whose `source` names
-/// `image_name` and records the image size and threshold. Other formats are the browser's to
-/// decode (into [`contour_rgba_js`]'s pixels, or re-encoded as PNG), which keeps their decoders
-/// out of the wasm. `params` is the JSON of the core's `ContourParams`, e.g. `{"nodes": 60, "threshold":
-/// "otsu", "object": {"at": [x, y]}}`; missing fields take their defaults.
-#[wasm_bindgen(js_name = contourImage)]
-pub fn contour_image_js(bytes: &[u8], image_name: &str, params: &str) -> Result<String, JsError> {
-    contour_image(bytes, image_name, params).map_err(js)
-}
-
-/// The JSON of [`contour_image_js`].
-pub fn contour_image(bytes: &[u8], image_name: &str, params: &str) -> Result<String, BindingError> {
-    let params = contour_params(params)?;
-    let file = contour::shape_file(bytes, Some(image_name), &params, &DecodeLimits::default())?;
-    Ok(file.to_json())
-}
-
-/// [`contour_image_js`] for a `width` × `height` RGBA buffer (a canvas's `ImageData`), such
-/// as a drawing made by hand.
+/// Traces the object of a `width` × `height` straight RGBA buffer (a canvas's `ImageData`: an
+/// image file the browser decoded, or a drawing made by hand) into a physmorph-shape/1 JSON
+/// value whose `source` names `image_name` and records the image size and threshold. The module
+/// decodes no image file: the browser's codecs do (web/src/codec.ts), which keeps theirs out of
+/// the wasm. `params` is the JSON of the core's `ContourParams`, e.g. `{"nodes": 60,
+/// "threshold": "otsu", "object": {"at": [x, y]}}`; missing fields take their defaults.
 #[wasm_bindgen(js_name = contourRgba)]
 pub fn contour_rgba_js(
     rgba: &[u8],
@@ -217,7 +203,7 @@ pub fn defaults() -> String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     #[test]
@@ -239,6 +225,13 @@ mod tests {
     fn fixture(name: &str) -> Vec<u8> {
         let path = format!("{}/../tests/fixtures/{name}", env!("CARGO_MANIFEST_DIR"));
         std::fs::read(path).unwrap()
+    }
+
+    /// A fixture's straight RGBA pixels, width and height, as the browser decodes them.
+    pub(crate) fn fixture_rgba(name: &str) -> (Vec<u8>, u32, u32) {
+        let img = image::load_from_memory(&fixture(name)).unwrap().to_rgba8();
+        let (w, h) = img.dimensions();
+        (img.into_raw(), w, h)
     }
 
     #[test]
@@ -297,7 +290,8 @@ mod tests {
 
     #[test]
     fn traces_the_fixture_with_the_nodes_asked_for() {
-        let json = contour_image(&fixture("ellipse.png"), "ellipse.png", r#"{"nodes": 40}"#);
+        let (rgba, w, h) = fixture_rgba("ellipse.png");
+        let json = contour_rgba(&rgba, w, h, "ellipse.png", r#"{"nodes": 40}"#);
         let file = shape_json::parse(&json.unwrap()).unwrap();
         assert_eq!(file.shape.len(), 40);
         let source = file.source.unwrap();
@@ -309,25 +303,27 @@ mod tests {
     }
 
     #[test]
-    fn rgba_tracing_agrees_with_the_encoded_image() {
-        let img = image::load_from_memory(&fixture("star.png"))
-            .unwrap()
-            .to_rgba8();
-        let (w, h) = img.dimensions();
-        let from_rgba = contour_rgba(img.as_raw(), w, h, "star", "{}").unwrap();
-        let from_png = contour_image(&fixture("star.png"), "star", "{}").unwrap();
-        assert_eq!(from_rgba, from_png);
+    fn rgba_tracing_agrees_with_the_core_tracing_the_file() {
+        // The native core decodes the PNG itself; the page hands the module the pixels that
+        // the browser decoded. The same pixels give the same shape file, byte for byte.
+        let (rgba, w, h) = fixture_rgba("star.png");
+        let from_rgba = contour_rgba(&rgba, w, h, "star", "{}").unwrap();
+        let params = ContourParams::default();
+        let limits = physmorph::io::image::DecodeLimits::default();
+        let from_png = contour::shape_file(&fixture("star.png"), Some("star"), &params, &limits);
+        assert_eq!(from_rgba, from_png.unwrap().to_json());
     }
 
     #[test]
     fn bad_images_and_parameters_give_the_core_messages() {
-        let corrupt = contour_image(b"\x89PNG\r\n\x1a\nnot really", "x.png", "{}");
-        assert!(matches!(corrupt, Err(BindingError::Core(_))));
+        let (rgba, w, h) = fixture_rgba("star.png");
+        let short = contour_rgba(&rgba[..rgba.len() - 4], w, h, "x.png", "{}").unwrap_err();
+        assert!(short.to_string().contains("4 bytes a pixel"), "{short}");
         let uniform = contour_rgba(&[7; 4 * 16], 4, 4, "grey", "{}").unwrap_err();
         assert!(uniform.to_string().contains("uniformly grey"), "{uniform}");
-        let nodes = contour_image(&fixture("star.png"), "s", r#"{"nodes": 2}"#).unwrap_err();
+        let nodes = contour_rgba(&rgba, w, h, "s", r#"{"nodes": 2}"#).unwrap_err();
         assert!(nodes.to_string().contains("at least 3"), "{nodes}");
-        let garbled = contour_image(&fixture("star.png"), "s", r#"{"nodes": "many"}"#);
+        let garbled = contour_rgba(&rgba, w, h, "s", r#"{"nodes": "many"}"#);
         let msg = garbled.unwrap_err().to_string();
         assert!(
             msg.starts_with("the contour parameters are not valid"),

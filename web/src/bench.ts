@@ -22,11 +22,8 @@ function print(what: string, nodes: number, ms: number): void {
   out.textContent = lines.join('\n');
 }
 
-/** An ellipse or a five-petal flower drawn filled on a canvas: its RGBA and its PNG. */
-async function picture(
-  kind: 'ellipse' | 'flower',
-  side: number,
-): Promise<{ rgba: Uint8Array; png: Uint8Array }> {
+/** An ellipse or a five-petal flower drawn filled on a canvas: its RGBA. */
+function picture(kind: 'ellipse' | 'flower', side: number): { rgba: Uint8Array } {
   const canvas = new OffscreenCanvas(side, side);
   const c = canvas.getContext('2d') as OffscreenCanvasRenderingContext2D;
   c.fillStyle = '#fff';
@@ -44,10 +41,7 @@ async function picture(
   }
   c.fill();
   const data = c.getImageData(0, 0, side, side).data;
-  const png = new Uint8Array(
-    await (await canvas.convertToBlob({ type: 'image/png' })).arrayBuffer(),
-  );
-  return { rgba: new Uint8Array(data.buffer, data.byteOffset, data.length), png };
+  return { rgba: new Uint8Array(data.buffer, data.byteOffset, data.length) };
 }
 
 function time<T>(f: () => T): [T, number] {
@@ -75,7 +69,7 @@ async function run(): Promise<void> {
   // The warped frame is of the images' size; 512 px still spaces 1000 nodes by more than the
   // contour's minimum 0.5 px.
   const side = 512;
-  const [ea, fb] = await Promise.all([picture('ellipse', side), picture('flower', side)]);
+  const [ea, fb] = [picture('ellipse', side), picture('flower', side)];
   const trace = (nodes: number) => {
     const params = JSON.stringify({ nodes });
     return {
@@ -149,7 +143,7 @@ async function run(): Promise<void> {
     );
     const warped = `one warped frame (${side}×${side})`;
     try {
-      morph.setImages(ea.png, fb.png);
+      morph.setImages(ea.rgba, side, side, fb.rgba, side, side);
       morph.warp(0);
       print(
         warped,

@@ -57,7 +57,7 @@ async function shapesOf(
           `the session's image ${pane.input.name} is not stored in it (save the session with a smaller image)`,
         );
       const { png, bitmap } = await readImage(bytesOfDataUrl(pane.input.dataUrl), pane.input.name);
-      bitmap?.close();
+      bitmap.close();
       return (
         await core.call('contour', {
           image: { bytes: png },

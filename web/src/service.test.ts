@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import type { Codec } from './codec';
 import { isReply } from './protocol';
 import type { VideoWriter } from './video';
 import { answer, Session, wasmEngine, type Engine, type WasmCore } from './service';
@@ -16,6 +17,18 @@ const refuse = (what: string) => () => {
   throw new Error(`${what} refused (fix it)`);
 };
 
+/** A fake of the browser's codec: a file of n bytes decodes to n × 1 pixels of the level of
+ * its first byte, an empty one fails; a PNG is its signature's first two bytes, the size and
+ * the first pixel's red. */
+const codec: Codec = {
+  decode: async (bytes, name) => {
+    if (bytes.length === 0) throw new Error(`${name} could not be decoded (re-export it)`);
+    const rgba = new Uint8ClampedArray(4 * bytes.length).fill(bytes[0] ?? 0);
+    return { width: bytes.length, height: 1, rgba };
+  },
+  png: async ({ width, height, rgba }) => Uint8Array.of(137, 80, width, height, rgba[0] ?? 0),
+};
+
 function fake(overrides: Partial<Engine> = {}): Engine {
   return {
     examplePairs: () => [{ name: 'circle', description: 'round' }],
@@ -27,8 +40,8 @@ function fake(overrides: Partial<Engine> = {}): Engine {
       return new Uint8ClampedArray(width * height * 4).fill(255);
     },
     examplePair: () => JSON.stringify({ a: shape, b: shape }),
-    contourImage: () => JSON.stringify(shape),
-    contourRgba: refuse('rgba'),
+    contourRgba: (_rgba, width, height, name) =>
+      JSON.stringify({ ...shape, source: { image: name, width, height } }),
     shapeFromOutline: refuse('outline'),
     matchShapes: refuse('match'),
     givenMatches: (pairs) =>
@@ -66,11 +79,9 @@ function fake(overrides: Partial<Engine> = {}): Engine {
             colors: [[0, 0, 0]],
           }),
         ...gifEncoder(3),
-        png: () => new Uint8Array([137, 80]),
-        warpPng: () => new Uint8Array([137, 80, 78]),
         svg: () => '<svg/>',
         setImages: () => {},
-        warp: () => new Uint8ClampedArray(16),
+        warp: () => new Uint8ClampedArray(16).fill(9),
         warpSize: () => Uint32Array.of(2, 2),
         free: () => {},
       };
@@ -79,6 +90,18 @@ function fake(overrides: Partial<Engine> = {}): Engine {
     ...overrides,
   };
 }
+
+/** A morph request of the fake shapes that carries the image files `a` and `b`. */
+const morphOfImages = (id: number, a: Uint8Array<ArrayBuffer>, b: Uint8Array<ArrayBuffer>) =>
+  ({
+    id,
+    kind: 'morph',
+    a: shape,
+    b: shape,
+    matches: null,
+    config: { max_steps: 3 } as never,
+    images: { a, b },
+  }) as const;
 
 /** GIFs dropped by `gifCancel`, over every fake morph. */
 let gifCancels = 0;
@@ -108,7 +131,7 @@ function gifEncoder(frames: number) {
 
 describe('answer', () => {
   it('answers each request with a valid reply of the same id and kind', async () => {
-    const session = new Session(fake());
+    const session = new Session(fake(), { codec });
     const replies = [
       await answer({ id: 4, kind: 'examples' }, session),
       await answer(
@@ -145,6 +168,25 @@ describe('answer', () => {
     expect(replies[4]).toMatchObject({ matches: { pairs: [[1, 2]] } });
   });
 
+  it('traces an image file on the pixels the browser decoded, or says why it cannot', async () => {
+    const ask = (bytes: Uint8Array<ArrayBuffer>, session = new Session(fake(), { codec })) =>
+      answer({ id: 1, kind: 'contour', image: { bytes }, name: 'x.png', params: {} }, session);
+    // The core was handed the decoded 3 × 1 pixels.
+    expect(await ask(new Uint8Array(3))).toMatchObject({
+      kind: 'contour',
+      shape: { source: { image: 'x.png', width: 3, height: 1 } },
+    });
+    expect(await ask(new Uint8Array(0))).toEqual({
+      id: 1,
+      kind: 'error',
+      message: 'x.png could not be decoded (re-export it)',
+    });
+    expect(await ask(new Uint8Array(3), new Session(fake()))).toMatchObject({
+      kind: 'error',
+      message: /images cannot be read or written here/,
+    });
+  });
+
   it('turns what the core throws into an error reply carrying its message', async () => {
     const reply = await answer(
       {
@@ -154,7 +196,7 @@ describe('answer', () => {
         name: 'x',
         params: {},
       },
-      new Session(fake()),
+      new Session(fake({ contourRgba: refuse('rgba') })),
     );
     expect(reply).toEqual({ id: 6, kind: 'error', message: 'rgba refused (fix it)' });
   });
@@ -247,8 +289,30 @@ describe('the morph', () => {
     });
   });
 
+  it('encodes the PNG exports from the pixels of the step asked for', async () => {
+    const session = new Session(fake(), { codec });
+    const morph = { kind: 'morph', a: shape, b: shape, matches: null, config: {} } as const;
+    await answer({ id: 1, ...morph, config: { max_steps: 3 } as never, images: null }, session);
+    const request = { kind: 'export', style: {}, width: 4, height: 3 } as const;
+    // The fake frame of step k is filled with k; the fake warp is 2 × 2 of 9.
+    expect(await answer({ id: 2, what: 'png', step: 2, ...request }, session)).toMatchObject({
+      kind: 'export',
+      mime: 'image/png',
+      bytes: Uint8Array.of(137, 80, 4, 3, 2),
+    });
+    expect(await answer({ id: 3, what: 'warp-png', step: 1, ...request }, session)).toMatchObject({
+      kind: 'export',
+      mime: 'image/png',
+      bytes: Uint8Array.of(137, 80, 2, 2, 9),
+    });
+    expect(await answer({ id: 4, what: 'png', step: 3, ...request }, session)).toMatchObject({
+      kind: 'error',
+      message: 'step 3 does not exist (pick another)',
+    });
+  });
+
   it('encodes an animation frame by frame with progress; a stop request ends it', async () => {
-    const session = new Session(fake());
+    const session = new Session(fake(), { codec });
     const morph = {
       kind: 'morph',
       a: shape,
@@ -294,7 +358,7 @@ describe('the morph', () => {
     expect(await answer({ id: 8, what: 'warp-png', ...request }, session)).toMatchObject({
       kind: 'export',
       mime: 'image/png',
-      bytes: new Uint8Array([137, 80, 78]),
+      bytes: Uint8Array.of(137, 80, 2, 2, 9),
     });
     expect(await answer({ id: 9, what: 'mp4', ...request } as never, session)).toMatchObject({
       kind: 'error',
@@ -313,7 +377,7 @@ describe('the morph', () => {
         cancel: async () => void log.push('cancel'),
       };
     };
-    const session = new Session(fake(), writer);
+    const session = new Session(fake(), { video: writer });
     const morph = { kind: 'morph', a: shape, b: shape, matches: null, config: {}, images: null };
     await answer({ id: 1, ...morph } as never, session);
     const request = { kind: 'export', step: 0, style: {}, width: 2, height: 2 } as const;
@@ -352,25 +416,49 @@ describe('the morph', () => {
           setImages: refuse('warp'),
         }),
       }),
+      { codec },
     );
-    const bytes = new Uint8Array(4);
-    const run = await answer(
-      {
-        id: 1,
-        kind: 'morph',
-        a: shape,
-        b: shape,
-        matches: null,
-        config: { max_steps: 3 } as never,
-        images: { a: bytes, b: bytes },
-      },
-      session,
-    );
+    const morph = (id: number, a: Uint8Array<ArrayBuffer>) =>
+      answer(morphOfImages(id, a, new Uint8Array(4)), session);
+    const run = await morph(1, new Uint8Array(4));
     expect(isReply(run)).toBe(true);
     expect(run).toMatchObject({ kind: 'morph', warpError: 'warp refused (fix it)' });
     expect(
       await answer({ id: 2, kind: 'frame', step: 1, style: {}, width: 1, height: 1 }, session),
     ).toMatchObject({ kind: 'frame' });
+    // An image the browser cannot decode: the decoder's message, and the morph stands.
+    expect(await morph(3, new Uint8Array(0))).toMatchObject({
+      kind: 'morph',
+      warpError: 'image A could not be decoded (re-export it)',
+    });
+  });
+
+  it('hands the core both images decoded, unless another morph replaced this one', async () => {
+    const given: string[] = [];
+    const plain = fake().morph;
+    let made = 0;
+    const session = new Session(
+      fake({
+        morph: (...args) => {
+          const n = made++;
+          return {
+            ...plain(...args),
+            setImages: (a, aw, ah, b, bw, bh) =>
+              void given.push(`run ${n}: ${a[0]} ${aw}x${ah}, ${b[0]} ${bw}x${bh}`),
+          };
+        },
+      }),
+      { codec },
+    );
+    const morph = (id: number) =>
+      answer(morphOfImages(id, Uint8Array.of(7, 7), Uint8Array.of(5, 5, 5)), session);
+    // The second morph runs while the first one's images are being decoded.
+    const [first, second] = await Promise.all([morph(1), morph(2)]);
+    expect([first, second]).toMatchObject([
+      { kind: 'morph', warpError: null },
+      { kind: 'morph', warpError: null },
+    ]);
+    expect(given).toEqual(['run 1: 7 2x1, 5 3x1']);
   });
 
   it('says a trap of the wasm is an internal failure, not the reader’s', async () => {

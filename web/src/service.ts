@@ -2,9 +2,11 @@
  * The worker's side of the protocol: turns one request into one reply by calling the core.
  * Kept apart from `worker.ts` so that it runs in tests against a fake core. An animated
  * export is encoded a frame at a time, the worker reading its messages between frames, so
- * that a `stopExport` request can end it.
+ * that a `stopExport` request can end it. Image files are decoded, and PNG exports encoded,
+ * by the browser's codecs (`codec.ts`): the core takes and gives pixels only.
  */
 
+import type { Codec } from './codec';
 import type { MatchesJson, ShapeJson } from './formats';
 import type { MorphSummary } from './protocol';
 import { pack } from './palette';
@@ -19,7 +21,9 @@ import {
   type Reply,
   type Rgba,
   type ExampleSummary,
+  type ImageInput,
   type LegendInfo,
+  type Picture,
 } from './protocol';
 
 /** A picture's pixels as the core returns them. */
@@ -61,10 +65,16 @@ export interface MorphHandle {
   gifEnd(): Uint8Array;
   /** Drops the GIF begun and what of it was encoded. */
   gifCancel(): void;
-  png(step: number, style: string, width: number, height: number): Uint8Array;
-  warpPng(step: number): Uint8Array;
   svg(style: string): string;
-  setImages(a: Uint8Array, b: Uint8Array): void;
+  /** The images the shapes were traced on, as straight RGBA and each one's size. */
+  setImages(
+    a: Uint8Array,
+    aWidth: number,
+    aHeight: number,
+    b: Uint8Array,
+    bWidth: number,
+    bHeight: number,
+  ): void;
   warp(step: number): Uint8ClampedArray;
   warpSize(): Uint32Array;
   free(): void;
@@ -77,7 +87,6 @@ export interface Engine {
   defaults(): string;
   drawExamplePair(name: string, width: number, height: number, colors: readonly Rgba[]): Pixels;
   examplePair(name: string): string;
-  contourImage(bytes: Uint8Array, name: string, params: string): string;
   contourRgba(
     rgba: Uint8ClampedArray,
     width: number,
@@ -118,11 +127,18 @@ export class Session {
   /** The animation being exported, and whether it was asked to stop. */
   exporting: { stop: boolean } | null = null;
 
-  /** `video` begins the image morph's video export; without it that export is refused. */
+  /** `video` begins the image morph's video export, `codec` decodes image files and encodes
+   * the PNG exports; without them those requests are refused. */
+  readonly video: VideoWriter | null;
+  readonly codec: Codec | null;
+
   constructor(
     readonly engine: Engine,
-    readonly video: VideoWriter | null = null,
-  ) {}
+    browser: { readonly video?: VideoWriter; readonly codec?: Codec } = {},
+  ) {
+    this.video = browser.video ?? null;
+    this.codec = browser.codec ?? null;
+  }
 
   modalShape(shape: ShapeJson, model: object): ModalShape {
     const key = JSON.stringify([shape, model]);
@@ -191,15 +207,8 @@ export function answer(
         const pair = parse<{ a: ShapeJson; b: ShapeJson }>(engine.examplePair(message.name));
         return { id, kind: 'examplePair', a: pair.a, b: pair.b };
       }
-      case 'contour': {
-        const { image, name } = message;
-        const params = JSON.stringify(message.params);
-        const json =
-          'bytes' in image
-            ? engine.contourImage(image.bytes, name, params)
-            : engine.contourRgba(image.rgba, image.width, image.height, name, params);
-        return { id, kind: 'contour', shape: parse<ShapeJson>(json) };
-      }
+      case 'contour':
+        return contour(id, session, message);
       case 'outline':
         return {
           id,
@@ -257,27 +266,20 @@ export function answer(
           },
         );
         session.morph = run;
-        let warpError: string | null = null;
-        try {
-          if (images) run.setImages(images.a, images.b);
-        } catch (thrown) {
-          warpError = messageOf(thrown);
-        }
-        return {
+        const summary = parse<MorphSummary>(run.summary());
+        const solves = engine.solveCount();
+        const reply = (warpError: string | null): Reply => ({
           id,
           kind: 'morph',
-          summary: parse<MorphSummary>(run.summary()),
+          summary,
           warpError,
-          solves: engine.solveCount(),
-        };
+          solves,
+        });
+        return images ? withImages(session, run, images).then(reply) : reply(null);
       }
       case 'frame': {
-        const { step, style, width, height } = message;
         const run = message.pinned ? pinnedRun(session) : ready(session);
-        run.frame(step, JSON.stringify(style), width, height);
-        // Copied at once: the view into wasm memory dies with the next allocation.
-        const rgba = new Uint8ClampedArray(run.pixels());
-        return { id, kind: 'frame', picture: { width, height, rgba } };
+        return { id, kind: 'frame', picture: frameOf(run, message, JSON.stringify(message.style)) };
       }
       case 'chart': {
         const { yTicks, xTicks } = message;
@@ -296,17 +298,12 @@ export function answer(
         session.pinned = message.on ? ready(session) : null;
         return { id, kind: 'pin', pinned: session.pinned !== null };
       }
-      case 'warp': {
-        const run = ready(session);
-        const [width = 0, height = 0] = run.warpSize();
-        const rgba = owned(run.warp(message.step));
-        return { id, kind: 'warp', picture: { width, height, rgba } };
-      }
+      case 'warp':
+        return { id, kind: 'warp', picture: warpOf(ready(session), message.step) };
       case 'export': {
         const run = ready(session);
         if (isAnimation(message.what)) return animation(id, session, run, message, progress);
-        const { bytes, mime } = exported(run, message.what, message);
-        return { id, kind: 'export', bytes, mime, stopped: false };
+        return still(id, session, run, message.what, message);
       }
       case 'stopExport': {
         const running = session.exporting;
@@ -435,22 +432,92 @@ async function video(
   }
 }
 
-function exported(
+/** The image codec, or the refusal of a request that needs one. */
+function codecOf(session: Session): Codec {
+  if (!session.codec) throw new Error('images cannot be read or written here (use the page)');
+  return session.codec;
+}
+
+/** Traces an image: a file's bytes are decoded by the browser first. */
+async function contour(
+  id: number,
+  session: Session,
+  { image, name, params }: { image: ImageInput; name: string; params: object },
+): Promise<Reply> {
+  try {
+    const picture = 'bytes' in image ? await codecOf(session).decode(image.bytes, name) : image;
+    const { rgba, width, height } = picture;
+    const json = session.engine.contourRgba(rgba, width, height, name, JSON.stringify(params));
+    return { id, kind: 'contour', shape: parse<ShapeJson>(json) };
+  } catch (thrown) {
+    return { id, kind: 'error', message: refusal(thrown) };
+  }
+}
+
+/**
+ * Gives the morph `run` the images its shapes were traced on, decoded by the browser, and says
+ * why it could not (null when it could). A morph run meanwhile has freed `run`; its images are
+ * then left alone.
+ */
+async function withImages(
+  session: Session,
+  run: MorphHandle,
+  images: { readonly a: Uint8Array<ArrayBuffer>; readonly b: Uint8Array<ArrayBuffer> },
+): Promise<string | null> {
+  try {
+    const codec = codecOf(session);
+    const [a, b] = await Promise.all([
+      codec.decode(images.a, 'image A'),
+      codec.decode(images.b, 'image B'),
+    ]);
+    if (session.morph !== run) return null;
+    run.setImages(bytesOf(a.rgba), a.width, a.height, bytesOf(b.rgba), b.width, b.height);
+    return null;
+  } catch (thrown) {
+    return messageOf(thrown);
+  }
+}
+
+/** A one-file export: the PNG of a step's frame or of its warped images, the SVG, the JSON. */
+async function still(
+  id: number,
+  session: Session,
   run: MorphHandle,
   what: ExportKind,
   at: { step: number; style: object; width: number; height: number },
-): { bytes: Uint8Array<ArrayBuffer>; mime: string } {
-  const style = JSON.stringify(at.style);
-  const text = (s: string) => new TextEncoder().encode(s);
-  const bytes =
-    what === 'png'
-      ? run.png(at.step, style, at.width, at.height)
-      : what === 'warp-png'
-        ? run.warpPng(at.step)
-        : what === 'svg'
-          ? text(run.svg(style))
-          : text(run.toJson());
-  return { bytes: new Uint8Array(bytes), mime: MIME[what] };
+): Promise<Reply> {
+  try {
+    const style = JSON.stringify(at.style);
+    const text = (s: string) => new TextEncoder().encode(s);
+    let bytes: Uint8Array<ArrayBuffer>;
+    if (what === 'png' || what === 'warp-png') {
+      // The pixels are copied out of wasm memory before the encoder's await.
+      const picture = what === 'png' ? frameOf(run, at, style) : warpOf(run, at.step);
+      bytes = await codecOf(session).png(picture);
+    } else {
+      bytes = what === 'svg' ? text(run.svg(style)) : text(run.toJson());
+    }
+    return { id, kind: 'export', bytes, mime: MIME[what], stopped: false };
+  } catch (thrown) {
+    return { id, kind: 'error', message: refusal(thrown) };
+  }
+}
+
+/** Step `step` of the morph drawn with `style` (JSON), in a buffer of its own. */
+function frameOf(
+  run: MorphHandle,
+  { step, width, height }: { step: number; width: number; height: number },
+  style: string,
+): Picture {
+  run.frame(step, style, width, height);
+  // Copied at once: the view into wasm memory dies with the next allocation.
+  return { width, height, rgba: new Uint8ClampedArray(run.pixels()) };
+}
+
+/** The warped images at step `step`. */
+function warpOf(run: MorphHandle, step: number): Picture {
+  const [width = 0, height = 0] = run.warpSize();
+  return { width, height, rgba: owned(run.warp(step)) };
 }
 
 /** The wasm-bindgen exports the worker uses (`pkg/physmorph_wasm.js`). */
@@ -465,7 +532,6 @@ export interface WasmCore {
     colors: Uint8Array,
   ): Uint8ClampedArray;
   examplePair(name: string): string;
-  contourImage(bytes: Uint8Array, name: string, params: string): string;
   contourRgba(
     rgba: Uint8Array,
     width: number,
@@ -517,15 +583,8 @@ export function wasmEngine(core: WasmCore): Engine {
     drawExamplePair: (name, width, height, colors) =>
       owned(core.drawExamplePair(name, width, height, pack(colors))),
     examplePair: (name) => core.examplePair(name),
-    contourImage: (bytes, name, params) => core.contourImage(bytes, name, params),
     contourRgba: (rgba, width, height, name, params) =>
-      core.contourRgba(
-        new Uint8Array(rgba.buffer, rgba.byteOffset, rgba.length),
-        width,
-        height,
-        name,
-        params,
-      ),
+      core.contourRgba(bytesOf(rgba), width, height, name, params),
     shapeFromOutline: (xy, nodes) => core.shapeFromOutline(xy, nodes),
     matchShapes: (a, b, model, params) => core.matchShapes(a, b, model, params),
     givenMatches: (pairs, m, n) => core.givenMatches(pairs, m, n),
@@ -547,6 +606,11 @@ export function wasmEngine(core: WasmCore): Engine {
     morph: (a, b, matches, config, progress) => core.morph(a, b, matches, config, progress),
     solveCount: () => core.solveCount(),
   };
+}
+
+/** The same bytes as the `Uint8Array` that wasm-bindgen's signatures name. */
+function bytesOf(rgba: Uint8ClampedArray): Uint8Array {
+  return new Uint8Array(rgba.buffer, rgba.byteOffset, rgba.length);
 }
 
 /** The pixels in a buffer of their own: wasm-bindgen copies them out of wasm memory into one. */

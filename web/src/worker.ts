@@ -6,6 +6,7 @@
 import init, * as core from '../pkg/physmorph_wasm.js';
 // An explicit URL: in the single-file build it is a data URL, the worker having no file of its own.
 import wasmUrl from '../pkg/physmorph_wasm_bg.wasm?url';
+import { browserCodec } from './codec';
 import { transferables, type Reply } from './protocol';
 import { answer, messageOf, Session, wasmEngine } from './service';
 import type { VideoWriter } from './video';
@@ -13,7 +14,7 @@ import type { VideoWriter } from './video';
 declare const self: DedicatedWorkerGlobalScope;
 
 const session: Promise<Session> = init({ module_or_path: wasmUrl }).then(
-  () => new Session(wasmEngine(core), video),
+  () => new Session(wasmEngine(core), { video, codec: browserCodec }),
 );
 
 /** The video writer, loaded with its muxer only when a video is first exported. */

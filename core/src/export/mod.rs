@@ -8,7 +8,9 @@ mod sheet;
 mod svg;
 
 pub use self::gif::{gif, GifLoop, GifOptions, GifWriter, MAX_GIF_PIXELS};
-pub use self::png::{frame_file_name, png};
+pub use self::png::frame_file_name;
+#[cfg(feature = "png")]
+pub use self::png::png;
 pub use self::sheet::{sheet, sheet_steps, SHEET_FRAMES};
 pub use self::svg::svg;
 

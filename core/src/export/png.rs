@@ -1,13 +1,19 @@
-//! PNG export of a pixmap, encoded by `image`'s PNG codec: the one that also decodes the
-//! input images, so the wasm module carries a single PNG implementation (tiny-skia's own
-//! `png-format` would bring a second version of the `png` crate).
+//! PNG export of a pixmap (feature `png`), encoded by `image`'s PNG codec: the one that also
+//! decodes the input images (tiny-skia's own `png-format` would bring a second version of the
+//! `png` crate). The wasm layer has neither: the page's worker encodes its PNG exports with the
+//! browser's codec. The frames' file names are the CLI's in every build.
 
+#[cfg(feature = "png")]
 use super::ExportError;
+#[cfg(feature = "png")]
 use ::image::codecs::png::PngEncoder;
+#[cfg(feature = "png")]
 use ::image::{ExtendedColorType, ImageEncoder};
+#[cfg(feature = "png")]
 use tiny_skia::Pixmap;
 
 /// The PNG file of a pixmap (8-bit RGBA, colours un-premultiplied as PNG stores them).
+#[cfg(feature = "png")]
 pub fn png(pixmap: &Pixmap) -> Result<Vec<u8>, ExportError> {
     let rgba = super::straight_rgba(pixmap);
     let mut out = Vec::new();
@@ -34,6 +40,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[cfg(feature = "png")]
     fn png_decodes_to_the_same_pixels() {
         let mut p = Pixmap::new(7, 5).unwrap();
         p.fill(tiny_skia::Color::from_rgba8(10, 200, 30, 255));
@@ -44,6 +51,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "png")]
     fn translucent_pixels_are_stored_unpremultiplied() {
         let mut p = Pixmap::new(3, 2).unwrap();
         p.fill(tiny_skia::Color::from_rgba8(200, 100, 50, 128));

@@ -1,5 +1,6 @@
-//! Decoding of image files (PNG; JPEG, GIF and BMP with the feature `all-formats`) under explicit
-//! limits.
+//! Decoding of image files (PNG with the feature `png`; JPEG, GIF and BMP with `all-formats`)
+//! under explicit limits. A build without `png` (the wasm layer's) decodes no file: its callers
+//! hand the core RGBA pixels that the browser decoded.
 //!
 //! Decoding is delegated to the `image` crate. What this module adds is the policy: the header is
 //! read first and the pixel size checked against [`DecodeLimits`] before any pixel buffer is
@@ -16,8 +17,8 @@ use std::io::Cursor;
 /// The formats this build decodes, as the error messages name them.
 #[cfg(feature = "all-formats")]
 pub const FORMATS: &str = "PNG, JPEG, GIF or BMP";
-/// The formats this build decodes, as the error messages name them (PNG only: the wasm layer's
-/// callers decode other formats themselves and pass RGBA pixels or PNG).
+/// The formats this build decodes, as the error messages name them (PNG only; without the
+/// feature `png` none, and [`decode`] refuses every file with [`ImageError::NoDecoder`]).
 #[cfg(not(feature = "all-formats"))]
 pub const FORMATS: &str = "PNG";
 
@@ -52,6 +53,9 @@ impl Default for DecodeLimits {
 /// Why an image file could not be read.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ImageError {
+    /// This build decodes no image file (it was built without the feature `png`).
+    #[error("this build of physmorph decodes no image files (give it the pixels as RGBA)")]
+    NoDecoder,
     /// No bytes at all.
     #[error("the image file is empty (give a {formats} file)", formats = FORMATS)]
     Empty,
@@ -99,6 +103,9 @@ pub enum ImageError {
 
 /// Decode an image file's bytes (format guessed from its first bytes, not from a file name).
 pub fn decode(bytes: &[u8], limits: &DecodeLimits) -> Result<DynamicImage, ImageError> {
+    if !cfg!(feature = "png") {
+        return Err(ImageError::NoDecoder);
+    }
     if bytes.is_empty() {
         return Err(ImageError::Empty);
     }
@@ -194,7 +201,7 @@ fn from_image_error(e: ::image::ImageError, format: &str, limits: &DecodeLimits)
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "png"))]
 mod tests {
     use super::*;
     use ::image::{GrayImage, Luma};
@@ -409,5 +416,23 @@ mod tests {
         assert_eq!(shown.dimensions(), (30, 40));
         assert!(shown.get_pixel(15, 3).0[0] > 200);
         assert!(shown.get_pixel(15, 30).0[0] < 50);
+    }
+}
+
+#[cfg(all(test, not(feature = "png")))]
+mod without_png {
+    use super::*;
+
+    #[test]
+    fn every_file_is_refused_with_what_to_do() {
+        // A PNG signature and an empty file alike: nothing is read, whatever the bytes.
+        for bytes in [&b"\x89PNG\r\n\x1a\n"[..], &[]] {
+            let e = decode(bytes, &DecodeLimits::default()).unwrap_err();
+            assert_eq!(e, ImageError::NoDecoder);
+            assert!(
+                e.to_string().ends_with("(give it the pixels as RGBA)"),
+                "{e}"
+            );
+        }
     }
 }

@@ -77,6 +77,18 @@ pub enum RenderError {
         /// Its length.
         got: usize,
     },
+    /// An RGBA buffer whose length is not 4 × width × height.
+    #[error("the RGBA buffer has {got} bytes, but {width}×{height} pixels need {expected} (pass 4 bytes a pixel, row after row)")]
+    RgbaLength {
+        /// The width given.
+        width: u32,
+        /// The height given.
+        height: u32,
+        /// 4 × width × height.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
     /// A NaN or infinite coordinate or value.
     #[error(
         "the {what} contain a non-finite number (the computation diverged or the input is corrupt)"
@@ -140,9 +152,9 @@ pub enum RenderError {
 pub fn pixmap_from_rgba(rgba: &[u8], width: u32, height: u32) -> Result<Pixmap, RenderError> {
     let mut p = canvas(width, height, [0, 0, 0, 0])?;
     if rgba.len() != p.data().len() {
-        return Err(RenderError::Length {
-            what: "RGBA bytes",
-            step: 0,
+        return Err(RenderError::RgbaLength {
+            width,
+            height,
             expected: p.data().len(),
             got: rgba.len(),
         });
@@ -184,7 +196,12 @@ mod tests {
         assert!(back.red().abs_diff(200) <= 1);
         assert!(matches!(
             pixmap_from_rgba(&rgba[..8], 3, 1),
-            Err(RenderError::Length { .. })
+            Err(RenderError::RgbaLength {
+                width: 3,
+                height: 1,
+                expected: 12,
+                got: 8
+            })
         ));
     }
 }

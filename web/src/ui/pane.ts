@@ -286,10 +286,7 @@ export class Pane {
       this.fail(messageOf(thrown));
       return false;
     }
-    // A PNG is the core's to decode; the browser's picture of it is only shown, if it has one.
-    const bitmap =
-      image.bitmap ?? (await createImageBitmap(new Blob([image.png])).catch(() => null));
-    return this.trace({ image: { bytes: image.png }, name, bitmap }, state);
+    return this.trace({ image: { bytes: image.png }, name, bitmap: image.bitmap }, state);
   }
 
   private async trace(source: Traceable, state: PaneState): Promise<boolean> {
