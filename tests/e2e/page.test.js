@@ -470,6 +470,13 @@ test('two image files morph, with the image-morph view', async () => {
   const warp = await census('#warp');
   assert.ok(warp.ink > 0.05 * warp.pixels, 'the warped image is blank');
   assert.equal(await page.isVisible('#warp-error'), false);
+  // Live re-runs came one after another while the images were decoded: none was left asking
+  // for a warp of a run whose images had not arrived.
+  assert.equal(
+    await page.isVisible('#run-error'),
+    false,
+    (await page.textContent('#run-error')) ?? '',
+  );
   await shot('07-images-morph');
   // The image morph exports: a GIF of every step at the images' size, and the step shown.
   const side = await page.evaluate(() => {

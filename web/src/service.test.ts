@@ -433,7 +433,7 @@ describe('the morph', () => {
     });
   });
 
-  it('hands the core both images decoded, unless another morph replaced this one', async () => {
+  it('runs morphs in the order they came, each with its images, the last one kept', async () => {
     const given: string[] = [];
     const plain = fake().morph;
     let made = 0;
@@ -441,24 +441,40 @@ describe('the morph', () => {
       fake({
         morph: (...args) => {
           const n = made++;
+          let images = false;
           return {
             ...plain(...args),
-            setImages: (a, aw, ah, b, bw, bh) =>
-              void given.push(`run ${n}: ${a[0]} ${aw}x${ah}, ${b[0]} ${bw}x${bh}`),
+            setImages: (a, aw, ah, b, bw, bh) => {
+              images = true;
+              given.push(`run ${n}: ${a[0]} ${aw}x${ah}, ${b[0]} ${bw}x${bh}`);
+            },
+            warp: () => {
+              if (!images) throw new Error('the morph has no images to warp (give both images)');
+              return new Uint8ClampedArray(16).fill(n);
+            },
           };
         },
       }),
       { codec },
     );
-    const morph = (id: number) =>
-      answer(morphOfImages(id, Uint8Array.of(7, 7), Uint8Array.of(5, 5, 5)), session);
-    // The second morph runs while the first one's images are being decoded.
-    const [first, second] = await Promise.all([morph(1), morph(2)]);
-    expect([first, second]).toMatchObject([
+    const morph = (id: number, a: Uint8Array<ArrayBuffer>) =>
+      answer(morphOfImages(id, a, Uint8Array.of(5, 5, 5)), session);
+    expect(await morph(1, Uint8Array.of(7, 7))).toMatchObject({ kind: 'morph', warpError: null });
+    // A warp asked for while the next morph's images are being decoded is drawn from the run
+    // that has its images, not from one without them.
+    const next = morph(2, Uint8Array.of(8));
+    const meanwhile = await answer({ id: 3, kind: 'warp', step: 0 }, session);
+    expect(meanwhile).toMatchObject({ kind: 'warp' });
+    expect(meanwhile.kind === 'warp' && meanwhile.picture.rgba[0]).toBe(0);
+    // Two asked at once run one after the other, in order.
+    const [second, third] = await Promise.all([next, morph(4, Uint8Array.of(9))]);
+    expect([second, third]).toMatchObject([
       { kind: 'morph', warpError: null },
       { kind: 'morph', warpError: null },
     ]);
-    expect(given).toEqual(['run 1: 7 2x1, 5 3x1']);
+    expect(given).toEqual(['run 0: 7 2x1, 5 3x1', 'run 1: 8 1x1, 5 3x1', 'run 2: 9 1x1, 5 3x1']);
+    const last = await answer({ id: 5, kind: 'warp', step: 0 }, session);
+    expect(last.kind === 'warp' && last.picture.rgba[0]).toBe(2);
   });
 
   it('says a trap of the wasm is an internal failure, not the reader’s', async () => {

@@ -19,6 +19,7 @@ import {
   type ExportKind,
   type ProgressReply,
   type Reply,
+  type Request,
   type Rgba,
   type ExampleSummary,
   type ImageInput,
@@ -131,6 +132,17 @@ export class Session {
    * the PNG exports; without them those requests are refused. */
   readonly video: VideoWriter | null;
   readonly codec: Codec | null;
+
+  /** The end of the morph requests taken so far ({@link Session.inTurn}). */
+  private turn: Promise<unknown> = Promise.resolve();
+
+  /** Runs `task` once every task given before it has ended: morph requests in the order they
+   * came, though each waits for its images to be decoded. */
+  inTurn<T>(task: () => Promise<T>): Promise<T> {
+    const next = this.turn.then(task);
+    this.turn = next.catch(() => {});
+    return next;
+  }
 
   constructor(
     readonly engine: Engine,
@@ -251,32 +263,8 @@ export function answer(
           legend,
         };
       }
-      case 'morph': {
-        const { a, b, matches, config, images } = message;
-        if (session.morph !== session.pinned) session.morph?.free();
-        session.morph = null;
-        const run = engine.morph(
-          JSON.stringify(a),
-          JSON.stringify(b),
-          matches ? JSON.stringify(matches) : '',
-          JSON.stringify(config),
-          (step, meanDistance) => {
-            progress({ id, kind: 'progress', step, meanDistance, maxSteps: config.max_steps });
-            return true;
-          },
-        );
-        session.morph = run;
-        const summary = parse<MorphSummary>(run.summary());
-        const solves = engine.solveCount();
-        const reply = (warpError: string | null): Reply => ({
-          id,
-          kind: 'morph',
-          summary,
-          warpError,
-          solves,
-        });
-        return images ? withImages(session, run, images).then(reply) : reply(null);
-      }
+      case 'morph':
+        return session.inTurn(() => morph(id, session, message, progress));
       case 'frame': {
         const run = message.pinned ? pinnedRun(session) : ready(session);
         return { id, kind: 'frame', picture: frameOf(run, message, JSON.stringify(message.style)) };
@@ -455,26 +443,57 @@ async function contour(
 }
 
 /**
- * Gives the morph `run` the images its shapes were traced on, decoded by the browser, and says
- * why it could not (null when it could). A morph run meanwhile has freed `run`; its images are
- * then left alone.
+ * Runs a morph and gives it the images its shapes were traced on. They are decoded first, so
+ * that the morph and its images arrive together: a frame or a warp asked for meanwhile is
+ * drawn from the previous run, which has its images. An image that cannot be decoded or
+ * warped is said in `warpError`; the shapes' morph stands.
  */
-async function withImages(
+async function morph(
+  id: number,
   session: Session,
-  run: MorphHandle,
-  images: { readonly a: Uint8Array<ArrayBuffer>; readonly b: Uint8Array<ArrayBuffer> },
-): Promise<string | null> {
+  { a, b, matches, config, images }: Request<'morph'>,
+  progress: (p: ProgressReply) => void,
+): Promise<Reply> {
+  let pictures: readonly [Picture, Picture] | null = null;
+  let warpError: string | null = null;
   try {
-    const codec = codecOf(session);
-    const [a, b] = await Promise.all([
-      codec.decode(images.a, 'image A'),
-      codec.decode(images.b, 'image B'),
-    ]);
-    if (session.morph !== run) return null;
-    run.setImages(bytesOf(a.rgba), a.width, a.height, bytesOf(b.rgba), b.width, b.height);
-    return null;
+    if (images) {
+      const codec = codecOf(session);
+      pictures = await Promise.all([
+        codec.decode(images.a, 'image A'),
+        codec.decode(images.b, 'image B'),
+      ]);
+    }
   } catch (thrown) {
-    return messageOf(thrown);
+    warpError = messageOf(thrown);
+  }
+  try {
+    const engine = session.engine;
+    if (session.morph !== session.pinned) session.morph?.free();
+    session.morph = null;
+    const run = engine.morph(
+      JSON.stringify(a),
+      JSON.stringify(b),
+      matches ? JSON.stringify(matches) : '',
+      JSON.stringify(config),
+      (step, meanDistance) => {
+        progress({ id, kind: 'progress', step, meanDistance, maxSteps: config.max_steps });
+        return true;
+      },
+    );
+    session.morph = run;
+    if (pictures) {
+      const [pa, pb] = pictures;
+      try {
+        run.setImages(bytesOf(pa.rgba), pa.width, pa.height, bytesOf(pb.rgba), pb.width, pb.height);
+      } catch (thrown) {
+        warpError = messageOf(thrown);
+      }
+    }
+    const summary = parse<MorphSummary>(run.summary());
+    return { id, kind: 'morph', summary, warpError, solves: engine.solveCount() };
+  } catch (thrown) {
+    return { id, kind: 'error', message: refusal(thrown) };
   }
 }
 
