@@ -185,6 +185,22 @@ describe('answer', () => {
       kind: 'error',
       message: /images cannot be read or written here/,
     });
+    // Asked at once, the tracings are answered in order, the first image decoding the longest.
+    const slow: Codec = {
+      ...codec,
+      decode: async (bytes, name) => {
+        await new Promise((resolve) => setTimeout(resolve, 10 * bytes.length));
+        return codec.decode(bytes, name);
+      },
+    };
+    const session = new Session(fake(), { codec: slow });
+    const done: number[] = [];
+    const traced = async (n: number) => {
+      await ask(new Uint8Array(n), session);
+      done.push(n);
+    };
+    await Promise.all([traced(3), traced(1)]);
+    expect(done).toEqual([3, 1]);
   });
 
   it('turns what the core throws into an error reply carrying its message', async () => {

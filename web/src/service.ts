@@ -133,11 +133,12 @@ export class Session {
   readonly video: VideoWriter | null;
   readonly codec: Codec | null;
 
-  /** The end of the morph requests taken so far ({@link Session.inTurn}). */
+  /** The end of the tracing and morph requests taken so far ({@link Session.inTurn}). */
   private turn: Promise<unknown> = Promise.resolve();
 
-  /** Runs `task` once every task given before it has ended: morph requests in the order they
-   * came, though each waits for its images to be decoded. */
+  /** Runs `task` once every task given before it has ended: the requests that decode images
+   * (a tracing, a morph) are answered in the order they came, as every request was when the
+   * core decoded them, though each waits for the browser's decoder. */
   inTurn<T>(task: () => Promise<T>): Promise<T> {
     const next = this.turn.then(task);
     this.turn = next.catch(() => {});
@@ -220,7 +221,7 @@ export function answer(
         return { id, kind: 'examplePair', a: pair.a, b: pair.b };
       }
       case 'contour':
-        return contour(id, session, message);
+        return session.inTurn(() => contour(id, session, message));
       case 'outline':
         return {
           id,
