@@ -356,13 +356,18 @@ pub fn prepare_in(
     let params = config.model();
     // Matching builds A's model with the σ the dynamics uses when A has the denser nodes
     // (common_sigma); `kept` then gives it to the dynamics below without a second solve.
-    let matches = match matches {
-        Some(m) => m.clone(),
+    // Otherwise A's own model is solved beside the matching, and its error (if any) is
+    // reported where the dynamics takes it, after those of the matching and the targets.
+    let (matches, own) = match matches {
+        Some(m) => (m.clone(), None),
         None => {
             // As match_shapes_in, but a model that cannot be built is the morph's own error
             // (Error::Fem, naming the parameter), not a matching error.
             let (ka, kb) = prepared_for_matching(kept, a, b, &params)?;
-            match_modes(a, &ka.modes, b, &kb.modes, &config.matching)?
+            let (own, found) = kept.get_beside(a, &params, || {
+                match_modes(a, &ka.modes, b, &kb.modes, &config.matching)
+            });
+            (found?, Some(own))
         }
     };
 
@@ -387,7 +392,10 @@ pub fn prepare_in(
     let targets =
         Targets::new(&start, b, &matches.pairs, config.unmatched).map_err(DynamicsError::from)?;
 
-    let own = kept.get(a, &params)?;
+    let own = match own {
+        Some(own) => own?,
+        None => kept.get(a, &params)?,
+    };
     let solved = match &similarity {
         None => own,
         // A similarity of A: its model and modes are A's turned, with no second eigensolve.
@@ -1157,6 +1165,27 @@ mod tests {
             assert_eq!(s.charges.len(), p.a.len());
         }
         assert!(r.steps.last().unwrap().energy_global > 0.0);
+    }
+
+    #[test]
+    fn a_s_own_model_solved_beside_the_matching_is_kept_and_gives_the_same_morph() {
+        // The ellipse's nodes are denser for its size than the rounded square's, so the
+        // matching models A with B's σ and the dynamics needs A's own model as well.
+        let c = Point::new(200.0, 200.0);
+        let a = Shape::new(crate::examples::rounded_square(c, 100.0, 40)).unwrap();
+        let b = Shape::new(crate::examples::ellipse(c, 120.0, 80.0, 0.3, 40)).unwrap();
+        let config = MorphConfig::default();
+        let (pa, _) = crate::matching::common_sigma(&a, &b, &config.model());
+        assert!(pa.sigma.pixels(&a) < config.model().sigma.pixels(&a));
+        let mut kept = PreparedShapes::new(usize::MAX);
+        let first = morph_in(&mut kept, &a, &b, None, &config, &mut |_, _| true).unwrap();
+        assert_eq!(kept.solves(), 3);
+        let again = morph_in(&mut kept, &a, &b, None, &config, &mut |_, _| true).unwrap();
+        assert_eq!(kept.solves(), 3);
+        // The same computations as a morph that solves everything afresh, bit for bit.
+        let fresh = morph(&a, &b, None, &config).unwrap();
+        assert_eq!(first, fresh);
+        assert_eq!(again, fresh);
     }
 
     #[test]
