@@ -79,16 +79,19 @@ fn each_near(x: &DVector<f64>, closed: bool, dhat: f64, mut visit: impl FnMut(Ne
         let ab = b - a;
         let len2 = ab.norm2();
         for n in 0..m {
+            // The bounding box first: it rejects nearly every node, and the neighbour test
+            // below costs four integer divisions (they were most of the contact's time at
+            // 1000 nodes, O(m²) a call).
+            let q = p(n);
+            if q.x < lo_x || q.x > hi_x || q.y < lo_y || q.y > hi_y {
+                continue;
+            }
             if n == i0 || n == i1 {
                 continue;
             }
             // Nodes next to the edge along the contour touch it by construction.
             let next_to = |k: usize| (n + m - k) % m == 1 || (k + m - n) % m == 1;
             if next_to(i0) && next_to(i1) {
-                continue;
-            }
-            let q = p(n);
-            if q.x < lo_x || q.x > hi_x || q.y < lo_y || q.y > hi_y {
                 continue;
             }
             let s = if len2 > 0.0 {
