@@ -153,19 +153,55 @@ impl Element {
 
     /// Γ_ij = ∫ g_i g_j over the plane = π σ² exp(−|X_i − X_j|² / (4σ²)) (method.md §1).
     pub fn overlap(&self) -> DMatrix<f64> {
-        let s2 = self.sigma * self.sigma;
-        self.pairwise(|d| PI * s2 * (-d.norm2() / (4.0 * s2)).exp())
+        let mut gamma = DMatrix::zeros(self.len(), self.len());
+        self.each_pair(|i, j, d| {
+            let g = self.gamma(d);
+            gamma[(i, j)] = g;
+            gamma[(j, i)] = g;
+        });
+        gamma
     }
 
     /// The gradient integrals Dxx, Dyy, Dxy over the plane (method.md §1).
     pub fn gradient_integrals(&self) -> GradientIntegrals {
         let s2 = self.sigma * self.sigma;
         let s4 = s2 * s2;
-        let gamma = |d: Point| PI * s2 * (-d.norm2() / (4.0 * s2)).exp();
-        GradientIntegrals {
-            xx: self.pairwise(|d| gamma(d) * (0.5 / s2 - d.x * d.x / (4.0 * s4))),
-            yy: self.pairwise(|d| gamma(d) * (0.5 / s2 - d.y * d.y / (4.0 * s4))),
-            xy: self.pairwise(|d| -gamma(d) * d.x * d.y / (4.0 * s4)),
+        let m = self.len();
+        let mut d = GradientIntegrals {
+            xx: DMatrix::zeros(m, m),
+            yy: DMatrix::zeros(m, m),
+            xy: DMatrix::zeros(m, m),
+        };
+        // Γ_ij once for all three (exp was a tenth of a 1000-node model's build).
+        self.each_pair(|i, j, x| {
+            let g = self.gamma(x);
+            for (to, v) in [
+                (&mut d.xx, g * (0.5 / s2 - x.x * x.x / (4.0 * s4))),
+                (&mut d.yy, g * (0.5 / s2 - x.y * x.y / (4.0 * s4))),
+                (&mut d.xy, -g * x.x * x.y / (4.0 * s4)),
+            ] {
+                to[(i, j)] = v;
+                to[(j, i)] = v;
+            }
+        });
+        d
+    }
+
+    /// Γ for the difference `d` = X_i − X_j (see [`Element::overlap`]).
+    fn gamma(&self, d: Point) -> f64 {
+        let s2 = self.sigma * self.sigma;
+        PI * s2 * (-d.norm2() / (4.0 * s2)).exp()
+    }
+
+    /// Calls `f(i, j, X_i − X_j)` for every pair i ≥ j. Every integral here is even in
+    /// X_i − X_j (X_j − X_i is its exact negation, and each formula takes squares or the
+    /// product of both components), so (j, i) takes the value of (i, j) bit for bit.
+    fn each_pair(&self, mut f: impl FnMut(usize, usize, Point)) {
+        let n = &self.nodes;
+        for j in 0..n.len() {
+            for i in j..n.len() {
+                f(i, j, n[i] - n[j]);
+            }
         }
     }
 
@@ -193,18 +229,17 @@ impl Element {
         let kuv = linalg::congruence(a, &d.xy) * (c.c12 + c.c33);
         let m = self.len();
         let mut k = DMatrix::zeros(2 * m, 2 * m);
-        k.view_mut((0, 0), (m, m))
-            .copy_from(&(&pxx * c.c11 + &pyy * c.c33));
-        k.view_mut((m, m), (m, m))
-            .copy_from(&(&pyy * c.c11 + &pxx * c.c33));
+        // Written into K's blocks directly, without an m × m temporary per term.
+        for j in 0..m {
+            for i in 0..m {
+                let (xx, yy) = (pxx[(i, j)], pyy[(i, j)]);
+                k[(i, j)] = xx * c.c11 + yy * c.c33;
+                k[(m + i, m + j)] = yy * c.c11 + xx * c.c33;
+            }
+        }
         k.view_mut((0, m), (m, m)).copy_from(&kuv);
         k.view_mut((m, 0), (m, m)).copy_from(&kuv);
         k
-    }
-
-    fn pairwise(&self, f: impl Fn(Point) -> f64) -> DMatrix<f64> {
-        let n = &self.nodes;
-        DMatrix::from_fn(n.len(), n.len(), |i, j| f(n[i] - n[j]))
     }
 }
 
@@ -340,6 +375,30 @@ mod tests {
 
     fn rel_err(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
         (a - b).amax() / b.amax()
+    }
+
+    #[test]
+    fn the_mirrored_integrals_are_their_formulas_at_every_entry_bit_for_bit() {
+        // Each (j, i) is copied from (i, j): exactly what the closed form gives at (j, i),
+        // so M and K are those of filling every entry by its formula.
+        let nodes = blob(37);
+        let e = Element::new(&nodes, spacing(&nodes)).unwrap();
+        let (s2, s4) = (e.sigma * e.sigma, e.sigma.powi(4));
+        let every = |f: &dyn Fn(Point) -> f64| {
+            DMatrix::from_fn(nodes.len(), nodes.len(), |i, j| f(nodes[i] - nodes[j]))
+        };
+        let gamma = |d: Point| PI * s2 * (-d.norm2() / (4.0 * s2)).exp();
+        let d = e.gradient_integrals();
+        assert_eq!(e.overlap(), every(&gamma));
+        assert_eq!(
+            d.xx,
+            every(&|d| gamma(d) * (0.5 / s2 - d.x * d.x / (4.0 * s4)))
+        );
+        assert_eq!(
+            d.yy,
+            every(&|d| gamma(d) * (0.5 / s2 - d.y * d.y / (4.0 * s4)))
+        );
+        assert_eq!(d.xy, every(&|d| -gamma(d) * d.x * d.y / (4.0 * s4)));
     }
 
     #[test]

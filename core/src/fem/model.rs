@@ -139,7 +139,7 @@ impl Model {
         if params.rigid_modes == RigidModes::Exact {
             // The rule above is calibrated on the element's K; the projection only takes the
             // rigid motions' strain out (method.md §1).
-            stiffness = project_stiffness(&mass, &stiffness, &nodes)
+            stiffness = project_stiffness(&mass, stiffness, &nodes)
                 .ok_or(FemError::MassNotPositive { sigma })?;
         }
         Ok(Model {

@@ -26,6 +26,7 @@ use nalgebra::{DMatrix, Matrix3};
 use serde::{Deserialize, Serialize};
 
 use crate::geometry::Point;
+use crate::linalg;
 
 /// Whether the model's lowest three modes are made exactly rigid (`--rigid-modes`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -66,13 +67,16 @@ pub fn rigid_motions(nodes: &[Point]) -> DMatrix<f64> {
     r
 }
 
-/// Pᵀ K P with P = I − R (Rᵀ M R)⁻¹ Rᵀ M, R = [`rigid_motions`] of `nodes` (module docs).
+/// Pᵀ K P with P = I − R (Rᵀ M R)⁻¹ Rᵀ M, R = [`rigid_motions`] of `nodes` (module docs),
+/// computed in the place of `stiffness`.
 ///
 /// Returns `None` when Rᵀ M R is singular (fewer than two distinct nodes, which no valid shape
-/// has). Costs O(m²): P is never formed, only rank-3 corrections of K.
+/// has). Costs O(m²): P is never formed, only rank-3 corrections of K, each subtracted in
+/// place (the 2m × 2m temporaries of the differences and of the symmetrisation were a fifth
+/// of a 1000-node model's build).
 pub fn project_stiffness(
     mass: &DMatrix<f64>,
-    stiffness: &DMatrix<f64>,
+    mut stiffness: DMatrix<f64>,
     nodes: &[Point],
 ) -> Option<DMatrix<f64>> {
     let r = rigid_motions(nodes);
@@ -83,14 +87,14 @@ pub fn project_stiffness(
     // W = S⁻¹ Rᵀ M, so that P = I − R W.
     let w = s_inv * mr.transpose();
     // K P = K − (K R) W, then Pᵀ (K P) = K P − Wᵀ (Rᵀ K P).
-    let kp = stiffness - (stiffness * &r) * &w;
-    let rkp = r.tr_mul(&kp);
-    let mut projected = &kp - w.tr_mul(&rkp);
+    let krw = (&stiffness * &r) * &w;
+    stiffness -= krw;
+    let rkp = r.tr_mul(&stiffness);
+    stiffness -= w.tr_mul(&rkp);
     // Symmetric in exact arithmetic; rounding of the two corrections is made symmetric so that
     // the eigensolver sees an exactly symmetric matrix.
-    let sym = (&projected + projected.transpose()) * 0.5;
-    projected.copy_from(&sym);
-    Some(projected)
+    linalg::symmetrize(&mut stiffness);
+    Some(stiffness)
 }
 
 #[cfg(test)]
