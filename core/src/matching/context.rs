@@ -60,9 +60,15 @@ pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
 /// χ² distance ½ Σ_k (h_k − g_k)² / (h_k + g_k) between every row of `a` and every row of `b`
 /// (m × n; 0 for equal histograms, at most 1 for histograms summing to 1).
 pub fn chi_squared(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    // Each histogram as one contiguous run (a row of the column-major matrices is strided,
+    // and reading it so was most of this O(m n) loop's time at 1000 nodes).
+    let bins = a.ncols();
+    let (ta, tb) = (a.transpose(), b.transpose());
+    let (ha, hb) = (ta.as_slice(), tb.as_slice());
     DMatrix::from_fn(a.nrows(), b.nrows(), |i, j| {
         let mut sum = 0.0;
-        for (&h, &g) in a.row(i).iter().zip(b.row(j).iter()) {
+        let (h, g) = (&ha[i * bins..(i + 1) * bins], &hb[j * bins..(j + 1) * bins]);
+        for (&h, &g) in h.iter().zip(g) {
             if h + g > 0.0 {
                 sum += (h - g) * (h - g) / (h + g);
             }

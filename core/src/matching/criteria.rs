@@ -263,9 +263,11 @@ fn best_alignment(z: &DMatrix<f64>, starts: &[usize]) -> Alignment {
     let mean = z.iter().sum::<f64>() / (m * n) as f64;
     let least = z.row_iter().map(|r| r.min()).sum::<f64>() / m as f64;
     let gap = (GAP * mean).max(LEAST_GAP * least).max(f64::MIN_POSITIVE);
+    // Zᵀ, so that the alignments read each row of Z as one contiguous run.
+    let rows = z.transpose();
     let mut best: Option<Alignment> = None;
     for &s in starts {
-        let (total, pairs) = align_from(z, s, gap);
+        let (total, pairs) = align_from(&rows, s, gap);
         if best.as_ref().is_none_or(|b| total < b.0) {
             best = Some((total, pairs, s));
         }
@@ -274,9 +276,9 @@ fn best_alignment(z: &DMatrix<f64>, starts: &[usize]) -> Alignment {
 }
 
 /// The least-cost alignment of A's nodes 0…m−1 with B's nodes s, s + 1, … (cyclically), and
-/// its cost.
-fn align_from(z: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usize)>) {
-    let (m, n) = z.shape();
+/// its cost; `rows` is Zᵀ (n × m).
+fn align_from(rows: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usize)>) {
+    let (n, m) = rows.shape();
     let width = n + 1;
     // acc[i * width + j]: least cost of aligning A's first i nodes with B's first j (from s);
     // step: 0 pair, 1 A left out, 2 B left out.
@@ -289,8 +291,11 @@ fn align_from(z: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usize)>
     for i in 1..=m {
         acc[i * width] = i as f64 * gap;
         step[i * width] = 1;
-        for j in 1..=n {
-            let pair = acc[(i - 1) * width + j - 1] + z[(i - 1, (s + j - 1) % n)];
+        // Z's row i − 1 from B's node s on, wrapping: column j − 1 of it is B's (s + j − 1) % n.
+        let row = &rows.as_slice()[(i - 1) * n..i * n];
+        let from_s = row[s..].iter().chain(&row[..s]);
+        for (j, &z) in (1..=n).zip(from_s) {
+            let pair = acc[(i - 1) * width + j - 1] + z;
             let skip_a = acc[(i - 1) * width + j] + gap;
             let skip_b = acc[i * width + j - 1] + gap;
             let (cost, how) = if pair <= skip_a && pair <= skip_b {
@@ -367,6 +372,20 @@ mod tests {
                 .zip(&m.pairs)
                 .all(|(&c, &(i, j))| c == z[(i, j)]));
         }
+    }
+
+    #[test]
+    fn sequence_follows_a_planted_correspondence_across_the_numbering_s_wrap() {
+        // B's numbering starts 5 nodes later, so the alignment wraps from B's last node to its
+        // first; A of 12 nodes spread over B's 15, so three of B's are left out.
+        for (m, n) in [(12, 12), (12, 15)] {
+            let truth = |i: usize| (5 + i * n / m) % n;
+            let pairs = sequence(&planted(m, n, &truth), true);
+            assert_eq!(pairs, (0..m).map(|i| (i, truth(i))).collect::<Vec<_>>());
+        }
+        // Open contours do not wrap.
+        let open = sequence(&planted(6, 6, &|i| i), false);
+        assert_eq!(open, (0..6).map(|i| (i, i)).collect::<Vec<_>>());
     }
 
     #[test]
