@@ -5,7 +5,7 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor as llt;
 use faer::linalg::evd;
 use faer::linalg::triangular_solve;
-use faer::reborrow::ReborrowMut;
+use faer::{MatMut, MatRef};
 use nalgebra::DMatrix;
 
 /// This backend's name, [`super::BACKEND`].
@@ -30,17 +30,32 @@ pub(super) fn factor_lower(a: &mut DMatrix<f64>) -> bool {
     .is_ok()
 }
 
-/// B[r, :] ← L⁻¹ B[r, :] (or L⁻ᵀ B[r, :] when `transpose`) for the rows r = `row0`..`row0` + n
-/// of B, with L the n × n lower-triangular `l`.
-pub(super) fn solve_lower(l: &DMatrix<f64>, b: &mut DMatrix<f64>, row0: usize, transpose: bool) {
-    let n = l.nrows();
-    let mut all = view_mut(b);
-    let rows = all.rb_mut().subrows_mut(row0, n);
-    if transpose {
-        triangular_solve::solve_upper_triangular_in_place(view(l).transpose(), rows, par());
-    } else {
-        triangular_solve::solve_lower_triangular_in_place(view(l), rows, par());
+/// B ← diag(L, …, L)⁻¹ B (or diag(L, …, L)⁻ᵀ B when `transpose`) with `blocks` copies of the
+/// n × n lower-triangular `l`: each block of n rows of B is solved on its own, the blocks side
+/// by side ([`crate::threads::join`]). Each block's solve is the same call on the same rows
+/// whichever thread makes it, so the result does not depend on the threads.
+pub(super) fn solve_lower_blocks(
+    l: &DMatrix<f64>,
+    b: &mut DMatrix<f64>,
+    blocks: usize,
+    transpose: bool,
+) {
+    fn solve(l: MatRef<'_, f64>, rows: MatMut<'_, f64>, blocks: usize, transpose: bool) {
+        if blocks > 1 {
+            let half = blocks / 2;
+            let (top, bottom) = rows.split_at_row_mut(half * l.nrows());
+            crate::threads::join(
+                || solve(l, top, half, transpose),
+                || solve(l, bottom, blocks - half, transpose),
+            );
+        } else if transpose {
+            triangular_solve::solve_upper_triangular_in_place(l.transpose(), rows, par());
+        } else {
+            triangular_solve::solve_lower_triangular_in_place(l, rows, par());
+        }
     }
+    assert_eq!(blocks * l.nrows(), b.nrows(), "row blocks out of range");
+    solve(view(l), view_mut(b), blocks, transpose);
 }
 
 /// Eigenvalues ascending and, when `vectors`, orthonormal eigenvectors of the symmetric

@@ -50,9 +50,23 @@ pub(super) fn factor_lower(a: &mut DMatrix<f64>) -> bool {
     info == 0
 }
 
+/// B ← diag(L, …, L)⁻¹ B (or diag(L, …, L)⁻ᵀ B when `transpose`) with `blocks` copies of the
+/// n × n lower-triangular `l`, one block of n rows after the other (with `parallel`, OpenBLAS
+/// threads each solve itself).
+pub(super) fn solve_lower_blocks(
+    l: &DMatrix<f64>,
+    b: &mut DMatrix<f64>,
+    blocks: usize,
+    transpose: bool,
+) {
+    for k in 0..blocks {
+        solve_lower(l, b, k * l.nrows(), transpose);
+    }
+}
+
 /// B[r, :] ← L⁻¹ B[r, :] (or L⁻ᵀ B[r, :] when `transpose`) for the rows r = `row0`..`row0` + n
 /// of B, with L the n × n lower-triangular `l`.
-pub(super) fn solve_lower(l: &DMatrix<f64>, b: &mut DMatrix<f64>, row0: usize, transpose: bool) {
+fn solve_lower(l: &DMatrix<f64>, b: &mut DMatrix<f64>, row0: usize, transpose: bool) {
     init();
     assert!(row0 + l.nrows() <= b.nrows(), "row block out of range");
     let (Some(n), Some(nrhs), Some(ldb)) = (int(l.nrows()), int(b.ncols()), int(b.nrows())) else {

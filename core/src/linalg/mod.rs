@@ -107,10 +107,7 @@ impl Cholesky {
 
     /// Applies L_B⁻¹ (or L_B⁻ᵀ) to each block of rows of B.
     fn solve_blocks(&self, b: &mut DMatrix<f64>, transpose: bool) {
-        let h = self.l.nrows();
-        for k in 0..self.blocks {
-            backend::solve_lower(&self.l, b, k * h, transpose);
-        }
+        backend::solve_lower_blocks(&self.l, b, self.blocks, transpose);
     }
 
     /// B ← A⁻¹ B = L⁻ᵀ L⁻¹ B.
@@ -233,6 +230,22 @@ mod tests {
             assert!((x - y).amax() < 1e-12);
         }
         assert!((&a * block.inverse() - DMatrix::identity(30, 30)).amax() < 1e-10);
+        // Three blocks, solved side by side: each block of rows is exactly what solving it
+        // alone gives, whichever thread solved it.
+        let (single, three) = (
+            Cholesky::new(&b).unwrap(),
+            Cholesky::block_diagonal(&b, 3).unwrap(),
+        );
+        let rhs = DMatrix::from_fn(45, 7, |i, j| ((i * 7 + j) as f64).sin());
+        for f in [Cholesky::solve_l_in_place, Cholesky::solve_lt_in_place] {
+            let mut all = rhs.clone();
+            f(&three, &mut all);
+            for k in 0..3 {
+                let mut alone = rhs.rows(15 * k, 15).clone_owned();
+                f(&single, &mut alone);
+                assert_eq!(all.rows(15 * k, 15), alone);
+            }
+        }
     }
 
     #[test]
