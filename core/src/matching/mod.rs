@@ -418,18 +418,22 @@ pub fn modal_affinity(
         Method::Paper => (signature::Frame::Image, 0.0),
         _ => (signature::Frame::Contour, gauge::CLUSTER_TOLERANCE),
     };
-    let z = eq_9(a, b, params, frame, tolerance)?;
+    let z = || eq_9(a, b, params, frame, tolerance);
     Ok(match params.method {
         Method::Sequence => {
-            let shape = context::chi_squared(
-                &context::contexts(a.nodes, a.closed),
-                &context::contexts(b.nodes, b.closed),
-            );
-            let local = unit_mean(z) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT;
+            // The contexts do not depend on the modes: side by side with eq. 9, the morph's
+            // matching can take a thread that A's own modal solve leaves free.
+            let (z, shape) = crate::threads::join(z, || {
+                context::chi_squared(
+                    &context::contexts(a.nodes, a.closed),
+                    &context::contexts(b.nodes, b.closed),
+                )
+            });
+            let local = unit_mean(z?) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT;
             let turn = placement::turn_for(a.nodes, b.nodes, &local, a.closed && b.closed);
             local + placement::cost(a.nodes, b.nodes, turn) * PLACEMENT_WEIGHT
         }
-        _ => z,
+        _ => z()?,
     })
 }
 
