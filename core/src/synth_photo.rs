@@ -49,6 +49,14 @@ impl Blob {
         d.norm() - self.radius(d.y.atan2(d.x))
     }
 
+    /// The background's share of the colour at `p` where the edge is blended over 3 px: a
+    /// smoothstep of the signed distance [`Blob::outside`] from −1.5 (0, the object) to +1.5 px
+    /// (1, the background), half-way on the true boundary.
+    pub fn edge(&self, p: Point) -> f64 {
+        let t = ((self.outside(p) + 1.5) / 3.0).clamp(0.0, 1.0);
+        t * t * (3.0 - 2.0 * t)
+    }
+
     /// The boundary as a closed polygon of `m` points at equal angles.
     pub fn boundary(&self, m: usize) -> Vec<Point> {
         (0..m)
@@ -63,8 +71,7 @@ impl Blob {
 /// A `w` × `h` straight-alpha RGBA picture, opaque, row after row: a greenish background lit
 /// from 85 % (left) to 115 % (right), with a texture of blotches (±14 levels) and per-pixel
 /// noise (σ = 8 levels a channel), and on it the blob in `colour` (sRGB levels), striped like
-/// fur (±18 levels) and noisy too, its edge blended over 3 px (a smoothstep of the signed
-/// distance from −1.5 to +1.5 px, so the true boundary is where the blend is half-way).
+/// fur (±18 levels) and noisy too, its edge blended over 3 px ([`Blob::edge`]).
 pub fn picture(w: u32, h: u32, blob: Blob, colour: [f64; 3], seed: u64) -> Vec<u8> {
     let mut noise = Noise(seed | 1);
     let mut rgba = Vec::with_capacity(4 * w as usize * h as usize);
@@ -77,8 +84,7 @@ pub fn picture(w: u32, h: u32, blob: Blob, colour: [f64; 3], seed: u64) -> Vec<u
             let bg = [95.0, 125.0, 85.0].map(|c| c * light + blotch);
             let stripes = 18.0 * ((fx + 0.6 * fy) / 3.0).sin();
             let fg = colour.map(|c| c + stripes);
-            let t = ((blob.outside(p) + 1.5) / 3.0).clamp(0.0, 1.0);
-            let inside = 1.0 - t * t * (3.0 - 2.0 * t);
+            let inside = 1.0 - blob.edge(p);
             for k in 0..3 {
                 let v = bg[k] + inside * (fg[k] - bg[k]) + 8.0 * noise.normal();
                 rgba.push(v.round().clamp(0.0, 255.0) as u8);

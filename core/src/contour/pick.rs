@@ -563,8 +563,7 @@ mod tests {
                     85.0 + 70.0 * drift,
                 ]
                 .map(|c| c + 1.5 * noise.normal());
-                let t = ((d + 1.5) / 3.0).clamp(0.0, 1.0);
-                let t = t * t * (3.0 - 2.0 * t);
+                let t = blob.edge(p);
                 for k in 0..3 {
                     rgba.push((fg[k] * (1.0 - t) + bg[k] * t).round().clamp(0.0, 255.0) as u8);
                 }
