@@ -142,21 +142,15 @@ fn nearest(centres: &[[f64; 3]], c: &[f64; 3]) -> usize {
     best.1
 }
 
-/// Inverse and determinant of a symmetric positive definite 3 × 3 matrix (by cofactors).
+/// Inverse and determinant of a symmetric positive definite 3 × 3 matrix.
 fn invert(m: &[[f64; 3]; 3]) -> ([[f64; 3]; 3], f64) {
-    let c = |a: usize, b: usize| {
-        let (r0, r1) = ((a + 1) % 3, (a + 2) % 3);
-        let (c0, c1) = ((b + 1) % 3, (b + 2) % 3);
-        m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0]
-    };
-    let det = m[0][0] * c(0, 0) + m[0][1] * c(0, 1) + m[0][2] * c(0, 2);
-    let mut inv = [[0.0; 3]; 3];
-    for (a, row) in inv.iter_mut().enumerate() {
-        for (b, v) in row.iter_mut().enumerate() {
-            *v = c(b, a) / det;
-        }
-    }
-    (inv, det)
+    let m = nalgebra::Matrix3::from_fn(|a, b| m[a][b]);
+    // The floor added to the diagonal keeps the covariance invertible.
+    let inv = m.try_inverse().unwrap_or_else(nalgebra::Matrix3::identity);
+    (
+        std::array::from_fn(|a| std::array::from_fn(|b| inv[(a, b)])),
+        m.determinant(),
+    )
 }
 
 /// Settings of the refinement.
