@@ -17,11 +17,18 @@ export interface Codec {
   png(picture: Picture): Promise<Uint8Array<ArrayBuffer>>;
 }
 
-/** A 2D context of an offscreen canvas of the size, or a message saying what to do. */
-function context(width: number, height: number): OffscreenCanvasRenderingContext2D {
-  // Read back at once, so the canvas is kept in memory rather than on the GPU.
+/**
+ * A 2D context of an offscreen canvas of the size, or a message saying what to do: the page's
+ * and the worker's one way to draw pixels for the browser's codecs. `readBack`: its pixels
+ * will be read, so the canvas is kept in memory rather than on the GPU.
+ */
+export function canvas2d(
+  width: number,
+  height: number,
+  readBack = false,
+): OffscreenCanvasRenderingContext2D {
   const canvas = new OffscreenCanvas(width, height);
-  const ctx = canvas.getContext('2d', { willReadFrequently: true });
+  const ctx = canvas.getContext('2d', { willReadFrequently: readBack });
   if (!ctx) throw new Error('this browser gives no 2D canvas for images (try another browser)');
   return ctx;
 }
@@ -46,7 +53,7 @@ export const browserCodec: Codec = {
     }
     try {
       const { width, height } = bitmap;
-      const ctx = context(width, height);
+      const ctx = canvas2d(width, height, true);
       ctx.drawImage(bitmap, 0, 0);
       const rgba = ctx.getImageData(0, 0, width, height).data;
       return { width, height, rgba };
@@ -55,7 +62,7 @@ export const browserCodec: Codec = {
     }
   },
   async png({ width, height, rgba }) {
-    const ctx = context(width, height);
+    const ctx = canvas2d(width, height);
     ctx.putImageData(new ImageData(rgba, width, height), 0, 0);
     const blob = await ctx.canvas.convertToBlob({ type: 'image/png' });
     return new Uint8Array(await blob.arrayBuffer());

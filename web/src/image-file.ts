@@ -7,6 +7,8 @@
  * chunks whole and its size within bounds) before the browser decodes it.
  */
 
+import { canvas2d } from './codec';
+
 /** The largest accepted width and height in pixels, as the core's `DEFAULT_MAX_SIDE`. */
 export const MAX_SIDE = 8192;
 
@@ -141,13 +143,14 @@ export async function readImage(bytes: Uint8Array<ArrayBuffer>, name: string): P
     throw new Error(large);
   }
   if (isPng(bytes)) return { png: bytes, bitmap };
-  const canvas = new OffscreenCanvas(width, height);
-  const context = canvas.getContext('2d');
-  if (!context) {
+  let context: OffscreenCanvasRenderingContext2D;
+  try {
+    context = canvas2d(width, height);
+  } catch (thrown) {
     bitmap.close();
-    throw new Error('this browser gives no 2D canvas to decode images (try another browser)');
+    throw thrown;
   }
   context.drawImage(bitmap, 0, 0);
-  const blob = await canvas.convertToBlob({ type: 'image/png' });
+  const blob = await context.canvas.convertToBlob({ type: 'image/png' });
   return { png: new Uint8Array(await blob.arrayBuffer()), bitmap };
 }

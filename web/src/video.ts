@@ -15,6 +15,7 @@ import {
   canEncodeVideo,
   type VideoCodec,
 } from 'mediabunny';
+import { canvas2d } from './codec';
 
 /** A video being written, one frame after another. */
 export interface VideoTrack {
@@ -56,9 +57,8 @@ export const webmWriter: VideoWriter = async (width, height) => {
       `this browser cannot encode VP9 or VP8 video at ${w}×${h}; export the images as a GIF instead`,
     );
   }
-  const canvas = new OffscreenCanvas(w, h);
-  const context = canvas.getContext('2d');
-  if (!context) throw new Error('this browser gives no 2D canvas in the worker');
+  const context = canvas2d(w, h);
+  const canvas = context.canvas;
   const target = new BufferTarget();
   const output = new Output({ format: new WebMOutputFormat(), target });
   const source = new CanvasSource(canvas, { codec, quality: QUALITY_HIGH });
