@@ -8,8 +8,9 @@
 //! 2. rigid part (method.md §8, paper §6.2): with [`RigidMode::Remove`] or
 //!    [`RigidMode::Animate`] the similarity best mapping the matched nodes of A onto B
 //!    ([`crate::rigid::estimate`]) is applied to A first;
-//! 3. one model, that of the initial shape (A, or A aligned), in its normalised frame
-//!    (method.md §0); its modes, the kept band (all or a fraction, lowest first) and Rayleigh
+//! 3. one model, that of the initial shape (A, or A aligned), in its normalised frame and with
+//!    the σ relative to size that the matching gives both shapes (method.md §0,
+//!    [`crate::matching::common_sigma`]), the matching's own model of A; its modes, the kept band (all or a fraction, lowest first) and Rayleigh
 //!    damping from two ratios (method.md §2);
 //! 4. targets of every node (eq. 20-21, [`crate::dynamics::loads`]) expressed in that frame;
 //! 5. Newmark mode superposition ([`crate::dynamics::Integration`]) step by step, each state
@@ -38,7 +39,7 @@ use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
 use crate::geometry::{centroid, stack, Point, Shape};
-use crate::matching::{match_modes, prepared_for_matching, MatchParams, Matches};
+use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
 pub use crate::record::Step;
@@ -353,21 +354,18 @@ pub fn prepare_in(
             return Err(Error::NotSimple { which });
         }
     }
-    let params = config.model();
-    // Matching builds A's model with the σ the dynamics uses when A has the denser nodes
-    // (common_sigma); `kept` then gives it to the dynamics below without a second solve.
-    // Otherwise A's own model is solved beside the matching, and its error (if any) is
-    // reported where the dynamics takes it, after those of the matching and the targets.
-    let (matches, own) = match matches {
+    // One model of A serves the matching and the dynamics (issue #23: one modal solve per
+    // shape): both shapes take one σ relative to their size, the denser one's (method.md §3,
+    // common_sigma), whether the matches are found or given.
+    let (params_a, params_b) = common_sigma(a, b, &config.model());
+    let (matches, found_a) = match matches {
         Some(m) => (m.clone(), None),
         None => {
             // As match_shapes_in, but a model that cannot be built is the morph's own error
             // (Error::Fem, naming the parameter), not a matching error.
-            let (ka, kb) = prepared_for_matching(kept, a, b, &params)?;
-            let (own, found) = kept.get_beside(a, &params, || {
-                match_modes(a, &ka.modes, b, &kb.modes, &config.matching)
-            });
-            (found?, Some(own))
+            let (ka, kb) = kept.pair((a, &params_a), (b, &params_b))?;
+            let found = match_modes(a, &ka.modes, b, &kb.modes, &config.matching)?;
+            (found, Some(ka))
         }
     };
 
@@ -392,9 +390,9 @@ pub fn prepare_in(
     let targets =
         Targets::new(&start, b, &matches.pairs, config.unmatched).map_err(DynamicsError::from)?;
 
-    let own = match own {
-        Some(own) => own?,
-        None => kept.get(a, &params)?,
+    let own = match found_a {
+        Some(own) => own,
+        None => kept.get(a, &params_a)?,
     };
     let solved = match &similarity {
         None => own,
@@ -1168,9 +1166,9 @@ mod tests {
     }
 
     #[test]
-    fn a_s_own_model_solved_beside_the_matching_is_kept_and_gives_the_same_morph() {
-        // The ellipse's nodes are denser for its size than the rounded square's, so the
-        // matching models A with B's σ and the dynamics needs A's own model as well.
+    fn one_model_of_a_serves_the_matching_and_the_dynamics_found_or_given_matches() {
+        // The ellipse's nodes are denser for its size than the rounded square's, so A's
+        // model takes B's σ relative to size (common_sigma), not its own.
         let c = Point::new(200.0, 200.0);
         let a = Shape::new(crate::examples::rounded_square(c, 100.0, 40)).unwrap();
         let b = Shape::new(crate::examples::ellipse(c, 120.0, 80.0, 0.3, 40)).unwrap();
@@ -1179,13 +1177,27 @@ mod tests {
         assert!(pa.sigma.pixels(&a) < config.model().sigma.pixels(&a));
         let mut kept = PreparedShapes::new(usize::MAX);
         let first = morph_in(&mut kept, &a, &b, None, &config, &mut |_, _| true).unwrap();
-        assert_eq!(kept.solves(), 3);
+        assert_eq!(kept.solves(), 2);
         let again = morph_in(&mut kept, &a, &b, None, &config, &mut |_, _| true).unwrap();
-        assert_eq!(kept.solves(), 3);
+        // The same matches given: the same model of A, so nothing is solved and the morph is
+        // the one with found matches.
+        let given = morph_in(
+            &mut kept,
+            &a,
+            &b,
+            Some(&first.matches),
+            &config,
+            &mut |_, _| true,
+        )
+        .unwrap();
+        assert_eq!(kept.solves(), 2);
+        assert_eq!(given.steps, first.steps);
         // The same computations as a morph that solves everything afresh, bit for bit.
         let fresh = morph(&a, &b, None, &config).unwrap();
         assert_eq!(first, fresh);
         assert_eq!(again, fresh);
+        let fresh_given = morph(&a, &b, Some(&first.matches), &config).unwrap();
+        assert_eq!(given, fresh_given);
     }
 
     #[test]

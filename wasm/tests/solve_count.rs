@@ -48,8 +48,8 @@ fn the_page_flow_solves_each_model_once_and_a_second_pass_solves_nothing() {
     for name in ["square-to-flower", "circle-to-ellipse"] {
         let (a, b) = pair(name);
         // The models the flow needs, counted independently: each shape with the σ matching
-        // gives both (common_sigma) and with its own σ (the dynamics and the mode view); two
-        // of them are one model when the σ agree to rounding.
+        // gives both (common_sigma; the dynamics takes A's) and with its own σ (the mode
+        // view); two of them are one model when the σ agree to rounding.
         let (sa, sb) = (
             shape_json::parse(&a).unwrap().shape,
             shape_json::parse(&b).unwrap().shape,

@@ -158,30 +158,6 @@ impl PreparedShapes {
         }
     }
 
-    /// `shape` prepared under `params` as by [`PreparedShapes::get`], and the result of
-    /// `work`; when the shape is not kept, its solve runs side by side with `work`
-    /// ([`crate::threads::join`]). A morph whose matching models A with B's σ (method.md §3's
-    /// common σ) needs A's own model for the dynamics: solving it beside the matching takes
-    /// the matching off the morph's critical path.
-    pub fn get_beside<T: Send>(
-        &mut self,
-        shape: &Shape,
-        params: &ModelParams,
-        work: impl FnOnce() -> T + Send,
-    ) -> (Result<Arc<PreparedShape>, PrepareError>, T) {
-        if let Some(kept) = self.find(shape, params) {
-            return (Ok(kept), work());
-        }
-        let (fresh, done) = crate::threads::join(|| PreparedShape::new(shape, params), work);
-        let fresh = fresh.map(|f| {
-            let f = Arc::new(f);
-            self.solves += 1;
-            self.keep(f.clone());
-            f
-        });
-        (fresh, done)
-    }
-
     /// The kept prepared shape for `shape` under `params`, moved to most recently used.
     fn find(&mut self, shape: &Shape, params: &ModelParams) -> Option<Arc<PreparedShape>> {
         let at = self.kept.iter().position(|k| k.is_for(shape, params))?;
@@ -284,30 +260,6 @@ mod tests {
         tight.get(&a, &p).unwrap();
         tight.get(&a, &p).unwrap();
         assert_eq!(tight.solves(), 1);
-    }
-
-    #[test]
-    fn a_shape_prepared_beside_other_work_is_kept_as_get_keeps_it() {
-        let mut kept = PreparedShapes::new(usize::MAX);
-        let (a, p) = (square(24, 0.0), ModelParams::default());
-        let (first, work) = kept.get_beside(&a, &p, || 6 * 7);
-        let first = first.unwrap();
-        assert_eq!((work, kept.solves()), (42, 1));
-        // Kept: asked again, beside work or not, it is not solved again.
-        let (again, _) = kept.get_beside(&a, &p, || ());
-        assert!(Arc::ptr_eq(&first, &again.unwrap()));
-        assert!(Arc::ptr_eq(&first, &kept.get(&a, &p).unwrap()));
-        assert_eq!(kept.solves(), 1);
-        // The same computation as a fresh solve, whichever thread ran it.
-        assert_eq!(first.modes, PreparedShape::new(&a, &p).unwrap().modes);
-        // A shape that cannot be modelled is its error; the work is done all the same.
-        let bad = ModelParams {
-            sigma: Sigma::Factor(-1.0),
-            ..p.clone()
-        };
-        let (failed, work) = kept.get_beside(&a, &bad, || "done");
-        assert!(matches!(failed, Err(PrepareError::Fem(_))));
-        assert_eq!((work, kept.solves(), kept.kept.len()), ("done", 1, 1));
     }
 
     #[test]
