@@ -3,7 +3,12 @@
 //!
 //! ```text
 //! cargo run --release -p physmorph --example match_survey > docs/bench/match_survey.txt
+//! cargo run --release -p physmorph --example match_survey nodes=240
 //! ```
+//!
+//! `nodes=M` puts A at M nodes instead of 60 (a divisor of 3840: 120, 240, 480, …), B at 3/4,
+//! 1 and 5/4 of that, and the different-object pairs at M nodes each: the offset search's mode
+//! budget (matching/gauge.rs) only binds on bands of more modes than 60-node shapes have.
 //!
 //! - *Stretched pairs* ([`physmorph::stretch`]): each of the seven outlines at 60 nodes
 //!   against itself under an uneven stretch of 20-30 %, resampled at 45, 60 and 75 nodes and
@@ -48,7 +53,15 @@ const BLEND_STATES: usize = 20;
 type Pairs = Vec<(usize, usize)>;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let stretched = stretch::stretched_pairs(&[45, 60, 75], 1);
+    // `nodes=M`: A at M nodes (a divisor of 3840), B at 3/4, 1 and 5/4 of it; 60 by default.
+    let m: usize = std::env::args()
+        .find_map(|a| a.strip_prefix("nodes=").map(str::to_string))
+        .map_or(Ok(stretch::NODES_A), |v| v.parse())?;
+    let counts = [m * 3 / 4, m, m * 5 / 4];
+    let stretched = stretch::stretched_pairs_from(m, &counts, 1);
+    if stretched.is_empty() {
+        return Err(format!("no stretched pairs with A at {m} nodes (a divisor of 3840)").into());
+    }
     let mut scores = vec![Vec::new(); ROWS.len()];
     for p in &stretched {
         let found = every_row(&p.a, &p.b)?;
@@ -72,8 +85,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut fold_free = vec![0usize; ROWS.len()];
     for (from, to) in stretch::DIFFERENT {
-        let a = stretch::outline(from, 60).ok_or("unknown outline")?;
-        let b = stretch::outline(to, 60).ok_or("unknown outline")?;
+        let a = stretch::outline(from, m).ok_or("unknown outline")?;
+        let b = stretch::outline(to, m).ok_or("unknown outline")?;
         let found = every_row(&a, &b)?;
         let mut line = Vec::new();
         for (k, pairs) in found.iter().enumerate() {
@@ -93,8 +106,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!();
     println!(
-        "{} stretched pairs (7 outlines × B at 45, 60, 75 nodes), {} different-object pairs",
+        "{} stretched pairs (7 outlines × B at {}, {}, {} nodes), {} different-object pairs",
         stretched.len(),
+        counts[0],
+        counts[1],
+        counts[2],
         stretch::DIFFERENT.len()
     );
     println!(

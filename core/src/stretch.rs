@@ -55,7 +55,7 @@ pub const DIFFERENT: [(&str, &str); 12] = [
 pub struct Stretched {
     /// The outline's name.
     pub name: &'static str,
-    /// Source shape, [`NODES_A`] nodes, pixels.
+    /// Source shape, [`NODES_A`] nodes unless made by [`stretched_from`], pixels.
     pub a: Shape,
     /// Target shape, pixels.
     pub b: Shape,
@@ -112,6 +112,16 @@ pub fn outline(name: &str, m: usize) -> Option<Shape> {
 /// The stretched pair of outline `name` with B at `n` nodes, drawn from `seed`; `None` for an
 /// unknown name.
 pub fn stretched(name: &str, n: usize, seed: u64) -> Option<Stretched> {
+    stretched_from(name, NODES_A, n, seed)
+}
+
+/// [`stretched`] with A at `m` nodes instead of [`NODES_A`]; `None` for an unknown name or an
+/// `m` that does not divide the dense outline's 3840 samples (60, 120, 240, 480, 960, …), whose
+/// samples A's nodes are.
+pub fn stretched_from(name: &str, m: usize, n: usize, seed: u64) -> Option<Stretched> {
+    if m == 0 || DENSE % m != 0 {
+        return None;
+    }
     let name = OUTLINES.iter().copied().find(|&o| o == name)?;
     let dense = dense_outline(name)?;
     let mut rng = fastrand::Rng::with_seed(seed);
@@ -119,7 +129,7 @@ pub fn stretched(name: &str, n: usize, seed: u64) -> Option<Stretched> {
         let growth = 0.2 + 0.1 * rng.f64();
         let direction = TAU * rng.f64();
         let start = rng.f64();
-        if let Some(p) = try_stretch(name, &dense, n, growth, direction, start) {
+        if let Some(p) = try_stretch(name, &dense, (m, n), growth, direction, start) {
             return Some(p);
         }
     }
@@ -127,11 +137,16 @@ pub fn stretched(name: &str, n: usize, seed: u64) -> Option<Stretched> {
 
 /// Every outline stretched at each B node count of `counts`, from seeds `seed`, `seed + 1`, …
 pub fn stretched_pairs(counts: &[usize], seed: u64) -> Vec<Stretched> {
+    stretched_pairs_from(NODES_A, counts, seed)
+}
+
+/// [`stretched_pairs`] with A at `m` nodes ([`stretched_from`]).
+pub fn stretched_pairs_from(m: usize, counts: &[usize], seed: u64) -> Vec<Stretched> {
     let mut out = Vec::new();
     let mut s = seed;
     for name in OUTLINES {
         for &n in counts {
-            out.extend(stretched(name, n, s));
+            out.extend(stretched_from(name, m, n, s));
             s += 1;
         }
     }
@@ -141,7 +156,7 @@ pub fn stretched_pairs(counts: &[usize], seed: u64) -> Vec<Stretched> {
 fn try_stretch(
     name: &'static str,
     dense: &[Point],
-    n: usize,
+    (m, n): (usize, usize),
     growth: f64,
     direction: f64,
     start: f64,
@@ -159,8 +174,8 @@ fn try_stretch(
     let dense_b: Vec<Point> = dense.iter().map(|&p| map(p)).collect();
     let arc_b = cumulative_arc(&dense_b);
     let len_b = arc_b[DENSE];
-    let step = DENSE / NODES_A;
-    let landing = (0..NODES_A)
+    let step = DENSE / m;
+    let landing = (0..m)
         .map(|i| (arc_b[i * step] / len_b - start).rem_euclid(1.0))
         .collect();
     let nodes_b = (0..n)
@@ -171,7 +186,7 @@ fn try_stretch(
             )
         })
         .collect();
-    let a = Shape::new((0..NODES_A).map(|i| dense[i * step]).collect()).ok()?;
+    let a = Shape::new((0..m).map(|i| dense[i * step]).collect()).ok()?;
     let b = Shape::new(nodes_b).ok()?;
     if a.self_intersects() || b.self_intersects() || !b.is_counter_clockwise() {
         return None;
@@ -261,4 +276,29 @@ fn letter(corners: &[(i32, i32)]) -> Vec<Point> {
         .iter()
         .map(|&(x, y)| Point::new(0.2 * x as f64 - 0.8, 0.2 * y as f64 - 1.0))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pair_from_more_nodes_lands_as_the_60_node_one_does() {
+        // The same seed draws the same stretch whatever A's count: A's nodes at 240 are the
+        // dense samples every 16th, and every 4th of them is a node of the 60-node A with the
+        // same landing on the same B.
+        let (few, many) = (
+            stretched("star", 75, 5).unwrap(),
+            stretched_from("star", 240, 75, 5).unwrap(),
+        );
+        assert_eq!((many.a.len(), many.landing.len()), (240, 240));
+        assert_eq!(many.b.nodes, few.b.nodes);
+        for i in 0..NODES_A {
+            assert_eq!(many.a.nodes[4 * i], few.a.nodes[i]);
+            assert_eq!(many.landing[4 * i], few.landing[i]);
+        }
+        // A's count must divide the dense outline's samples.
+        assert!(stretched_from("star", 200, 75, 5).is_none());
+        assert!(stretched_from("star", 0, 75, 5).is_none());
+    }
 }

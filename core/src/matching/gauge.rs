@@ -38,9 +38,17 @@ pub const CLUSTER_TOLERANCE: f64 = 0.1;
 /// Band modes used in the offset search at most, whole clusters from the lowest: the offset is
 /// one number, which the smooth low modes fix as well as the whole band does, while high
 /// bands gather into large clusters whose |cluster|³ nuclear norm per offset made the search
-/// dominate the morph (135 s of 172 s at 1000 nodes). Bands of up to 128 modes (shapes of up
-/// to 256 nodes at the default band fraction) are searched whole.
-const SEARCH_MODES: usize = 128;
+/// dominate the morph (135 s of 172 s at 1000 nodes). Bands of up to 64 modes (shapes of up
+/// to 128 nodes at the default band fraction) are searched whole. 64 rather than 128: a
+/// 200-node band's clusters of 26, 16 and 14 modes past its 39th made the search two thirds of
+/// the matching (36 ms, 13 ms without them), and the offset they chose was no better, measured
+/// (`examples/match_survey.rs nodes=240` and `nodes=480`, docs/bench/match_survey_240.txt and
+/// _480.txt): sequence matching 24.5 % and 13.2 % of pairs right with 64 against 25.3 % and
+/// 12.6 % with 128, 90.8-90.9 % matched either way, the other criteria within 1.2 points, all
+/// 12 different-object morphs fold-free either way; the
+/// 56 different-object pairs at 200 and at 400 nodes fold-free either way, in 669 / 666 and
+/// 671 / 678 steps. The surveys at 60 and 120 nodes have bands below 64 and do not change.
+const SEARCH_MODES: usize = 64;
 
 /// Peaks of the offset score within 2 % of the best are tied, and the one that lays B's nodes
 /// nearest to A's (in the standardised frame of [`Signatures::positions`]) is taken. Shapes of
