@@ -63,13 +63,23 @@ struct Near {
 }
 
 /// Calls `visit` on every node-edge pair of the stacked positions `x` within the reach
-/// `dhat` (O(m²) pairs, each rejected by a bounding-box test first).
+/// `dhat`, edge by edge and, for each edge, node by node in index order.
+///
+/// The nodes are sorted by x once; an edge's candidates are those whose x lies within its
+/// bounding box widened by `dhat`, found by two binary searches and visited in index order, so
+/// that the sums over the pairs (energy, forces) add in the same order as a scan of every
+/// node would. A 200-node contour's edge has a handful of candidates, not 200: the O(m²)
+/// scan was a third of a morph's integration.
 fn each_near(x: &DVector<f64>, closed: bool, dhat: f64, mut visit: impl FnMut(Near)) {
     let m = x.len() / 2;
     if m < 4 {
         return;
     }
     let p = |i: usize| Point::new(x[i], x[m + i]);
+    let mut by_x: Vec<usize> = (0..m).collect();
+    by_x.sort_by(|&i, &j| x[i].total_cmp(&x[j]));
+    let xs: Vec<f64> = by_x.iter().map(|&i| x[i]).collect();
+    let mut candidates = Vec::new();
     let edges = if closed { m } else { m - 1 };
     for e in 0..edges {
         let (i0, i1) = (e, (e + 1) % m);
@@ -78,10 +88,16 @@ fn each_near(x: &DVector<f64>, closed: bool, dhat: f64, mut visit: impl FnMut(Ne
         let (lo_y, hi_y) = (a.y.min(b.y) - dhat, a.y.max(b.y) + dhat);
         let ab = b - a;
         let len2 = ab.norm2();
-        for n in 0..m {
-            // The bounding box first: it rejects nearly every node, and the neighbour test
-            // below costs four integer divisions (they were most of the contact's time at
-            // 1000 nodes, O(m²) a call).
+        let (from, to) = (
+            xs.partition_point(|&v| v < lo_x),
+            xs.partition_point(|&v| v <= hi_x),
+        );
+        candidates.clear();
+        candidates.extend_from_slice(&by_x[from..to.max(from)]);
+        candidates.sort_unstable();
+        for &n in &candidates {
+            // The rest of the bounding box first: the neighbour test below costs four
+            // integer divisions.
             let q = p(n);
             if q.x < lo_x || q.x > hi_x || q.y < lo_y || q.y > hi_y {
                 continue;
@@ -290,6 +306,48 @@ mod tests {
             Point::new(gap, 3.0),
             Point::new(1.0, 0.0),
         ]
+    }
+
+    #[test]
+    fn the_sorted_search_visits_the_pairs_of_a_scan_of_every_node_in_its_order() {
+        // A wavy ring whose waves nearly touch: many node-edge pairs within reach, and nodes
+        // of equal x (the ring's symmetry) that the sort must not lose.
+        let m = 120;
+        let pts: Vec<Point> = (0..m)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / m as f64;
+                let r = 1.0 + 0.45 * (9.0 * t).sin();
+                Point::new(r * t.cos(), r * t.sin())
+            })
+            .collect();
+        let x = stack(&pts);
+        for (closed, dhat) in [(true, 0.05), (true, 0.2), (false, 0.2)] {
+            let mut sorted = Vec::new();
+            each_near(&x, closed, dhat, |n| {
+                sorted.push((n.i0, n.n, n.d.to_bits()))
+            });
+            // Every node of every edge, the neighbours along the contour left out.
+            let mut scan = Vec::new();
+            let edges = if closed { m } else { m - 1 };
+            for e in 0..edges {
+                let (i0, i1) = (e, (e + 1) % m);
+                let (a, b) = (pts[i0], pts[i1]);
+                for (n, &q) in pts.iter().enumerate() {
+                    let next_to = |k: usize| (n + m - k) % m == 1 || (k + m - n) % m == 1;
+                    if n == i0 || n == i1 || (next_to(i0) && next_to(i1)) {
+                        continue;
+                    }
+                    let ab = b - a;
+                    let s = ((q - a).dot(ab) / ab.norm2()).clamp(0.0, 1.0);
+                    let d = (q - (a + ab * s)).norm();
+                    if d < dhat {
+                        scan.push((i0, n, d.to_bits()));
+                    }
+                }
+            }
+            assert!(!scan.is_empty());
+            assert_eq!(sorted, scan, "closed {closed}, reach {dhat}");
+        }
     }
 
     #[test]
