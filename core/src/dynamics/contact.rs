@@ -216,7 +216,7 @@ pub const ITERATIONS: usize = 10;
 
 impl Incremental<'_> {
     fn positions(&self, q: &DVector<f64>) -> DVector<f64> {
-        self.initial + self.modes * q
+        self.initial + crate::linalg::apply(self.modes, q)
     }
 
     /// E(q) (type docs), infinite where the outline X₁ + Φ q crosses itself.
@@ -263,9 +263,10 @@ impl Incremental<'_> {
             return q;
         }
         for _ in 0..ITERATIONS {
-            let pushes = self
-                .modes
-                .tr_mul(&forces(&x, self.closed, self.kappa, self.reach));
+            let pushes = crate::linalg::apply_transposed(
+                self.modes,
+                &forces(&x, self.closed, self.kappa, self.reach),
+            );
             let dir = DVector::from_fn(q.len(), |j, _| {
                 self.free[j] - q[j] + pushes[j] / self.stiffness[j]
             });

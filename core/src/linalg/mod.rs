@@ -32,7 +32,7 @@ use self::lapack as backend;
 
 use ::faer::linalg::matmul::matmul;
 use ::faer::{Accum, MatMut, MatRef, Par};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// The name of the backend this build computes the kernels with.
 pub const BACKEND: &str = backend::NAME;
@@ -144,6 +144,25 @@ fn symmetric_evd(a: &DMatrix<f64>, vectors: bool) -> Option<(Vec<f64>, Option<DM
         return None;
     }
     backend::symmetric_evd(a, vectors)
+}
+
+/// The product A x: faer's kernel, about twice as fast as nalgebra's at the orders of a model
+/// (the self-contact's line search multiplies by the modes a few times a step).
+pub fn apply(a: &DMatrix<f64>, x: &DVector<f64>) -> DVector<f64> {
+    let mut c = DVector::zeros(a.nrows());
+    let cv = MatMut::from_column_major_slice_mut(c.as_mut_slice(), a.nrows(), 1);
+    let xv = MatRef::from_column_major_slice(x.as_slice(), x.len(), 1);
+    matmul(cv, Accum::Replace, view(a), xv, 1.0, par());
+    c
+}
+
+/// The product Aᵀ x, as [`apply`].
+pub fn apply_transposed(a: &DMatrix<f64>, x: &DVector<f64>) -> DVector<f64> {
+    let mut c = DVector::zeros(a.ncols());
+    let cv = MatMut::from_column_major_slice_mut(c.as_mut_slice(), a.ncols(), 1);
+    let xv = MatRef::from_column_major_slice(x.as_slice(), x.len(), 1);
+    matmul(cv, Accum::Replace, view(a).transpose(), xv, 1.0, par());
+    c
 }
 
 /// The product A B.
@@ -262,6 +281,18 @@ mod tests {
         for (x, y) in only.iter().zip(&values) {
             assert!((x - y).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn products_with_a_vector_match_nalgebra() {
+        // Rounding only: faer sums in another order (1e-15 of entries of order 1).
+        let a = DMatrix::from_fn(37, 23, |i, j| (i as f64 * 0.3 - j as f64 * 0.7).cos());
+        let (x, y) = (
+            DVector::from_fn(23, |i, _| (i as f64).sin()),
+            DVector::from_fn(37, |i, _| (0.5 * i as f64).cos()),
+        );
+        assert!((apply(&a, &x) - &a * &x).amax() < 1e-13);
+        assert!((apply_transposed(&a, &y) - a.tr_mul(&y)).amax() < 1e-13);
     }
 
     #[test]
