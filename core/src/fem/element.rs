@@ -260,7 +260,7 @@ fn largest_eigenvalue(a: &DMatrix<f64>) -> f64 {
     let mut basis: Vec<DVector<f64>> = vec![start.normalize()];
     let (mut alpha, mut beta) = (Vec::new(), Vec::new());
     for k in 0..steps {
-        let mut w = a * &basis[k];
+        let mut w = linalg::apply(a, &basis[k]);
         alpha.push(basis[k].dot(&w));
         // Full reorthogonalisation against the whole basis (twice is enough, Kahan).
         for _ in 0..2 {
@@ -287,9 +287,17 @@ fn largest_eigenvalue(a: &DMatrix<f64>) -> f64 {
 
 fn gaussian_matrix(nodes: &[Point], sigma: f64) -> DMatrix<f64> {
     let s2 = 2.0 * sigma * sigma;
-    DMatrix::from_fn(nodes.len(), nodes.len(), |i, j| {
-        (-(nodes[i] - nodes[j]).norm2() / s2).exp()
-    })
+    let m = nodes.len();
+    let mut g = DMatrix::zeros(m, m);
+    // One exp per pair: |X_i − X_j|² and |X_j − X_i|² are the same bits (see each_pair).
+    for j in 0..m {
+        for i in j..m {
+            let v = (-(nodes[i] - nodes[j]).norm2() / s2).exp();
+            g[(i, j)] = v;
+            g[(j, i)] = v;
+        }
+    }
+    g
 }
 
 #[cfg(test)]
