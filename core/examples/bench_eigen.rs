@@ -7,18 +7,21 @@
 //! `scripts/bench_eigen_scipy.py` on them, once with one BLAS thread and once with the BLAS
 //! default, then prints a table with the ratios ours / scipy. It also times the whole morph
 //! of that contour into an ellipse of as many nodes (`morph::morph` with the defaults and the
-//! result written as JSON, what `physmorph morph A.json B.json -q -o OUT` does after reading
-//! two small files; with the default features A's and B's solves run side by side,
-//! `physmorph::threads`) and prints it as a multiple of the single-threaded scipy solve
-//! (issue #23's goal: ≤ 2.5×).
+//! result written as JSON) in this process, and the command line on the same pair, `physmorph
+//! morph A.json B.json -q -o OUT` of the same build (the binary beside this example, so build
+//! it first), process start and files included; with the default features A's and B's solves
+//! run side by side (`physmorph::threads`). Both are printed as multiples of the
+//! single-threaded scipy solve (issue #23's goal, for the command line: ≤ 2.5×).
 //!
-//! Run: `cargo run -p physmorph --release --example bench_eigen [-- 200 500 1000]`, and with
+//! Run: `cargo build --release -p physmorph --bin physmorph --example bench_eigen &&
+//! target/release/examples/bench_eigen [200 500 1000]`, and with
 //! `--features parallel` for multi-threaded kernels, `--features lapack` for the LAPACK backend
 //! (the system's OpenBLAS, see `modal::BACKEND`).
 
 use physmorph::examples;
 use physmorph::fem::{Model, ModelParams};
 use physmorph::geometry::{Point, Shape};
+use physmorph::io::shape_json::ShapeFile;
 use physmorph::modal;
 use std::fs;
 use std::io::Write;
@@ -100,6 +103,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if parallel { "threads" } else { "one thread" }
     );
 
+    // The command-line binary of the same build, beside this example (target/<profile>/).
+    let physmorph_cli = std::env::current_exe()?
+        .parent()
+        .and_then(Path::parent)
+        .map(|d| d.join(format!("physmorph{}", std::env::consts::EXE_SUFFIX)))
+        .filter(|p| p.exists())
+        .ok_or(
+            "build the command line first: cargo build --release -p physmorph --bin physmorph",
+        )?;
     let mut ours = Vec::new();
     for &m in &counts {
         let shape = Shape::new(examples::rounded_square(Point::new(200.0, 200.0), 100.0, m))?;
@@ -145,11 +157,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         });
         let (steps, bytes) = result??;
         eprintln!(
-            "m = {m}: whole morph median {:.3} s ({} steps, {bytes} bytes of JSON)",
+            "m = {m}: whole morph in process median {:.3} s ({} steps, {bytes} bytes of JSON)",
             whole.median,
             steps - 1
         );
-        ours.push((order, solve, whole));
+        // The command line itself on the same pair, process start and file I/O included.
+        let (pa, pb, out) = (
+            dir.join(format!("a_{m}.json")),
+            dir.join(format!("b_{m}.json")),
+            dir.join(format!("result_{m}.json")),
+        );
+        fs::write(&pa, ShapeFile::new(shape.clone(), None).to_json())?;
+        fs::write(&pb, ShapeFile::new(b.clone(), None).to_json())?;
+        let (cli, status) = time(repeats_for(order).min(5), || {
+            Command::new(&physmorph_cli)
+                .args(["morph".as_ref(), pa.as_os_str(), pb.as_os_str()])
+                .args(["-q".as_ref(), "-o".as_ref(), out.as_os_str()])
+                .status()
+        });
+        if !status?.success() {
+            return Err(format!("{} morph failed", physmorph_cli.display()).into());
+        }
+        eprintln!("m = {m}: physmorph morph median {:.3} s", cli.median);
+        ours.push((order, solve, (cli, whole)));
     }
 
     let orders: Vec<usize> = ours.iter().map(|(o, _, _)| *o).collect();
@@ -202,21 +232,32 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         wholes.push((*order, whole, one.map(|(s, _)| s)));
     }
     println!(
-        "whole morph, the rounded square into the ellipse (defaults, JSON written; A's and B's solves side by side: {})",
+        "whole morph, the rounded square into the ellipse: `physmorph morph A.json B.json -q -o OUT` (defaults, process start and files included; A's and B's solves side by side: {}), and morph::morph in this process with the JSON made",
         cfg!(feature = "threads")
     );
     println!(
-        "{:>6} {:>11} {:>9} {:>9} {:>14} {:>20}",
-        "order", "morph_med_s", "min_s", "max_s", "scipy_1thr_s", "morph / scipy_1thr"
+        "{:>6} {:>9} {:>9} {:>9} {:>14} {:>12} {:>15} {:>15}",
+        "order",
+        "cli_med_s",
+        "min_s",
+        "max_s",
+        "scipy_1thr_s",
+        "cli / scipy",
+        "in_process_s",
+        "in_proc / scipy"
     );
-    for (order, whole, scipy_one) in wholes {
-        let (s1, r1) = match scipy_one {
-            Some(s) => (format!("{s:.3}"), format!("{:.2}x", whole.median / s)),
-            None => ("n/a".into(), "n/a".into()),
+    for (order, (cli, whole), scipy_one) in wholes {
+        let (s1, r1, r2) = match scipy_one {
+            Some(s) => (
+                format!("{s:.3}"),
+                format!("{:.2}x", cli.median / s),
+                format!("{:.2}x", whole.median / s),
+            ),
+            None => ("n/a".into(), "n/a".into(), "n/a".into()),
         };
         println!(
-            "{order:>6} {:>11.3} {:>9.3} {:>9.3} {s1:>14} {r1:>20}",
-            whole.median, whole.min, whole.max
+            "{order:>6} {:>9.3} {:>9.3} {:>9.3} {s1:>14} {r1:>12} {:>15.3} {r2:>15}",
+            cli.median, cli.min, cli.max, whole.median
         );
     }
     for run in &runs {
