@@ -60,21 +60,27 @@ pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
 /// χ² distance ½ Σ_k (h_k − g_k)² / (h_k + g_k) between every row of `a` and every row of `b`
 /// (m × n; 0 for equal histograms, at most 1 for histograms summing to 1).
 pub fn chi_squared(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
-    // Each histogram as one contiguous run (a row of the column-major matrices is strided,
-    // and reading it so was most of this O(m n) loop's time at 1000 nodes).
-    let bins = a.ncols();
-    let (ta, tb) = (a.transpose(), b.transpose());
-    let (ha, hb) = (ta.as_slice(), tb.as_slice());
-    DMatrix::from_fn(a.nrows(), b.nrows(), |i, j| {
-        let mut sum = 0.0;
-        let (h, g) = (&ha[i * bins..(i + 1) * bins], &hb[j * bins..(j + 1) * bins]);
-        for (&h, &g) in h.iter().zip(g) {
-            if h + g > 0.0 {
-                sum += (h - g) * (h - g) / (h + g);
+    // Column j of the result at once, bin by bin: for bin k, A's column k (its m histograms'
+    // k-th weights, contiguous in the column-major matrix) against B's weight g = b[(j, k)].
+    // Each entry still sums its bins in order k = 0, 1, …, so the result is the plain
+    // per-pair loop's bit for bit (a bin empty in both adds +0.0, which changes no sum of
+    // non-negative terms), but the m independent sums run in SIMD lanes: the per-pair loop
+    // was one long chain of dependent additions, and most of the shape contexts' time.
+    let (m, bins) = (a.nrows(), a.ncols());
+    let mut out = DMatrix::zeros(m, b.nrows());
+    for (j, mut column) in out.column_iter_mut().enumerate() {
+        let sums = column.as_mut_slice();
+        for k in 0..bins {
+            let g = b[(j, k)];
+            for (sum, &h) in sums.iter_mut().zip(a.column(k).as_slice()) {
+                let total = h + g;
+                let term = (h - g) * (h - g) / total;
+                *sum += if total > 0.0 { term } else { 0.0 };
             }
         }
-        0.5 * sum
-    })
+        sums.iter_mut().for_each(|s| *s *= 0.5);
+    }
+    out
 }
 
 /// Each node's share of the contour's length: half of each segment it ends (dimensionless,
@@ -121,6 +127,29 @@ mod tests {
             assert!((ha.row(i).sum() - 1.0).abs() < 1e-12);
             assert!(cost[(i, twin)] < 1e-12, "{}", cost[(i, twin)]);
         }
+    }
+
+    #[test]
+    fn chi_squared_is_the_per_pair_formula_bit_for_bit() {
+        // Histograms with empty bins on one side, both sides and neither, of two outlines of
+        // different node counts: every entry equal to ½ Σ_k (h − g)² / (h + g) summed over
+        // the non-empty bins in order, exactly (the SIMD form must not reorder the sums).
+        let a = contexts(&crate::stretch::outline("blob", 37).unwrap().nodes, true);
+        let b = contexts(&crate::stretch::outline("star", 29).unwrap().nodes, true);
+        let fast = chi_squared(&a, &b);
+        for i in 0..a.nrows() {
+            for j in 0..b.nrows() {
+                let mut sum = 0.0;
+                for k in 0..a.ncols() {
+                    let (h, g) = (a[(i, k)], b[(j, k)]);
+                    if h + g > 0.0 {
+                        sum += (h - g) * (h - g) / (h + g);
+                    }
+                }
+                assert_eq!(fast[(i, j)].to_bits(), (0.5 * sum).to_bits(), "({i}, {j})");
+            }
+        }
+        assert!(a.iter().any(|&v| v == 0.0) && b.iter().any(|&v| v == 0.0));
     }
 
     #[test]

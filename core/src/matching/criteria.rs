@@ -265,13 +265,24 @@ fn best_alignment(z: &DMatrix<f64>, starts: &[usize]) -> Alignment {
     let gap = (GAP * mean).max(LEAST_GAP * least).max(f64::MIN_POSITIVE);
     // Zᵀ, so that the alignments read each row of Z as one contiguous run.
     let rows = z.transpose();
-    let mut best: Option<Alignment> = None;
-    for &s in starts {
-        let (total, pairs) = align_from(&rows, s, gap);
-        if best.as_ref().is_none_or(|b| total < b.0) {
-            best = Some((total, pairs, s));
+    // The first least cost in the order of `starts`; the two halves of `starts` side by side
+    // (crate::threads), the later half's best taken only when strictly less, pick the very
+    // alignment the serial scan picks.
+    let first_least = |starts: &[usize]| {
+        let mut best: Option<Alignment> = None;
+        for &s in starts {
+            let (total, pairs) = align_from(&rows, s, gap);
+            if best.as_ref().is_none_or(|b| total < b.0) {
+                best = Some((total, pairs, s));
+            }
         }
-    }
+        best
+    };
+    let (early, late) = starts.split_at(starts.len() / 2);
+    let best = match crate::threads::join(|| first_least(early), || first_least(late)) {
+        (Some(e), Some(l)) => Some(if l.0 < e.0 { l } else { e }),
+        (e, l) => e.or(l),
+    };
     best.unwrap_or((0.0, Vec::new(), 0))
 }
 
@@ -386,6 +397,43 @@ mod tests {
         // Open contours do not wrap.
         let open = sequence(&planted(6, 6, &|i| i), false);
         assert_eq!(open, (0..6).map(|i| (i, i)).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn the_best_alignment_is_the_first_least_in_the_order_of_the_starts() {
+        // Z of period n / 2 along B: the alignments from s and s + n / 2 read the same costs
+        // and tie bit for bit. Whichever half of the starts each lies in (the halves run side
+        // by side with the feature `threads`), the first in the list wins, as in a serial scan.
+        let (m, n) = (10, 12);
+        let z = DMatrix::from_fn(m, n, |i, j| {
+            let d = (j + n - i % (n / 2)) % (n / 2);
+            (d * d) as f64 + 0.3 * ((i * 5 + j) % 3) as f64
+        });
+        let serial = |starts: &[usize]| {
+            let mean = z.iter().sum::<f64>() / (m * n) as f64;
+            let least = z.row_iter().map(|r| r.min()).sum::<f64>() / m as f64;
+            let gap = (GAP * mean).max(LEAST_GAP * least).max(f64::MIN_POSITIVE);
+            let rows = z.transpose();
+            let totals: Vec<f64> = starts
+                .iter()
+                .map(|&s| align_from(&rows, s, gap).0)
+                .collect();
+            let least = totals.iter().copied().fold(f64::INFINITY, f64::min);
+            starts[totals.iter().position(|&t| t == least).unwrap()]
+        };
+        for starts in [
+            vec![1, 7],
+            vec![7, 1],
+            vec![3, 9, 4, 10, 0],
+            vec![10, 4, 2, 8, 11, 5],
+            (0..n).collect(),
+            (0..n).rev().collect(),
+        ] {
+            let (_, _, s) = best_alignment(&z, &starts);
+            assert_eq!(s, serial(&starts), "{starts:?}");
+        }
+        let rows = z.transpose();
+        assert_eq!(align_from(&rows, 1, 1.0).0, align_from(&rows, 7, 1.0).0);
     }
 
     #[test]

@@ -238,9 +238,24 @@ fn offset_scores(
                 );
             }
         }
-        for (s, score) in scores.iter_mut().enumerate() {
-            let m = DMatrix::from_fn(size, size, |p, q| corr[p * size + q][s]);
-            *score += nuclear_norm(&m)?;
+        // Each offset's score adds its clusters in the same order whichever thread takes it,
+        // so the two halves side by side (crate::threads) give the serial loop's scores bit
+        // for bit; a lone mode's 1 × 1 norms are not worth a second thread.
+        let add = |scores: &mut [f64], first: usize| -> Result<(), MatchError> {
+            for (t, score) in scores.iter_mut().enumerate() {
+                let m = DMatrix::from_fn(size, size, |p, q| corr[p * size + q][first + t]);
+                *score += nuclear_norm(&m)?;
+            }
+            Ok(())
+        };
+        if size > 1 {
+            let half = steps / 2;
+            let (early, late) = scores.split_at_mut(half);
+            let (early, late) = crate::threads::join(|| add(early, 0), || add(late, half));
+            early?;
+            late?;
+        } else {
+            add(&mut scores, 0)?;
         }
     }
     Ok(scores)

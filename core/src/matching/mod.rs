@@ -421,8 +421,8 @@ pub fn modal_affinity(
     let z = || eq_9(a, b, params, frame, tolerance);
     Ok(match params.method {
         Method::Sequence => {
-            // The contexts do not depend on the modes: side by side with eq. 9, the morph's
-            // matching can take a thread that A's own modal solve leaves free.
+            // The contexts do not depend on the modes: side by side with eq. 9 on the second
+            // thread (crate::threads), which eq. 9's offset search and the alignment share.
             let (z, shape) = crate::threads::join(z, || {
                 context::chi_squared(
                     &context::contexts(a.nodes, a.closed),
