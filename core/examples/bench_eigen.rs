@@ -11,7 +11,8 @@
 //! morph A.json B.json -q -o OUT` of the same build (the binary beside this example, so build
 //! it first), process start and files included; with the default features A's and B's solves
 //! run side by side (`physmorph::threads`). Both are printed as multiples of the
-//! single-threaded scipy solve (issue #23's goal, for the command line: ≤ 2.5×).
+//! single-threaded scipy solve (issue #23's goal, for the command line: ≤ 2.5×), median
+//! against median and least against least.
 //!
 //! Run: `cargo build --release -p physmorph --bin physmorph --example bench_eigen &&
 //! target/release/examples/bench_eigen [200 500 1000]`, and with
@@ -229,35 +230,48 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "{order:>6} {:>11.3} {:>9.3} {:>9.3} {s1:>14} {r1:>8} {s0:>16} {r0:>8} {diff:>12}",
             t.median, t.min, t.max
         );
-        wholes.push((*order, whole, one.map(|(s, _)| s)));
+        let least = runs[0].as_ref().ok().and_then(|v| {
+            let r = v["runs"]
+                .as_array()?
+                .iter()
+                .find(|r| r["order"] == *order)?;
+            r["min_s"].as_f64()
+        });
+        wholes.push((*order, whole, one.map(|(s, _)| s), least));
     }
     println!(
         "whole morph, the rounded square into the ellipse: `physmorph morph A.json B.json -q -o OUT` (defaults, process start and files included; A's and B's solves side by side: {}), and morph::morph in this process with the JSON made",
         cfg!(feature = "threads")
     );
+    // Medians against medians, and the least against the least: the machines are shared, and
+    // other jobs only ever add time (issue #23 took the least of scipy's solves).
     println!(
-        "{:>6} {:>9} {:>9} {:>9} {:>14} {:>12} {:>15} {:>15}",
+        "{:>6} {:>9} {:>9} {:>9} {:>14} {:>12} {:>12} {:>17} {:>15} {:>15}",
         "order",
         "cli_med_s",
         "min_s",
         "max_s",
         "scipy_1thr_s",
         "cli / scipy",
+        "scipy_min_s",
+        "cli_min / s_min",
         "in_process_s",
         "in_proc / scipy"
     );
-    for (order, (cli, whole), scipy_one) in wholes {
-        let (s1, r1, r2) = match scipy_one {
-            Some(s) => (
-                format!("{s:.3}"),
-                format!("{:.2}x", cli.median / s),
-                format!("{:.2}x", whole.median / s),
-            ),
-            None => ("n/a".into(), "n/a".into(), "n/a".into()),
-        };
+    for (order, (cli, whole), scipy_one, scipy_least) in wholes {
+        let ratio = |x: f64, s: Option<f64>| s.map_or("n/a".into(), |s| format!("{:.2}x", x / s));
+        let seconds = |s: Option<f64>| s.map_or("n/a".into(), |s| format!("{s:.3}"));
         println!(
-            "{order:>6} {:>9.3} {:>9.3} {:>9.3} {s1:>14} {r1:>12} {:>15.3} {r2:>15}",
-            cli.median, cli.min, cli.max, whole.median
+            "{order:>6} {:>9.3} {:>9.3} {:>9.3} {:>14} {:>12} {:>12} {:>17} {:>15.3} {:>15}",
+            cli.median,
+            cli.min,
+            cli.max,
+            seconds(scipy_one),
+            ratio(cli.median, scipy_one),
+            seconds(scipy_least),
+            ratio(cli.min, scipy_least),
+            whole.median,
+            ratio(whole.median, scipy_one),
         );
     }
     for run in &runs {
