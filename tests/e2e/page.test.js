@@ -1426,10 +1426,10 @@ test('no unchanged shape is solved twice: rematch, re-runs, the mode view and an
   await page.goto(server.url);
   await ready();
   await page.waitForSelector('#view[data-run="1"]', { timeout: 60_000 });
-  // Loading solved A and B for the matching, and A again only if the dynamics' σ differs.
+  // Loading solved A and B for the matching, whose model of A the run takes (one σ for both).
   const loaded = Number(await page.getAttribute('#view', 'data-solves'));
-  assert.ok(loaded >= 2 && loaded <= 3, `${loaded} solves to load`);
-  // The mode view of A, drawn from the modes the run prepared.
+  assert.equal(loaded, 2, `${loaded} solves to load`);
+  // The mode view of A, drawn from the modes the run prepared (A's model beside B).
   await page.click('#tab-modes');
   for (let tries = 0; ; tries++) {
     const c = await census('#mode');

@@ -66,10 +66,17 @@ pub struct ModalShape {
 impl ModalShape {
     /// Builds the model of the physmorph-shape/1 `shape` with `params` (the JSON of the
     /// core's `ModelParams`: `{"sigma": {"factor": 1}, "material": {...}}`, fields optional)
-    /// and solves KΦ = MΦΩ (eq. 11).
+    /// and solves KΦ = MΦΩ (eq. 11). With `partner`, the other shape of a morph, the model is
+    /// the one the morph uses, its σ common to both shapes (the core's `common_sigma`,
+    /// method.md §0): the mode view then shows the very modes that match and carry the
+    /// dynamics, and solves nothing the morph has solved.
     #[wasm_bindgen(constructor)]
-    pub fn new_js(shape: &str, params: &str) -> Result<ModalShape, JsError> {
-        ModalShape::new(shape, params).map_err(js)
+    pub fn new_js(
+        shape: &str,
+        params: &str,
+        partner: Option<String>,
+    ) -> Result<ModalShape, JsError> {
+        ModalShape::new(shape, params, partner.as_deref()).map_err(js)
     }
 
     /// Number of modes, 2m.
@@ -121,8 +128,15 @@ impl ModalShape {
 
 impl ModalShape {
     /// [`ModalShape::new_js`] with the binding's error.
-    pub fn new(shape_json: &str, params: &str) -> Result<ModalShape, BindingError> {
-        let (shape, params) = (shape(shape_json)?, model_params(params)?);
+    pub fn new(
+        shape_json: &str,
+        params: &str,
+        partner: Option<&str>,
+    ) -> Result<ModalShape, BindingError> {
+        let (shape, mut params) = (shape(shape_json)?, model_params(params)?);
+        if let Some(partner) = partner {
+            params = matching::common_sigma(&shape, &self::shape(partner)?, &params).0;
+        }
         let prepared = with_prepared(|kept| kept.get(&shape, &params)).map_err(Error::from)?;
         Ok(ModalShape { prepared })
     }
@@ -295,7 +309,7 @@ mod tests {
     #[test]
     fn modes_come_ascending_and_the_report_reads_back() {
         let (a, _) = pair("circle-to-ellipse");
-        let modal = ModalShape::new(&a, "{}").unwrap();
+        let modal = ModalShape::new(&a, "{}", None).unwrap();
         let m = shape(&a).unwrap().len();
         assert_eq!(modal.count(), 2 * m);
         let w = modal.eigenvalues();
@@ -308,7 +322,7 @@ mod tests {
     #[test]
     fn the_mode_view_moves_with_the_phase_and_refuses_missing_modes() {
         let (a, _) = pair("circle-to-ellipse");
-        let modal = ModalShape::new(&a, "{}").unwrap();
+        let modal = ModalShape::new(&a, "{}", None).unwrap();
         let still = modal.draw(6, 0.0, 20.0, 200, 200).unwrap();
         let turned = modal.draw(6, std::f64::consts::PI, 20.0, 200, 200).unwrap();
         assert_eq!(still.len(), 200 * 200 * 4);

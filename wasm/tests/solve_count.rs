@@ -2,7 +2,6 @@
 //! counter (`solveCount` in the page). Its own test binary, so that no other test's solves
 //! run in the same process while it counts.
 
-use physmorph::fem::ModelParams;
 use physmorph::io::shape_json;
 use physmorph::matching::common_sigma;
 use physmorph::morph::MorphConfig;
@@ -24,7 +23,7 @@ fn page_flow(a: &str, b: &str) -> usize {
     let matches = match_shapes(a, b, model, "{}").unwrap();
     let mut morph = run_morph(a, b, &matches, "{}", &mut |_, _| true).unwrap();
     assert!(morph.steps() > 1);
-    let view = ModalShape::new(a, model).unwrap();
+    let view = ModalShape::new(a, model, Some(b)).unwrap();
     view.draw(5, 0.3, 10.0, 120, 100).unwrap();
     // Rematch, and live re-runs of the kind the page makes after an edit.
     assert_eq!(match_shapes(a, b, model, "{}").unwrap(), matches);
@@ -37,31 +36,44 @@ fn page_flow(a: &str, b: &str) -> usize {
     });
     run_morph(a, b, &fewer.to_string(), "{}", &mut |_, _| true).unwrap();
     // The mode view of B, and the exports, which draw the kept result.
-    ModalShape::new(b, model).unwrap();
+    ModalShape::new(b, model, Some(a)).unwrap();
     morph.gif_bytes(Some(("{}", 80, 60)), 50).unwrap();
     morph.draw(morph.steps() - 1, "{}", 120, 100).unwrap();
     solve_count() - before
 }
 
+// One test function: the solve counter is the process's, and tests of one binary run side by
+// side.
 #[test]
-fn the_page_flow_solves_each_model_once_and_a_second_pass_solves_nothing() {
-    for name in ["square-to-flower", "circle-to-ellipse"] {
+fn the_page_flow_solves_each_shape_once_and_a_lone_mode_view_its_own_model() {
+    // Pairs whose shapes have equal and different node spacing relative to their size: the
+    // matching, the dynamics and the mode views all take the σ common to the pair
+    // (common_sigma), so each shape is one model, solved once.
+    for name in ["square-to-flower", "circle-to-ellipse", "different-counts"] {
         let (a, b) = pair(name);
-        // The models the flow needs, counted independently: each shape with the σ matching
-        // gives both (common_sigma; the dynamics takes A's) and with its own σ (the mode
-        // view); two of them are one model when the σ agree to rounding.
-        let (sa, sb) = (
-            shape_json::parse(&a).unwrap().shape,
-            shape_json::parse(&b).unwrap().shape,
-        );
-        let own = MorphConfig::default().model();
-        let (ca, cb) = common_sigma(&sa, &sb, &own);
-        let same = |s: &physmorph::Shape, p: &ModelParams, q: &ModelParams| {
-            let (x, y) = (p.sigma.pixels(s), q.sigma.pixels(s));
-            (x - y).abs() <= 1e-12 * y
-        };
-        let models = 4 - usize::from(same(&sa, &ca, &own)) - usize::from(same(&sb, &cb, &own));
-        assert_eq!(page_flow(&a, &b), models, "{name}: first pass");
+        assert_eq!(page_flow(&a, &b), 2, "{name}: first pass");
         assert_eq!(page_flow(&a, &b), 0, "{name}: second pass");
     }
+    // Without a partner the mode view models the shape at its own σ. different-counts'
+    // ellipse of 48 nodes and flower of 60 differ in spacing, so A alone and A beside B are
+    // two models, each solved once.
+    let (a, b) = pair("different-counts");
+    let model = &serde_json::to_string(&MorphConfig::default().model()).unwrap();
+    let (sa, sb) = (
+        shape_json::parse(&a).unwrap().shape,
+        shape_json::parse(&b).unwrap().shape,
+    );
+    let own = MorphConfig::default().model();
+    let (ca, _) = common_sigma(&sa, &sb, &own);
+    let (alone, beside) = (own.sigma.pixels(&sa), ca.sigma.pixels(&sa));
+    assert!((alone - beside).abs() > 1e-6 * alone, "{alone} {beside}");
+    let before = solve_count();
+    ModalShape::new(&a, model, None).unwrap();
+    ModalShape::new(&a, model, Some(&b)).unwrap();
+    ModalShape::new(&a, model, None).unwrap();
+    assert_eq!(
+        solve_count() - before,
+        1,
+        "A beside B was solved by the flow above"
+    );
 }

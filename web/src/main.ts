@@ -223,6 +223,7 @@ async function start(): Promise<void> {
 
   const modeView = new ModeAnimation(
     () => panes.a.shape,
+    () => panes.b.shape,
     () => modelOf(state.config),
     () => tabs.selected === 'tab-modes',
   );
@@ -386,6 +387,8 @@ class ModeAnimation {
 
   constructor(
     private readonly shape: () => ShapeJson | null,
+    /** The other shape of the morph, when there is one: the modes shown are the morph's. */
+    private readonly partner: () => ShapeJson | null,
     private readonly model: () => ModelParams,
     private readonly visible: () => boolean,
   ) {
@@ -416,8 +419,10 @@ class ModeAnimation {
     }
     this.busy = true;
     try {
+      const partner = this.partner();
       const { picture, count, caption, legend } = await core.call('modeView', {
         shape,
+        ...(partner ? { partner } : {}),
         model: this.model(),
         index,
         phase: this.phase,

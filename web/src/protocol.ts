@@ -205,6 +205,8 @@ export interface Calls {
     readonly args: {
       readonly shape: ShapeJson;
       readonly model: ModelParams;
+      /** The other shape of the morph: the modes shown are then those the morph uses. */
+      readonly partner?: ShapeJson;
       readonly index: number;
       readonly phase: number;
       readonly amplitude: number;

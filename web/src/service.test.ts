@@ -263,6 +263,45 @@ describe('answer', () => {
     ask({ ...shape, closed: false });
     expect([built, freed]).toEqual([2, 1]);
   });
+
+  it('asks for the modes the morph uses when the other shape is given', async () => {
+    const partners: (string | undefined)[] = [];
+    const session = new Session(
+      fake({
+        modalShape: (_s, _m, partner) => {
+          partners.push(partner);
+          return {
+            count: 6,
+            view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
+            info: () => JSON.stringify({ caption: 'mode', legend: {} }),
+            free: () => {},
+          };
+        },
+      }),
+    );
+    const ask = (partner?: object) =>
+      answer(
+        {
+          id: 1,
+          kind: 'modeView',
+          shape,
+          model: {},
+          ...(partner ? { partner } : {}),
+          index: 0,
+          phase: 0,
+          amplitude: 1,
+          width: 1,
+          height: 1,
+        },
+        session,
+      );
+    const other = { ...shape, closed: false };
+    ask(other);
+    ask(other);
+    ask();
+    // The partner reaches the engine as JSON, and a mode view without one is another model.
+    expect(partners).toEqual([JSON.stringify(other), undefined]);
+  });
 });
 
 describe('the morph', () => {

@@ -101,7 +101,9 @@ export interface Engine {
   affinityHeatmap(matches: string, width: number, height: number): Pixels;
   /** The heat map's colour bar, the core's `LegendInfo` JSON. */
   affinityLegend(matches: string, ticks: number): string;
-  modalShape(shape: string, model: string): ModalShape;
+  /** The shape's model and modes; with `partner`, the other shape of the morph, the model the
+   * morph uses (σ common to both, the core's `common_sigma`). */
+  modalShape(shape: string, model: string, partner?: string): ModalShape;
   morph(
     a: string,
     b: string,
@@ -153,10 +155,14 @@ export class Session {
     this.codec = browser.codec ?? null;
   }
 
-  modalShape(shape: ShapeJson, model: object): ModalShape {
-    const key = JSON.stringify([shape, model]);
+  modalShape(shape: ShapeJson, model: object, partner?: ShapeJson): ModalShape {
+    const key = JSON.stringify([shape, model, partner ?? null]);
     if (this.modal?.key !== key) {
-      const fresh = this.engine.modalShape(JSON.stringify(shape), JSON.stringify(model));
+      const fresh = this.engine.modalShape(
+        JSON.stringify(shape),
+        JSON.stringify(model),
+        partner && JSON.stringify(partner),
+      );
       this.modal?.shape.free();
       this.modal = { key, shape: fresh };
       this.modeInfo = null;
@@ -251,8 +257,8 @@ export function answer(
         return { id, kind: 'heatmap', picture: { width, height, rgba }, legend };
       }
       case 'modeView': {
-        const { shape, model, index, phase, amplitude, width, height } = message;
-        const modal = session.modalShape(shape, model);
+        const { shape, model, partner, index, phase, amplitude, width, height } = message;
+        const modal = session.modalShape(shape, model, partner);
         const rgba = modal.view(index, phase, amplitude, width, height);
         const { caption, legend } = session.modeCaption(modal, index);
         return {
@@ -567,6 +573,7 @@ export interface WasmCore {
   ModalShape: new (
     shape: string,
     params: string,
+    partner?: string,
   ) => {
     readonly count: number;
     view(
@@ -611,8 +618,8 @@ export function wasmEngine(core: WasmCore): Engine {
     affinityHeatmap: (matches, width, height) =>
       owned(core.affinityHeatmap(matches, width, height)),
     affinityLegend: (matches, ticks) => core.affinityLegend(matches, ticks),
-    modalShape: (shape, model) => {
-      const modal = new core.ModalShape(shape, model);
+    modalShape: (shape, model, partner) => {
+      const modal = new core.ModalShape(shape, model, partner);
       return {
         get count() {
           return modal.count;
