@@ -10,8 +10,9 @@
 //!    ([`crate::rigid::estimate`]) is applied to A first;
 //! 3. one model, that of the initial shape (A, or A aligned), in its normalised frame and with
 //!    the σ relative to size that the matching gives both shapes (method.md §0,
-//!    [`crate::matching::common_sigma`]), the matching's own model of A; its modes, the kept band (all or a fraction, lowest first) and Rayleigh
-//!    damping from two ratios (method.md §2);
+//!    [`crate::matching::common_sigma`]): the matching's own model of A; its modes, the kept
+//!    band (all or a fraction, lowest first) and Rayleigh damping from two ratios (method.md
+//!    §2);
 //! 4. targets of every node (eq. 20-21, [`crate::dynamics::loads`]) expressed in that frame;
 //! 5. Newmark mode superposition ([`crate::dynamics::Integration`]) step by step, each state
 //!    mapped back to pixels, its strain energy (eq. 23-26) and loads recorded ([`Step`]), until a stop

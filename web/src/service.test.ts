@@ -129,6 +129,28 @@ function gifEncoder(frames: number) {
   };
 }
 
+/** A fake engine's modes of a shape: six modes, blank views; `free` counts its release. */
+const modalOfSix = (free: () => void) => ({
+  count: 6,
+  view: (_i: number, _p: number, _a: number, w: number, h: number) =>
+    new Uint8ClampedArray(w * h * 4),
+  info: () => JSON.stringify({ caption: 'mode', legend: {} }),
+  free,
+});
+
+/** A mode-view request for the first mode of `shape`, 1 × 1 px. */
+const modeView = (shape: object) => ({
+  id: 1,
+  kind: 'modeView',
+  shape,
+  model: {},
+  index: 0,
+  phase: 0,
+  amplitude: 1,
+  width: 1,
+  height: 1,
+});
+
 describe('answer', () => {
   it('answers each request with a valid reply of the same id and kind', async () => {
     const session = new Session(fake(), { codec });
@@ -144,20 +166,7 @@ describe('answer', () => {
         session,
       ),
       await answer({ id: 8, kind: 'givenMatches', pairs: [[1, 2]], m: 3, n: 3 }, session),
-      await answer(
-        {
-          id: 9,
-          kind: 'modeView',
-          shape,
-          model: {},
-          index: 0,
-          phase: 0,
-          amplitude: 1,
-          width: 2,
-          height: 2,
-        },
-        session,
-      ),
+      await answer({ ...modeView(shape), id: 9, width: 2, height: 2 }, session),
       await answer({ id: 10, kind: 'defaults' }, session),
     ];
     replies.forEach((r, i) => {
@@ -233,30 +242,11 @@ describe('answer', () => {
       fake({
         modalShape: () => {
           built++;
-          return {
-            count: 6,
-            view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
-            info: () => JSON.stringify({ caption: 'mode', legend: {} }),
-            free: () => freed++,
-          };
+          return modalOfSix(() => freed++);
         },
       }),
     );
-    const ask = (s: object) =>
-      answer(
-        {
-          id: 1,
-          kind: 'modeView',
-          shape: s,
-          model: {},
-          index: 0,
-          phase: 0,
-          amplitude: 1,
-          width: 1,
-          height: 1,
-        },
-        session,
-      );
+    const ask = (s: object) => answer(modeView(s), session);
     ask(shape);
     ask(shape);
     expect(built).toBe(1);
@@ -270,31 +260,12 @@ describe('answer', () => {
       fake({
         modalShape: (_s, _m, partner) => {
           partners.push(partner);
-          return {
-            count: 6,
-            view: (_i, _p, _a, w, h) => new Uint8ClampedArray(w * h * 4),
-            info: () => JSON.stringify({ caption: 'mode', legend: {} }),
-            free: () => {},
-          };
+          return modalOfSix(() => {});
         },
       }),
     );
     const ask = (partner?: object) =>
-      answer(
-        {
-          id: 1,
-          kind: 'modeView',
-          shape,
-          model: {},
-          ...(partner ? { partner } : {}),
-          index: 0,
-          phase: 0,
-          amplitude: 1,
-          width: 1,
-          height: 1,
-        },
-        session,
-      );
+      answer({ ...modeView(shape), ...(partner ? { partner } : {}) }, session);
     const other = { ...shape, closed: false };
     ask(other);
     ask(other);
