@@ -45,9 +45,9 @@ pub const CLUSTER_TOLERANCE: f64 = 0.1;
 /// (`examples/match_survey.rs nodes=240` and `nodes=480`, docs/bench/match_survey_240.txt and
 /// _480.txt): sequence matching 24.5 % and 13.2 % of pairs right with 64 against 25.3 % and
 /// 12.6 % with 128, 90.8-90.9 % matched either way, the other criteria within 1.2 points, all
-/// 12 different-object morphs fold-free either way; the
-/// 56 different-object pairs at 200 and at 400 nodes fold-free either way, in 669 / 666 and
-/// 671 / 678 steps. The surveys at 60 and 120 nodes have bands below 64 and do not change.
+/// 12 different-object morphs fold-free either way; the 56 different-object pairs at 200 and
+/// at 400 nodes fold-free either way, in 669 / 666 and 671 / 678 steps. The surveys at 60 and
+/// 120 nodes have bands below 64 and do not change.
 const SEARCH_MODES: usize = 64;
 
 /// Peaks of the offset score within 2 % of the best are tied, and the one that lays B's nodes
