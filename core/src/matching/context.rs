@@ -8,7 +8,10 @@
 //! distances are in units of the shape's RMS radius about its centroid (method.md §0), so it
 //! does not change when the shape is scaled; every other node counts with its share of the
 //! contour's length, so two samplings of one curve give nearly the same histogram whatever
-//! their node counts. The cost of pairing i with j is the χ² distance of their histograms.
+//! their node counts. The bins' edges are soft ([`SOFT`]): a point within a tenth of a bin of
+//! an edge counts in both bins, so the histogram is continuous in the nodes and a turn of both
+//! shapes changes no pair through rounding. The cost of pairing i with j is the χ² distance of
+//! their histograms.
 
 use crate::geometry::{normalised, Point};
 use nalgebra::DMatrix;
@@ -44,17 +47,55 @@ pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
             if r <= 0.0 || !r.is_finite() {
                 continue;
             }
-            let ring = ((r / INNER).log2().floor().max(-1.0) + 1.0).min((RINGS - 1) as f64);
-            let angle = (d.y.atan2(d.x) - heading).rem_euclid(TAU);
-            let sector = ((angle / TAU * SECTORS as f64) as usize).min(SECTORS - 1);
-            out[(i, ring as usize * SECTORS + sector)] += weights[j];
-            total += weights[j];
+            // Soft bin edges: within SOFT of a bin's edge (in bins of log₂ r and of angle)
+            // the weight is shared linearly with the neighbouring bin, half and half on the
+            // edge itself, so a node's histogram moves continuously with the contour. Hard
+            // edges jump when a point crosses one, and block letters put many points exactly
+            // on one (edges at multiples of 30° from a tangent): turning both shapes by any
+            // angle then changed their pairs through rounding alone.
+            let ring = (r / INNER).log2() + 1.0;
+            let angle = (d.y.atan2(d.x) - heading).rem_euclid(TAU) / TAU * SECTORS as f64;
+            let w = weights[j];
+            for (rk, wr) in soft_bin(ring, RINGS, false) {
+                for (sk, ws) in soft_bin(angle, SECTORS, true) {
+                    out[(i, rk * SECTORS + sk)] += w * wr * ws;
+                }
+            }
+            total += w;
         }
         if total > 0.0 {
             out.row_mut(i).iter_mut().for_each(|v| *v /= total);
         }
     }
     out
+}
+
+/// Half the width of a soft bin edge, in bins ([`soft_bin`]): a tenth of a bin on either side
+/// keeps the histograms those of hard bins for points clear of an edge.
+const SOFT: f64 = 0.1;
+
+/// The two bins (index, share) that a point at `x` (in bins: bin k spans [k, k + 1)) counts
+/// in, of `bins` bins: its own alone, or within [`SOFT`] of an edge shared linearly with the
+/// bin across it (half and half on the edge). Cyclic bins wrap; otherwise the first and last
+/// bins reach to −∞ and +∞.
+fn soft_bin(x: f64, bins: usize, cyclic: bool) -> [(usize, f64); 2] {
+    let k = x.floor();
+    let f = x - k;
+    let (other, share) = if f < SOFT {
+        (k - 1.0, (SOFT - f) / (2.0 * SOFT))
+    } else if f > 1.0 - SOFT {
+        (k + 1.0, (f - 1.0 + SOFT) / (2.0 * SOFT))
+    } else {
+        (k, 0.0)
+    };
+    let index = |b: f64| {
+        if cyclic {
+            (b as i64).rem_euclid(bins as i64) as usize
+        } else {
+            b.clamp(0.0, (bins - 1) as f64) as usize
+        }
+    };
+    [(index(k), 1.0 - share), (index(other), share)]
 }
 
 /// χ² distance ½ Σ_k (h_k − g_k)² / (h_k + g_k) between every row of `a` and every row of `b`
@@ -107,9 +148,50 @@ mod tests {
     use super::*;
 
     #[test]
+    fn soft_bins_share_weight_continuously_across_edges() {
+        for (bins, cyclic) in [(SECTORS, true), (RINGS, false)] {
+            for x in [
+                -3.0,
+                0.0,
+                0.95,
+                1.0,
+                2.5,
+                3.04,
+                (bins - 1) as f64,
+                bins as f64 + 2.0,
+            ] {
+                let share = |x: f64| {
+                    let mut h = vec![0.0; bins];
+                    for (k, w) in soft_bin(x, bins, cyclic) {
+                        h[k] += w;
+                    }
+                    h
+                };
+                let (below, at, above) = (share(x - 1e-12), share(x), share(x + 1e-12));
+                // Shares sum to 1, and a step of 1e-12 moves them by 1e-12 / (2 SOFT) at most.
+                assert!((at.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+                for k in 0..bins {
+                    assert!((below[k] - at[k]).abs() < 1e-10 && (above[k] - at[k]).abs() < 1e-10);
+                }
+            }
+        }
+        // Half and half on an edge, one bin alone clear of one, wrapping round the sectors.
+        assert_eq!(soft_bin(2.0, SECTORS, true), [(2, 0.5), (1, 0.5)]);
+        assert_eq!(soft_bin(2.5, SECTORS, true)[0], (2, 1.0));
+        assert_eq!(soft_bin(0.0, SECTORS, true)[1], (SECTORS - 1, 0.5));
+    }
+
+    #[test]
     fn contexts_do_not_see_turns_scales_or_renumbering() {
-        // The blob has no symmetry that would put a node on another's bin boundary.
-        let a = crate::stretch::outline("blob", 47).unwrap().nodes;
+        // The blob has no symmetry that would put a node on another's bin edge; the letter
+        // puts many on one (edges along and across its straight sides), which the soft
+        // edges must make harmless.
+        for name in ["blob", "letter-l"] {
+            turned_scaled_renumbered(&crate::stretch::outline(name, 47).unwrap().nodes);
+        }
+    }
+
+    fn turned_scaled_renumbered(a: &[Point]) {
         let turn = crate::rigid::Similarity {
             angle_rad: 0.9,
             scale: 0.6,
@@ -119,7 +201,7 @@ mod tests {
         let b: Vec<Point> = (0..a.len())
             .map(|i| turn.apply(a[(i + shift) % a.len()]))
             .collect();
-        let (ha, hb) = (contexts(&a, true), contexts(&b, true));
+        let (ha, hb) = (contexts(a, true), contexts(&b, true));
         let cost = chi_squared(&ha, &hb);
         for i in 0..a.len() {
             let twin = (i + a.len() - shift) % a.len();

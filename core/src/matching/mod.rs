@@ -1028,4 +1028,49 @@ mod tests {
             }
         );
     }
+
+    #[test]
+    fn the_default_pairs_do_not_change_when_both_shapes_are_moved_alike() {
+        // Block letters put many nodes exactly on a shape context's bin edges (straight edges
+        // at multiples of 30° from a tangent, on a grid), where hard bins turned rounding
+        // into other pairs: turned by 1 rad together, 35 of the 56 pairs of these outlines
+        // were paired differently. Each pair's matches under a common turn, scale and shift
+        // must be the unmoved pair's, node for node (the methods are invariant to a
+        // similarity of both shapes in exact arithmetic, so any difference is rounding
+        // turned into a jump).
+        let shapes = synth::outlines(60);
+        let moves = [
+            crate::rigid::Similarity {
+                angle_rad: 1.0,
+                scale: 1.0,
+                translation: Point::new(0.0, 0.0),
+            },
+            crate::rigid::Similarity {
+                angle_rad: -2.5,
+                scale: 0.37,
+                translation: Point::new(311.0, -47.0),
+            },
+        ];
+        let model = ModelParams::default();
+        let params = MatchParams::default();
+        for (na, a) in &shapes {
+            for (nb, b) in shapes
+                .iter()
+                .filter(|(nb, _)| ["L", "E", "star"].contains(nb))
+            {
+                if na == nb {
+                    continue;
+                }
+                let base = match_shapes(a, b, &model, &params).unwrap();
+                for s in &moves {
+                    let moved =
+                        |x: &Shape| Shape::new(x.nodes.iter().map(|&p| s.apply(p)).collect());
+                    let found =
+                        match_shapes(&moved(a).unwrap(), &moved(b).unwrap(), &model, &params)
+                            .unwrap();
+                    assert_eq!(found.pairs, base.pairs, "{na} → {nb} moved by {s:?}");
+                }
+            }
+        }
+    }
 }
