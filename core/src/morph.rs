@@ -39,7 +39,7 @@ use crate::dynamics::{
 use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
-use crate::geometry::{centroid, stack, Point, Shape};
+use crate::geometry::{centroid, stack, Normalization, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
@@ -130,7 +130,8 @@ pub struct MorphConfig {
     /// pixels; default 3.7 (the paper's 220 px over 59 nodes).
     pub stop_mean: Option<f64>,
     /// Equilibrium criterion: stop when no node moves more than this in a step, pixels;
-    /// default 0.01.
+    /// default 0.01. This and the approach thresholds shrink with a target of under 50 px
+    /// RMS radius ([`Criteria::for_target`], method.md §6).
     pub equilibrium: f64,
     /// Step limit; default 200.
     pub max_steps: usize,
@@ -445,7 +446,9 @@ pub fn integrate(
     } = prepared;
     let (model, modes) = (&solved.model, &solved.modes);
     let (matches, similarity) = (matches.clone(), *similarity);
-    let criteria = config.criteria();
+    let criteria = config
+        .criteria()
+        .for_target(Normalization::of(&b.nodes).scale);
     let settings = config.settings();
     let kept = modes.band(0, config.kept_modes(modes.len())?);
     let n = kept.len();
@@ -664,6 +667,53 @@ mod tests {
     use super::*;
     use crate::geometry::Turn;
     use crate::synth::{self, Pair, PairSpec};
+
+    #[test]
+    fn a_pair_in_small_units_morphs_as_the_same_pair_in_pixels() {
+        // A point list in units of about 1 (and an icon of a few px) once started within the
+        // 3.7 px approach and stopped at step 0. Below the reference radius the thresholds
+        // shrink with the target, so a pair under it scaled by 0.01 (or 0.3, with a turn and a
+        // shift) takes its steps and matches, every node at 0.01 (0.3) of its place.
+        let half = |s: &Shape| Shape::new(s.nodes.iter().map(|&p| p * 0.5).collect()).unwrap();
+        let shapes: Vec<(&str, Shape)> = synth::outlines(40)
+            .into_iter()
+            .map(|(n, s)| (n, half(&s)))
+            .collect();
+        let config = MorphConfig::default();
+        for (na, nb) in [("L", "E"), ("blob", "star"), ("superellipse", "cardioid")] {
+            let get = |n: &str| shapes.iter().find(|s| s.0 == n).unwrap().1.clone();
+            let (a, b) = (get(na), get(nb));
+            assert!(Normalization::of(&b.nodes).scale < stop_reference_radius());
+            let base = morph(&a, &b, None, &config).unwrap();
+            for s in [
+                Similarity {
+                    angle_rad: 0.0,
+                    scale: 0.01,
+                    translation: Point::new(0.0, 0.0),
+                },
+                Similarity {
+                    angle_rad: 0.7,
+                    scale: 0.3,
+                    translation: Point::new(-40.0, 9.0),
+                },
+            ] {
+                let moved = |x: &Shape| Shape::new(x.nodes.iter().map(|&p| s.apply(p)).collect());
+                let r = morph(&moved(&a).unwrap(), &moved(&b).unwrap(), None, &config).unwrap();
+                assert_eq!(r.stop, base.stop, "{na} → {nb}");
+                assert_eq!(r.steps.len(), base.steps.len(), "{na} → {nb}");
+                assert_eq!(r.matches.pairs, base.matches.pairs, "{na} → {nb}");
+                // Rounding of an 8-12 step integration, relative to the shape's size (px).
+                let last = (base.steps.last().unwrap(), r.steps.last().unwrap());
+                for (p, q) in last.0.nodes.iter().zip(&last.1.nodes) {
+                    assert!(s.apply(*p).distance(*q) < 1e-6 * s.scale, "{na} → {nb}");
+                }
+            }
+        }
+    }
+
+    fn stop_reference_radius() -> f64 {
+        crate::dynamics::stop::REFERENCE_RADIUS
+    }
 
     /// The true correspondence of a synthetic pair as matches, keeping the first node of A
     /// for each node of B (the truth may send two neighbours to one node).

@@ -43,6 +43,12 @@ pub struct Criteria {
     pub divergence_steps: usize,
 }
 
+/// The target's RMS radius (px, method.md §0) from which down the criteria's distances shrink
+/// with it ([`Criteria::for_target`]): there the paper's 3.7 px a node is 7.4 % of the object.
+/// Every object of the surveys behind the defaults is larger (RMS radii 75-101 px; the
+/// elementary survey's 100 and 300 px shapes), so their thresholds stay the pixels measured.
+pub const REFERENCE_RADIUS: f64 = 50.0;
+
 /// Distance of the current shape to the target over the matched nodes, in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Distance {
@@ -65,6 +71,25 @@ impl Criteria {
         }
         check(schema::EQUILIBRIUM, self.equilibrium_px)?;
         check(schema::DIVERGENCE_STEPS, self.divergence_steps as f64)
+    }
+
+    /// These criteria for a target of RMS radius `radius` px (method.md §6): the approach and
+    /// equilibrium distances times min(1, `radius` / [`REFERENCE_RADIUS`]). A threshold in
+    /// pixels is a share of the object that grows as the object shrinks: 3.7 px is 7.4 % of a
+    /// 50 px object but 37 % of an icon's 10 px, and a shape given in small units (a point
+    /// list in [0, 1]) would start within it and never move. Below the reference size the
+    /// morph is thus the same as that of the pair scaled up to it, scaled back down.
+    pub fn for_target(self, radius: f64) -> Criteria {
+        let f = (radius / REFERENCE_RADIUS).min(1.0);
+        if !(f > 0.0) {
+            return self;
+        }
+        Criteria {
+            total_px: self.total_px.map(|t| t * f),
+            mean_px: self.mean_px.map(|t| t * f),
+            equilibrium_px: self.equilibrium_px * f,
+            ..self
+        }
     }
 
     /// True when the distance is within an approach threshold.
@@ -136,6 +161,20 @@ mod tests {
             equilibrium_px: 0.01,
             max_steps: 50,
             divergence_steps: 3,
+        }
+    }
+
+    #[test]
+    fn thresholds_shrink_with_a_target_smaller_than_the_reference() {
+        let c = criteria();
+        let small = c.for_target(REFERENCE_RADIUS / 4.0);
+        assert_eq!(small.total_px, Some(25.0));
+        assert_eq!(small.mean_px, Some(0.5));
+        assert_eq!(small.equilibrium_px, 0.0025);
+        assert_eq!((small.max_steps, small.divergence_steps), (50, 3));
+        // At and above the reference, and for a degenerate radius, the pixels stand.
+        for r in [REFERENCE_RADIUS, 300.0, 0.0, f64::NAN] {
+            assert_eq!(c.for_target(r), c, "{r}");
         }
     }
 
