@@ -81,7 +81,8 @@ impl Criteria {
     /// morph is thus the same as that of the pair scaled up to it, scaled back down.
     pub fn for_target(self, radius: f64) -> Criteria {
         let f = (radius / REFERENCE_RADIUS).min(1.0);
-        if !(f > 0.0) {
+        // A degenerate radius (0 or not a number) leaves the pixels as given.
+        if f.is_nan() || f <= 0.0 {
             return self;
         }
         Criteria {
