@@ -7,7 +7,7 @@
 //! ```
 //!
 //! Keys: `loads=consistent|nodal`, `rigid_modes=exact|element`, `implicit=true|false`,
-//! `settle=true|false`,
+//! `settle=true|false`, `rigid=none|remove|animate`,
 //! `k=K`. For every case it prints the steps, the stop criterion and the worst shape error of
 //! an in-between: the RMS distance of its nodes from the start's shape moved by the best
 //! similarity, over the start's RMS radius. A summary line counts the cases arriving within
@@ -36,6 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "rigid_modes" => config.rigid_modes = serde_json::from_value(v)?,
             "implicit" => config.implicit_loads = value.parse()?,
             "settle" => config.settle = value.parse()?,
+            "rigid" => config.rigid = serde_json::from_value(v)?,
             "k" => config.k = value.parse()?,
             "matching" => modal = value == "modal",
             _ => return Err(format!("unknown argument {key}").into()),

@@ -69,8 +69,9 @@ pub const MAX_NODE_STATES: usize = 5_000_000;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RigidMode {
-    /// Morph A as given: the dynamics carries the rigid part as well.
-    #[default]
+    /// Morph A as given: the dynamics carries the rigid part as well, as the paper does. A
+    /// turn then shrinks half-way, as a node-wise blend does (a 90° turn to half the area,
+    /// docs/bench/inbetween_quality.txt): the attraction pulls each node along the chord.
     None,
     /// Apply the similarity best mapping A's matched nodes onto B's to A first, and morph
     /// from the result: only the non-rigid part is simulated (paper §6.2, method.md §8,
@@ -82,7 +83,9 @@ pub enum RigidMode {
     /// its progress that of a rigid body pulled by the same attraction and integrated with
     /// the same Newmark steps, so that step 0 is A itself and the last step lands where the
     /// dynamics does (`--rigid-animate`, issue #11). Energies and loads are the non-rigid
-    /// part's.
+    /// part's. The default: a turned, scaled or moved copy turns, scales and moves without
+    /// shrinking on the way.
+    #[default]
     Animate,
 }
 
@@ -119,7 +122,7 @@ pub struct MorphConfig {
     /// c_V of the initial modal velocity Ẋ⁰ = c_V X⁰ (eq. 19), per unit time; default 0.
     /// Acts only with c_X ≠ 0.
     pub cv: f64,
-    /// What to do with the rigid part (method.md §8); default none.
+    /// What to do with the rigid part (method.md §8); default animated apart from the dynamics.
     pub rigid: RigidMode,
     /// How nodes are matched when no matches are given (method.md §3).
     pub matching: MatchParams,
@@ -170,7 +173,7 @@ impl Default for MorphConfig {
             modes_fraction: 1.0,
             cx: 0.0,
             cv: 0.0,
-            rigid: RigidMode::None,
+            rigid: RigidMode::default(),
             matching: MatchParams::default(),
             stop_total: None,
             stop_mean: Some(3.7),
@@ -711,6 +714,69 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_turned_copy_turns_without_shrinking_by_default() {
+        // The rigid part animated apart (the default): turned by 90° and by 180°, node i onto
+        // its twin, every in-between is A's shape at A's size. Left to the dynamics, the
+        // attraction pulls each node along its chord: half-way the shape is 0.71 of its size
+        // at 90° and collapses through its centre at 180°.
+        let config = MorphConfig::default();
+        for case in synth::elementary_moves(100.0)
+            .iter()
+            .filter(|c| c.motion == "scale 0.5")
+        {
+            let a = &case.a;
+            let centre = centroid(&a.nodes);
+            let size = Normalization::of(&a.nodes).scale;
+            for degrees in [90.0, 180.0] {
+                let turn = Similarity {
+                    angle_rad: f64::to_radians(degrees),
+                    scale: 1.0,
+                    translation: Point::default(),
+                };
+                let turn = Similarity {
+                    translation: centre - turn.apply(centre) + Point::new(40.0, 0.0),
+                    ..turn
+                };
+                let b = Shape::new(turn.apply_all(&a.nodes)).unwrap();
+                let twins =
+                    Matches::given((0..a.len()).map(|i| (i, i)).collect(), a.len(), b.len())
+                        .unwrap();
+                let r = morph(a, &b, Some(&twins), &config).unwrap();
+                assert_eq!(r.stop, Stop::Approach, "{} {degrees}°", case.shape);
+                for st in &r.steps {
+                    // 1 %: the survey's bound on an in-between's shape (elementary_survey.rs).
+                    let own = Normalization::of(&st.nodes).scale / size;
+                    assert!(
+                        (own - 1.0).abs() < 0.01,
+                        "{} {degrees}°: size {own}",
+                        case.shape
+                    );
+                    assert!(
+                        synth::shape_error(&a.nodes, &st.nodes) < 0.01,
+                        "{}",
+                        case.shape
+                    );
+                }
+                let none = MorphConfig {
+                    rigid: RigidMode::None,
+                    ..MorphConfig::default()
+                };
+                let plain = morph(a, &b, Some(&twins), &none).unwrap();
+                let least = plain
+                    .steps
+                    .iter()
+                    .map(|st| Normalization::of(&st.nodes).scale / size)
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    least < 0.8,
+                    "{} {degrees}° left to the dynamics: {least}",
+                    case.shape
+                );
+            }
+        }
+    }
+
     fn stop_reference_radius() -> f64 {
         crate::dynamics::stop::REFERENCE_RADIUS
     }
@@ -779,7 +845,11 @@ mod tests {
             };
             let found = morph(&p.a, &b, None, &config).unwrap();
             let start = Shape::new(found.steps[0].nodes.clone()).unwrap();
-            let given = morph(&start, &b, Some(&found.matches), &MorphConfig::default()).unwrap();
+            let kept = MorphConfig {
+                rigid: RigidMode::None,
+                ..MorphConfig::default()
+            };
+            let given = morph(&start, &b, Some(&found.matches), &kept).unwrap();
             assert_eq!(found.steps.len(), given.steps.len(), "{name}");
             // M, K and Φ agree to ~1e-13 relative (fem::model's test); over the few steps of
             // the integration that stays far below 1e-6 px.
@@ -853,6 +923,7 @@ mod tests {
             k: 400.0,
             settle: false,
             self_contact: false,
+            rigid: RigidMode::None,
             ..MorphConfig::default()
         };
         let r = run(p, &explicit);
@@ -942,6 +1013,7 @@ mod tests {
             loads: Loads::Nodal,
             rigid_modes: RigidModes::Element,
             settle: false,
+            rigid: RigidMode::None,
             ..MorphConfig::default()
         };
         let r = elementary(&case, &literal);
@@ -960,11 +1032,14 @@ mod tests {
         let shapes = synth::outlines(60);
         let get = |name: &str| shapes.iter().find(|s| s.0 == name).unwrap().1.clone();
         let (a, b) = (get("E"), get("blob"));
+        // The rigid part left to the dynamics, which then carries the whole change: animated
+        // apart, the non-rigid rest of this pair happens not to fold even without contact.
         let config = MorphConfig {
             matching: MatchParams {
                 method: crate::matching::Method::Ordered,
                 ..MatchParams::default()
             },
+            rigid: RigidMode::None,
             ..MorphConfig::default()
         };
         let with = morph(&a, &b, None, &config).unwrap();
@@ -1255,16 +1330,16 @@ mod tests {
     fn progress_is_reported_and_cancellation_keeps_the_steps_so_far() {
         let p = &mild(1, 43)[0];
         let mut seen = Vec::new();
-        let r = morph_with_progress(
-            &p.a,
-            &p.b,
-            Some(&truth(p)),
-            &MorphConfig::default(),
-            &mut |n, d| {
-                seen.push((n, d));
-                n < 3
-            },
-        )
+        // The rigid part left to the dynamics: animated apart, the last step of a stopped
+        // morph is finished onto the dynamics' end after its progress was reported.
+        let kept = MorphConfig {
+            rigid: RigidMode::None,
+            ..MorphConfig::default()
+        };
+        let r = morph_with_progress(&p.a, &p.b, Some(&truth(p)), &kept, &mut |n, d| {
+            seen.push((n, d));
+            n < 3
+        })
         .unwrap();
         assert_eq!(r.stop, Stop::Cancelled);
         assert_eq!(r.steps.len(), 4);
@@ -1284,7 +1359,8 @@ mod tests {
         assert_eq!(v["a"]["format"], "physmorph-shape/1");
         assert_eq!(v["b"]["nodes"].as_array().unwrap().len(), p.b.len());
         assert_eq!(v["matches"]["format"], "physmorph-matches/1");
-        assert!(v["rigid"].is_null());
+        // The similarity animated apart (the default) is recorded.
+        assert!(v["rigid"]["angle_rad"].is_number(), "{}", v["rigid"]);
         assert_eq!(v["stop"], "approach");
         assert_eq!(v["parameters"]["k"], 1.0);
         assert_eq!(v["parameters"]["stop_mean"], 3.7);

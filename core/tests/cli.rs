@@ -689,9 +689,10 @@ fn morph_help_shows_the_library_defaults() {
     assert_eq!(num("equilibrium"), c.equilibrium);
     assert_eq!(num("max-steps") as usize, c.max_steps);
     assert_eq!(num("divergence-steps") as usize, c.divergence_steps);
-    // The switches turn on what the defaults leave off.
+    // The switches turn on what the defaults leave off; the rigid part is animated apart
+    // unless --rigid or --rigid-in-dynamics says otherwise.
     assert!(!c.implicit_loads);
-    assert_eq!(c.rigid, physmorph::morph::RigidMode::None);
+    assert_eq!(c.rigid, physmorph::morph::RigidMode::Animate);
     assert_eq!(default_of("match"), c.matching.method.name());
     assert_eq!(num("skip-low") as usize, c.matching.skip_low);
     assert_eq!(default_of("material"), c.material.name);

@@ -12,6 +12,7 @@ const defaults = {
   settle: true,
   self_contact: true,
   unmatched: 'contour',
+  rigid: 'animate',
 } as unknown as MorphConfig;
 const byId = (id: string) => {
   const m = METHODS.find((x) => x.id === id);
@@ -34,6 +35,7 @@ describe('method presets', () => {
       self_contact: false,
       implicit_loads: false,
       unmatched: 'paper',
+      rigid: 'none',
     });
     expect(methodOf(literal, defaults)).toBe(paper);
   });
@@ -48,6 +50,7 @@ describe('method presets', () => {
       settle: false,
       self_contact: false,
       unmatched: 'paper',
+      rigid: 'none',
     };
     const back = withMethod(literal as MorphConfig, physmorph, defaults);
     expect(back).toEqual({ ...defaults, k: 3 });

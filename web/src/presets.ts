@@ -1,7 +1,7 @@
 /**
  * Method presets: the settings that choose between physmorph's dynamics (consistent loads,
- * exact rigid modes, the settling phase, self-contact, unmatched nodes along B's contour) and
- * the paper's as printed, which the
+ * exact rigid modes, the settling phase, self-contact, unmatched nodes along B's contour, the
+ * rigid part animated apart) and the paper's as printed, which the
  * command line calls `--preset paper-literal`. The physmorph settings are the core's defaults.
  */
 
@@ -9,7 +9,7 @@ import type { MorphConfig } from './formats';
 
 export type MethodSettings = Pick<
   MorphConfig,
-  'loads' | 'rigid_modes' | 'settle' | 'self_contact' | 'implicit_loads' | 'unmatched'
+  'loads' | 'rigid_modes' | 'settle' | 'self_contact' | 'implicit_loads' | 'unmatched' | 'rigid'
 >;
 
 export interface Method {
@@ -28,19 +28,20 @@ const settingsOf = (config: MethodSettings): MethodSettings => ({
   self_contact: config.self_contact,
   implicit_loads: config.implicit_loads,
   unmatched: config.unmatched,
+  rigid: config.rigid,
 });
 
 export const METHODS: readonly Method[] = [
   {
     id: 'physmorph',
     label: 'physmorph defaults',
-    help: 'The core’s defaults: consistent loads, exact rigid modes, the settling phase and self-contact, so that the shape lands on B without crossing itself (method.md §1, §5, §6).',
+    help: 'The core’s defaults: consistent loads, exact rigid modes, the settling phase and self-contact, so that the shape lands on B without crossing itself, and the rigid part animated apart, so that a turn does not shrink the shape (method.md §1, §5, §6, §8).',
     settings: settingsOf,
   },
   {
     id: 'paper-literal',
     label: 'paper, literal',
-    help: 'The paper as printed, to reproduce its figures: nodal loads, the element’s rigid-like modes, explicit loads (eq. 16), no settling phase, no self-contact, eq. 21 for unmatched nodes.',
+    help: 'The paper as printed, to reproduce its figures: nodal loads, the element’s rigid-like modes, explicit loads (eq. 16), no settling phase, no self-contact, eq. 21 for unmatched nodes, the rigid part left to the dynamics.',
     settings: () => ({
       loads: 'nodal',
       rigid_modes: 'element',
@@ -48,6 +49,7 @@ export const METHODS: readonly Method[] = [
       self_contact: false,
       implicit_loads: false,
       unmatched: 'paper',
+      rigid: 'none',
     }),
   },
 ];

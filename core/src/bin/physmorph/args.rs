@@ -357,13 +357,18 @@ pub struct DynamicsArgs {
 
     /// Remove the rigid part first: align A on B by the least-squares similarity of the
     /// matched nodes and morph only the rest (paper §6.2, method.md §8).
-    #[arg(long, conflicts_with = "rigid_animate")]
+    #[arg(long, conflicts_with_all = ["rigid_animate", "rigid_in_dynamics"])]
     pub rigid: bool,
 
     /// Split the rigid part off as --rigid does, and animate it as a turn and a scaling while
-    /// the dynamics carries the rest.
-    #[arg(long)]
+    /// the dynamics carries the rest (the default).
+    #[arg(long, conflicts_with = "rigid_in_dynamics")]
     pub rigid_animate: bool,
+
+    /// Leave the rigid part to the dynamics, as the paper does (and --preset paper-literal): a
+    /// turn then shrinks half-way, as a node-wise blend does.
+    #[arg(long)]
+    pub rigid_in_dynamics: bool,
 
     /// Treat the attraction implicitly (beyond the paper): stable for any k.
     #[arg(long)]
@@ -400,8 +405,9 @@ pub struct DynamicsArgs {
     /// `paper-literal`: the paper's dynamics as printed, to reproduce its figures (its
     /// matching is `--match=paper`): nodal
     /// loads, the element's rigid-like modes, explicit loads, no settling phase, no
-    /// self-contact, eq. 21 for unmatched nodes (the same as --loads nodal --rigid-modes
-    /// element --no-settle --no-self-contact --unmatched paper).
+    /// self-contact, eq. 21 for unmatched nodes, the rigid part left to the dynamics (the same
+    /// as --loads nodal --rigid-modes element --no-settle --no-self-contact --unmatched paper
+    /// --rigid-in-dynamics).
     #[arg(long, value_name = "NAME", value_parser = ["paper-literal"],
           conflicts_with_all = ["loads", "no_settle", "no_self_contact", "implicit_loads", "unmatched"])]
     pub preset: Option<String>,
@@ -510,8 +516,10 @@ impl MorphArgs {
                 RigidMode::Remove
             } else if d.rigid_animate {
                 RigidMode::Animate
-            } else {
+            } else if literal || d.rigid_in_dynamics {
                 RigidMode::None
+            } else {
+                RigidMode::default()
             },
             matching: self.matching.params(method),
             stop_total: self.stop.stop_total.0,
@@ -1059,7 +1067,8 @@ mod tests {
                 c.settle,
                 c.self_contact,
                 c.implicit_loads,
-                c.unmatched
+                c.unmatched,
+                c.rigid
             ),
             (
                 Loads::Nodal,
@@ -1067,9 +1076,16 @@ mod tests {
                 false,
                 false,
                 false,
-                Unmatched::Paper
+                Unmatched::Paper,
+                RigidMode::None
             )
         );
+        // Without a flag the rigid part is animated apart, the core's default.
+        let plain = Cli::try_parse_from(["physmorph", "morph", "a.json", "b.json"]).unwrap();
+        let Command::Morph(m) = plain.command else {
+            panic!("parsed as another command");
+        };
+        assert_eq!(m.morph.config().unwrap().rigid, RigidMode::Animate);
         let bad = Cli::try_parse_from([
             "physmorph",
             "morph",
