@@ -246,6 +246,12 @@ impl Shape {
         if self.is_counter_clockwise() {
             return self.clone();
         }
+        self.reversed()
+    }
+
+    /// The same contour walked the other way round from the same first node: node k is node
+    /// [`reversed_index`]`(k, m)` of this one.
+    pub fn reversed(&self) -> Shape {
         let mut nodes = self.nodes.clone();
         nodes[1..].reverse();
         Shape {
@@ -380,6 +386,18 @@ pub fn centroid(points: &[Point]) -> Point {
     }
     let sum = points.iter().fold(Point::default(), |s, &p| s + p);
     sum / points.len() as f64
+}
+
+/// Whether two closed contours run round in opposite directions (their signed areas have
+/// opposite signs; a contour of zero area has no direction and runs with any).
+pub fn opposite_turns(a: &[Point], b: &[Point]) -> bool {
+    signed_area(a) * signed_area(b) < 0.0
+}
+
+/// The node of a contour of `n` nodes that is node `k` of the contour walked the other way
+/// round from the same first node: (n − k) mod n, its own inverse.
+pub fn reversed_index(k: usize, n: usize) -> usize {
+    (n - k % n) % n
 }
 
 /// Signed shoelace area of a closed polygon, in raw coordinates.
@@ -529,6 +547,25 @@ impl Normalization {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_contour_walked_the_other_way_round_keeps_node_0_and_turns_the_other_way() {
+        let s = Shape::new(square()).unwrap();
+        let r = s.reversed();
+        assert!(opposite_turns(&s.nodes, &r.nodes) && !opposite_turns(&s.nodes, &s.nodes));
+        assert_eq!(r.reversed(), s);
+        for k in 0..4 {
+            assert_eq!(r.nodes[k], s.nodes[reversed_index(k, 4)]);
+            assert_eq!(reversed_index(reversed_index(k, 4), 4), k);
+        }
+        // A contour of no area has no direction.
+        let flat = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(2.0, 0.0),
+        ];
+        assert!(!opposite_turns(&flat, &s.nodes));
+    }
 
     fn square() -> Vec<Point> {
         // Counter-clockwise on screen (y down): right, up, left, down.

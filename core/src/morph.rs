@@ -777,6 +777,40 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_target_given_the_other_way_round_morphs_as_the_same_target() {
+        // B's node list walked the other way round (a clockwise drawing or point list against
+        // a traced outline): matched to its twins in B's own numbering, and the same morph,
+        // node for node. Before, A against its own reversed node list matched 22 of 60 nodes,
+        // none to its twin, and the unmatched nodes were walked the long way round B.
+        let shapes = synth::outlines(48);
+        let get = |n: &str| shapes.iter().find(|s| s.0 == n).unwrap().1.clone();
+        for (na, nb) in [("L", "L"), ("E", "blob"), ("star", "C"), ("cardioid", "T")] {
+            let (a, b) = (get(na), get(nb));
+            let r = b.reversed();
+            assert!(crate::geometry::opposite_turns(&b.nodes, &r.nodes));
+            let (x, y) = (
+                morph(&a, &b, None, &MorphConfig::default()).unwrap(),
+                morph(&a, &r, None, &MorphConfig::default()).unwrap(),
+            );
+            let back = |j: usize| crate::geometry::reversed_index(j, b.len());
+            let mapped: Vec<(usize, usize)> =
+                y.matches.pairs.iter().map(|&(i, j)| (i, back(j))).collect();
+            assert_eq!(mapped, x.matches.pairs, "{na} → {nb}");
+            assert_eq!(x.steps.len(), y.steps.len(), "{na} → {nb}");
+            // The two B's are solved apart (their mode signs and rounding differ): 1e-6 px.
+            for (s, t) in x.steps.iter().zip(&y.steps) {
+                for (p, q) in s.nodes.iter().zip(&t.nodes) {
+                    assert!(p.distance(*q) < 1e-6, "{na} → {nb}: {p:?} {q:?}");
+                }
+            }
+            if na == nb {
+                assert_eq!(y.steps.len(), 1, "a shape onto itself does not move");
+                assert!(y.matches.pairs.iter().all(|&(i, j)| back(j) == i));
+            }
+        }
+    }
+
     fn stop_reference_radius() -> f64 {
         crate::dynamics::stop::REFERENCE_RADIUS
     }

@@ -33,7 +33,7 @@
 //! the contour, its target is at its share of the arc from the contour's start to A (from A to
 //! the end) on the target's arc from its start to A' (from A' to its end).
 
-use crate::geometry::{Point, Shape};
+use crate::geometry::{opposite_turns, reversed_index, Point, Shape};
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
@@ -146,15 +146,26 @@ impl Targets {
                 return Err(LoadError::MatchedTwice(a));
             }
         }
-        // Matched nodes in contour order, with their partners.
-        let matched: Vec<(usize, usize)> =
-            (0..m).filter_map(|i| partner[i].map(|j| (i, j))).collect();
+        // Matched nodes in contour order, with their partners. Unmatched nodes are placed
+        // walking B between partners the way A runs: B's nodes taken the other way round
+        // when its contour turns the other way (a clockwise drawing against a traced outline).
+        let back = |j: usize| reversed_index(j, n);
+        let reversed =
+            initial.closed && target.closed && opposite_turns(&initial.nodes, &target.nodes);
+        let walked = if reversed {
+            target.reversed()
+        } else {
+            target.clone()
+        };
+        let matched: Vec<(usize, usize)> = (0..m)
+            .filter_map(|i| partner[i].map(|j| (i, if reversed { back(j) } else { j })))
+            .collect();
         let points = (0..m)
             .map(|i| match partner[i] {
                 Some(j) => target.nodes[j],
                 None => match rule {
-                    Unmatched::Contour => along_contour(initial, target, &matched, i),
-                    Unmatched::Paper => unmatched_target(initial, target, &matched, i),
+                    Unmatched::Contour => along_contour(initial, &walked, &matched, i),
+                    Unmatched::Paper => unmatched_target(initial, &walked, &matched, i),
                 },
             })
             .collect();
@@ -542,5 +553,42 @@ mod tests {
         assert_eq!(r.as_slice(), &[2.0, 0.0, 6.0, 8.0]);
         let mags = magnitudes(&r);
         assert!((mags[0] - 40f64.sqrt()).abs() < 1e-15 && (mags[1] - 8.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_target_walked_the_other_way_round_gives_the_same_targets() {
+        // A square of 16 nodes onto a flower of 40 with four matched corners, against the same
+        // flower's node list reversed (its partners renumbered): every target point the same,
+        // by either rule for the unmatched nodes.
+        let a = Shape::new(crate::examples::rounded_square(
+            Point::new(0.0, 0.0),
+            50.0,
+            16,
+        ))
+        .unwrap();
+        let b = Shape::new(crate::examples::flower(
+            Point::new(5.0, 0.0),
+            60.0,
+            4,
+            0.2,
+            40,
+        ))
+        .unwrap();
+        let r = b.reversed();
+        let pairs = [(0, 0), (4, 10), (8, 20), (12, 30)];
+        let turned: Vec<(usize, usize)> = pairs
+            .iter()
+            .map(|&(i, j)| (i, crate::geometry::reversed_index(j, b.len())))
+            .collect();
+        for rule in [Unmatched::Contour, Unmatched::Paper] {
+            let (x, y) = (
+                Targets::new(&a, &b, &pairs, rule).unwrap(),
+                Targets::new(&a, &r, &turned, rule).unwrap(),
+            );
+            for (p, q) in x.points.iter().zip(&y.points) {
+                // The same arcs walked from the other end: rounding only.
+                assert!(p.distance(*q) < 1e-9, "{rule:?}: {p:?} {q:?}");
+            }
+        }
     }
 }

@@ -24,7 +24,7 @@ pub mod signature;
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
 use crate::fem::{FemError, ModelParams, Sigma};
-use crate::geometry::{Point, Shape};
+use crate::geometry::{opposite_turns, reversed_index, Point, Shape};
 use crate::modal::{ModalError, Modes, PrepareError, PreparedShape, PreparedShapes};
 use crate::schema;
 use nalgebra::DMatrix;
@@ -391,6 +391,44 @@ pub fn match_modes(
 /// Modal matching from plain node lists and mode matrices: [`modal_affinity`], then the
 /// criterion of `params`; Z is kept in the result as `affinity`.
 pub fn match_modal(
+    a: ModalShape<'_>,
+    b: ModalShape<'_>,
+    params: &MatchParams,
+) -> Result<Matches, MatchError> {
+    // Closed contours that run round in opposite directions (a clockwise path, a drawing or a
+    // point list against a traced outline): the contour frame's tangents, the shape contexts'
+    // directions and the order-keeping criteria all read B's node order, and would pair B
+    // walked backwards (a shape against its own reversed node list: 22 of 60 nodes matched,
+    // none to its twin). B's nodes and mode rows are taken the other way round from the same
+    // first node, and the pairs, B's unmatched nodes and Z given back in B's own numbering.
+    if a.closed && b.closed && opposite_turns(a.nodes, b.nodes) {
+        let n = b.nodes.len();
+        let back = |k: usize| reversed_index(k, n);
+        let nodes: Vec<Point> = (0..n).map(|k| b.nodes[back(k)]).collect();
+        let vectors = DMatrix::from_fn(b.vectors.nrows(), b.vectors.ncols(), |r, c| {
+            b.vectors[((r / n) * n + back(r % n), c)]
+        });
+        let turned = ModalShape {
+            nodes: &nodes,
+            vectors: &vectors,
+            ..b
+        };
+        let mut out = match_in_order(a, turned, params)?;
+        out.pairs.iter_mut().for_each(|p| p.1 = back(p.1));
+        out.unmatched_b = out.unmatched_b.iter().map(|&j| back(j)).collect();
+        out.unmatched_b.sort_unstable();
+        if let Some(z) = out.affinity.as_mut() {
+            for row in z.iter_mut() {
+                *row = (0..n).map(|j| row[back(j)]).collect();
+            }
+        }
+        return Ok(out);
+    }
+    match_in_order(a, b, params)
+}
+
+/// [`match_modal`] for contours that run round the same way (or are open).
+fn match_in_order(
     a: ModalShape<'_>,
     b: ModalShape<'_>,
     params: &MatchParams,
