@@ -166,6 +166,7 @@ export class ParamsForm {
     for (const { button, id } of this.methods)
       button.setAttribute('aria-pressed', String(id === method?.id));
     this.methodHelp.textContent =
-      method?.help ?? 'Custom: loads, rigid modes, settling, implicit loads and the rigid part as set below.';
+      method?.help ??
+      'Custom: loads, rigid modes, settling, implicit loads and the rigid part as set below.';
   }
 }
