@@ -372,9 +372,8 @@ mod tests {
         Shape::new(polar(Point::new(0.0, 0.0), m, |_| r)).unwrap()
     }
 
-    #[test]
-    fn along_the_contour_unmatched_nodes_land_on_the_target_outline_in_order() {
-        // A square of 16 nodes onto a flower of 40: four matched corners, the rest between.
+    /// A square of 16 nodes, a flower of 40, and the square's four corners matched on it.
+    fn square_onto_flower() -> (Shape, Shape, [(usize, usize); 4]) {
         let a = Shape::new(crate::examples::rounded_square(
             Point::new(0.0, 0.0),
             10.0,
@@ -389,7 +388,13 @@ mod tests {
             40,
         ))
         .unwrap();
-        let pairs = [(0, 2), (4, 12), (8, 22), (12, 31)];
+        (a, b, [(0, 2), (4, 12), (8, 22), (12, 31)])
+    }
+
+    #[test]
+    fn along_the_contour_unmatched_nodes_land_on_the_target_outline_in_order() {
+        // A square of 16 nodes onto a flower of 40: four matched corners, the rest between.
+        let (a, b, pairs) = square_onto_flower();
         let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
         let on_outline = |p: Point| {
             (0..40)
@@ -557,25 +562,11 @@ mod tests {
 
     #[test]
     fn a_target_walked_the_other_way_round_gives_the_same_targets() {
-        // A square of 16 nodes onto a flower of 40 with four matched corners, against the same
-        // flower's node list reversed (its partners renumbered): every target point the same,
-        // by either rule for the unmatched nodes.
-        let a = Shape::new(crate::examples::rounded_square(
-            Point::new(0.0, 0.0),
-            50.0,
-            16,
-        ))
-        .unwrap();
-        let b = Shape::new(crate::examples::flower(
-            Point::new(5.0, 0.0),
-            60.0,
-            4,
-            0.2,
-            40,
-        ))
-        .unwrap();
+        // The square onto the flower, against the same flower's node list reversed (its
+        // partners renumbered): every target point the same, by either rule for the unmatched
+        // nodes.
+        let (a, b, pairs) = square_onto_flower();
         let r = b.reversed();
-        let pairs = [(0, 0), (4, 10), (8, 20), (12, 30)];
         let turned: Vec<(usize, usize)> = pairs
             .iter()
             .map(|&(i, j)| (i, crate::geometry::reversed_index(j, b.len())))
