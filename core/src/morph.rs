@@ -900,26 +900,37 @@ mod tests {
 
     #[test]
     fn every_built_in_example_reaches_its_target_with_the_default_pipeline() {
-        // The page's and the CLI's examples, modally matched. The rotated ellipse is the
-        // paper's case for removing the rigid part first (§6.2): plain, a 50° turn is a large
-        // linear strain that the loads never close, so it runs with `rigid: remove`.
+        // The page's and the CLI's examples, modally matched, with the defaults. The rotated
+        // ellipse is the paper's case for removing the rigid part first (§6.2): with the rigid
+        // part left to the dynamics, a 50° turn is a large linear strain that the loads never
+        // close; animated apart (the default) it arrives as the others do.
         for p in crate::examples::pairs() {
-            let rigid = if p.name == "rotated-ellipse" {
-                RigidMode::Remove
-            } else {
-                RigidMode::None
-            };
-            let config = MorphConfig {
-                rigid,
-                ..MorphConfig::default()
-            };
-            let r = morph(&p.a, &p.b, None, &config).unwrap();
+            let r = morph(&p.a, &p.b, None, &MorphConfig::default()).unwrap();
             assert_eq!(r.stop, Stop::Approach, "{}", p.name);
             assert!(steps(&r) <= 30, "{}: {} steps", p.name, steps(&r));
-            // The matching turns the numbering little: nodes start within a fifth of the
-            // shapes' ~100 px radius of their targets (a square matched onto the five-petal
-            // flower by a 132° turn started 204 px away, and swung past without arriving).
-            assert!(r.steps[0].mean_distance < 40.0, "{}", p.name);
+            // The matching turns the numbering little: the similarity of the matches turns
+            // by the pair's own turn (50° for the rotated ellipse, none for the others) to
+            // within 10° (a square once matched onto the five-petal flower by a 132° turn,
+            // and swung past without arriving), and once it is taken out nodes start within a
+            // fifth of the shapes' ~100 px radius of their targets.
+            let s = r.rigid.unwrap_or_default();
+            let own = if p.name == "rotated-ellipse" {
+                50.0
+            } else {
+                0.0
+            };
+            assert!(
+                (s.angle_rad.to_degrees() - own).abs() < 10.0,
+                "{}: {s:?}",
+                p.name
+            );
+            let pairs = &r.matches.pairs;
+            let start = pairs
+                .iter()
+                .map(|&(i, j)| s.apply(p.a.nodes[i]).distance(p.b.nodes[j]))
+                .sum::<f64>()
+                / pairs.len() as f64;
+            assert!(start < 40.0, "{}: {start}", p.name);
         }
     }
 
