@@ -252,10 +252,8 @@ impl Shape {
     /// The same contour walked the other way round from the same first node: node k is node
     /// [`reversed_index`]`(k, m)` of this one.
     pub fn reversed(&self) -> Shape {
-        let mut nodes = self.nodes.clone();
-        nodes[1..].reverse();
         Shape {
-            nodes,
+            nodes: reversed_nodes(&self.nodes),
             closed: self.closed,
         }
     }
@@ -392,6 +390,16 @@ pub fn centroid(points: &[Point]) -> Point {
 /// opposite signs; a contour of zero area has no direction and runs with any).
 pub fn opposite_turns(a: &[Point], b: &[Point]) -> bool {
     signed_area(a) * signed_area(b) < 0.0
+}
+
+/// The nodes of a contour walked the other way round from the same first node: node k is
+/// node [`reversed_index`]`(k, n)` of `nodes`.
+pub fn reversed_nodes(nodes: &[Point]) -> Vec<Point> {
+    let mut out = nodes.to_vec();
+    if !out.is_empty() {
+        out[1..].reverse();
+    }
+    out
 }
 
 /// The node of a contour of `n` nodes that is node `k` of the contour walked the other way

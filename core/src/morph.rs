@@ -39,7 +39,7 @@ use crate::dynamics::{
 use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
-use crate::geometry::{centroid, stack, Normalization, Point, Shape};
+use crate::geometry::{centroid, stack, Point, Shape};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
@@ -449,9 +449,7 @@ pub fn integrate(
     } = prepared;
     let (model, modes) = (&solved.model, &solved.modes);
     let (matches, similarity) = (matches.clone(), *similarity);
-    let criteria = config
-        .criteria()
-        .for_target(Normalization::of(&b.nodes).scale);
+    let criteria = config.criteria().for_target(b.normalization().scale);
     let settings = config.settings();
     let kept = modes.band(0, config.kept_modes(modes.len())?);
     let n = kept.len();
@@ -686,7 +684,7 @@ mod tests {
         for (na, nb) in [("L", "E"), ("blob", "star"), ("superellipse", "cardioid")] {
             let get = |n: &str| shapes.iter().find(|s| s.0 == n).unwrap().1.clone();
             let (a, b) = (get(na), get(nb));
-            assert!(Normalization::of(&b.nodes).scale < stop_reference_radius());
+            assert!(b.normalization().scale < crate::dynamics::stop::REFERENCE_RADIUS);
             let base = morph(&a, &b, None, &config).unwrap();
             for s in [
                 Similarity {
@@ -700,7 +698,7 @@ mod tests {
                     translation: Point::new(-40.0, 9.0),
                 },
             ] {
-                let moved = |x: &Shape| Shape::new(x.nodes.iter().map(|&p| s.apply(p)).collect());
+                let moved = |x: &Shape| Shape::new(s.apply_all(&x.nodes));
                 let r = morph(&moved(&a).unwrap(), &moved(&b).unwrap(), None, &config).unwrap();
                 assert_eq!(r.stop, base.stop, "{na} → {nb}");
                 assert_eq!(r.steps.len(), base.steps.len(), "{na} → {nb}");
@@ -727,15 +725,11 @@ mod tests {
         {
             let a = &case.a;
             let centre = centroid(&a.nodes);
-            let size = Normalization::of(&a.nodes).scale;
+            let size = a.normalization().scale;
             for degrees in [90.0, 180.0] {
+                let turn = synth::about(centre, f64::to_radians(degrees), 1.0);
                 let turn = Similarity {
-                    angle_rad: f64::to_radians(degrees),
-                    scale: 1.0,
-                    translation: Point::default(),
-                };
-                let turn = Similarity {
-                    translation: centre - turn.apply(centre) + Point::new(40.0, 0.0),
+                    translation: turn.translation + Point::new(40.0, 0.0),
                     ..turn
                 };
                 let b = Shape::new(turn.apply_all(&a.nodes)).unwrap();
@@ -746,7 +740,7 @@ mod tests {
                 assert_eq!(r.stop, Stop::Approach, "{} {degrees}°", case.shape);
                 for st in &r.steps {
                     // 1 %: the survey's bound on an in-between's shape (elementary_survey.rs).
-                    let own = Normalization::of(&st.nodes).scale / size;
+                    let own = crate::geometry::Normalization::of(&st.nodes).scale / size;
                     assert!(
                         (own - 1.0).abs() < 0.01,
                         "{} {degrees}°: size {own}",
@@ -766,7 +760,7 @@ mod tests {
                 let least = plain
                     .steps
                     .iter()
-                    .map(|st| Normalization::of(&st.nodes).scale / size)
+                    .map(|st| crate::geometry::Normalization::of(&st.nodes).scale / size)
                     .fold(f64::INFINITY, f64::min);
                 assert!(
                     least < 0.8,
@@ -809,10 +803,6 @@ mod tests {
                 assert!(y.matches.pairs.iter().all(|&(i, j)| back(j) == i));
             }
         }
-    }
-
-    fn stop_reference_radius() -> f64 {
-        crate::dynamics::stop::REFERENCE_RADIUS
     }
 
     /// The true correspondence of a synthetic pair as matches, keeping the first node of A

@@ -399,7 +399,7 @@ pub fn elementary_moves(size: f64) -> Vec<ElementaryMove> {
 }
 
 /// The similarity turning by `angle` (rad) and scaling by `scale` about `c`.
-fn about(c: Point, angle: f64, scale: f64) -> Similarity {
+pub(crate) fn about(c: Point, angle: f64, scale: f64) -> Similarity {
     let s = Similarity {
         angle_rad: angle,
         scale,

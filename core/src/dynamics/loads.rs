@@ -36,6 +36,7 @@
 use crate::geometry::{opposite_turns, reversed_index, Point, Shape};
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 
 /// How the attraction towards the targets becomes forces on the body (method.md §5,
 /// `--loads`).
@@ -153,9 +154,9 @@ impl Targets {
         let reversed =
             initial.closed && target.closed && opposite_turns(&initial.nodes, &target.nodes);
         let walked = if reversed {
-            target.reversed()
+            Cow::Owned(target.reversed())
         } else {
-            target.clone()
+            Cow::Borrowed(target)
         };
         let matched: Vec<(usize, usize)> = (0..m)
             .filter_map(|i| partner[i].map(|j| (i, if reversed { back(j) } else { j })))

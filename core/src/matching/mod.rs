@@ -24,7 +24,7 @@ pub mod signature;
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
 use crate::fem::{FemError, ModelParams, Sigma};
-use crate::geometry::{opposite_turns, reversed_index, Point, Shape};
+use crate::geometry::{opposite_turns, reversed_index, reversed_nodes, Point, Shape};
 use crate::modal::{ModalError, Modes, PrepareError, PreparedShape, PreparedShapes};
 use crate::schema;
 use nalgebra::DMatrix;
@@ -404,7 +404,7 @@ pub fn match_modal(
     if a.closed && b.closed && opposite_turns(a.nodes, b.nodes) {
         let n = b.nodes.len();
         let back = |k: usize| reversed_index(k, n);
-        let nodes: Vec<Point> = (0..n).map(|k| b.nodes[back(k)]).collect();
+        let nodes = reversed_nodes(b.nodes);
         let vectors = DMatrix::from_fn(b.vectors.nrows(), b.vectors.ncols(), |r, c| {
             b.vectors[((r / n) * n + back(r % n), c)]
         });
@@ -1101,8 +1101,7 @@ mod tests {
                 }
                 let base = match_shapes(a, b, &model, &params).unwrap();
                 for s in &moves {
-                    let moved =
-                        |x: &Shape| Shape::new(x.nodes.iter().map(|&p| s.apply(p)).collect());
+                    let moved = |x: &Shape| Shape::new(s.apply_all(&x.nodes));
                     let found =
                         match_shapes(&moved(a).unwrap(), &moved(b).unwrap(), &model, &params)
                             .unwrap();
