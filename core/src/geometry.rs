@@ -504,6 +504,14 @@ impl Turn {
         Turn { cos, sin }
     }
 
+    /// The turn by −θ, which undoes this one.
+    pub fn inverse(&self) -> Turn {
+        Turn {
+            cos: self.cos,
+            sin: -self.sin,
+        }
+    }
+
     /// The image of a point or vector.
     pub fn apply(&self, p: Point) -> Point {
         Point::new(
@@ -555,6 +563,18 @@ impl Normalization {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_turn_s_inverse_undoes_it() {
+        for angle in [0.0, 0.4, -2.5, 3.1] {
+            let turn = Turn::new(angle);
+            let p = Point::new(3.0, -7.5);
+            // Two 2 × 2 products of unit-norm rows: a few ulps of |p| ≈ 8.
+            assert!((turn.inverse().apply(turn.apply(p)) - p).norm() < 1e-14);
+            assert!((turn.apply(turn.inverse().apply(p)) - p).norm() < 1e-14);
+            assert_eq!(turn.inverse().apply(Point::new(1.0, 0.0)).x, angle.cos());
+        }
+    }
 
     #[test]
     fn a_contour_walked_the_other_way_round_keeps_node_0_and_turns_the_other_way() {

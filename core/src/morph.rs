@@ -39,7 +39,7 @@ use crate::dynamics::{
 use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
-use crate::geometry::{centroid, stack, Point, Shape};
+use crate::geometry::{centroid, stack, Normalization, Point, Shape, Turn};
 use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
@@ -326,8 +326,16 @@ pub struct Prepared {
     from: Vec<Point>,
     start: Shape,
     targets: Targets,
-    /// The initial shape's model and all its modes.
+    /// A's model and all its modes. The initial shape is A moved by the similarity: in its
+    /// normalised frame (`frame`) it is A's normalised shape turned by `turn`, and so is its
+    /// model (K' = 𝓡K𝓡ᵀ, Φ' = 𝓡Φ). The dynamics runs in A's orientation instead, with the
+    /// targets turned back and each recorded state turned on, which gives the same numbers
+    /// without forming the turned 2m × 2m matrices on every morph (method.md §0).
     solved: Arc<PreparedShape>,
+    /// The initial shape's normalised frame.
+    frame: Normalization,
+    /// The turn from A's orientation to the initial shape's (the identity without a similarity).
+    turn: Turn,
 }
 
 /// Stages 1-4 of the module docs for `a` into `b` under `config`: `matches` given, or found
@@ -395,27 +403,13 @@ pub fn prepare_in(
     let targets =
         Targets::new(&start, b, &matches.pairs, config.unmatched).map_err(DynamicsError::from)?;
 
-    let own = match found_a {
+    let solved = match found_a {
         Some(own) => own,
         None => kept.get(a, &params_a)?,
     };
-    let solved = match &similarity {
-        None => own,
-        // A similarity of A: its model and modes are A's turned, with no second eigensolve.
-        // The turned model is A's scaled by s: so is σ in pixels.
-        Some(s) => {
-            let sigma_px = s.scale * own.sigma_px;
-            Arc::new(PreparedShape {
-                shape: start.clone(),
-                params: ModelParams {
-                    sigma: Sigma::Absolute(sigma_px),
-                    ..own.params.clone()
-                },
-                sigma_px,
-                model: own.model.turned(s.turn(), start.normalization()),
-                modes: own.modes.turned(s.turn()),
-            })
-        }
+    let (frame, turn) = match &similarity {
+        Some(s) => (start.normalization(), s.turn()),
+        None => (solved.model.frame, Turn::new(0.0)),
     };
     Ok(Prepared {
         a: a.clone(),
@@ -426,6 +420,8 @@ pub fn prepare_in(
         start,
         targets,
         solved,
+        frame,
+        turn,
     })
 }
 
@@ -446,6 +442,8 @@ pub fn integrate(
         start,
         targets,
         solved,
+        frame,
+        turn: orientation,
     } = prepared;
     let (model, modes) = (&solved.model, &solved.modes);
     let (matches, similarity) = (matches.clone(), *similarity);
@@ -463,13 +461,15 @@ pub fn integrate(
         .map(|&w2| rayleigh.modal_damping(w2))
         .collect();
 
-    let frame = model.frame;
+    let frame = *frame;
+    // In A's orientation (see Prepared::solved): the targets turned back.
+    let back = orientation.inverse();
     let initial = stack(&model.nodes);
     let goal = stack(
         &targets
             .points
             .iter()
-            .map(|&p| frame.to_normalized(p))
+            .map(|&p| back.apply(frame.to_normalized(p)))
             .collect::<Vec<_>>(),
     );
     let matched: Vec<bool> = targets.partner.iter().map(Option::is_some).collect();
@@ -506,6 +506,7 @@ pub fn integrate(
     };
     let recorder = Recorder {
         frame,
+        turn: *orientation,
         model,
         initial: &initial,
         partners: &matches.pairs,
@@ -855,9 +856,10 @@ mod tests {
     }
 
     #[test]
-    fn removing_the_rigid_part_turns_a_s_modes_into_the_morph_a_fresh_solve_gives() {
-        // The morph of A's similar shape turns A's model and modes; the morph of that similar
-        // shape itself, with the rigid part left in, builds and solves its own afresh.
+    fn removing_the_rigid_part_runs_a_s_modes_as_the_morph_a_fresh_solve_gives() {
+        // The morph of A's similar shape runs A's model and modes in A's orientation, the
+        // targets turned back; the morph of that similar shape itself, with the rigid part
+        // left in, builds and solves its own afresh.
         for (name, angle) in [("rotated-ellipse", 0.0), ("square-to-flower", 35.0)] {
             let p = crate::examples::pair(name).unwrap();
             let c = p.b.centroid();
@@ -875,7 +877,7 @@ mod tests {
             };
             let given = morph(&start, &b, Some(&found.matches), &kept).unwrap();
             assert_eq!(found.steps.len(), given.steps.len(), "{name}");
-            // M, K and Φ agree to ~1e-13 relative (fem::model's test); over the few steps of
+            // M, K and 𝓡Φ agree to ~1e-13 relative (fem::model's test); over the few steps of
             // the integration that stays far below 1e-6 px.
             for (x, y) in found.steps.iter().zip(&given.steps) {
                 for (q, r) in x.nodes.iter().zip(&y.nodes) {

@@ -5,7 +5,7 @@ use crate::dynamics::rigid_path::RigidPath;
 use crate::dynamics::{loads, Distance, Integration};
 use crate::energy::strain_energy;
 use crate::fem::Model;
-use crate::geometry::{unstack, Normalization, Point, Shape};
+use crate::geometry::{unstack, Normalization, Point, Shape, Turn};
 use crate::Error;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -32,6 +32,8 @@ pub struct Step {
 /// Turns the states of the morph into recorded steps in pixels.
 pub(crate) struct Recorder<'a> {
     pub(crate) frame: Normalization,
+    /// The turn from the model's orientation to the frame's.
+    pub(crate) turn: Turn,
     pub(crate) model: &'a Model,
     pub(crate) initial: &'a DVector<f64>,
     pub(crate) partners: &'a [(usize, usize)],
@@ -43,7 +45,7 @@ impl Recorder<'_> {
         let u = sim.displacement();
         let nodes: Vec<Point> = unstack(&(self.initial + u))
             .into_iter()
-            .map(|p| self.frame.to_pixels(p))
+            .map(|p| self.frame.to_pixels(self.turn.apply(p)))
             .collect();
         let e = strain_energy(&self.model.stiffness, u)?;
         let d = matched_distance(&nodes, self.partners, self.target);

@@ -21,7 +21,7 @@
 
 use super::material::Material;
 use super::FemError;
-use crate::geometry::{Point, Shape, Turn};
+use crate::geometry::{Point, Shape};
 use crate::linalg::{self, Cholesky};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -77,17 +77,6 @@ impl Element {
             coefficients,
             condition,
         })
-    }
-
-    /// The element over the same nodes turned about the origin. G and A depend only on the
-    /// distances between nodes, which a turn keeps, so they are taken over, not computed again.
-    pub fn turned(&self, turn: Turn) -> Element {
-        Element {
-            nodes: self.nodes.iter().map(|&p| turn.apply(p)).collect(),
-            sigma: self.sigma,
-            coefficients: self.coefficients.clone(),
-            condition: self.condition,
-        }
     }
 
     /// The nodes X_i, normalised coordinates.

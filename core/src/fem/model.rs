@@ -5,7 +5,7 @@ use super::element::Element;
 use super::material::{Material, RULE};
 use super::rigid_modes::{project_stiffness, RigidModes};
 use super::FemError;
-use crate::geometry::{Normalization, Point, Shape, Turn};
+use crate::geometry::{Normalization, Point, Shape};
 use crate::linalg::Cholesky;
 use crate::schema;
 use nalgebra::DMatrix;
@@ -153,25 +153,6 @@ impl Model {
         })
     }
 
-    /// The model of this shape turned about its centroid and moved to `frame` (any similarity
-    /// of it: method.md §8 applies one to A), without building it again. Normalised units
-    /// take the scale and translation out; G, A and M depend only on distances between nodes,
-    /// which the turn keeps, and so does the material rule (tr K is unchanged); the nodes turn
-    /// and K becomes 𝓡 K 𝓡ᵀ, 𝓡 turning each node's displacement (see [`turn_displacements`]).
-    /// Equal to [`Model::build`] of the moved shape to rounding.
-    pub fn turned(&self, turn: Turn, frame: Normalization) -> Model {
-        let half_turned = turn_displacements(&self.stiffness, turn).transpose();
-        Model {
-            frame,
-            nodes: self.nodes.iter().map(|&p| turn.apply(p)).collect(),
-            sigma: self.sigma,
-            element: self.element.turned(turn),
-            material: self.material.clone(),
-            mass: self.mass.clone(),
-            stiffness: turn_displacements(&half_turned, turn),
-        }
-    }
-
     /// Number of nodes m.
     pub fn len(&self) -> usize {
         self.nodes.len()
@@ -188,22 +169,11 @@ impl Model {
     }
 }
 
-/// 𝓡 X: every column of `x` (rows in the layout [u…, v…], one (u_i, v_i) per node) with each
-/// node's displacement turned, u' = cos θ u + sin θ v, v' = −sin θ u + cos θ v.
-pub fn turn_displacements(x: &DMatrix<f64>, turn: Turn) -> DMatrix<f64> {
-    let m = x.nrows() / 2;
-    let (u, v) = (x.rows(0, m), x.rows(m, m));
-    let mut out = DMatrix::zeros(x.nrows(), x.ncols());
-    out.rows_mut(0, m).copy_from(&(u * turn.cos + v * turn.sin));
-    out.rows_mut(m, m).copy_from(&(v * turn.cos - u * turn.sin));
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::examples;
-    use crate::geometry::ShapeError;
+    use crate::geometry::{ShapeError, Turn};
 
     fn circle(m: usize) -> Shape {
         Shape::new(examples::ellipse(
@@ -216,13 +186,27 @@ mod tests {
         .unwrap()
     }
 
+    /// 𝓡 X: every column of `x` (rows in the layout [u…, v…], one (u_i, v_i) per node) with each
+    /// node's displacement turned, u' = cos θ u + sin θ v, v' = −sin θ u + cos θ v.
+    fn turn_displacements(x: &DMatrix<f64>, turn: Turn) -> DMatrix<f64> {
+        let m = x.nrows() / 2;
+        let (u, v) = (x.rows(0, m), x.rows(m, m));
+        let mut out = DMatrix::zeros(x.nrows(), x.ncols());
+        out.rows_mut(0, m).copy_from(&(u * turn.cos + v * turn.sin));
+        out.rows_mut(m, m).copy_from(&(v * turn.cos - u * turn.sin));
+        out
+    }
+
     /// The largest entry of |x − y| relative to the largest of |y|.
     fn relative_gap(x: &DMatrix<f64>, y: &DMatrix<f64>) -> f64 {
         (x - y).amax() / y.amax()
     }
 
     #[test]
-    fn a_turned_model_is_the_model_of_the_moved_shape() {
+    fn the_model_of_a_moved_shape_is_the_turned_model() {
+        // What the dynamics relies on to run a similar shape in A's orientation (morph.rs,
+        // Prepared::solved): the moved shape's model has A's nodes turned, A's G, A and M,
+        // A's material, and 𝓡K𝓡ᵀ.
         // A flower's nodes bunch where its petals bend, so cond(G) is far from 1 and the test
         // sees the rounding of A = G⁻¹, not just of the turn.
         let shape = Shape::new(examples::flower(
@@ -245,22 +229,25 @@ mod tests {
         )
         .unwrap();
         let built = Model::build(&moved, &params).unwrap();
-        let turned = model.turned(turn, built.frame);
+        let turned_k = turn_displacements(
+            &turn_displacements(&model.stiffness, turn).transpose(),
+            turn,
+        );
 
-        for (a, b) in turned.nodes.iter().zip(&built.nodes) {
-            assert!((*a - *b).norm() < 1e-12, "{a:?} {b:?}");
+        for (a, b) in model.nodes.iter().zip(&built.nodes) {
+            assert!((turn.apply(*a) - *b).norm() < 1e-12, "{a:?} {b:?}");
         }
-        assert!((turned.sigma / built.sigma - 1.0).abs() < 1e-12);
+        assert!((model.sigma / built.sigma - 1.0).abs() < 1e-12);
         // The built model inverts G of distances that differ from the original ones by a few
         // ulps; A, M and K then differ by about cond(G)·ε relative (cond(G) ≈ 4e2 here; the
         // gaps seen are 0.2-2 cond(G)·ε).
         let tolerance = 1e2 * model.element.condition_number() * f64::EPSILON;
         let gaps = [
-            relative_gap(turned.element.coefficients(), built.element.coefficients()),
-            relative_gap(&turned.mass, &built.mass),
-            relative_gap(&turned.stiffness, &built.stiffness),
-            (turned.material.young / built.material.young - 1.0).abs(),
-            (turned.material.density / built.material.density - 1.0).abs(),
+            relative_gap(model.element.coefficients(), built.element.coefficients()),
+            relative_gap(&model.mass, &built.mass),
+            relative_gap(&turned_k, &built.stiffness),
+            (model.material.young / built.material.young - 1.0).abs(),
+            (model.material.density / built.material.density - 1.0).abs(),
         ];
         assert!(
             gaps.iter().all(|&g| g < tolerance),

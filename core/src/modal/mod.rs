@@ -14,9 +14,7 @@ pub use crate::linalg::BACKEND;
 pub use prepared::{PrepareError, PreparedShape, PreparedShapes};
 pub use report::{ModesReport, NormalizedNodes, MODES_FORMAT};
 
-use crate::fem::model::turn_displacements;
 use crate::fem::Model;
-use crate::geometry::Turn;
 use nalgebra::DMatrix;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -117,16 +115,6 @@ impl Modes {
             vectors: self.vectors.columns(start, end - start).clone_owned(),
         }
     }
-
-    /// The modes of the model turned by `turn` ([`Model::turned`]): K' = 𝓡K𝓡ᵀ and M' = M =
-    /// 𝓡M𝓡ᵀ with 𝓡 orthogonal, so K'(𝓡Φ) = M'(𝓡Φ)Ω: the same ω² and the mode shapes turned,
-    /// still M-orthonormal, with no eigensolve.
-    pub fn turned(&self, turn: Turn) -> Modes {
-        Modes {
-            eigenvalues: self.eigenvalues.clone(),
-            vectors: turn_displacements(&self.vectors, turn),
-        }
-    }
 }
 
 #[cfg(test)]
@@ -165,25 +153,6 @@ mod tests {
             let r = &model.stiffness * col - &model.mass * col * modes.eigenvalues[j];
             assert!(r.amax() < 1e-9 * top * col.amax() * model.mass.amax());
         }
-    }
-
-    #[test]
-    fn turned_modes_are_the_modes_of_the_turned_model() {
-        let model = model(flower(60));
-        let modes = Modes::of(&model).unwrap();
-        let turn = Turn::new(-1.1);
-        let (turned_model, turned) = (model.turned(turn, model.frame), modes.turned(turn));
-        assert_eq!(turned.eigenvalues, modes.eigenvalues);
-        let phi = &turned.vectors;
-        let omega = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(modes.eigenvalues.clone()));
-        // As for the solved modes above: 1e-9 of ‖I‖ and ‖Ω‖, ~1e-13 observed.
-        let mm = phi.transpose() * &turned_model.mass * phi;
-        assert!((mm - DMatrix::identity(120, 120)).amax() < 1e-9);
-        let kk = phi.transpose() * &turned_model.stiffness * phi;
-        assert!((kk - &omega).amax() < 1e-9 * modes.eigenvalues[119]);
-        // Not the old shapes: K' would not be diagonalised by them.
-        let old = modes.vectors.transpose() * &turned_model.stiffness * &modes.vectors;
-        assert!((old - omega).amax() > 1e-3 * modes.eigenvalues[119]);
     }
 
     #[test]
