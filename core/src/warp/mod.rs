@@ -19,7 +19,8 @@
 //! interpolated bilinearly inside the cells that are smooth: cells that the contour crosses,
 //! or whose corners lie on both sides of it, are evaluated at every pixel, so the boundary is
 //! exact (outside, ψ is C¹ across the edge of the fall-off's box); cells wholly beyond the box
-//! are the identity. The source is sampled bilinearly and is transparent outside its rectangle.
+//! are the identity. The source is sampled by Catmull-Rom's cubic ([`CUBIC_WEIGHTS`]: exact at
+//! pixel centres, sharper at edges than bilinear) and is transparent outside its rectangle.
 //!
 //! **Folds and repairs.** ψ is continuous but not always one-to-one. Where a pixel outside
 //! the outline would show the inside of its source object, or a pixel inside it the outside,
@@ -214,37 +215,41 @@ fn lerp_pixel(a: u32, b: u32, f: u32) -> u32 {
 /// pixel (0, 0).
 const FIX: f32 = 65536.0;
 
-/// The four 8-bit channels of a pixel spread into the 16-bit lanes of a `u64` (R, B, G, A from
-/// the low end), so one multiply-add interpolates all four without carries between lanes.
-#[inline]
-fn spread(p: u32) -> u64 {
-    let p = p as u64;
-    (p | (p << 24)) & 0x00FF_00FF_00FF_00FF
+/// The weights of the four taps x₀ − 1 … x₀ + 2 at the fraction t = k / 256 past x₀ of
+/// Catmull-Rom's cubic (Keys' cubic convolution with a = −½; R. Keys, IEEE Trans. ASSP 29,
+/// 1981), in 1/[`WEIGHT_ONE`]: ((−t³ + 2t² − t), (3t³ − 5t² + 2), (−3t³ + 4t² + t), (t³ − t²))
+/// / 2. They sum to one exactly, are (0, 1, 0, 0) at t = 0, so the sample at a pixel centre
+/// is that pixel, and reproduce quadratics. Against bilinear interpolation's triangle an edge
+/// keeps its width: on issue #21's 56 outline pairs the middle frame's grey band was 10-32 %
+/// narrower (docs/bench/warp_quality_outlines.txt).
+const CUBIC_WEIGHTS: [[i32; 4]; 256] = {
+    let mut table = [[0i32; 4]; 256];
+    let mut k = 0;
+    while k < 256 {
+        // In units of 1/256³ of t³: the numerators over 2 · 256³, scaled by 1024 = 2¹⁰,
+        // are divided by 2¹⁵ with rounding to nearest.
+        let (k1, t1) = (k as i64, 256i64);
+        let (k2, k3, t2) = (k1 * k1, k1 * k1 * k1, t1 * t1);
+        let w0 = rounded_weight(-k3 + 2 * k2 * t1 - k1 * t2);
+        let w2 = rounded_weight(-3 * k3 + 4 * k2 * t1 + k1 * t2);
+        let w3 = rounded_weight(k3 - k2 * t1);
+        table[k] = [w0, WEIGHT_ONE - w0 - w2 - w3, w2, w3];
+        k += 1;
+    }
+    table
+};
+
+/// n / 2¹⁵ rounded to the nearest integer (for [`CUBIC_WEIGHTS`]).
+const fn rounded_weight(n: i64) -> i32 {
+    (n + (1 << 14)).div_euclid(1 << 15) as i32
 }
 
-/// The inverse of [`spread`].
-#[inline]
-fn compact(v: u64) -> u32 {
-    (v | (v >> 24)) as u32
-}
-
-/// [`lerp_pixel`] on spread pixels.
-#[inline]
-fn lerp_spread(a: u64, b: u64, f: u64) -> u64 {
-    ((a * (256 - f) + b * f) >> 8) & 0x00FF_00FF_00FF_00FF
-}
-
-/// Bilinear interpolation of four pixels with 8-bit weights.
-#[inline]
-fn bilinear(p00: u32, p10: u32, p01: u32, p11: u32, fx: u32, fy: u32) -> u32 {
-    let (fx, fy) = (fx as u64, fy as u64);
-    let top = lerp_spread(spread(p00), spread(p10), fx);
-    let bottom = lerp_spread(spread(p01), spread(p11), fx);
-    compact(lerp_spread(top, bottom, fy))
-}
+/// The sampler's weights are fixed-point, in 1/1024: a channel's sum over 16 taps stays below
+/// 2³¹ (|Σ w| ≤ 1.25 · 1024 per direction, 255 · 1.25² · 1024² ≈ 4.2e8).
+const WEIGHT_ONE: i32 = 1024;
 
 /// A premultiplied RGBA image as one `u32` a pixel (bytes R, G, B, A in memory order), copied
-/// once so that each bilinear tap is one load.
+/// once so that each tap of the sampler is one load.
 struct Image {
     pixels: Vec<u32>,
     width: i32,
@@ -264,9 +269,12 @@ impl Image {
         }
     }
 
-    /// The colour at source position (x, y) pixels, bilinear between pixel centres with 8-bit
-    /// weights (exact at the centres: the position is rounded to 1/65536 px first);
-    /// transparent outside the image's rectangle.
+    /// The colour at source position (x, y) pixels, Catmull-Rom between pixel centres
+    /// ([`CUBIC_WEIGHTS`], the border pixels repeated past the edge; exact at the centres: the
+    /// position is rounded to 1/65536 px first, the weights taken at 1/256 px); transparent
+    /// outside the image's rectangle.
+    /// The overshoot of the cubic next to an edge is clamped, each colour channel to [0, α]
+    /// (premultiplied), α to [0, 255].
     #[inline]
     fn sample(&self, (x, y): (f32, f32)) -> u32 {
         let lim = 30000.0;
@@ -278,17 +286,47 @@ impl Image {
             return 0;
         }
         let (x0, y0) = (u >> 16, v >> 16);
-        let (fx, fy) = (((u >> 8) & 255) as u32, ((v >> 8) & 255) as u32);
         let last = (self.width - 1, self.height - 1);
-        let (xa, xb) = (x0.clamp(0, last.0), (x0 + 1).clamp(0, last.0));
-        let (ya, yb) = (y0.clamp(0, last.1), (y0 + 1).clamp(0, last.1));
-        let at = |x: i32, y: i32| {
-            self.pixels
-                .get((y * self.width + x) as usize)
-                .copied()
-                .unwrap_or(0)
-        };
-        bilinear(at(xa, ya), at(xb, ya), at(xa, yb), at(xb, yb), fx, fy)
+        let mut taps = [0u32; 16];
+        for (j, row) in taps.chunks_exact_mut(4).enumerate() {
+            let yy = (y0 - 1 + j as i32).clamp(0, last.1);
+            for (i, tap) in row.iter_mut().enumerate() {
+                let xx = (x0 - 1 + i as i32).clamp(0, last.0);
+                *tap = self
+                    .pixels
+                    .get((yy * self.width + xx) as usize)
+                    .copied()
+                    .unwrap_or(0);
+            }
+        }
+        // A flat neighbourhood (most of a picture's background) is its own sample.
+        if taps.iter().all(|&t| t == taps[0]) {
+            return taps[0];
+        }
+        let wx = CUBIC_WEIGHTS[((u >> 8) & 255) as usize];
+        let wy = CUBIC_WEIGHTS[((v >> 8) & 255) as usize];
+        let mut acc = [0i32; 4];
+        for (row, &w) in taps.chunks_exact(4).zip(&wy) {
+            let mut across = [0i32; 4];
+            for (&tap, &k) in row.iter().zip(&wx) {
+                for (sum, c) in across.iter_mut().zip(tap.to_le_bytes()) {
+                    *sum += k * c as i32;
+                }
+            }
+            for (sum, c) in acc.iter_mut().zip(across) {
+                *sum += w * c;
+            }
+        }
+        // Rounded to the nearest level: + ½ of the scale 1024² before the shift.
+        let level = |c: i32| (c + (1 << 19)) >> 20;
+        let alpha = level(acc[3]).clamp(0, 255);
+        let channel = |c: i32| level(c).clamp(0, alpha) as u8;
+        u32::from_le_bytes([
+            channel(acc[0]),
+            channel(acc[1]),
+            channel(acc[2]),
+            alpha as u8,
+        ])
     }
 }
 
@@ -700,6 +738,62 @@ mod tests {
     use crate::morph::{morph, MorphConfig};
     use crate::Shape;
     use tiny_skia::{Color, FillRule, Paint, PathBuilder, PremultipliedColorU8, Transform};
+
+    /// A grey picture `w` × 1 of the given levels, opaque.
+    fn row_image(levels: &[u8]) -> Image {
+        let mut p = Pixmap::new(levels.len() as u32, 1).unwrap();
+        for (px, &l) in p.pixels_mut().iter_mut().zip(levels) {
+            *px = PremultipliedColorU8::from_rgba(l, l, l, 255).unwrap();
+        }
+        Image::new(&p.as_ref())
+    }
+
+    fn red(c: u32) -> f64 {
+        f64::from(c.to_le_bytes()[0])
+    }
+
+    #[test]
+    fn the_cubic_sampler_is_exact_at_centres_reproduces_a_quadratic_and_keeps_an_edge_sharp() {
+        // Its weights: one in sum at every fraction, and the centre tap alone at t = 0.
+        assert!(CUBIC_WEIGHTS
+            .iter()
+            .all(|w| w.iter().sum::<i32>() == WEIGHT_ONE));
+        assert_eq!(CUBIC_WEIGHTS[0], [0, WEIGHT_ONE, 0, 0]);
+        // A quadratic ramp q(x) = 20 + 0.5 (x − ½)² over pixel centres x = i + ½, sampled
+        // between them: Keys' cubic is exact on quadratics; the weights in 1/1024 and the
+        // position in 1/256 px leave at most half a level besides the final rounding.
+        let q = |x: f64| 20.0 + 0.5 * (x - 0.5).powi(2);
+        let levels: Vec<u8> = (0..16).map(|i| q(i as f64 + 0.5).round() as u8).collect();
+        let ramp = row_image(&levels);
+        for i in 0..16 {
+            assert_eq!(
+                red(ramp.sample((i as f32 + 0.5, 0.5))),
+                f64::from(levels[i])
+            );
+        }
+        for x in [2.6f32, 5.0, 7.3, 9.85, 12.125] {
+            let got = red(ramp.sample((x, 0.5)));
+            assert!(
+                (got - q(f64::from(x))).abs() <= 1.0,
+                "{x}: {got} vs {}",
+                q(f64::from(x))
+            );
+        }
+        // A step from 0 to 255 between pixels 3 and 4 (the edge at x = 4): half-way at the
+        // edge, no level outside [0, 255] (the overshoot clamped), and a quarter pixel from
+        // the edge 52 and 203 where bilinear interpolation gives 64 and 191.
+        let step = row_image(&[0, 0, 0, 0, 255, 255, 255, 255]);
+        assert!((red(step.sample((4.0, 0.5))) - 127.5).abs() <= 1.0);
+        let (near_dark, near_light) =
+            (red(step.sample((3.75, 0.5))), red(step.sample((4.25, 0.5))));
+        assert!((near_dark - 52.0).abs() <= 1.0 && (near_light - 203.0).abs() <= 1.0);
+        for k in 0..=64 {
+            let c = step.sample((2.5 + k as f32 / 16.0, 0.5)).to_le_bytes();
+            assert!(c[0] <= c[3] && c[3] == 255, "{k}: {c:?}");
+        }
+        // Outside the picture's rectangle: transparent.
+        assert_eq!(step.sample((-1.0, 0.5)), 0);
+    }
 
     /// A test picture: a diagonal colour gradient with a dark disc on it, so that shifts show
     /// everywhere.
