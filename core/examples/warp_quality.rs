@@ -10,15 +10,18 @@
 //! of [`physmorph::synth::outlines`] (block letters, cardioid, blob, superellipse, star; the
 //! different-object survey's), scaled by 1.2 about the canvas' centre, and the last lines
 //! count the pairs that meet each of issue #21's targets: grey ≤ 2 %, IoU ≥ 0.97, far ≤
-//! 0.5 %, first and last frame within 2 levels. With `moves`, each of those outlines at 0.8 of
+//! 0.5 %, first and last frame within 2 levels; and those whose grey is within 0.5 % of the
+//! in-between polygon's own (`grey_t`), for the objects whose anti-aliased edge alone is near
+//! or over 2 % of their area. With `moves`, each of those outlines at 0.8 of
 //! its size is instead moved by 1.2 of its RMS radius, scaled to 1.2, turned by 25°, or all
 //! three at once (1.1, −20°, moved diagonally): the elementary moves of issue #19, as images.
 //! With `WARP_DUMP=DIR` in the environment,
 //! each pair's middle frame is written to DIR/PAIR.png, to look at.
 //!
 //! Per pair, at the step nearest to t = ½ ([`physmorph::warp::score`]): the grey pixels as a
-//! share of the in-between's area (`grey`; `grey_a` is image A's own anti-aliased edge, for
-//! scale), the IoU of the frame's object with the filled in-between polygon, and the share
+//! share of the in-between's area (`grey`; for scale, `grey_a` is image A's own anti-aliased
+//! edge and `grey_t` the in-between polygon's own, filled as A was: the least a frame showing
+//! that outline can have, the edge's partly covered pixels), the IoU of the frame's object with the filled in-between polygon, and the share
 //! of the frame's pixels far (> 6 px) from every object that differ from the background
 //! (`far`). Then the mean level difference of the first frame from A and of the last from
 //! B, the folds (pixels where the backward map's Jacobian is not positive) summed over all
@@ -115,12 +118,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ]
     };
     println!(
-        "{:<24} {:>5} {:>4} {:>5} {:>7} {:>7} {:>6} {:>8} {:>7} {:>7} {:>6} {:>8}",
+        "{:<24} {:>5} {:>4} {:>5} {:>7} {:>7} {:>7} {:>6} {:>8} {:>7} {:>7} {:>6} {:>8}",
         "pair",
         "steps",
         "mid",
         "t",
         "grey_a%",
+        "grey_t%",
         "grey%",
         "iou",
         "far%",
@@ -129,7 +133,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "folds",
         "ms/frame"
     );
-    let mut met = [0usize; 4];
+    let mut met = [0usize; 5];
     let total = pairs.len();
     for (name, a, b) in pairs {
         let (a, b) = (Shape::new(a)?, Shape::new(b)?);
@@ -156,13 +160,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             frames[mid].save_png(format!("{dir}/{name}.png"))?;
         }
         let own = score(&ia, &ia, &ia, &a.nodes)?;
+        let between = &result.steps[mid].nodes;
+        let ideal = filled_polygon(between, SIDE, SIDE)?;
+        let own_t = score(&ideal, &ideal, &ideal, between)?;
         println!(
-            "{:<24} {:>5} {:>4} {:>5.2} {:>7.2} {:>7.2} {:>6.3} {:>8.3} {:>7.2} {:>7.2} {:>6} {:>8.1}",
+            "{:<24} {:>5} {:>4} {:>5.2} {:>7.2} {:>7.2} {:>7.2} {:>6.3} {:>8.3} {:>7.2} {:>7.2} {:>6} {:>8.1}",
             name,
             count,
             mid,
             t,
             100.0 * own.grey,
+            100.0 * own_t.grey,
             100.0 * s.grey,
             s.iou,
             100.0 * s.far,
@@ -180,6 +188,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             s.iou >= 0.97,
             s.far <= 0.005,
             first <= 2.0 && last <= 2.0,
+            s.grey <= own_t.grey + 0.005,
         ]
         .into_iter()
         .enumerate()
@@ -189,8 +198,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if outlines || moves {
         println!(
-            "of {total} pairs: grey <= 2 % {}, IoU >= 0.97 {}, far <= 0.5 % {}, ends within 2 levels {}",
-            met[0], met[1], met[2], met[3]
+            "of {total} pairs: grey <= 2 % {}, IoU >= 0.97 {}, far <= 0.5 % {}, ends within 2 levels {}, grey within 0.5 % of the in-between's own {}",
+            met[0], met[1], met[2], met[3], met[4]
         );
     }
     Ok(())

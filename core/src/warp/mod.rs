@@ -220,7 +220,7 @@ const FIX: f32 = 65536.0;
 /// 1981), in 1/[`WEIGHT_ONE`]: ((−t³ + 2t² − t), (3t³ − 5t² + 2), (−3t³ + 4t² + t), (t³ − t²))
 /// / 2. They sum to one exactly, are (0, 1, 0, 0) at t = 0, so the sample at a pixel centre
 /// is that pixel, and reproduce quadratics. Against bilinear interpolation's triangle an edge
-/// keeps its width: on issue #21's 56 outline pairs the middle frame's grey band was 10-32 %
+/// keeps its width: on issue #21's 56 outline pairs the middle frame's grey band was 10-30 %
 /// narrower (docs/bench/warp_quality_outlines.txt).
 const CUBIC_WEIGHTS: [[i32; 4]; 256] = {
     let mut table = [[0i32; 4]; 256];
