@@ -765,11 +765,8 @@ mod tests {
         let q = |x: f64| 20.0 + 0.5 * (x - 0.5).powi(2);
         let levels: Vec<u8> = (0..16).map(|i| q(i as f64 + 0.5).round() as u8).collect();
         let ramp = row_image(&levels);
-        for i in 0..16 {
-            assert_eq!(
-                red(ramp.sample((i as f32 + 0.5, 0.5))),
-                f64::from(levels[i])
-            );
+        for (i, &level) in levels.iter().enumerate() {
+            assert_eq!(red(ramp.sample((i as f32 + 0.5, 0.5))), f64::from(level));
         }
         for x in [2.6f32, 5.0, 7.3, 9.85, 12.125] {
             let got = red(ramp.sample((x, 0.5)));
