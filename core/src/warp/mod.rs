@@ -286,6 +286,13 @@ impl Image {
             return 0;
         }
         let (x0, y0) = (u >> 16, v >> 16);
+        let (fx, fy) = (((u >> 8) & 255) as usize, ((v >> 8) & 255) as usize);
+        // At a pixel centre the weights are (0, 1, 0, 0) both ways: the pixel itself, as the
+        // cubic would give bit for bit (and x0, y0 lie on the image, u and v being ≥ 0 there).
+        // The identity beyond the fall-off samples only there.
+        if fx == 0 && fy == 0 {
+            return self.pixels[(y0 * self.width + x0) as usize];
+        }
         let last = (self.width - 1, self.height - 1);
         let mut taps = [0u32; 16];
         for (j, row) in taps.chunks_exact_mut(4).enumerate() {
@@ -303,8 +310,7 @@ impl Image {
         if taps.iter().all(|&t| t == taps[0]) {
             return taps[0];
         }
-        let wx = CUBIC_WEIGHTS[((u >> 8) & 255) as usize];
-        let wy = CUBIC_WEIGHTS[((v >> 8) & 255) as usize];
+        let (wx, wy) = (CUBIC_WEIGHTS[fx], CUBIC_WEIGHTS[fy]);
         let mut acc = [0i32; 4];
         for (row, &w) in taps.chunks_exact(4).zip(&wy) {
             let mut across = [0i32; 4];
