@@ -227,13 +227,18 @@ impl Incremental<'_> {
     /// E(q) and the positions X₁ + Φ q it was found at.
     fn energy_at(&self, q: &DVector<f64>) -> (f64, DVector<f64>) {
         let x = self.positions(q);
-        if polyline_self_intersects(&unstack(&x), self.closed) {
-            return (f64::INFINITY, x);
+        (self.energy_of(q, &x), x)
+    }
+
+    /// E(q) with the positions x = X₁ + Φ q given.
+    fn energy_of(&self, q: &DVector<f64>, x: &DVector<f64>) -> f64 {
+        if polyline_self_intersects(&unstack(x), self.closed) {
+            return f64::INFINITY;
         }
         let inertia: f64 = (0..q.len())
             .map(|j| 0.5 * self.stiffness[j] * (q[j] - self.free[j]).powi(2))
             .sum();
-        (inertia + energy(&x, self.closed, self.kappa, self.reach), x)
+        inertia + energy(x, self.closed, self.kappa, self.reach)
     }
 
     /// The end of the step from `start` (the step's beginning, whose outline is simple): q̃
@@ -270,11 +275,16 @@ impl Incremental<'_> {
             let dir = DVector::from_fn(q.len(), |j, _| {
                 self.free[j] - q[j] + pushes[j] / self.stiffness[j]
             });
+            // The positions are linear in q: each trial's are x + s Φ d, one product with Φ
+            // per move instead of one per halving (at 1000 nodes the halvings' products were
+            // three quarters of a contact-held morph's integration).
+            let along = crate::linalg::apply(self.modes, &dir);
             let mut s = 1.0;
             let mut moved = false;
             for _ in 0..=20 {
                 let trial = &q + &dir * s;
-                let (et, xt) = self.energy_at(&trial);
+                let xt = &x + &along * s;
+                let et = self.energy_of(&trial, &xt);
                 if et < e {
                     (q, e, x, moved) = (trial, et, xt, true);
                     break;
