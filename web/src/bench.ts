@@ -126,8 +126,10 @@ async function run(): Promise<void> {
     // The page's Run once both shapes are loaded: loading matched them (solving both), and
     // Run morphs with those matches.
     const matches = core.matchShapes(pair.a, pair.b, '{}', '{}');
+    // Five runs at every size: a Run is well under a second even at 1000 nodes, and one
+    // sample on these shared machines moved by a third from run to run.
     const loaded: number[] = [];
-    for (let r = 0; r < runs; r++) {
+    for (let r = 0; r < 5; r++) {
       const [m, ms] = time(() => core.morph(pair.a, pair.b, matches, '{}', () => true));
       m.free();
       loaded.push(ms);
