@@ -21,8 +21,8 @@
 //! Per pair, at the step nearest to t = ½ ([`physmorph::warp::score`]): the grey pixels as a
 //! share of the in-between's area (`grey`; for scale, `grey_a` is image A's own anti-aliased
 //! edge and `grey_t` the in-between polygon's own, filled as A was: the least a frame showing
-//! that outline can have, the edge's partly covered pixels), the IoU of the frame's object with the filled in-between polygon, and the share
-//! of the frame's pixels far (> 6 px) from every object that differ from the background
+//! that outline can have, the edge's partly covered pixels), the IoU of the frame's object
+//! with the filled in-between polygon, and the share of the frame's pixels far (> 6 px) from every object that differ from the background
 //! (`far`). Then the mean level difference of the first frame from A and of the last from
 //! B, the folds (pixels where the backward map's Jacobian is not positive) summed over all
 //! frames, and the milliseconds per warped frame.
@@ -155,12 +155,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let folds: usize = (0..count)
             .map(|k| images.folds(&result.steps[k].nodes, k as f64 / (count - 1).max(1) as f64))
             .sum::<Result<usize, _>>()?;
-        let s = score(&frames[mid], &ia, &ib, &result.steps[mid].nodes)?;
+        let between = &result.steps[mid].nodes;
+        let s = score(&frames[mid], &ia, &ib, between)?;
         if let Ok(dir) = std::env::var("WARP_DUMP") {
             frames[mid].save_png(format!("{dir}/{name}.png"))?;
         }
         let own = score(&ia, &ia, &ia, &a.nodes)?;
-        let between = &result.steps[mid].nodes;
+        let (first, last) = (
+            mean_level_difference(&frames[0], &ia),
+            mean_level_difference(&frames[count - 1], &ib),
+        );
         let ideal = filled_polygon(between, SIDE, SIDE)?;
         let own_t = score(&ideal, &ideal, &ideal, between)?;
         println!(
@@ -174,14 +178,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             100.0 * s.grey,
             s.iou,
             100.0 * s.far,
-            mean_level_difference(&frames[0], &ia),
-            mean_level_difference(&frames[count - 1], &ib),
+            first,
+            last,
             folds,
             ms
-        );
-        let (first, last) = (
-            mean_level_difference(&frames[0], &ia),
-            mean_level_difference(&frames[count - 1], &ib),
         );
         for (k, ok) in [
             s.grey <= 0.02,

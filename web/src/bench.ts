@@ -11,6 +11,10 @@ const out = document.querySelector('#out') as HTMLPreElement;
 const main = document.querySelector('main') as HTMLElement;
 const lines: string[] = [];
 const rows: { what: string; nodes: number; ms: number }[] = [];
+/** Timed runs of the page's Run with the shapes loaded, at every size: a Run is well under a
+ * second even at 1000 nodes, and one sample on these shared machines moved by a third from
+ * run to run. */
+const LOADED_RUNS = 5;
 /** The traced pair at each node count, for timing the native CLI on the very same shapes. */
 const shapes: { nodes: number; a: string; b: string }[] = [];
 
@@ -126,10 +130,8 @@ async function run(): Promise<void> {
     // The page's Run once both shapes are loaded: loading matched them (solving both), and
     // Run morphs with those matches.
     const matches = core.matchShapes(pair.a, pair.b, '{}', '{}');
-    // Five runs at every size: a Run is well under a second even at 1000 nodes, and one
-    // sample on these shared machines moved by a third from run to run.
     const loaded: number[] = [];
-    for (let r = 0; r < 5; r++) {
+    for (let r = 0; r < LOADED_RUNS; r++) {
       const [m, ms] = time(() => core.morph(pair.a, pair.b, matches, '{}', () => true));
       m.free();
       loaded.push(ms);

@@ -294,16 +294,13 @@ impl Image {
             return self.pixels[(y0 * self.width + x0) as usize];
         }
         let last = (self.width - 1, self.height - 1);
+        // Clamped to the image, so every tap is one of its pixels.
         let mut taps = [0u32; 16];
         for (j, row) in taps.chunks_exact_mut(4).enumerate() {
             let yy = (y0 - 1 + j as i32).clamp(0, last.1);
             for (i, tap) in row.iter_mut().enumerate() {
                 let xx = (x0 - 1 + i as i32).clamp(0, last.0);
-                *tap = self
-                    .pixels
-                    .get((yy * self.width + xx) as usize)
-                    .copied()
-                    .unwrap_or(0);
+                *tap = self.pixels[(yy * self.width + xx) as usize];
             }
         }
         // A flat neighbourhood (most of a picture's background) is its own sample.
