@@ -382,8 +382,12 @@ async function morph() {
     { timeout: 120_000 },
   );
   await page.waitForSelector('#view[data-step]', { timeout: 120_000 });
-  await page.waitForFunction(() =>
-    /steps?, stopped by/.test(document.querySelector('#run-info')?.textContent ?? ''),
+  // Run enabled again: no run follows the one shown (a live re-run of earlier changes that
+  // started meanwhile would clear the status under the test's reads).
+  await page.waitForFunction(
+    () =>
+      /steps?, stopped by/.test(document.querySelector('#run-info')?.textContent ?? '') &&
+      !(/** @type {HTMLButtonElement} */ (document.querySelector('#run')).disabled),
   );
 }
 

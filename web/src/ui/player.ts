@@ -324,6 +324,9 @@ export class Player {
   /** Runs the morph; `live`: a re-run after a change, which keeps the shown step's place in t
    * and the play state. */
   private async run(live = false): Promise<void> {
+    // A run reads the inputs as they are now: a live re-run still waiting for them would
+    // repeat it (and, started after this one is shown, wipe its status).
+    clearTimeout(this.liveTimer);
     if (this.running) {
       this.again = true;
       return;
