@@ -71,29 +71,49 @@ pub fn rigid_motions(nodes: &[Point]) -> DMatrix<f64> {
 /// computed in the place of `stiffness`.
 ///
 /// Returns `None` when Rᵀ M R is singular (fewer than two distinct nodes, which no valid shape
-/// has). Costs O(m²): P is never formed, only rank-3 corrections of K, each subtracted in
-/// place (the 2m × 2m temporaries of the differences and of the symmetrisation were a fifth
-/// of a 1000-node model's build).
+/// has). Costs O(m²): P is never formed. With a = K R, W = (Rᵀ M R)⁻¹ Rᵀ M and T = Rᵀ K R,
+/// Pᵀ K P = K − a W − (a W)ᵀ + Wᵀ T W, a rank-6 correction of K written into its lower
+/// triangle in one pass and mirrored, so the result is exactly symmetric. (The 2m × 2m
+/// temporaries of the two corrections, and their products by nalgebra's generic kernels, were
+/// a quarter of a 200-node model's build.)
 pub fn project_stiffness(
     mass: &DMatrix<f64>,
     mut stiffness: DMatrix<f64>,
     nodes: &[Point],
 ) -> Option<DMatrix<f64>> {
     let r = rigid_motions(nodes);
-    let mr = mass * &r; // M R, 2m × 3
+    let mr = linalg::product(mass, &r); // M R, 2m × 3
     let s: Matrix3<f64> = Matrix3::from_iterator(r.tr_mul(&mr).iter().copied());
     let s_inv = s.try_inverse()?;
-    let s_inv = DMatrix::from_iterator(3, 3, s_inv.iter().copied());
-    // W = S⁻¹ Rᵀ M, so that P = I − R W.
-    let w = s_inv * mr.transpose();
-    // K P = K − (K R) W, then Pᵀ (K P) = K P − Wᵀ (Rᵀ K P).
-    let krw = (&stiffness * &r) * &w;
-    stiffness -= krw;
-    let rkp = r.tr_mul(&stiffness);
-    stiffness -= w.tr_mul(&rkp);
-    // Symmetric in exact arithmetic; rounding of the two corrections is made symmetric so that
-    // the eigensolver sees an exactly symmetric matrix.
-    linalg::symmetrize(&mut stiffness);
+    // Wᵀ = M R S⁻ᵀ = M R S⁻¹ (S is symmetric), 2m × 3.
+    let wt = &mr * DMatrix::from_iterator(3, 3, s_inv.iter().copied());
+    let a = linalg::product(&stiffness, &r); // K R, 2m × 3
+    let t = r.tr_mul(&a); // Rᵀ K R, 3 × 3
+    let v = &wt * t; // (T W)ᵀ = Wᵀ T, 2m × 3 (T is symmetric)
+    let n = stiffness.nrows();
+    let col = |x: &DMatrix<f64>, k: usize| x.column(k).as_slice().to_vec();
+    let (a_cols, w_cols) = (
+        [0, 1, 2].map(|k| col(&a, k)),
+        [0, 1, 2].map(|k| col(&wt, k)),
+    );
+    for j in 0..n {
+        // Entry (i, j) loses Σ_k a_ik W_kj + W_ki (a_jk − (T W)_kj).
+        let c1 = [0, 1, 2].map(|k| wt[(j, k)]);
+        let c2 = [0, 1, 2].map(|k| a[(j, k)] - v[(j, k)]);
+        let column = &mut stiffness.column_mut(j);
+        for i in j..n {
+            let mut d = 0.0;
+            for k in 0..3 {
+                d += a_cols[k][i] * c1[k] + w_cols[k][i] * c2[k];
+            }
+            column[i] -= d;
+        }
+    }
+    for j in 0..n {
+        for i in (j + 1)..n {
+            stiffness[(j, i)] = stiffness[(i, j)];
+        }
+    }
     Some(stiffness)
 }
 
