@@ -6,10 +6,10 @@ use physmorph::modal::PreparedShapes;
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
-/// Memory the prepared shapes may hold (docs/limits.md): 320 MB, three 1000-node shapes
-/// (about 104 MB each: the element's coefficients, M, K and the modes) or hundreds of 200-node
-/// ones, within a tab's 4 GiB of wasm memory beside a morph's result and frames.
-const PREPARED_BYTES: usize = 320 << 20;
+/// Memory the prepared shapes may hold (docs/limits.md): 352 MiB, three 1000-node shapes
+/// (112 MB each: the element's coefficients, M's factor, M, K and the modes) or hundreds of
+/// 200-node ones, within a tab's 4 GiB of wasm memory beside a morph's result and frames.
+const PREPARED_BYTES: usize = 352 << 20;
 
 thread_local! {
     static KEPT: RefCell<Option<PreparedShapes>> = const { RefCell::new(None) };

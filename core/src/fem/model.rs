@@ -83,6 +83,10 @@ pub struct Model {
     /// Stiffness matrix K, 2m × 2m, layout [u…, v…] (projected off the rigid motions with
     /// [`RigidModes::Exact`]).
     pub stiffness: DMatrix<f64>,
+    /// The Cholesky factor of M = diag(M_uu, M_uu), M_uu = L Lᵀ: made once, here, where it
+    /// also shows M positive definite, and used by the modal solve's reduction
+    /// ([`crate::modal::Modes::of`]).
+    pub mass_factor: Cholesky,
 }
 
 impl Model {
@@ -111,10 +115,6 @@ impl Model {
 
         let m = nodes.len();
         let unit_mass = element.mass(1.0);
-        let muu = unit_mass.view((0, 0), (m, m)).clone_owned();
-        if Cholesky::new(&muu).is_none() {
-            return Err(FemError::MassNotPositive { sigma });
-        }
         let relative = params.material.normalized();
         let unit = Material {
             young: 1.0,
@@ -131,11 +131,17 @@ impl Model {
             / normal_shear(relative.poisson);
         let material = Material {
             young: relative.young * RULE.stiffness_per_node / reference_stiffness,
-            density: relative.density * RULE.mass_per_node / muu.diagonal().mean(),
+            density: relative.density * RULE.mass_per_node
+                / unit_mass.view((0, 0), (m, m)).diagonal().mean(),
             ..relative
         };
-        let mass = unit_mass * material.density;
-        let mut stiffness = unit_stiffness * material.young;
+        // Scaled in place: each product by a scalar was a fresh 2m × 2m matrix.
+        let mut mass = unit_mass;
+        mass *= material.density;
+        let mut stiffness = unit_stiffness;
+        stiffness *= material.young;
+        let mass_factor = Cholesky::block_diagonal(&mass.view((0, 0), (m, m)).clone_owned(), 2)
+            .ok_or(FemError::MassNotPositive { sigma })?;
         if params.rigid_modes == RigidModes::Exact {
             // The rule above is calibrated on the element's K; the projection only takes the
             // rigid motions' strain out (method.md §1).
@@ -150,6 +156,7 @@ impl Model {
             material,
             mass,
             stiffness,
+            mass_factor,
         })
     }
 

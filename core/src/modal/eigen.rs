@@ -37,6 +37,29 @@ pub fn generalized_eigen(
         return Err(ModalError::NonFinite);
     }
     let chol = factor_mass(mass).ok_or(ModalError::MassNotPositiveDefinite)?;
+    factored_eigen(&chol, stiffness)
+}
+
+/// [`generalized_eigen`] with M given by its Cholesky factor (a model's
+/// [`crate::fem::Model::mass_factor`], made when M was): the same arithmetic from the
+/// reduction on. Errors as there for K; its order must be the factor's.
+pub fn factored_eigen(
+    chol: &Cholesky,
+    stiffness: &DMatrix<f64>,
+) -> Result<(Vec<f64>, DMatrix<f64>), ModalError> {
+    let n = chol.order();
+    if stiffness.shape() != (n, n) {
+        return Err(ModalError::Dimensions {
+            mass: (n, n),
+            stiffness: stiffness.shape(),
+        });
+    }
+    if n == 0 {
+        return Err(ModalError::Empty);
+    }
+    if stiffness.iter().any(|v| !v.is_finite()) {
+        return Err(ModalError::NonFinite);
+    }
 
     // C = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ, since K is symmetric.
     let mut c = lower_symmetric(stiffness);

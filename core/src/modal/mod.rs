@@ -71,8 +71,15 @@ pub fn solves() -> usize {
 
 /// Solves K Φ = M Φ Ω for all 2m modes (see [`eigen::generalized_eigen`]).
 pub fn solve(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<Modes, ModalError> {
+    counted(|| eigen::generalized_eigen(mass, stiffness))
+}
+
+/// A modal solve, counted in [`solves`].
+fn counted(
+    solve: impl FnOnce() -> Result<(Vec<f64>, DMatrix<f64>), ModalError>,
+) -> Result<Modes, ModalError> {
     SOLVES.fetch_add(1, Ordering::Relaxed);
-    let (eigenvalues, vectors) = eigen::generalized_eigen(mass, stiffness)?;
+    let (eigenvalues, vectors) = solve()?;
     Ok(Modes {
         eigenvalues,
         vectors,
@@ -80,9 +87,10 @@ pub fn solve(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Result<Modes, Mod
 }
 
 impl Modes {
-    /// All modes of a model.
+    /// All modes of a model, its M reduced by the factor the model already holds
+    /// ([`eigen::factored_eigen`]; M_uu is factored once per model), counted as [`solve`] is.
     pub fn of(model: &Model) -> Result<Modes, ModalError> {
-        solve(&model.mass, &model.stiffness)
+        counted(|| eigen::factored_eigen(&model.mass_factor, &model.stiffness))
     }
 
     /// Number of modes.
@@ -130,6 +138,25 @@ mod tests {
 
     fn flower(m: usize) -> Vec<Point> {
         examples::flower(Point::new(200.0, 200.0), 110.0, 5, 0.25, m)
+    }
+
+    #[test]
+    fn a_model_s_own_factor_gives_the_solve_from_its_matrices_bit_for_bit() {
+        // Modes::of reduces by the factor Model::build made; modal::solve factors M again.
+        // Both factor the same M_uu with the same kernel, so nothing may differ.
+        for nodes in [
+            flower(48),
+            examples::rounded_square(Point::new(0.0, 0.0), 50.0, 40),
+        ] {
+            let model = model(nodes);
+            let own = Modes::of(&model).unwrap();
+            assert_eq!(own, solve(&model.mass, &model.stiffness).unwrap());
+            let k = DMatrix::<f64>::zeros(3, 3);
+            assert!(matches!(
+                eigen::factored_eigen(&model.mass_factor, &k),
+                Err(ModalError::Dimensions { .. })
+            ));
+        }
     }
 
     #[test]

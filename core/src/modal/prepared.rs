@@ -78,11 +78,11 @@ impl PreparedShape {
             && self.params.rigid_modes == params.rigid_modes
     }
 
-    /// Bytes held by its matrices (element coefficients m², M and K (2m)² each, modes
-    /// (2m)²), f64 each: what the budget of [`PreparedShapes`] counts.
+    /// Bytes held by its matrices (element coefficients and M's factor m² each, M and K
+    /// (2m)² each, modes (2m)²), f64 each: what the budget of [`PreparedShapes`] counts.
     pub fn bytes(&self) -> usize {
         let m = self.shape.nodes.len();
-        8 * (m * m + 3 * (2 * m) * (2 * m))
+        8 * (2 * m * m + 3 * (2 * m) * (2 * m))
     }
 }
 
