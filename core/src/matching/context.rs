@@ -31,17 +31,24 @@ pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
     let m = nodes.len();
     let p = normalised(nodes);
     let weights = length_shares(&p, closed);
+    let headings: Vec<f64> = (0..m)
+        .map(|i| {
+            let (prev, next) = if closed {
+                (p[(i + m - 1) % m], p[(i + 1) % m])
+            } else {
+                (p[i.saturating_sub(1)], p[(i + 1).min(m - 1)])
+            };
+            let t = next - prev;
+            t.y.atan2(t.x)
+        })
+        .collect();
     let mut out = DMatrix::zeros(m, RINGS * SECTORS);
+    let mut totals = vec![0.0; m];
+    // Each pair once: its distance and ring serve both nodes (|X_j − X_i| and |X_i − X_j| are
+    // the same bits). Row i still adds its nodes j in increasing order, those below i from
+    // the earlier rows' passes and those above from its own, so every sum is a loop over j's.
     for i in 0..m {
-        let (prev, next) = if closed {
-            (p[(i + m - 1) % m], p[(i + 1) % m])
-        } else {
-            (p[i.saturating_sub(1)], p[(i + 1).min(m - 1)])
-        };
-        let t = next - prev;
-        let heading = t.y.atan2(t.x);
-        let mut total = 0.0;
-        for j in (0..m).filter(|&j| j != i) {
+        for j in (i + 1)..m {
             let d = p[j] - p[i];
             let r = d.norm();
             if r <= 0.0 || !r.is_finite() {
@@ -53,21 +60,33 @@ pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
             // edges jump when a point crosses one, and block letters put many points exactly
             // on one (edges at multiples of 30° from a tangent): turning both shapes by any
             // angle then changed their pairs through rounding alone.
-            let ring = (r / INNER).log2() + 1.0;
-            let angle = (d.y.atan2(d.x) - heading).rem_euclid(TAU) / TAU * SECTORS as f64;
-            let w = weights[j];
-            for (rk, wr) in soft_bin(ring, RINGS, false) {
-                for (sk, ws) in soft_bin(angle, SECTORS, true) {
-                    out[(i, rk * SECTORS + sk)] += w * wr * ws;
+            let rings = soft_bin((r / INNER).log2() + 1.0, RINGS, false);
+            for (from, to, gap) in [(i, j, d), (j, i, -d)] {
+                let angle = sector(gap.y.atan2(gap.x) - headings[from]);
+                let w = weights[to];
+                for (rk, wr) in rings {
+                    for (sk, ws) in soft_bin(angle, SECTORS, true) {
+                        out[(from, rk * SECTORS + sk)] += w * wr * ws;
+                    }
                 }
+                totals[from] += w;
             }
-            total += w;
         }
+    }
+    for (i, &total) in totals.iter().enumerate() {
         if total > 0.0 {
             out.row_mut(i).iter_mut().for_each(|v| *v /= total);
         }
     }
     out
+}
+
+/// A direction relative to a heading, `turn` = direction − heading in [−2π, 2π] radians, in
+/// sectors from the heading, in [0, SECTORS]: the bins of `turn.rem_euclid(TAU)` (whose fmod
+/// returns a turn of magnitude below 2π unchanged) without fmod's cost.
+fn sector(turn: f64) -> f64 {
+    let turn = if turn < 0.0 { turn + TAU } else { turn };
+    turn / TAU * SECTORS as f64
 }
 
 /// Half the width of a soft bin edge, in bins ([`soft_bin`]): a tenth of a bin on either side
@@ -90,7 +109,15 @@ fn soft_bin(x: f64, bins: usize, cyclic: bool) -> [(usize, f64); 2] {
     };
     let index = |b: f64| {
         if cyclic {
-            (b as i64).rem_euclid(bins as i64) as usize
+            // b is at most one bin off [0, bins): a wrap, without an integer division.
+            let (b, n) = (b as i64, bins as i64);
+            (if b < 0 {
+                b + n
+            } else if b >= n {
+                b - n
+            } else {
+                b
+            }) as usize
         } else {
             b.clamp(0.0, (bins - 1) as f64) as usize
         }

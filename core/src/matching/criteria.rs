@@ -300,24 +300,37 @@ fn align_from(rows: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usiz
         step[j] = 2;
     }
     for i in 1..=m {
-        acc[i * width] = i as f64 * gap;
-        step[i * width] = 1;
-        // Z's row i − 1 from B's node s on, wrapping: column j − 1 of it is B's (s + j − 1) % n.
+        // Z's row i − 1 from B's node s on, wrapping: column j − 1 of it is B's (s + j − 1) % n,
+        // read as two plain runs, and the rows of `acc` as slices rather than indexed per cell.
         let row = &rows.as_slice()[(i - 1) * n..i * n];
-        let from_s = row[s..].iter().chain(&row[..s]);
-        for (j, &z) in (1..=n).zip(from_s) {
-            let pair = acc[(i - 1) * width + j - 1] + z;
-            let skip_a = acc[(i - 1) * width + j] + gap;
-            let skip_b = acc[i * width + j - 1] + gap;
-            let (cost, how) = if pair <= skip_a && pair <= skip_b {
-                (pair, 0)
-            } else if skip_a <= skip_b {
-                (skip_a, 1)
-            } else {
-                (skip_b, 2)
-            };
-            acc[i * width + j] = cost;
-            step[i * width + j] = how;
+        let (above, here) = acc.split_at_mut(i * width);
+        let above = &above[(i - 1) * width..];
+        let here = &mut here[..width];
+        let how = &mut step[i * width..(i + 1) * width];
+        here[0] = i as f64 * gap;
+        how[0] = 1;
+        let mut left = here[0];
+        for (before, part) in [(0, &row[s..]), (n - s, &row[..s])] {
+            for (k, &z) in part.iter().enumerate() {
+                let j = before + k + 1;
+                let pair = above[j - 1] + z;
+                let skip_a = above[j] + gap;
+                let skip_b = left + gap;
+                // The pair when it is at most both skips, else the lesser skip, A's on a tie.
+                let (skip, skipped) = if skip_a <= skip_b {
+                    (skip_a, 1)
+                } else {
+                    (skip_b, 2)
+                };
+                let (cost, way) = if pair <= skip {
+                    (pair, 0)
+                } else {
+                    (skip, skipped)
+                };
+                here[j] = cost;
+                how[j] = way;
+                left = cost;
+            }
         }
     }
     let mut pairs = Vec::new();
