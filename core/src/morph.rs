@@ -449,7 +449,15 @@ pub fn integrate(
     let (matches, similarity) = (matches.clone(), *similarity);
     let criteria = config.criteria().for_target(b.normalization().scale);
     let settings = config.settings();
-    let kept = modes.band(0, config.kept_modes(modes.len())?);
+    // All modes (the default) are A's own, borrowed: a band is a copy of its columns.
+    let count = config.kept_modes(modes.len())?;
+    let band;
+    let kept = if count == modes.len() {
+        modes
+    } else {
+        band = modes.band(0, count);
+        &band
+    };
     let n = kept.len();
     let omega = |j: usize| kept.eigenvalues[j].max(0.0).sqrt();
     // The lowest non-rigid mode is the 4th (method.md §3: the first three are rigid-like).
