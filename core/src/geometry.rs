@@ -377,6 +377,18 @@ fn validate(nodes: &[Point]) -> Result<(), ShapeError> {
     Ok(())
 }
 
+/// The chord from node i's neighbour before it to the one after it, one-sided at the ends of
+/// an open contour: the contour's direction at node i (increasing index), not normalised.
+pub fn neighbour_chord(nodes: &[Point], i: usize, closed: bool) -> Point {
+    let m = nodes.len();
+    let (prev, next) = if closed {
+        (nodes[(i + m - 1) % m], nodes[(i + 1) % m])
+    } else {
+        (nodes[i.saturating_sub(1)], nodes[(i + 1).min(m - 1)])
+    };
+    next - prev
+}
+
 /// Arithmetic mean of points (the origin for an empty slice).
 pub fn centroid(points: &[Point]) -> Point {
     if points.is_empty() {

@@ -13,7 +13,7 @@
 //! shapes changes no pair through rounding. The cost of pairing i with j is the χ² distance of
 //! their histograms.
 
-use crate::geometry::{normalised, Point};
+use crate::geometry::{neighbour_chord, normalised, Point};
 use nalgebra::DMatrix;
 use std::f64::consts::TAU;
 
@@ -33,12 +33,7 @@ pub fn contexts(nodes: &[Point], closed: bool) -> DMatrix<f64> {
     let weights = length_shares(&p, closed);
     let headings: Vec<f64> = (0..m)
         .map(|i| {
-            let (prev, next) = if closed {
-                (p[(i + m - 1) % m], p[(i + 1) % m])
-            } else {
-                (p[i.saturating_sub(1)], p[(i + 1).min(m - 1)])
-            };
-            let t = next - prev;
+            let t = neighbour_chord(&p, i, closed);
             t.y.atan2(t.x)
         })
         .collect();

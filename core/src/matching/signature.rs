@@ -22,7 +22,7 @@
 //!   every entry of Z.
 
 use super::MatchError;
-use crate::geometry::{normalised, Point};
+use crate::geometry::{neighbour_chord, normalised, Point};
 use nalgebra::DMatrix;
 
 /// Relative ω² gap below which modes are degenerate to rounding, their basis within the
@@ -167,12 +167,7 @@ fn contour_frames(nodes: &[Point], closed: bool) -> Vec<(Point, Point)> {
     let m = nodes.len();
     (0..m)
         .map(|i| {
-            let (prev, next) = if closed {
-                (nodes[(i + m - 1) % m], nodes[(i + 1) % m])
-            } else {
-                (nodes[i.saturating_sub(1)], nodes[(i + 1).min(m - 1)])
-            };
-            let chord = next - prev;
+            let chord = neighbour_chord(nodes, i, closed);
             let len = chord.norm();
             let t = if len > 0.0 && len.is_finite() {
                 chord / len
