@@ -22,10 +22,10 @@
 //! share of the in-between's area (`grey`; for scale, `grey_a` is image A's own anti-aliased
 //! edge and `grey_t` the in-between polygon's own, filled as A was: the least a frame showing
 //! that outline can have, the edge's partly covered pixels), the IoU of the frame's object
-//! with the filled in-between polygon, and the share of the frame's pixels far (> 6 px) from every object that differ from the background
-//! (`far`). Then the mean level difference of the first frame from A and of the last from
-//! B, the folds (pixels where the backward map's Jacobian is not positive) summed over all
-//! frames, and the milliseconds per warped frame.
+//! with the filled in-between polygon, and the share of the frame's pixels far (> 6 px) from
+//! every object that differ from the background (`far`). Then the mean level difference of
+//! the first frame from A and of the last from B, the folds (pixels where the backward map's
+//! Jacobian is not positive) summed over all frames, and the milliseconds per warped frame.
 
 use physmorph::examples::{ellipse, flower, polar, rounded_square};
 use physmorph::morph::{morph, MorphConfig};

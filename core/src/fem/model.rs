@@ -140,7 +140,7 @@ impl Model {
         mass *= material.density;
         let mut stiffness = unit_stiffness;
         stiffness *= material.young;
-        let mass_factor = Cholesky::block_diagonal(&mass.view((0, 0), (m, m)).clone_owned(), 2)
+        let mass_factor = Cholesky::block_diagonal(mass.view((0, 0), (m, m)).clone_owned(), 2)
             .ok_or(FemError::MassNotPositive { sigma })?;
         if params.rigid_modes == RigidModes::Exact {
             // The rule above is calibrated on the element's K; the projection only takes the

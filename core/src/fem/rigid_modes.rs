@@ -91,11 +91,9 @@ pub fn project_stiffness(
     let t = r.tr_mul(&a); // Rᵀ K R, 3 × 3
     let v = &wt * t; // (T W)ᵀ = Wᵀ T, 2m × 3 (T is symmetric)
     let n = stiffness.nrows();
-    let col = |x: &DMatrix<f64>, k: usize| x.column(k).as_slice().to_vec();
-    let (a_cols, w_cols) = (
-        [0, 1, 2].map(|k| col(&a, k)),
-        [0, 1, 2].map(|k| col(&wt, k)),
-    );
+    // The three columns of a and of Wᵀ, each contiguous in the column-major storage.
+    let a_cols: Vec<&[f64]> = a.as_slice().chunks_exact(n).collect();
+    let w_cols: Vec<&[f64]> = wt.as_slice().chunks_exact(n).collect();
     for j in 0..n {
         // Entry (i, j) loses Σ_k a_ik W_kj + W_ki (a_jk − (T W)_kj).
         let c1 = [0, 1, 2].map(|k| wt[(j, k)]);
@@ -109,11 +107,7 @@ pub fn project_stiffness(
             column[i] -= d;
         }
     }
-    for j in 0..n {
-        for i in (j + 1)..n {
-            stiffness[(j, i)] = stiffness[(i, j)];
-        }
-    }
+    stiffness.fill_upper_triangle_with_lower_triangle();
     Some(stiffness)
 }
 

@@ -74,15 +74,16 @@ impl Cholesky {
     /// Factors the symmetric matrix `a` (only its lower triangle is read); `None` when a
     /// pivot is not positive, i.e. `a` is not numerically positive definite.
     pub fn new(a: &DMatrix<f64>) -> Option<Cholesky> {
-        Cholesky::block_diagonal(a, 1)
+        Cholesky::block_diagonal(a.clone(), 1)
     }
 
-    /// Factors diag(B, …, B) with `blocks` copies of the symmetric block `b`.
-    pub fn block_diagonal(b: &DMatrix<f64>, blocks: usize) -> Option<Cholesky> {
+    /// Factors diag(B, …, B) with `blocks` copies of the symmetric block `b`, factored in its
+    /// own storage (a block copied out of a larger matrix is not copied again).
+    pub fn block_diagonal(b: DMatrix<f64>, blocks: usize) -> Option<Cholesky> {
         if !b.is_square() || blocks == 0 {
             return None;
         }
-        let mut l = b.clone();
+        let mut l = b;
         if !backend::factor_lower(&mut l) {
             return None;
         }
@@ -238,7 +239,7 @@ mod tests {
         a.view_mut((15, 15), (15, 15)).copy_from(&b);
         let (dense, block) = (
             Cholesky::new(&a).unwrap(),
-            Cholesky::block_diagonal(&b, 2).unwrap(),
+            Cholesky::block_diagonal(b.clone(), 2).unwrap(),
         );
         let rhs = DMatrix::from_fn(30, 7, |i, j| ((i * 7 + j) as f64).cos());
         for f in [Cholesky::solve_l_in_place, Cholesky::solve_lt_in_place] {
@@ -253,7 +254,7 @@ mod tests {
         // alone gives, whichever thread solved it.
         let (single, three) = (
             Cholesky::new(&b).unwrap(),
-            Cholesky::block_diagonal(&b, 3).unwrap(),
+            Cholesky::block_diagonal(b.clone(), 3).unwrap(),
         );
         let rhs = DMatrix::from_fn(45, 7, |i, j| ((i * 7 + j) as f64).sin());
         for f in [Cholesky::solve_l_in_place, Cholesky::solve_lt_in_place] {

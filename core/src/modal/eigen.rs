@@ -104,7 +104,7 @@ fn factor_mass(mass: &DMatrix<f64>) -> Option<Cholesky> {
         && mass.view((h, 0), (h, h)).iter().all(|&v| v == 0.0)
         && mass.view((0, 0), (h, h)) == mass.view((h, h), (h, h));
     if block_diagonal {
-        Cholesky::block_diagonal(&mass.view((0, 0), (h, h)).clone_owned(), 2)
+        Cholesky::block_diagonal(mass.view((0, 0), (h, h)).clone_owned(), 2)
     } else {
         Cholesky::new(mass)
     }
@@ -113,11 +113,6 @@ fn factor_mass(mass: &DMatrix<f64>) -> Option<Cholesky> {
 /// The symmetric matrix whose lower triangle is that of `a`.
 fn lower_symmetric(a: &DMatrix<f64>) -> DMatrix<f64> {
     let mut s = a.clone();
-    let n = s.nrows();
-    for j in 0..n {
-        for i in (j + 1)..n {
-            s[(j, i)] = s[(i, j)];
-        }
-    }
+    s.fill_upper_triangle_with_lower_triangle();
     s
 }
