@@ -31,6 +31,8 @@ use self::faer as backend;
 use self::lapack as backend;
 
 use ::faer::linalg::matmul::matmul;
+use ::faer::linalg::matmul::triangular::{self, BlockStructure as Structure};
+use ::faer::linalg::triangular_inverse;
 use ::faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::{DMatrix, DVector};
 
@@ -96,7 +98,8 @@ impl Cholesky {
         self.l.nrows() * self.blocks
     }
 
-    /// B ← L⁻¹ B.
+    /// B ← L⁻¹ B (the tests' independent check of [`Cholesky::reduce`]).
+    #[cfg(test)]
     pub fn solve_l_in_place(&self, b: &mut DMatrix<f64>) {
         self.solve_blocks(b, false);
     }
@@ -111,19 +114,117 @@ impl Cholesky {
         backend::solve_lower_blocks(&self.l, b, self.blocks, transpose);
     }
 
-    /// B ← A⁻¹ B = L⁻ᵀ L⁻¹ B.
-    pub fn solve_in_place(&self, b: &mut DMatrix<f64>) {
-        self.solve_l_in_place(b);
-        self.solve_lt_in_place(b);
+    /// A⁻¹ = L⁻ᵀ L⁻¹ (LAPACK's dpotri): L_B⁻¹ formed once, then the lower triangle of the
+    /// triangular product, mirrored, so the inverse is exactly symmetric. n³/3 + n³/3 flops per
+    /// block, where solving against the identity took 2n³.
+    pub fn inverse(&self) -> DMatrix<f64> {
+        let linv = self.block_inverse();
+        let mut block = DMatrix::zeros(linv.nrows(), linv.nrows());
+        triangular_matmul(
+            view_mut(&mut block),
+            Structure::TriangularLower,
+            view(&linv).transpose(),
+            Structure::TriangularUpper,
+            view(&linv),
+            Structure::TriangularLower,
+        );
+        block.fill_upper_triangle_with_lower_triangle();
+        self.block_diagonal_of(block)
     }
 
-    /// A⁻¹, symmetrised so that rounding leaves no asymmetry.
-    pub fn inverse(&self) -> DMatrix<f64> {
-        let mut inv = DMatrix::identity(self.order(), self.order());
-        self.solve_in_place(&mut inv);
-        symmetrize(&mut inv);
-        inv
+    /// C = L⁻¹ K L⁻ᵀ for the symmetric `k` (its lower triangle read): the reduction of
+    /// K Φ = A Φ Ω to the standard problem C U = U Ω (method.md §3). Block by block,
+    /// C_ij = L_B⁻¹ K_ij L_B⁻ᵀ for i ≥ j with L_B⁻¹ formed once and only the lower triangles
+    /// of the diagonal blocks computed, then mirrored, so C is exactly symmetric. For the
+    /// element's M = diag(M_uu, M_uu) of order 2m: 5m³ flops, where two triangular solves of
+    /// the whole K took 8m³.
+    pub fn reduce(&self, k: &DMatrix<f64>) -> DMatrix<f64> {
+        let n = self.order();
+        assert_eq!(
+            k.shape(),
+            (n, n),
+            "the matrix reduced must be of the factor's order"
+        );
+        let linv = self.block_inverse();
+        let h = linv.nrows();
+        let mut c = DMatrix::zeros(n, n);
+        let mut y = DMatrix::zeros(h, h);
+        for j in 0..self.blocks {
+            for i in j..self.blocks {
+                let mut kij = k.view((i * h, j * h), (h, h)).clone_owned();
+                if i == j {
+                    kij.fill_upper_triangle_with_lower_triangle();
+                }
+                // Y = L_B⁻¹ K_ij, then C_ij = Y L_B⁻ᵀ (only its lower triangle when i = j).
+                triangular_matmul(
+                    view_mut(&mut y),
+                    Structure::Rectangular,
+                    view(&linv),
+                    Structure::TriangularLower,
+                    view(&kij),
+                    Structure::Rectangular,
+                );
+                triangular_matmul(
+                    view_mut(&mut c).submatrix_mut(i * h, j * h, h, h),
+                    if i == j {
+                        Structure::TriangularLower
+                    } else {
+                        Structure::Rectangular
+                    },
+                    view(&y),
+                    Structure::Rectangular,
+                    view(&linv).transpose(),
+                    Structure::TriangularUpper,
+                );
+            }
+        }
+        c.fill_upper_triangle_with_lower_triangle();
+        c
     }
+
+    /// L_B⁻¹, lower triangular (its upper triangle zero).
+    fn block_inverse(&self) -> DMatrix<f64> {
+        let h = self.l.nrows();
+        let mut linv = DMatrix::zeros(h, h);
+        triangular_inverse::invert_lower_triangular(view_mut(&mut linv), view(&self.l), par());
+        linv
+    }
+
+    /// diag(B, …, B) with this factor's number of blocks.
+    fn block_diagonal_of(&self, block: DMatrix<f64>) -> DMatrix<f64> {
+        if self.blocks == 1 {
+            return block;
+        }
+        let h = block.nrows();
+        let mut whole = DMatrix::zeros(self.order(), self.order());
+        for b in 0..self.blocks {
+            whole.view_mut((b * h, b * h), (h, h)).copy_from(&block);
+        }
+        whole
+    }
+}
+
+/// dst ← lhs rhs over `dst_part` of dst, reading the parts of lhs and rhs that their
+/// structures name (faer's triangular products: the flops of the zero triangles are skipped).
+fn triangular_matmul(
+    dst: MatMut<'_, f64>,
+    dst_part: Structure,
+    lhs: MatRef<'_, f64>,
+    lhs_part: Structure,
+    rhs: MatRef<'_, f64>,
+    rhs_part: Structure,
+) {
+    triangular::matmul(
+        dst,
+        dst_part,
+        Accum::Replace,
+        lhs,
+        lhs_part,
+        rhs,
+        rhs_part,
+        1.0,
+        par(),
+    );
 }
 
 /// Eigenvalues of a symmetric matrix (lower triangle read), ascending; `None` when the
@@ -182,6 +283,11 @@ pub fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
 
 /// S X S for symmetric S and X, symmetrised: the congruence that maps Gaussian-basis
 /// integrals to interpolation-basis ones (M = ρ A Γ A, method.md §1).
+///
+/// Both products are whole and the result is averaged with its transpose. (Forming only the
+/// lower triangle of (S X) S takes a quarter less work, but with G's condition near 10¹⁰ M_uu
+/// is positive definite only to rounding, and that form's rounding made a survey shape's M_uu
+/// fail its Cholesky factor: warp_quality's blob-to-cardioid pair at 60 nodes.)
 pub fn congruence(s: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
     let mut c = product(&product(s, x), s);
     symmetrize(&mut c);
@@ -189,7 +295,7 @@ pub fn congruence(s: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
 }
 
 /// Replaces A by (A + Aᵀ)/2.
-pub fn symmetrize(a: &mut DMatrix<f64>) {
+fn symmetrize(a: &mut DMatrix<f64>) {
     let n = a.nrows().min(a.ncols());
     for j in 0..n {
         for i in (j + 1)..n {
@@ -266,6 +372,54 @@ mod tests {
                 assert_eq!(all.rows(15 * k, 15), alone);
             }
         }
+    }
+
+    #[test]
+    fn the_inverse_and_the_reduction_match_dense_inverses_and_are_symmetric() {
+        // spd(n) has entries of order 1 and a ridge of 0.5, so ‖A⁻¹‖ ≤ 2: products of the
+        // inverse factor agree with nalgebra's dense ones to 1e-12 (rounding, n ~ 40).
+        let b = spd(20);
+        let k = {
+            let x = DMatrix::from_fn(40, 40, |i, j| ((i * 3 + j * 5) as f64 * 0.1).sin());
+            &x * x.transpose()
+        };
+        for (factor, a) in [
+            (Cholesky::new(&b).unwrap(), b.clone()),
+            (Cholesky::block_diagonal(b.clone(), 2).unwrap(), {
+                let mut a = DMatrix::zeros(40, 40);
+                a.view_mut((0, 0), (20, 20)).copy_from(&b);
+                a.view_mut((20, 20), (20, 20)).copy_from(&b);
+                a
+            }),
+        ] {
+            let n = a.nrows();
+            let inverse = factor.inverse();
+            assert_eq!(inverse, inverse.transpose());
+            assert!((&inverse - a.clone().try_inverse().unwrap()).amax() < 1e-12);
+            let linv = {
+                let mut l = DMatrix::identity(n, n);
+                factor.solve_l_in_place(&mut l);
+                l
+            };
+            let k = k.view((0, 0), (n, n)).clone_owned();
+            let c = factor.reduce(&k);
+            assert_eq!(c, c.transpose());
+            let dense = &linv * &k * linv.transpose();
+            assert!((&c - dense).amax() < 1e-12 * k.amax());
+            // Only K's lower triangle is read.
+            let mut lower = k.clone();
+            lower.fill_upper_triangle(f64::NAN, 1);
+            assert_eq!(factor.reduce(&lower), c);
+        }
+    }
+
+    #[test]
+    fn the_congruence_is_symmetric_and_matches_nalgebra() {
+        let (s, x) = (spd(25), spd(25) * 0.5 + DMatrix::identity(25, 25));
+        let c = congruence(&s, &x);
+        assert_eq!(c, c.transpose());
+        // Entries of S X S are of order 25² here; rounding ~1e-16 of that per product.
+        assert!((&c - &s * &x * &s).amax() < 1e-12 * c.amax());
     }
 
     #[test]

@@ -61,13 +61,7 @@ pub fn factored_eigen(
         return Err(ModalError::NonFinite);
     }
 
-    // C = L⁻¹ K L⁻ᵀ = L⁻¹ (L⁻¹ K)ᵀ, since K is symmetric.
-    let mut c = lower_symmetric(stiffness);
-    chol.solve_l_in_place(&mut c);
-    c.transpose_mut();
-    chol.solve_l_in_place(&mut c);
-    linalg::symmetrize(&mut c);
-
+    let c = chol.reduce(stiffness);
     let (mut values, mut phi) = linalg::symmetric_eigen(&c).ok_or(ModalError::NoConvergence)?;
     chol.solve_lt_in_place(&mut phi);
 
@@ -108,11 +102,4 @@ fn factor_mass(mass: &DMatrix<f64>) -> Option<Cholesky> {
     } else {
         Cholesky::new(mass)
     }
-}
-
-/// The symmetric matrix whose lower triangle is that of `a`.
-fn lower_symmetric(a: &DMatrix<f64>) -> DMatrix<f64> {
-    let mut s = a.clone();
-    s.fill_upper_triangle_with_lower_triangle();
-    s
 }
