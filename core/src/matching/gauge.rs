@@ -414,8 +414,67 @@ fn nuclear_norm(m: &DMatrix<f64>) -> Result<f64, MatchError> {
         1 => m[(0, 0)].abs(),
         // (σ₁ + σ₂)² = ‖M‖²_F + 2 |det M| for 2 × 2.
         2 => (m.norm_squared() + 2.0 * m.determinant().abs()).sqrt(),
+        k if k <= JACOBI_ORDER && m.is_square() => jacobi_nuclear_norm(m)?,
         _ => svd(m, false)?.singular_values.sum(),
     })
+}
+
+/// Largest order whose nuclear norm [`jacobi_nuclear_norm`] takes on the stack: the offset
+/// search's clusters of degenerate modes are a few modes each (4-7 at 200 nodes).
+const JACOBI_ORDER: usize = 8;
+
+/// Sweeps of [`jacobi_nuclear_norm`] at most (it converges quadratically, in 5-8 at order 8).
+const JACOBI_SWEEPS: usize = 60;
+
+/// Σ σ_i of a square matrix of order at most [`JACOBI_ORDER`] by Hestenes' one-sided Jacobi
+/// method: plane rotations of pairs of columns until every pair is orthogonal to rounding,
+/// when the columns' lengths are the singular values (to high relative accuracy, Demmel and
+/// Veselić 1992). No allocation and about 3k³ flops a sweep, where nalgebra's SVD allocates
+/// and bidiagonalises: the offset search takes thousands of these norms a morph.
+fn jacobi_nuclear_norm(m: &DMatrix<f64>) -> Result<f64, MatchError> {
+    let k = m.nrows();
+    // Column-major: a[j] is column j.
+    let mut a = [[0.0f64; JACOBI_ORDER]; JACOBI_ORDER];
+    for (j, column) in m.column_iter().enumerate() {
+        a[j][..k].copy_from_slice(column.as_slice());
+    }
+    for _ in 0..JACOBI_SWEEPS {
+        let mut rotated = false;
+        for p in 0..k {
+            for q in p + 1..k {
+                let (before, from_q) = a.split_at_mut(q);
+                let (cp, cq) = (&mut before[p][..k], &mut from_q[0][..k]);
+                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
+                for (&x, &y) in cp.iter().zip(cq.iter()) {
+                    alpha += x * x;
+                    beta += y * y;
+                    gamma += x * y;
+                }
+                // Orthogonal to rounding: γ itself is a sum of k products, exact only to about
+                // k ε √(αβ) (the test of LAPACK's dgesvj, which takes √k ε).
+                if gamma.abs() <= k as f64 * f64::EPSILON * (alpha * beta).sqrt() {
+                    continue;
+                }
+                rotated = true;
+                // The rotation that makes columns p and q orthogonal: t = tan θ, the root of
+                // t² + 2ζt − 1 = 0 of least magnitude.
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                for (x, y) in cp.iter_mut().zip(cq.iter_mut()) {
+                    (*x, *y) = (c * *x - s * *y, s * *x + c * *y);
+                }
+            }
+        }
+        if !rotated {
+            return Ok(a[..k]
+                .iter()
+                .map(|column| column[..k].iter().map(|v| v * v).sum::<f64>().sqrt())
+                .sum());
+        }
+    }
+    Err(MatchError::NoConvergence)
 }
 
 /// The orthogonal Q maximising trace(Qᵀ M), i.e. minimising ‖A − B Q‖ when M = Bᵀ A.
@@ -559,6 +618,60 @@ mod tests {
         assert_eq!(leading_clusters(&c, 64), &c[..]);
         // A first cluster larger than the cap is still searched.
         assert_eq!(leading_clusters(&c[2..], 3), &c[2..3]);
+    }
+
+    #[test]
+    fn the_jacobi_nuclear_norm_agrees_with_the_svd() {
+        // Full rank, rank deficient (two equal columns), degenerate (a rotation: every σ = 1)
+        // and of mixed scales, orders 3 to 8: the SVD's sum and Jacobi's agree to rounding
+        // (1e-13 of the norm; both are backward stable to ~k ε).
+        for k in 3..=JACOBI_ORDER {
+            let full = DMatrix::from_fn(k, k, |i, j| ((i * 7 + j * 3) as f64 * 0.37).sin());
+            let mut deficient = full.clone();
+            let first = deficient.column(0).clone_owned();
+            deficient.set_column(1, &first);
+            let turn = nalgebra::Rotation3::from_euler_angles(0.3, -1.1, 0.7);
+            let mut rotation = DMatrix::identity(k, k);
+            rotation.view_mut((0, 0), (3, 3)).copy_from(turn.matrix());
+            let scaled = DMatrix::from_fn(k, k, |i, j| full[(i, j)] * 10f64.powi(j as i32 - 4));
+            for m in [full, deficient, rotation, scaled] {
+                let s = svd(&m, false).unwrap().singular_values.sum();
+                let jacobi = jacobi_nuclear_norm(&m).unwrap();
+                assert!((jacobi - s).abs() < 1e-13 * s, "order {k}: {jacobi} {s}");
+            }
+        }
+        assert_eq!(jacobi_nuclear_norm(&DMatrix::zeros(5, 5)).unwrap(), 0.0);
+        // Many pseudo-random matrices (a linear congruential generator): every one converges,
+        // the random ones and those of the offset search's kind, 2 × 2 blocks of turns of
+        // equal scale (a degenerate pair of modes against its twin) and a little noise. With
+        // the orthogonality test at ε instead of k ε, rounding in γ kept those rotating.
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for k in 3..=JACOBI_ORDER {
+            for trial in 0..1000 {
+                let mut m = DMatrix::from_fn(k, k, |_, _| next());
+                if trial % 2 == 1 {
+                    m *= 0.5;
+                    for b in 0..k / 2 {
+                        let (angle, scale) = (7.0 * next(), 600.0 + next());
+                        let (sin, cos) = angle.sin_cos();
+                        let i = 2 * b;
+                        m[(i, i)] += scale * cos;
+                        m[(i + 1, i + 1)] += scale * cos;
+                        m[(i, i + 1)] -= scale * sin;
+                        m[(i + 1, i)] += scale * sin;
+                    }
+                }
+                let s = svd(&m, false).unwrap().singular_values.sum();
+                let jacobi = jacobi_nuclear_norm(&m).unwrap();
+                assert!((jacobi - s).abs() < 1e-13 * s, "order {k}: {jacobi} {s}");
+            }
+        }
     }
 
     #[test]
