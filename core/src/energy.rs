@@ -48,7 +48,8 @@ pub fn strain_energy(
             len: u.len(),
         });
     }
-    let ku = stiffness * u;
+    // faer's product: a recorded step's K U, 2m × 2m (crate::linalg::apply).
+    let ku = crate::linalg::apply(stiffness, u);
     let m = u.len() / 2;
     let local: Vec<f64> = (0..m)
         .map(|i| u[i] * ku[i] + u[m + i] * ku[m + i])
