@@ -151,22 +151,29 @@ impl Cholesky {
         let mut y = DMatrix::zeros(h, h);
         for j in 0..self.blocks {
             for i in j..self.blocks {
-                let mut kij = k.view((i * h, j * h), (h, h)).clone_owned();
-                if i == j {
-                    kij.fill_upper_triangle_with_lower_triangle();
-                }
+                // A diagonal block is read from its lower triangle alone; the others are in
+                // K's lower triangle whole and are read in place.
+                let diagonal = (i == j).then(|| {
+                    let mut kii = k.view((i * h, i * h), (h, h)).clone_owned();
+                    kii.fill_upper_triangle_with_lower_triangle();
+                    kii
+                });
+                let kij = match &diagonal {
+                    Some(kii) => view(kii),
+                    None => view(k).submatrix(i * h, j * h, h, h),
+                };
                 // Y = L_B⁻¹ K_ij, then C_ij = Y L_B⁻ᵀ (only its lower triangle when i = j).
                 triangular_matmul(
                     view_mut(&mut y),
                     Structure::Rectangular,
                     view(&linv),
                     Structure::TriangularLower,
-                    view(&kij),
+                    kij,
                     Structure::Rectangular,
                 );
                 triangular_matmul(
                     view_mut(&mut c).submatrix_mut(i * h, j * h, h, h),
-                    if i == j {
+                    if diagonal.is_some() {
                         Structure::TriangularLower
                     } else {
                         Structure::Rectangular
