@@ -423,7 +423,8 @@ fn nuclear_norm(m: &DMatrix<f64>) -> Result<f64, MatchError> {
 /// search's clusters of degenerate modes are a few modes each (4-7 at 200 nodes).
 const JACOBI_ORDER: usize = 8;
 
-/// Sweeps of [`jacobi_nuclear_norm`] at most (it converges quadratically, in 5-8 at order 8).
+/// Sweeps of [`jacobi_nuclear_norm`] at most. It converges quadratically: 2-5 sweeps, the last
+/// rotating nothing, for a 200-node morph's norms, and at most 9 on its test's 6000 matrices.
 const JACOBI_SWEEPS: usize = 60;
 
 /// Σ σ_i of a square matrix of order at most [`JACOBI_ORDER`] by Hestenes' one-sided Jacobi
