@@ -76,6 +76,7 @@ impl DynamicsError {
     }
 }
 
+use crate::linalg;
 use crate::schema::{self, Range};
 use nalgebra::{DMatrix, DVector};
 use newmark::Motion;
@@ -278,7 +279,7 @@ impl<'a> Integration<'a> {
                 Kind::Coupled(Coupled::start(&system, settings, &step, &pull, &x0, &v0)?)
             }
         };
-        let displacement = crate::linalg::apply(system.modes, &x0);
+        let displacement = linalg::apply(system.modes, &x0);
         let loads = loads::attraction(settings.k, &pull, &displacement);
         let mut integration = Integration {
             system,
@@ -425,7 +426,7 @@ impl<'a> Integration<'a> {
             }
             Kind::Coupled(c) => c.advance(&self.system, &self.step, self.k, self.dt, &self.pull),
         };
-        self.displacement = crate::linalg::apply(modes, &next);
+        self.displacement = linalg::apply(modes, &next);
         self.loads = loads::attraction(self.k, &self.pull, &self.displacement);
         // A contact step from a simple outline ends simple by construction
         // (contact::Incremental); only an outline not yet simple needs the test again.
@@ -466,7 +467,7 @@ impl Coupled {
         } else {
             None
         };
-        let displacement = crate::linalg::apply(system.modes, x0);
+        let displacement = linalg::apply(system.modes, x0);
         let loads = loads::attraction(settings.k, pull, &displacement);
         // The modal load felt at t = 0: the attraction and its damping β̂ k U̇⁰.
         let force = match &implicit {
@@ -528,7 +529,7 @@ impl Coupled {
                     history.len(),
                     (0..history.len()).map(|j| (self.force[j] + history[j]) / self.keff[j]),
                 );
-                let loads = loads::attraction(k, pull, &crate::linalg::apply(modes, &next));
+                let loads = loads::attraction(k, pull, &linalg::apply(modes, &next));
                 // The attraction's damping −β̂ k U̇ at t + Δt, from the velocity predicted
                 // with the acceleration at t (the new acceleration is not known yet).
                 let predicted = DVector::from_iterator(

@@ -96,8 +96,8 @@ pub fn project_stiffness(
     let w_cols: Vec<&[f64]> = wt.as_slice().chunks_exact(n).collect();
     for j in 0..n {
         // Entry (i, j) loses Σ_k a_ik W_kj + W_ki (a_jk − (T W)_kj).
-        let c1 = [0, 1, 2].map(|k| wt[(j, k)]);
-        let c2 = [0, 1, 2].map(|k| a[(j, k)] - v[(j, k)]);
+        let c1 = [0, 1, 2].map(|k| w_cols[k][j]);
+        let c2 = [0, 1, 2].map(|k| a_cols[k][j] - v[(j, k)]);
         let column = &mut stiffness.column_mut(j);
         for i in j..n {
             let mut d = 0.0;
