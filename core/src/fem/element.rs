@@ -235,11 +235,23 @@ impl Element {
 /// Lanczos steps of [`largest_eigenvalue`] at most.
 const LANCZOS_STEPS: usize = 40;
 
+/// Relative change of the largest Ritz value from one Lanczos step to the next below which
+/// [`largest_eigenvalue`] stops: the estimate only judges G against [`MAX_CONDITION`] and is
+/// reported to a few digits, and a change this small is within a few thousand ulps.
+const LANCZOS_SETTLED: f64 = 1e-12;
+
 /// The largest eigenvalue of a symmetric positive definite matrix by the Lanczos process from
-/// a deterministic start, with full reorthogonalisation: the largest Ritz value of at most
-/// [`LANCZOS_STEPS`] steps, a lower bound that converges much faster than power iteration's
-/// (Kaniel-Paige), in O(steps · m²) where the eigenvalues themselves cost O(m³). The element's
-/// condition number needs it only to judge G against [`MAX_CONDITION`].
+/// a deterministic start, with full reorthogonalisation: the largest Ritz value, a lower bound
+/// that converges much faster than power iteration's (Kaniel-Paige), after at most
+/// [`LANCZOS_STEPS`] steps, or once it changes by less than [`LANCZOS_SETTLED`] from one step
+/// to the next; in O(steps · m²) where the eigenvalues themselves cost O(m³). The element's
+/// condition number needs it only to judge G against [`MAX_CONDITION`]. On bench_eigen's
+/// 200-node pair it stops after 23-25 steps on G and 10-11 on G⁻¹; at 1000 nodes G takes all
+/// 40 and G⁻¹ 17-18.
+///
+/// A near-double top eigenvalue (a circle's or an ellipse's) can show its second copy only
+/// after the first has settled: the estimate then stops low by the pair's gap, 1e-8 relative
+/// on a 200-node ellipse's G⁻¹.
 fn largest_eigenvalue(a: &DMatrix<f64>) -> f64 {
     let n = a.nrows();
     let steps = LANCZOS_STEPS.min(n);
@@ -248,9 +260,15 @@ fn largest_eigenvalue(a: &DMatrix<f64>) -> f64 {
     let start = DVector::from_fn(n, |i, _| 1.0 + 0.5 * ((i as f64 * 0.754_877).fract() - 0.5));
     let mut basis: Vec<DVector<f64>> = vec![start.normalize()];
     let (mut alpha, mut beta) = (Vec::new(), Vec::new());
+    let mut ritz = f64::NEG_INFINITY;
     for k in 0..steps {
         let mut w = linalg::apply(a, &basis[k]);
         alpha.push(basis[k].dot(&w));
+        let before = ritz;
+        ritz = largest_tridiagonal_eigenvalue(&alpha, &beta);
+        if (ritz - before).abs() <= LANCZOS_SETTLED * ritz.abs() {
+            break;
+        }
         // Full reorthogonalisation against the whole basis (twice is enough, Kahan).
         for _ in 0..2 {
             for q in &basis {
@@ -265,13 +283,44 @@ fn largest_eigenvalue(a: &DMatrix<f64>) -> f64 {
         beta.push(b);
         basis.push(w / b);
     }
+    ritz
+}
+
+/// The largest eigenvalue of the symmetric tridiagonal matrix of diagonal `alpha` (k > 0
+/// entries) and off-diagonal `beta` (k − 1), by bisection on Sturm counts (as LAPACK's
+/// dstebz): the negative pivots of the LDLᵀ factors of T − x I count the eigenvalues below x.
+/// Halved from [largest diagonal entry, Gershgorin's bound] down to a few ulps, O(k) a halving.
+fn largest_tridiagonal_eigenvalue(alpha: &[f64], beta: &[f64]) -> f64 {
     let k = alpha.len();
-    let t = DMatrix::from_fn(k, k, |i, j| match i.abs_diff(j) {
-        0 => alpha[i],
-        1 => beta[i.min(j)],
-        _ => 0.0,
-    });
-    t.symmetric_eigenvalues().max()
+    let off = |i: usize| beta.get(i).map_or(0.0, |b| b.abs());
+    let mut lo = alpha.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut hi = (0..k)
+        .map(|i| alpha[i] + off(i) + i.checked_sub(1).map_or(0.0, off))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let all_below = |x: f64| {
+        let mut d = 1.0;
+        (0..k).all(|i| {
+            let b2 = i.checked_sub(1).map_or(0.0, |j| beta[j] * beta[j]);
+            d = alpha[i] - x - b2 / d;
+            if d == 0.0 {
+                // A zero pivot, nudged as dstebz does so that the next one is defined.
+                d = -f64::EPSILON * (x.abs() + f64::MIN_POSITIVE);
+            }
+            d < 0.0
+        })
+    };
+    while hi - lo > 4.0 * f64::EPSILON * hi.abs() {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if all_below(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 fn gaussian_matrix(nodes: &[Point], sigma: f64) -> DMatrix<f64> {
@@ -320,9 +369,45 @@ mod tests {
                 worst = worst.max(error);
             }
         }
-        // Measured 6.6e-9 at worst: 40 Lanczos steps converge on both ends (power iteration,
+        // Measured 6.6e-9 at worst: the Lanczos steps converge on both ends (power iteration,
         // tried first, was 1 % off after 60 products where G's two smallest are close).
         assert!(worst < 1e-6, "{worst}");
+    }
+
+    #[test]
+    fn the_tridiagonal_bisection_finds_the_largest_eigenvalue() {
+        // Against nalgebra's symmetric eigensolver on tridiagonals of 1 to 40 rows with
+        // irregular entries of both signs, zero couplings (a split matrix) and a repeated top.
+        for k in 1..=40usize {
+            for kind in 0..3 {
+                let alpha: Vec<f64> = (0..k)
+                    .map(|i| match kind {
+                        2 => 1.0,
+                        _ => ((i as f64 * 0.618_034).fract() - 0.3) * 10.0,
+                    })
+                    .collect();
+                let beta: Vec<f64> = (0..k.saturating_sub(1))
+                    .map(|i| match kind {
+                        1 if i % 3 == 0 => 0.0,
+                        2 => 0.0,
+                        _ => ((i as f64 * 0.414_214).fract() - 0.5) * 4.0,
+                    })
+                    .collect();
+                let t = DMatrix::from_fn(k, k, |i, j| match i.abs_diff(j) {
+                    0 => alpha[i],
+                    1 => beta[i.min(j)],
+                    _ => 0.0,
+                });
+                let exact = t.symmetric_eigenvalues().max();
+                let found = largest_tridiagonal_eigenvalue(&alpha, &beta);
+                // Both are backward stable: a few ulps of the matrix's norm apart.
+                let scale = t.iter().fold(1.0f64, |s, v| s.max(v.abs()));
+                assert!(
+                    (found - exact).abs() <= 1e-13 * scale,
+                    "k {k} kind {kind}: {found} vs {exact}"
+                );
+            }
+        }
     }
 
     /// An irregular closed contour of `m` nodes around the origin, RMS radius ≈ 1.
