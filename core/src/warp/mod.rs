@@ -29,6 +29,17 @@
 //! Jacobian of ψ, by forward differences of the per-pixel map, is not positive (two frame
 //! points would show one source point, or the picture is mirrored there).
 //!
+//! **Edges.** The maps take each source polygon exactly onto the outline, but resampling
+//! an object's anti-aliased edge where ψ stretches it widens it, and the two objects' widened
+//! edges dissolve into a grey band wider than the outline's own. So each image's colour at a
+//! frame pixel p is its sample at q = ψ(p) with the edge moved to the outline's:
+//! I(q) + (c(p) − m(q)) (O − G), c the outline's anti-aliased coverage of p, m the source
+//! polygon's of q (sampled as the image is), O and G the source pixels nearest to q wholly
+//! inside and wholly outside the source polygon (`Side::shade`). It is the colour of a pixel
+//! that mixes O and G by m, remixed by c: a white object on black then shows c exactly, and
+//! where c = m (the first frame, the last, and wherever the map keeps the edge) the sample is
+//! unchanged.
+//!
 //! **Images and frames.** Shapes are in their own image's pixel coordinates, and the morph
 //! moves the initial nodes onto the target's coordinates, so both images share one pixel frame
 //! with their top-left corners at the origin. A frame is as large as the larger image in each
@@ -375,6 +386,58 @@ struct Side {
     /// Per source pixel, the index of the nearest pixel wholly inside the source polygon
     /// ([`nearest_inside`]).
     nearest_inside: Vec<u32>,
+    /// Per source pixel, the index of the nearest pixel wholly outside the source polygon.
+    nearest_outside: Vec<u32>,
+    /// The source polygon's anti-aliased coverage of each source pixel, 0-255 in every channel
+    /// (opaque), sampled as the image is ([`Side::shade`]).
+    coverage: Image,
+    /// Per source pixel, whether the coverage changes within 2 pixels of it (or the image's
+    /// border does): elsewhere the sampled coverage is the pixel's own, the sampler's taps
+    /// all lying within 2 pixels.
+    coverage_varies: Vec<bool>,
+}
+
+/// Per pixel of a `width` × `height` row-major grid of `levels`, whether a level different
+/// from its own, or the grid's border, lies within 2 pixels in both directions (the 5 × 5
+/// square around it).
+fn varies_nearby(levels: &[u8], width: usize, height: usize) -> Vec<bool> {
+    let at = |x: usize, y: usize| levels[y * width + x];
+    let mut step = vec![false; levels.len()];
+    for y in 0..height {
+        for x in 0..width {
+            let i = y * width + x;
+            let border = x < 2 || y < 2 || x + 2 >= width || y + 2 >= height;
+            if border {
+                step[i] = true;
+            }
+            if x + 1 < width && at(x, y) != at(x + 1, y) {
+                step[i] = true;
+                step[i + 1] = true;
+            }
+            if y + 1 < height && at(x, y) != at(x, y + 1) {
+                step[i] = true;
+                step[i + width] = true;
+            }
+        }
+    }
+    // Grown by 2 pixels each way, along the rows and then along the columns.
+    let mut rows = step.clone();
+    for y in 0..height {
+        for x in (0..width).filter(|&x| step[y * width + x]) {
+            for xx in x.saturating_sub(2)..(x + 3).min(width) {
+                rows[y * width + xx] = true;
+            }
+        }
+    }
+    let mut out = rows.clone();
+    for y in 0..height {
+        for x in (0..width).filter(|&x| rows[y * width + x]) {
+            for yy in y.saturating_sub(2)..(y + 3).min(height) {
+                out[yy * width + x] = true;
+            }
+        }
+    }
+    out
 }
 
 /// For every pixel of a `width` × `height` mask (row-major), the index of the nearest pixel
@@ -430,12 +493,22 @@ impl Side {
         let mask = score::filled_polygon(&source, w, h)?;
         let inside: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] > 127).collect();
         // The repair's pixels are taken wholly inside the polygon, off its anti-aliased edge
-        // (whose pixels mix the object with the background), unless none is.
+        // (whose pixels mix the object with the background), unless none is; the shading's
+        // background pixels wholly outside it, unless none is.
         let deep: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] == 255).collect();
         let seeds = if deep.contains(&true) { &deep } else { &inside };
+        let clear: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] == 0).collect();
+        let away: Vec<bool> = inside.iter().map(|&i| !i).collect();
+        let outer = if clear.contains(&true) { &clear } else { &away };
         Ok(Side {
             image: Image::new(image),
             nearest_inside: nearest_inside(seeds, w as usize, h as usize),
+            nearest_outside: nearest_inside(outer, w as usize, h as usize),
+            coverage: Image::new(&mask.as_ref()),
+            coverage_varies: {
+                let levels: Vec<u8> = mask.data().chunks_exact(4).map(|c| c[0]).collect();
+                varies_nearby(&levels, w as usize, h as usize)
+            },
             inside,
             falloff: falloff * Normalization::of(&source).scale,
             centroid: {
@@ -456,22 +529,23 @@ impl Side {
     }
 
     /// This image's backward map from the frame's outline `frame` (the source polygon's
-    /// length and order) at every pixel, with its leaks repaired (module documentation).
-    fn map(&self, frame: &[Point], width: usize, height: usize, grid: u32) -> PixelMap {
+    /// length and order) at every pixel, with its leaks repaired (module documentation);
+    /// `cover` is the outline's anti-aliased coverage of each frame pixel ([`outline_cover`]).
+    fn map(
+        &self,
+        frame: &[Point],
+        cover: &[u8],
+        width: usize,
+        height: usize,
+        grid: u32,
+    ) -> PixelMap {
         let size = (width as f64, height as f64);
         let map = MeanValueMap::new(frame, &self.source, self.falloff, size);
         let mut pixels = PixelMap::new(&map, frame, width, height, grid.clamp(1, 256) as usize);
         // The outline's pixels: wholly outside (level 0) and wholly inside (255); the
         // anti-aliased edge between is left to the map, exact there.
-        let (outside, inside_outline): (Vec<bool>, Vec<bool>) =
-            score::filled_polygon(frame, width as u32, height as u32)
-                .map(|m| {
-                    m.data()
-                        .chunks_exact(4)
-                        .map(|c| (c[0] == 0, c[0] == 255))
-                        .unzip()
-                })
-                .unwrap_or_default();
+        let outside = |i: usize| cover.get(i) == Some(&0);
+        let inside_outline = |i: usize| cover.get(i) == Some(&255);
         let (iw, ih) = (self.image.width as f32, self.image.height as f32);
         for (i, q) in pixels.at.iter_mut().enumerate() {
             let (x, y) = ((i % width) as f32 + 0.5, (i / width) as f32 + 0.5);
@@ -488,11 +562,8 @@ impl Side {
                     pixels.extended[i] = true;
                 }
             }
-            let out_of_outline = outside.get(i).copied().unwrap_or(false);
-            if !out_of_outline
-                && !self.covers(*q)
-                && inside_outline.get(i).copied().unwrap_or(false)
-            {
+            let out_of_outline = outside(i);
+            if !out_of_outline && !self.covers(*q) && inside_outline(i) {
                 // A pixel well inside the outline that would show the outside of the source
                 // (the mean-value map is not one-to-one in a deep pocket): it shows the
                 // nearest pixel inside the source instead. (Drawing it towards the source's
@@ -540,6 +611,55 @@ impl Side {
         }
         pixels
     }
+}
+
+impl Side {
+    /// The colour this image shows at a frame pixel whose source is `q` and which the frame's
+    /// outline covers by `cover` (0-255): the source sampled at q, its edge moved from the
+    /// source polygon's coverage there, m, to the outline's (module documentation):
+    /// I(q) + (cover − m)/255 · (O − G), with O and G the nearest source pixels wholly
+    /// inside and wholly outside the source polygon. Where cover = m, as everywhere when the
+    /// outline is the source polygon and the map the identity, that is I(q) itself.
+    #[inline]
+    fn shade(&self, q: (f32, f32), cover: u8) -> u32 {
+        let c = self.image.sample(q);
+        let (w, h) = (self.image.width, self.image.height);
+        let x = (q.0.floor() as i32).clamp(0, w - 1);
+        let y = (q.1.floor() as i32).clamp(0, h - 1);
+        let at = (y * w + x) as usize;
+        // Away from the polygon's edge and the image's border the sampled coverage is the
+        // pixel's own (every tap the same level), without the sixteen taps.
+        let m = if self.coverage_varies[at] {
+            self.coverage.sample(q) & 0xFF
+        } else {
+            self.coverage.pixels[at] & 0xFF
+        } as i32;
+        let d = i32::from(cover) - m;
+        if d == 0 {
+            return c;
+        }
+        let object = self.image.pixels[self.nearest_inside[at] as usize].to_le_bytes();
+        let ground = self.image.pixels[self.nearest_outside[at] as usize].to_le_bytes();
+        let base = c.to_le_bytes();
+        // Rounded to the nearest level (d · Δ / 255 in i32: |d · Δ| ≤ 255²).
+        let moved = |k: usize| {
+            let v = d * (i32::from(object[k]) - i32::from(ground[k]));
+            i32::from(base[k]) + (v + v.signum() * 127) / 255
+        };
+        let alpha = moved(3).clamp(0, 255);
+        let channel = |k: usize| moved(k).clamp(0, alpha) as u8;
+        u32::from_le_bytes([channel(0), channel(1), channel(2), alpha as u8])
+    }
+}
+
+/// The anti-aliased coverage (0-255) of each pixel of a `width` × `height` frame by the
+/// outline `frame`, row-major: the level of the outline filled white on black.
+fn outline_cover(frame: &[Point], width: u32, height: u32) -> Result<Vec<u8>, WarpError> {
+    Ok(score::filled_polygon(frame, width, height)?
+        .data()
+        .chunks_exact(4)
+        .map(|c| c[0])
+        .collect())
 }
 
 /// The frame's outline at each step: the step's shape, with B's contour nodes inserted on its
@@ -661,12 +781,13 @@ impl ImageMorph {
         let share = (t.clamp(0.0, 1.0) * 256.0).round() as u32;
         let grid = self.options.grid;
         let outline = self.outline.at(nodes, t.clamp(0.0, 1.0));
-        let ma = (share < 256).then(|| self.a.map(&outline, wu, hu, grid));
-        let mb = (share > 0).then(|| self.b.map(&outline, wu, hu, grid));
+        let cover = outline_cover(&outline, w, h)?;
+        let ma = (share < 256).then(|| self.a.map(&outline, &cover, wu, hu, grid));
+        let mb = (share > 0).then(|| self.b.map(&outline, &cover, wu, hu, grid));
         let bg = self.options.background;
         for (i, px) in out.data_mut().chunks_exact_mut(4).enumerate() {
-            let ca = ma.as_ref().map_or(0, |m| self.a.image.sample(m.at[i]));
-            let cb = mb.as_ref().map_or(0, |m| self.b.image.sample(m.at[i]));
+            let ca = ma.as_ref().map_or(0, |m| self.a.shade(m.at[i], cover[i]));
+            let cb = mb.as_ref().map_or(0, |m| self.b.shade(m.at[i], cover[i]));
             let c = match share {
                 0 => ca,
                 256 => cb,
@@ -688,10 +809,11 @@ impl ImageMorph {
         let (w, h) = self.size();
         let grid = self.options.grid;
         let outline = self.outline.at(nodes, t.clamp(0.0, 1.0));
+        let cover = outline_cover(&outline, w, h)?;
         Ok([&self.a, &self.b]
             .iter()
             .map(|side| {
-                let map = side.map(&outline, w as usize, h as usize, grid);
+                let map = side.map(&outline, &cover, w as usize, h as usize, grid);
                 map.folds() + map.repaired
             })
             .sum())
@@ -1103,6 +1225,46 @@ mod tests {
         let s = Morphed::of(&placed("blob"), &placed("C")).middle();
         // Issue #21's targets, as in the test above.
         assert!(s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005, "{s:?}");
+    }
+
+    #[test]
+    fn both_objects_take_the_outline_s_own_edge() {
+        // Where the maps stretch an object's anti-aliased edge (the star's points into the C,
+        // the C's mouth into the star) the resampled edge was wider than the outline's own
+        // raster: the middle frames' grey was 2.6 and 2.8 % of the area, the in-between
+        // polygon's own 1.6 and 1.8 %. With the edge moved to the outline's coverage, a white
+        // on black frame is that coverage itself, but for rounding.
+        let shapes = crate::synth::outlines(60);
+        let placed = |name: &str| {
+            let (_, s) = shapes.iter().find(|(n, _)| *n == name).unwrap();
+            let c = Point::new(200.0, 200.0);
+            Shape::new(
+                s.nodes
+                    .iter()
+                    .map(|&p| Point::new(256.0, 256.0) + (p - c) * 1.2)
+                    .collect(),
+            )
+            .unwrap()
+        };
+        for (from, to) in [("star", "C"), ("C", "star")] {
+            let m = Morphed::of(&placed(from), &placed(to));
+            let mid = m.result.steps.len() / 2;
+            let t = mid as f64 / (m.result.steps.len() - 1) as f64;
+            let frame = m.result.warped_frame(&m.images, mid).unwrap();
+            let outline = m.images.outline.at(&m.result.steps[mid].nodes, t);
+            let cover = outline_cover(&outline, 512, 512).unwrap();
+            let levels = frame.data().chunks_exact(4).map(|c| c[0]);
+            let (mut off, mut edge) = (0usize, 0usize);
+            for (v, &c) in levels.zip(&cover) {
+                edge += usize::from(c > 0 && c < 255);
+                off += usize::from(v.abs_diff(c) > 16);
+            }
+            println!("{from} to {to}: {off} pixels off the outline's coverage, edge {edge}");
+            // Measured: 3 and 14 pixels more than 16 levels off, against 778 and 758 pixels
+            // of the outline's edge; 1208 and 1149 before the correction (a band about as
+            // long as the edge and one and a half pixels wide).
+            assert!(off * 100 <= 3 * edge, "{from} to {to}: {off} of {edge}");
+        }
     }
 
     #[test]
