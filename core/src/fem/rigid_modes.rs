@@ -98,13 +98,17 @@ pub fn project_stiffness(
         // Entry (i, j) loses Σ_k a_ik W_kj + W_ki (a_jk − (T W)_kj).
         let c1 = [0, 1, 2].map(|k| w_cols[k][j]);
         let c2 = [0, 1, 2].map(|k| a_cols[k][j] - v[(j, k)]);
-        let column = &mut stiffness.column_mut(j);
-        for i in j..n {
+        let (a0, a1, a2) = (&a_cols[0][j..], &a_cols[1][j..], &a_cols[2][j..]);
+        let (w0, w1, w2) = (&w_cols[0][j..], &w_cols[1][j..], &w_cols[2][j..]);
+        let column = &mut stiffness.as_mut_slice()[j * n + j..(j + 1) * n];
+        // Slices of one length, zipped: no bounds checks, so the loop vectorises; each entry
+        // sums its terms in the order k = 0, 1, 2 as before, so the bits are the same.
+        for (i, out) in column.iter_mut().enumerate() {
             let mut d = 0.0;
-            for k in 0..3 {
-                d += a_cols[k][i] * c1[k] + w_cols[k][i] * c2[k];
-            }
-            column[i] -= d;
+            d += a0[i] * c1[0] + w0[i] * c2[0];
+            d += a1[i] * c1[1] + w1[i] * c2[1];
+            d += a2[i] * c1[2] + w2[i] * c2[2];
+            *out -= d;
         }
     }
     stiffness.fill_upper_triangle_with_lower_triangle();
