@@ -491,24 +491,23 @@ impl Side {
     fn new(image: &PixmapRef, source: Vec<Point>, falloff: f64) -> Result<Side, WarpError> {
         let (w, h) = (image.width(), image.height());
         let mask = score::filled_polygon(&source, w, h)?;
-        let inside: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] > 127).collect();
+        let levels: Vec<u8> = mask.data().chunks_exact(4).map(|c| c[0]).collect();
+        let inside: Vec<bool> = levels.iter().map(|&c| c > 127).collect();
         // The repair's pixels are taken wholly inside the polygon, off its anti-aliased edge
         // (whose pixels mix the object with the background), unless none is; the shading's
         // background pixels wholly outside it, unless none is.
-        let deep: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] == 255).collect();
+        let deep: Vec<bool> = levels.iter().map(|&c| c == 255).collect();
         let seeds = if deep.contains(&true) { &deep } else { &inside };
-        let clear: Vec<bool> = mask.data().chunks_exact(4).map(|c| c[0] == 0).collect();
+        let clear: Vec<bool> = levels.iter().map(|&c| c == 0).collect();
         let away: Vec<bool> = inside.iter().map(|&i| !i).collect();
         let outer = if clear.contains(&true) { &clear } else { &away };
+        let (wu, hu) = (w as usize, h as usize);
         Ok(Side {
             image: Image::new(image),
-            nearest_inside: nearest_inside(seeds, w as usize, h as usize),
-            nearest_outside: nearest_inside(outer, w as usize, h as usize),
+            nearest_inside: nearest_inside(seeds, wu, hu),
+            nearest_outside: nearest_inside(outer, wu, hu),
             coverage: Image::new(&mask.as_ref()),
-            coverage_varies: {
-                let levels: Vec<u8> = mask.data().chunks_exact(4).map(|c| c[0]).collect();
-                varies_nearby(&levels, w as usize, h as usize)
-            },
+            coverage_varies: varies_nearby(&levels, wu, hu),
             inside,
             falloff: falloff * Normalization::of(&source).scale,
             centroid: {
@@ -611,9 +610,7 @@ impl Side {
         }
         pixels
     }
-}
 
-impl Side {
     /// The colour this image shows at a frame pixel whose source is `q` and which the frame's
     /// outline covers by `cover` (0-255): the source sampled at q, its edge moved from the
     /// source polygon's coverage there, m, to the outline's (module documentation):
