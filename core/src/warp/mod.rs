@@ -1201,24 +1201,27 @@ mod tests {
         }
     }
 
+    /// The different-object survey's outline `name` (60 nodes), 1.2 times its size about the
+    /// middle of a 512 × 512 picture, as warp_quality's `outlines` places it.
+    fn placed(name: &str) -> Shape {
+        let shapes = crate::synth::outlines(60);
+        let (_, s) = shapes.iter().find(|(n, _)| *n == name).unwrap();
+        let c = Point::new(200.0, 200.0);
+        Shape::new(
+            s.nodes
+                .iter()
+                .map(|&p| Point::new(256.0, 256.0) + (p - c) * 1.2)
+                .collect(),
+        )
+        .unwrap()
+    }
+
     #[test]
     fn a_deep_pocket_shows_the_object_not_the_background() {
         // A blob into the block letter C: half-way the outline is a fat C whose middle the
         // mean-value map of the thin C sends into the C's mouth, outside it, and the C's
         // centroid lies in the mouth too. Measured before the nearest-inside repair: IoU
         // 0.706, grey 31.8 %; after: 0.996, 1.62 %.
-        let shapes = crate::synth::outlines(60);
-        let placed = |name: &str| {
-            let (_, s) = shapes.iter().find(|(n, _)| *n == name).unwrap();
-            let c = Point::new(200.0, 200.0);
-            Shape::new(
-                s.nodes
-                    .iter()
-                    .map(|&p| Point::new(256.0, 256.0) + (p - c) * 1.2)
-                    .collect(),
-            )
-            .unwrap()
-        };
         let s = Morphed::of(&placed("blob"), &placed("C")).middle();
         // Issue #21's targets, as in the test above.
         assert!(s.grey <= 0.02 && s.iou >= 0.97 && s.far <= 0.005, "{s:?}");
@@ -1231,18 +1234,6 @@ mod tests {
         // raster: the middle frames' grey was 2.6 and 2.8 % of the area, the in-between
         // polygon's own 1.6 and 1.8 %. With the edge moved to the outline's coverage, a white
         // on black frame is that coverage itself, but for rounding.
-        let shapes = crate::synth::outlines(60);
-        let placed = |name: &str| {
-            let (_, s) = shapes.iter().find(|(n, _)| *n == name).unwrap();
-            let c = Point::new(200.0, 200.0);
-            Shape::new(
-                s.nodes
-                    .iter()
-                    .map(|&p| Point::new(256.0, 256.0) + (p - c) * 1.2)
-                    .collect(),
-            )
-            .unwrap()
-        };
         for (from, to) in [("star", "C"), ("C", "star")] {
             let m = Morphed::of(&placed(from), &placed(to));
             let mid = m.result.steps.len() / 2;
