@@ -384,9 +384,10 @@ struct Side {
     /// The source polygon's centroid, pixels.
     centroid: (f32, f32),
     /// Per source pixel, the index of the nearest pixel wholly inside the source polygon
-    /// ([`nearest_inside`]).
+    /// ([`nearest_seed`]).
     nearest_inside: Vec<u32>,
-    /// Per source pixel, the index of the nearest pixel wholly outside the source polygon.
+    /// Per source pixel, the index of the nearest pixel wholly outside the source polygon
+    /// ([`nearest_seed`]).
     nearest_outside: Vec<u32>,
     /// The source polygon's anti-aliased coverage of each source pixel, 0-255 in every channel
     /// (opaque), sampled as the image is ([`Side::shade`]).
@@ -441,15 +442,15 @@ fn varies_nearby(levels: &[u8], width: usize, height: usize) -> Vec<bool> {
 }
 
 /// For every pixel of a `width` × `height` mask (row-major), the index of the nearest pixel
-/// where `inside` holds, by a breadth-first sweep from all of them at once over the
+/// where `seeds` holds (the pixels wholly inside a source polygon, or wholly outside it), by a breadth-first sweep from all of them at once over the
 /// 8-neighbourhood, each pixel taking the nearer (Euclidean) of its neighbours' seeds: within
 /// a pixel or so of the exact nearest (dead reckoning, Grevera 2004), in O(pixels). Every
-/// index is itself when nothing is inside.
-fn nearest_inside(inside: &[bool], width: usize, height: usize) -> Vec<u32> {
+/// index is itself when no pixel is a seed.
+fn nearest_seed(seeds: &[bool], width: usize, height: usize) -> Vec<u32> {
     let n = width * height;
     let mut seed: Vec<u32> = (0..n as u32).collect();
-    let mut reached: Vec<bool> = inside.to_vec();
-    let mut queue: std::collections::VecDeque<usize> = (0..n).filter(|&i| inside[i]).collect();
+    let mut reached: Vec<bool> = seeds.to_vec();
+    let mut queue: std::collections::VecDeque<usize> = (0..n).filter(|&i| seeds[i]).collect();
     let d2 = |a: usize, b: usize| {
         let (dx, dy) = (
             (a % width) as i64 - (b % width) as i64,
@@ -479,7 +480,7 @@ fn nearest_inside(inside: &[bool], width: usize, height: usize) -> Vec<u32> {
                 reached[j] = true;
                 seed[j] = s as u32;
                 queue.push_back(j);
-            } else if !inside[j] && d2(j, s) < d2(j, seed[j] as usize) {
+            } else if !seeds[j] && d2(j, s) < d2(j, seed[j] as usize) {
                 seed[j] = s as u32;
             }
         }
@@ -497,15 +498,22 @@ impl Side {
         // (whose pixels mix the object with the background), unless none is; the shading's
         // background pixels wholly outside it, unless none is.
         let deep: Vec<bool> = levels.iter().map(|&c| c == 255).collect();
-        let seeds = if deep.contains(&true) { &deep } else { &inside };
+        let deep = if deep.contains(&true) {
+            deep
+        } else {
+            inside.clone()
+        };
         let clear: Vec<bool> = levels.iter().map(|&c| c == 0).collect();
-        let away: Vec<bool> = inside.iter().map(|&i| !i).collect();
-        let outer = if clear.contains(&true) { &clear } else { &away };
+        let clear = if clear.contains(&true) {
+            clear
+        } else {
+            inside.iter().map(|&i| !i).collect()
+        };
         let (wu, hu) = (w as usize, h as usize);
         Ok(Side {
             image: Image::new(image),
-            nearest_inside: nearest_inside(seeds, wu, hu),
-            nearest_outside: nearest_inside(outer, wu, hu),
+            nearest_inside: nearest_seed(&deep, wu, hu),
+            nearest_outside: nearest_seed(&clear, wu, hu),
             coverage: Image::new(&mask.as_ref()),
             coverage_varies: varies_nearby(&levels, wu, hu),
             inside,
@@ -1267,7 +1275,7 @@ mod tests {
                 (10.0..20.0).contains(&(x * x + y * y).sqrt())
             })
             .collect();
-        let seeds = nearest_inside(&inside, w, h);
+        let seeds = nearest_seed(&inside, w, h);
         let d = |a: usize, b: usize| {
             let (dx, dy) = (
                 (a % w) as f64 - (b % w) as f64,
