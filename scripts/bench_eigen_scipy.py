@@ -2,12 +2,18 @@
 """Times scipy.linalg.eigh(K, M) on matrices written by `core/examples/bench_eigen.rs`.
 
 Usage: bench_eigen_scipy.py DIR REPEATS THREADS ORDER...
+       bench_eigen_scipy.py DIR serve THREADS ORDER...
 
 DIR holds, per order n, `mass_n.f64`, `stiffness_n.f64` (n*n little-endian f64, symmetric,
 so row- and column-major agree) and `eigenvalues_n.f64` (ours, to compare). THREADS is the
 BLAS thread count (0 = the library's default). Prints one JSON object:
 {"numpy": ..., "scipy": ..., "blas": ..., "threads": ..., "runs": [{"order", "median_s",
 "min_s", "max_s", "repeats", "max_rel_eigenvalue_diff"}, ...]}.
+
+With `serve` in place of REPEATS it loads the matrices, solves each order once to warm up,
+prints one JSON line {"numpy", "scipy", "blas", "threads"}, and then times one solve for each
+line ORDER read from standard input, printing its seconds on a line of its own: so that the
+caller can interleave these solves with its own runs, each pair timed under the same load.
 
 numpy and scipy are imported from the running interpreter; when missing, the script creates a
 virtual environment under target/bench-venv, installs them there and re-runs itself.
@@ -39,7 +45,9 @@ def ensure_scipy():
 
 
 def main():
-    directory, repeats, threads = Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+    directory, threads = Path(sys.argv[1]), int(sys.argv[3])
+    serve = sys.argv[2] == "serve"
+    repeats = 0 if serve else int(sys.argv[2])
     orders = [int(a) for a in sys.argv[4:]]
     if threads > 0:
         # Must be set before numpy loads its BLAS.
@@ -56,6 +64,22 @@ def main():
         blas = info["Build Dependencies"]["blas"]["name"]
     except Exception:  # older numpy: no dict mode
         pass
+
+    if serve:
+        matrices = {}
+        for n in orders:
+            load = lambda name: np.fromfile(directory / f"{name}_{n}.f64", dtype="<f8")
+            matrices[n] = (load("stiffness").reshape(n, n), load("mass").reshape(n, n))
+            scipy.linalg.eigh(*matrices[n])
+        versions = {"numpy": np.__version__, "scipy": scipy.__version__, "blas": blas,
+                    "threads": threads}
+        print(json.dumps(versions), flush=True)
+        for line in sys.stdin:
+            stiffness, mass = matrices[int(line)]
+            t0 = time.perf_counter()
+            scipy.linalg.eigh(stiffness, mass)
+            print(time.perf_counter() - t0, flush=True)
+        return
 
     runs = []
     for n in orders:

@@ -10,9 +10,11 @@
 //! result written as JSON) in this process, and the command line on the same pair, `physmorph
 //! morph A.json B.json -q -o OUT` of the same build (the binary beside this example, so build
 //! it first), process start and files included; with the default features A's and B's solves
-//! run side by side (`physmorph::threads`). Both are printed as multiples of the
-//! single-threaded scipy solve (issue #23's goal, for the command line: ≤ 2.5×), median
-//! against median and least against least.
+//! run side by side (`physmorph::threads`). Each command-line run is followed by one
+//! single-threaded scipy solve of the same order in a scipy process kept running
+//! (`bench_eigen_scipy.py DIR serve`), 21 rounds (5 at order 2000), so that the two are timed
+//! under the same load; both morphs are printed as multiples of those solves (issue #23's
+//! goal, for the command line: ≤ 2.5×), median against median and least against least.
 //!
 //! Run: `cargo build --release -p physmorph --bin physmorph --example bench_eigen &&
 //! target/release/examples/bench_eigen [200 500 1000]`, and with
@@ -44,13 +46,88 @@ fn time<T>(repeats: usize, mut f: impl FnMut() -> T) -> (Timing, T) {
         last = Some(f());
         times.push(t0.elapsed().as_secs_f64());
     }
+    (timing(times), last.expect("at least one repeat"))
+}
+
+/// Median, least and greatest of `times` (not empty), seconds.
+fn timing(mut times: Vec<f64>) -> Timing {
     times.sort_by(f64::total_cmp);
-    let timing = Timing {
+    Timing {
         median: times[times.len() / 2],
         min: times[0],
         max: times[times.len() - 1],
-    };
-    (timing, last.expect("at least one repeat"))
+    }
+}
+
+/// Rounds of the whole-morph comparison: one command-line morph, then one single-threaded
+/// scipy solve, so that each pair is timed under the same load (a shared machine's load moves
+/// within seconds, and the two used to be timed a minute apart, 5 and 3 times).
+fn rounds_for(order: usize) -> usize {
+    if order >= 2000 {
+        5
+    } else {
+        21
+    }
+}
+
+/// `scripts/bench_eigen_scipy.py DIR serve 1 ORDER...`: a scipy process that times one solve
+/// of an order for each order written to it ([`Server::solve`]).
+struct Server {
+    child: std::process::Child,
+    output: std::io::BufReader<std::process::ChildStdout>,
+    /// Its first line: numpy's, scipy's and the BLAS's versions.
+    versions: serde_json::Value,
+}
+
+impl Server {
+    fn start(dir: &Path, orders: &[usize]) -> Result<Server, String> {
+        use std::io::BufRead;
+        use std::process::Stdio;
+        let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/bench_eigen_scipy.py");
+        let mut child = Command::new("python3")
+            .arg(&script)
+            .arg(dir)
+            .args(["serve", "1"])
+            .args(orders.iter().map(|o| o.to_string()))
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .map_err(|e| format!("cannot run python3: {e}"))?;
+        let mut output = std::io::BufReader::new(child.stdout.take().ok_or("no standard output")?);
+        let mut line = String::new();
+        output
+            .read_line(&mut line)
+            .map_err(|e| format!("the scipy server: {e}"))?;
+        let versions = serde_json::from_str(&line)
+            .map_err(|e| format!("the scipy server's first line {line:?}: {e}"))?;
+        Ok(Server {
+            child,
+            output,
+            versions,
+        })
+    }
+
+    /// One timed solve of `order`, seconds.
+    fn solve(&mut self, order: usize) -> Result<f64, String> {
+        use std::io::BufRead;
+        let input = self.child.stdin.as_mut().ok_or("no standard input")?;
+        writeln!(input, "{order}").map_err(|e| format!("the scipy server: {e}"))?;
+        input
+            .flush()
+            .map_err(|e| format!("the scipy server: {e}"))?;
+        let mut line = String::new();
+        self.output
+            .read_line(&mut line)
+            .map_err(|e| format!("the scipy server: {e}"))?;
+        line.trim()
+            .parse()
+            .map_err(|e| format!("the scipy server's answer {line:?}: {e}"))
+    }
+
+    fn stop(mut self) {
+        drop(self.child.stdin.take());
+        let _ = self.child.wait();
+    }
 }
 
 fn write_f64(path: &Path, values: impl Iterator<Item = f64>) -> std::io::Result<()> {
@@ -162,28 +239,48 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             whole.median,
             steps - 1
         );
-        // The command line itself on the same pair, process start and file I/O included.
+        // The command line itself on the same pair, process start and file I/O included: run
+        // below, interleaved with scipy's solves.
+        let (pa, pb) = (
+            dir.join(format!("a_{m}.json")),
+            dir.join(format!("b_{m}.json")),
+        );
+        fs::write(&pa, ShapeFile::new(shape.clone(), None).to_json())?;
+        fs::write(&pb, ShapeFile::new(b.clone(), None).to_json())?;
+        ours.push((order, solve, (m, whole)));
+    }
+
+    let orders: Vec<usize> = ours.iter().map(|(o, _, _)| *o).collect();
+    let mut server = Server::start(&dir, &orders)?;
+    let mut interleaved = Vec::new();
+    for &(order, _, (m, _)) in &ours {
         let (pa, pb, out) = (
             dir.join(format!("a_{m}.json")),
             dir.join(format!("b_{m}.json")),
             dir.join(format!("result_{m}.json")),
         );
-        fs::write(&pa, ShapeFile::new(shape.clone(), None).to_json())?;
-        fs::write(&pb, ShapeFile::new(b.clone(), None).to_json())?;
-        let (cli, status) = time(repeats_for(order).min(5), || {
-            Command::new(&physmorph_cli)
+        let (mut cli, mut solves) = (Vec::new(), Vec::new());
+        for _ in 0..rounds_for(order) {
+            let t0 = Instant::now();
+            let status = Command::new(&physmorph_cli)
                 .args(["morph".as_ref(), pa.as_os_str(), pb.as_os_str()])
                 .args(["-q".as_ref(), "-o".as_ref(), out.as_os_str()])
-                .status()
-        });
-        if !status?.success() {
-            return Err(format!("{} morph failed", physmorph_cli.display()).into());
+                .status()?;
+            cli.push(t0.elapsed().as_secs_f64());
+            if !status.success() {
+                return Err(format!("{} morph failed", physmorph_cli.display()).into());
+            }
+            solves.push(server.solve(order)?);
         }
-        eprintln!("m = {m}: physmorph morph median {:.3} s", cli.median);
-        ours.push((order, solve, (cli, whole)));
+        let (cli, solves) = (timing(cli), timing(solves));
+        eprintln!(
+            "m = {m}: physmorph morph median {:.3} s, scipy beside it {:.3} s",
+            cli.median, solves.median
+        );
+        interleaved.push((cli, solves));
     }
-
-    let orders: Vec<usize> = ours.iter().map(|(o, _, _)| *o).collect();
+    let versions = server.versions.clone();
+    server.stop();
     let runs = [1usize, 0].map(|threads| scipy(&dir, threads, &orders));
     fs::remove_dir_all(&dir)?;
 
@@ -195,12 +292,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             r["max_rel_eigenvalue_diff"].as_f64()?,
         ))
     };
-    if let Ok(v) = &runs[0] {
-        println!(
-            "scipy {} numpy {} BLAS {}",
-            v["scipy"], v["numpy"], v["blas"]
-        );
-    }
+    println!(
+        "scipy {} numpy {} BLAS {}",
+        versions["scipy"], versions["numpy"], versions["blas"]
+    );
     println!(
         "{:>6} {:>11} {:>9} {:>9} {:>14} {:>8} {:>16} {:>8} {:>12}",
         "order",
@@ -213,8 +308,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "ratio",
         "max_rel_dλ",
     );
-    let mut wholes = Vec::new();
-    for (order, t, whole) in &ours {
+    for (order, t, _) in &ours {
         let one = median_of(&runs[0], *order);
         let all = median_of(&runs[1], *order);
         let cell = |x: Option<(f64, f64)>| match x {
@@ -230,23 +324,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "{order:>6} {:>11.3} {:>9.3} {:>9.3} {s1:>14} {r1:>8} {s0:>16} {r0:>8} {diff:>12}",
             t.median, t.min, t.max
         );
-        let least = runs[0].as_ref().ok().and_then(|v| {
-            let r = v["runs"]
-                .as_array()?
-                .iter()
-                .find(|r| r["order"] == *order)?;
-            r["min_s"].as_f64()
-        });
-        wholes.push((*order, whole, one.map(|(s, _)| s), least));
     }
     println!(
-        "whole morph, the rounded square into the ellipse: `physmorph morph A.json B.json -q -o OUT` (defaults, process start and files included; A's and B's solves side by side: {}), and morph::morph in this process with the JSON made",
-        cfg!(feature = "threads")
+        "whole morph, the rounded square into the ellipse: `physmorph morph A.json B.json -q -o OUT` (defaults, process start and files included; A's and B's solves side by side: {}), each run followed by one single-threaded scipy solve of the order, {} and {} rounds; and morph::morph in this process with the JSON made",
+        cfg!(feature = "threads"),
+        rounds_for(0),
+        rounds_for(2000),
     );
     // Medians against medians, and the least against the least: the machines are shared, and
-    // other jobs only ever add time (issue #23 took the least of scipy's solves).
+    // other jobs only ever add time (issue #23 took the least of scipy's solves). The last
+    // column is against the single-threaded solves of the table above, timed one after the
+    // other with the matrices hot in cache, as this table's scipy column was until the
+    // rounds were interleaved.
     println!(
-        "{:>6} {:>9} {:>9} {:>9} {:>14} {:>12} {:>12} {:>17} {:>15} {:>15}",
+        "{:>6} {:>9} {:>9} {:>9} {:>14} {:>12} {:>12} {:>17} {:>15} {:>15} {:>13}",
         "order",
         "cli_med_s",
         "min_s",
@@ -256,22 +347,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "scipy_min_s",
         "cli_min / s_min",
         "in_process_s",
-        "in_proc / scipy"
+        "in_proc / scipy",
+        "cli / batch"
     );
-    for (order, (cli, whole), scipy_one, scipy_least) in wholes {
-        let ratio = |x: f64, s: Option<f64>| s.map_or("n/a".into(), |s| format!("{:.2}x", x / s));
-        let seconds = |s: Option<f64>| s.map_or("n/a".into(), |s| format!("{s:.3}"));
+    for ((order, _, (_, whole)), (cli, solves)) in ours.iter().zip(&interleaved) {
+        let batch = median_of(&runs[0], *order)
+            .map_or("n/a".into(), |(s, _)| format!("{:.2}x", cli.median / s));
         println!(
-            "{order:>6} {:>9.3} {:>9.3} {:>9.3} {:>14} {:>12} {:>12} {:>17} {:>15.3} {:>15}",
+            "{order:>6} {:>9.3} {:>9.3} {:>9.3} {:>14.3} {:>12} {:>12.3} {:>17} {:>15.3} {:>15} {batch:>13}",
             cli.median,
             cli.min,
             cli.max,
-            seconds(scipy_one),
-            ratio(cli.median, scipy_one),
-            seconds(scipy_least),
-            ratio(cli.min, scipy_least),
+            solves.median,
+            format!("{:.2}x", cli.median / solves.median),
+            solves.min,
+            format!("{:.2}x", cli.min / solves.min),
             whole.median,
-            ratio(whole.median, scipy_one),
+            format!("{:.2}x", whole.median / solves.median),
         );
     }
     for run in &runs {
