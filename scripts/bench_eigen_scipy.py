@@ -65,11 +65,13 @@ def main():
     except Exception:  # older numpy: no dict mode
         pass
 
+    def load(name, n):
+        return np.fromfile(directory / f"{name}_{n}.f64", dtype="<f8")
+
     if serve:
         matrices = {}
         for n in orders:
-            load = lambda name: np.fromfile(directory / f"{name}_{n}.f64", dtype="<f8")
-            matrices[n] = (load("stiffness").reshape(n, n), load("mass").reshape(n, n))
+            matrices[n] = (load("stiffness", n).reshape(n, n), load("mass", n).reshape(n, n))
             scipy.linalg.eigh(*matrices[n])
         versions = {"numpy": np.__version__, "scipy": scipy.__version__, "blas": blas,
                     "threads": threads}
@@ -83,10 +85,9 @@ def main():
 
     runs = []
     for n in orders:
-        load = lambda name: np.fromfile(directory / f"{name}_{n}.f64", dtype="<f8")
-        mass = load("mass").reshape(n, n)
-        stiffness = load("stiffness").reshape(n, n)
-        ours = load("eigenvalues")
+        mass = load("mass", n).reshape(n, n)
+        stiffness = load("stiffness", n).reshape(n, n)
+        ours = load("eigenvalues", n)
         times = []
         values = None
         for _ in range(repeats):

@@ -27,7 +27,7 @@ use physmorph::geometry::{Point, Shape};
 use physmorph::io::shape_json::ShapeFile;
 use physmorph::modal;
 use std::fs;
-use std::io::Write;
+use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
@@ -81,16 +81,13 @@ struct Server {
 
 impl Server {
     fn start(dir: &Path, orders: &[usize]) -> Result<Server, String> {
-        use std::io::BufRead;
-        use std::process::Stdio;
-        let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/bench_eigen_scipy.py");
         let mut child = Command::new("python3")
-            .arg(&script)
+            .arg(script())
             .arg(dir)
             .args(["serve", "1"])
             .args(orders.iter().map(|o| o.to_string()))
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
             .spawn()
             .map_err(|e| format!("cannot run python3: {e}"))?;
         let mut output = std::io::BufReader::new(child.stdout.take().ok_or("no standard output")?);
@@ -109,7 +106,6 @@ impl Server {
 
     /// One timed solve of `order`, seconds.
     fn solve(&mut self, order: usize) -> Result<f64, String> {
-        use std::io::BufRead;
         let input = self.child.stdin.as_mut().ok_or("no standard input")?;
         writeln!(input, "{order}").map_err(|e| format!("the scipy server: {e}"))?;
         input
@@ -124,9 +120,11 @@ impl Server {
             .map_err(|e| format!("the scipy server's answer {line:?}: {e}"))
     }
 
-    fn stop(mut self) {
+    /// Ends the process (its input closed) and gives back its versions line.
+    fn stop(mut self) -> serde_json::Value {
         drop(self.child.stdin.take());
         let _ = self.child.wait();
+        self.versions
     }
 }
 
@@ -146,11 +144,15 @@ fn repeats_for(order: usize) -> usize {
     }
 }
 
+/// `scripts/bench_eigen_scipy.py`, beside this crate.
+fn script() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/bench_eigen_scipy.py")
+}
+
 fn scipy(dir: &Path, threads: usize, orders: &[usize]) -> Result<serde_json::Value, String> {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scripts/bench_eigen_scipy.py");
     let repeats = repeats_for(*orders.iter().max().unwrap_or(&0));
     let output = Command::new("python3")
-        .arg(&script)
+        .arg(script())
         .arg(dir)
         .arg(repeats.to_string())
         .arg(threads.to_string())
@@ -279,8 +281,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
         interleaved.push((cli, solves));
     }
-    let versions = server.versions.clone();
-    server.stop();
+    let versions = server.stop();
     let runs = [1usize, 0].map(|threads| scipy(&dir, threads, &orders));
     fs::remove_dir_all(&dir)?;
 

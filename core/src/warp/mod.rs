@@ -441,11 +441,21 @@ fn varies_nearby(levels: &[u8], width: usize, height: usize) -> Vec<bool> {
     out
 }
 
+/// `seeds` when any pixel is one, else `fallback()`'s.
+fn seeds_or(seeds: Vec<bool>, fallback: impl FnOnce() -> Vec<bool>) -> Vec<bool> {
+    if seeds.contains(&true) {
+        seeds
+    } else {
+        fallback()
+    }
+}
+
 /// For every pixel of a `width` × `height` mask (row-major), the index of the nearest pixel
-/// where `seeds` holds (the pixels wholly inside a source polygon, or wholly outside it), by a breadth-first sweep from all of them at once over the
-/// 8-neighbourhood, each pixel taking the nearer (Euclidean) of its neighbours' seeds: within
-/// a pixel or so of the exact nearest (dead reckoning, Grevera 2004), in O(pixels). Every
-/// index is itself when no pixel is a seed.
+/// where `seeds` holds (the pixels wholly inside a source polygon, or wholly outside it), by a
+/// breadth-first sweep from all of them at once over the 8-neighbourhood, each pixel taking
+/// the nearer (Euclidean) of its neighbours' seeds: within a pixel or so of the exact nearest
+/// (dead reckoning, Grevera 2004), in O(pixels). Every index is itself when no pixel is a
+/// seed.
 fn nearest_seed(seeds: &[bool], width: usize, height: usize) -> Vec<u32> {
     let n = width * height;
     let mut seed: Vec<u32> = (0..n as u32).collect();
@@ -497,18 +507,9 @@ impl Side {
         // The repair's pixels are taken wholly inside the polygon, off its anti-aliased edge
         // (whose pixels mix the object with the background), unless none is; the shading's
         // background pixels wholly outside it, unless none is.
-        let deep: Vec<bool> = levels.iter().map(|&c| c == 255).collect();
-        let deep = if deep.contains(&true) {
-            deep
-        } else {
-            inside.clone()
-        };
-        let clear: Vec<bool> = levels.iter().map(|&c| c == 0).collect();
-        let clear = if clear.contains(&true) {
-            clear
-        } else {
-            inside.iter().map(|&i| !i).collect()
-        };
+        let at_level = |level: u8| levels.iter().map(|&c| c == level).collect::<Vec<bool>>();
+        let deep = seeds_or(at_level(255), || inside.clone());
+        let clear = seeds_or(at_level(0), || inside.iter().map(|&i| !i).collect());
         let (wu, hu) = (w as usize, h as usize);
         Ok(Side {
             image: Image::new(image),
@@ -1264,7 +1265,7 @@ mod tests {
     }
 
     #[test]
-    fn the_nearest_inside_pixel_is_nearest_to_within_a_pixel() {
+    fn the_nearest_seed_is_nearest_to_within_a_pixel() {
         // A ring-shaped mask (inside between radii 10 and 20 about (32, 32)) on 64 × 64,
         // against brute force: dead reckoning's seeds are within about a pixel of the
         // nearest (Grevera 2004), and exact on the inside itself.
