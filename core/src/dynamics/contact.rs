@@ -53,6 +53,7 @@ fn push(d: f64, dhat: f64) -> f64 {
 /// One node within the barrier's reach of an edge not adjacent to it: the node `n`, the
 /// edge's ends `i0`, `i1`, the barycentric place `s` of the closest point on the edge, the
 /// gap from that point to the node and its length d < d̂.
+#[derive(Clone, Copy)]
 struct Near {
     n: usize,
     i0: usize,
@@ -65,40 +66,48 @@ struct Near {
 /// Calls `visit` on every node-edge pair of the stacked positions `x` within the reach
 /// `dhat`, edge by edge and, for each edge, node by node in index order.
 ///
-/// The nodes are sorted by x once; an edge's candidates are those whose x lies within its
-/// bounding box widened by `dhat`, found by two binary searches and visited in index order, so
-/// that the sums over the pairs (energy, forces) add in the same order as a scan of every
-/// node would. A 200-node contour's edge has a handful of candidates, not 200: the O(m²)
-/// scan was a third of a morph's integration.
+/// An edge's candidates are the nodes in the cells of a [`Grid`] that its bounding box,
+/// widened by `dhat`, overlaps; they are visited in index order, so that the sums over the
+/// pairs (energy, forces) add in the same order as a scan of every node would. A 200-node
+/// contour's edge has a handful of candidates, not 200: the O(m²) scan was a third of a
+/// morph's integration, and a sort by x alone let an edge on a straight vertical side see
+/// every node of that side. Non-finite nodes and edges take part in no pair (their distances
+/// are not below any reach).
 fn each_near(x: &DVector<f64>, closed: bool, dhat: f64, mut visit: impl FnMut(Near)) {
     let m = x.len() / 2;
     if m < 4 {
         return;
     }
     let p = |i: usize| Point::new(x[i], x[m + i]);
-    let mut by_x: Vec<usize> = (0..m).collect();
-    by_x.sort_by(|&i, &j| x[i].total_cmp(&x[j]));
-    let xs: Vec<f64> = by_x.iter().map(|&i| x[i]).collect();
-    let mut candidates = Vec::new();
+    let points: Vec<Point> = (0..m).map(p).collect();
     let edges = if closed { m } else { m - 1 };
+    let spacing = (0..edges)
+        .map(|e| points[e].distance(points[(e + 1) % m]))
+        .filter(|l| l.is_finite())
+        .sum::<f64>()
+        / edges as f64;
+    let grid = Grid::new(&points, spacing + 2.0 * dhat);
+    let mut candidates = Vec::new();
     for e in 0..edges {
         let (i0, i1) = (e, (e + 1) % m);
-        let (a, b) = (p(i0), p(i1));
+        let (a, b) = (points[i0], points[i1]);
         let (lo_x, hi_x) = (a.x.min(b.x) - dhat, a.x.max(b.x) + dhat);
         let (lo_y, hi_y) = (a.y.min(b.y) - dhat, a.y.max(b.y) + dhat);
+        if !(lo_x.is_finite() && hi_x.is_finite() && lo_y.is_finite() && hi_y.is_finite()) {
+            continue;
+        }
         let ab = b - a;
         let len2 = ab.norm2();
-        let (from, to) = (
-            xs.partition_point(|&v| v < lo_x),
-            xs.partition_point(|&v| v <= hi_x),
-        );
         candidates.clear();
-        candidates.extend_from_slice(&by_x[from..to.max(from)]);
+        grid.in_box(
+            Point::new(lo_x, lo_y),
+            Point::new(hi_x, hi_y),
+            &mut candidates,
+        );
         candidates.sort_unstable();
         for &n in &candidates {
-            // The rest of the bounding box first: the neighbour test below costs four
-            // integer divisions.
-            let q = p(n);
+            // The exact box first: the neighbour test below costs four integer divisions.
+            let q = points[n];
             if q.x < lo_x || q.x > hi_x || q.y < lo_y || q.y > hi_y {
                 continue;
             }
@@ -131,13 +140,134 @@ fn each_near(x: &DVector<f64>, closed: bool, dhat: f64, mut visit: impl FnMut(Ne
     }
 }
 
+/// The finite nodes of a contour bucketed into square cells (a uniform grid over their
+/// bounding box), each cell's nodes in index order: the nodes in a box are among those of
+/// the cells it overlaps.
+struct Grid {
+    origin: Point,
+    /// The cells' side (normalised units).
+    side: f64,
+    cols: usize,
+    rows: usize,
+    /// Cell c's nodes are `nodes[start[c]..start[c + 1]]` (cells row by row).
+    start: Vec<usize>,
+    nodes: Vec<usize>,
+}
+
+impl Grid {
+    /// The grid of `points` with cells of side `side`, widened as needed so that there are
+    /// at most about four cells per point (a long edge or a far node would otherwise ask for
+    /// a grid much larger than the contour).
+    fn new(points: &[Point], side: f64) -> Grid {
+        let finite: Vec<usize> = (0..points.len())
+            .filter(|&i| points[i].x.is_finite() && points[i].y.is_finite())
+            .collect();
+        let (mut lo, mut hi) = (
+            Point::new(f64::INFINITY, f64::INFINITY),
+            Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+        );
+        for &i in &finite {
+            lo = Point::new(lo.x.min(points[i].x), lo.y.min(points[i].y));
+            hi = Point::new(hi.x.max(points[i].x), hi.y.max(points[i].y));
+        }
+        let (width, height) = ((hi.x - lo.x).max(0.0), (hi.y - lo.y).max(0.0));
+        let most = 4.0 * finite.len() as f64 + 16.0;
+        let side = [
+            side,
+            (width * height / most).sqrt(),
+            width / most,
+            height / most,
+        ]
+        .into_iter()
+        .filter(|s| s.is_finite())
+        .fold(f64::MIN_POSITIVE, f64::max);
+        let count = |extent: f64| ((extent / side).floor() as usize).saturating_add(1);
+        let (cols, rows) = if finite.is_empty() {
+            (1, 1)
+        } else {
+            (count(width), count(height))
+        };
+        let mut grid = Grid {
+            origin: lo,
+            side,
+            cols,
+            rows,
+            start: vec![0; cols * rows + 1],
+            nodes: vec![0; finite.len()],
+        };
+        let cells: Vec<usize> = finite.iter().map(|&i| grid.cell(points[i])).collect();
+        for &c in &cells {
+            grid.start[c + 1] += 1;
+        }
+        for c in 0..cols * rows {
+            grid.start[c + 1] += grid.start[c];
+        }
+        let mut next = grid.start.clone();
+        for (&i, &c) in finite.iter().zip(&cells) {
+            grid.nodes[next[c]] = i;
+            next[c] += 1;
+        }
+        grid
+    }
+
+    /// The column (or row) of coordinate `v` along an axis from `origin` with `count` cells,
+    /// clamped to the grid: monotone in `v`, so a box's nodes lie in its corners' range.
+    fn index(&self, v: f64, origin: f64, count: usize) -> usize {
+        // Truncation is the floor of a non-negative number (and far cheaper: without SSE4.1
+        // `floor` is a call into libm).
+        (((v - origin) / self.side).max(0.0) as usize).min(count - 1)
+    }
+
+    fn cell(&self, q: Point) -> usize {
+        let (col, row) = (
+            self.index(q.x, self.origin.x, self.cols),
+            self.index(q.y, self.origin.y, self.rows),
+        );
+        row * self.cols + col
+    }
+
+    /// Appends the nodes of every cell that the box [lo, hi] (finite corners) overlaps.
+    fn in_box(&self, lo: Point, hi: Point, out: &mut Vec<usize>) {
+        let (c0, c1) = (
+            self.index(lo.x, self.origin.x, self.cols),
+            self.index(hi.x, self.origin.x, self.cols),
+        );
+        for row in
+            self.index(lo.y, self.origin.y, self.rows)..=self.index(hi.y, self.origin.y, self.rows)
+        {
+            let (from, to) = (
+                self.start[row * self.cols + c0],
+                self.start[row * self.cols + c1 + 1],
+            );
+            out.extend_from_slice(&self.nodes[from..to]);
+        }
+    }
+}
+
+/// The node-edge pairs of the stacked positions `x` within the reach `dhat`, in the order of
+/// [`each_near`].
+fn near_pairs(x: &DVector<f64>, closed: bool, dhat: f64) -> Vec<Near> {
+    let mut pairs = Vec::new();
+    each_near(x, closed, dhat, |near| pairs.push(near));
+    pairs
+}
+
 /// The barrier's energy κ Σ b(d) over the node-edge pairs of the stacked positions `x`
 /// ([x…, y…], normalised units) of a contour (closed or open), with stiffness `kappa` and
 /// reach `dhat`: infinite when a node lies on an edge.
 pub fn energy(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> f64 {
-    let mut e = 0.0;
     if kappa > 0.0 {
-        each_near(x, closed, dhat, |near| e += barrier(near.d, dhat));
+        energy_of_pairs(&near_pairs(x, closed, dhat), kappa, dhat)
+    } else {
+        0.0
+    }
+}
+
+/// κ Σ b(d) over `pairs` (see [`energy`]).
+fn energy_of_pairs(pairs: &[Near], kappa: f64, dhat: f64) -> f64 {
+    let mut e = 0.0;
+    for near in pairs {
+        e += barrier(near.d, dhat);
     }
     kappa * e
 }
@@ -146,35 +276,35 @@ pub fn energy(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> f64 {
 /// units) of a contour (closed or open), with stiffness `kappa` and reach `dhat`: a vector in
 /// the same layout.
 pub fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<f64> {
-    let m = x.len() / 2;
-    let mut f = DVector::zeros(2 * m);
     if kappa == 0.0 {
-        return f;
+        return DVector::zeros(x.len());
     }
-    each_near(
-        x,
-        closed,
-        dhat,
-        |Near {
-             n,
-             i0,
-             i1,
-             s,
-             gap,
-             d,
-         }| {
-            if d == 0.0 {
-                return;
-            }
-            let along = gap * (kappa * push(d, dhat) / d);
-            f[n] += along.x;
-            f[m + n] += along.y;
-            for (k, w) in [(i0, 1.0 - s), (i1, s)] {
-                f[k] -= along.x * w;
-                f[m + k] -= along.y * w;
-            }
-        },
-    );
+    forces_of_pairs(&near_pairs(x, closed, dhat), x.len() / 2, kappa, dhat)
+}
+
+/// −∇(κ Σ b) over `pairs` of a contour of `m` nodes (see [`forces`]).
+fn forces_of_pairs(pairs: &[Near], m: usize, kappa: f64, dhat: f64) -> DVector<f64> {
+    let mut f = DVector::zeros(2 * m);
+    for &Near {
+        n,
+        i0,
+        i1,
+        s,
+        gap,
+        d,
+    } in pairs
+    {
+        if d == 0.0 {
+            continue;
+        }
+        let along = gap * (kappa * push(d, dhat) / d);
+        f[n] += along.x;
+        f[m + n] += along.y;
+        for (k, w) in [(i0, 1.0 - s), (i1, s)] {
+            f[k] -= along.x * w;
+            f[m + k] -= along.y * w;
+        }
+    }
     f
 }
 
@@ -221,24 +351,27 @@ impl Incremental<'_> {
 
     /// E(q) (type docs), infinite where the outline X₁ + Φ q crosses itself.
     pub fn energy(&self, q: &DVector<f64>) -> f64 {
-        self.energy_at(q).0
+        self.energy_of(q, &self.positions(q)).0
     }
 
-    /// E(q) and the positions X₁ + Φ q it was found at.
-    fn energy_at(&self, q: &DVector<f64>) -> (f64, DVector<f64>) {
-        let x = self.positions(q);
-        (self.energy_of(q, &x), x)
-    }
-
-    /// E(q) with the positions x = X₁ + Φ q given.
-    fn energy_of(&self, q: &DVector<f64>, x: &DVector<f64>) -> f64 {
+    /// E(q) with the positions x = X₁ + Φ q given, and the node-edge pairs within the reach
+    /// there (none where E is infinite): the next move's forces are those of the same pairs.
+    fn energy_of(&self, q: &DVector<f64>, x: &DVector<f64>) -> (f64, Vec<Near>) {
         if polyline_self_intersects(&unstack(x), self.closed) {
-            return f64::INFINITY;
+            return (f64::INFINITY, Vec::new());
         }
         let inertia: f64 = (0..q.len())
             .map(|j| 0.5 * self.stiffness[j] * (q[j] - self.free[j]).powi(2))
             .sum();
-        inertia + energy(x, self.closed, self.kappa, self.reach)
+        if self.kappa > 0.0 {
+            let pairs = near_pairs(x, self.closed, self.reach);
+            (
+                inertia + energy_of_pairs(&pairs, self.kappa, self.reach),
+                pairs,
+            )
+        } else {
+            (inertia, Vec::new())
+        }
     }
 
     /// The end of the step from `start` (the step's beginning, whose outline is simple): q̃
@@ -263,14 +396,16 @@ impl Incremental<'_> {
             return self.free.clone();
         }
         let mut q = start.clone();
-        let (mut e, mut x) = self.energy_at(&q);
+        let mut x = self.positions(&q);
+        let (mut e, mut pairs) = self.energy_of(&q, &x);
         if !e.is_finite() {
             return q;
         }
+        let m = x.len() / 2;
         for _ in 0..ITERATIONS {
             let pushes = crate::linalg::apply_transposed(
                 self.modes,
-                &forces(&x, self.closed, self.kappa, self.reach),
+                &forces_of_pairs(&pairs, m, self.kappa, self.reach),
             );
             let dir = DVector::from_fn(q.len(), |j, _| {
                 self.free[j] - q[j] + pushes[j] / self.stiffness[j]
@@ -284,9 +419,9 @@ impl Incremental<'_> {
             for _ in 0..=20 {
                 let trial = &q + &dir * s;
                 let xt = &x + &along * s;
-                let et = self.energy_of(&trial, &xt);
+                let (et, near) = self.energy_of(&trial, &xt);
                 if et < e {
-                    (q, e, x, moved) = (trial, et, xt, true);
+                    (q, e, x, pairs, moved) = (trial, et, xt, near, true);
                     break;
                 }
                 s *= 0.5;
@@ -320,23 +455,42 @@ mod tests {
     }
 
     #[test]
-    fn the_sorted_search_visits_the_pairs_of_a_scan_of_every_node_in_its_order() {
+    fn the_grid_search_visits_the_pairs_of_a_scan_of_every_node_in_its_order() {
         // A wavy ring whose waves nearly touch: many node-edge pairs within reach, and nodes
-        // of equal x (the ring's symmetry) that the sort must not lose.
+        // of equal x and y (the ring's symmetry) on cell edges. Then the same ring with one
+        // node pulled far out (a grid widened past its spacing, and two long edges), and a
+        // comb of straight vertical teeth (many nodes of one x, as a sort by x would see).
         let m = 120;
-        let pts: Vec<Point> = (0..m)
+        let ring: Vec<Point> = (0..m)
             .map(|i| {
                 let t = std::f64::consts::TAU * i as f64 / m as f64;
                 let r = 1.0 + 0.45 * (9.0 * t).sin();
                 Point::new(r * t.cos(), r * t.sin())
             })
             .collect();
-        let x = stack(&pts);
-        for (closed, dhat) in [(true, 0.05), (true, 0.2), (false, 0.2)] {
-            let mut sorted = Vec::new();
-            each_near(&x, closed, dhat, |n| {
-                sorted.push((n.i0, n.n, n.d.to_bits()))
-            });
+        let mut pulled = ring.clone();
+        pulled[7] = Point::new(40.0, -25.0);
+        let comb: Vec<Point> = (0..m)
+            .map(|i| {
+                let (tooth, k) = (i / 20, i % 20);
+                let up = if k < 10 { k } else { 19 - k };
+                Point::new(
+                    0.1 * tooth as f64 + 0.03 * (k / 10) as f64,
+                    0.05 * up as f64,
+                )
+            })
+            .collect();
+        for (pts, closed, dhat) in [
+            (&ring, true, 0.05),
+            (&ring, true, 0.2),
+            (&ring, false, 0.2),
+            (&pulled, true, 0.2),
+            (&comb, true, 0.04),
+            (&comb, false, 0.04),
+        ] {
+            let x = stack(pts);
+            let mut found = Vec::new();
+            each_near(&x, closed, dhat, |n| found.push((n.i0, n.n, n.d.to_bits())));
             // Every node of every edge, the neighbours along the contour left out.
             let mut scan = Vec::new();
             let edges = if closed { m } else { m - 1 };
@@ -357,8 +511,36 @@ mod tests {
                 }
             }
             assert!(!scan.is_empty());
-            assert_eq!(sorted, scan, "closed {closed}, reach {dhat}");
+            assert_eq!(found, scan, "closed {closed}, reach {dhat}");
         }
+    }
+
+    #[test]
+    fn non_finite_nodes_and_their_edges_take_part_in_no_pair() {
+        // The wavy ring of the test above, with two nodes made NaN and infinite: the pairs
+        // are those of the finite ring without any that involves them.
+        let m = 120;
+        let mut pts: Vec<Point> = (0..m)
+            .map(|i| {
+                let t = std::f64::consts::TAU * i as f64 / m as f64;
+                let r = 1.0 + 0.45 * (9.0 * t).sin();
+                Point::new(r * t.cos(), r * t.sin())
+            })
+            .collect();
+        let pairs = |pts: &[Point]| {
+            let mut found = Vec::new();
+            each_near(&stack(pts), true, 0.2, |n| found.push((n.i0, n.i1, n.n)));
+            found
+        };
+        let bad = [3, 40];
+        let full: Vec<_> = pairs(&pts)
+            .into_iter()
+            .filter(|&(i0, i1, n)| ![i0, i1, n].iter().any(|k| bad.contains(k)))
+            .collect();
+        pts[3] = Point::new(f64::NAN, 0.5);
+        pts[40] = Point::new(f64::INFINITY, -0.5);
+        assert!(!full.is_empty());
+        assert_eq!(pairs(&pts), full);
     }
 
     #[test]
