@@ -4,8 +4,9 @@
 //! eigensolve of each is most of a large morph's time. With the crate feature `threads` (on in
 //! the command line's build) they run on two of rayon's threads, each solve itself on one
 //! thread; without it (wasm32 has no threads) one after the other. The matching uses the same
-//! two threads: the shape contexts beside eq. 9, and halves of the offset search's offsets and
-//! of the alignment's starts, each half combined so that the serial order's result comes back.
+//! two threads: each shape's contexts and halves of their χ² beside eq. 9, and halves of the
+//! offset search's offsets and of the alignment's starts, each half combined so that the
+//! serial order's result comes back.
 //! The results are the same either way: nothing is shared between the two.
 
 /// Runs `a` and `b`, on two threads with the feature `threads`, and returns both results.

@@ -123,16 +123,31 @@ fn soft_bin(x: f64, bins: usize, cyclic: bool) -> [(usize, f64); 2] {
 /// χ² distance ½ Σ_k (h_k − g_k)² / (h_k + g_k) between every row of `a` and every row of `b`
 /// (m × n; 0 for equal histograms, at most 1 for histograms summing to 1).
 pub fn chi_squared(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
-    // Column j of the result at once, bin by bin: for bin k, A's column k (its m histograms'
-    // k-th weights, contiguous in the column-major matrix) against B's weight g = b[(j, k)].
-    // Each entry still sums its bins in order k = 0, 1, …, so the result is the plain
-    // per-pair loop's bit for bit (a bin empty in both adds +0.0, which changes no sum of
-    // non-negative terms), but the m independent sums run in SIMD lanes: the per-pair loop
-    // was one long chain of dependent additions, and most of the shape contexts' time.
+    // Two halves of B's nodes side by side (crate::threads): each column is a sum of its own.
+    let (m, n) = (a.nrows(), b.nrows());
+    let half = n / 2;
+    let (early, late) = crate::threads::join(
+        || chi_squared_columns(a, b, 0..half),
+        || chi_squared_columns(a, b, half..n),
+    );
+    DMatrix::from_vec(m, n, [early, late].concat())
+}
+
+/// The columns `columns` of [`chi_squared`], column-major.
+fn chi_squared_columns(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    columns: std::ops::Range<usize>,
+) -> Vec<f64> {
+    // Column j at once, bin by bin: for bin k, A's column k (its m histograms' k-th weights,
+    // contiguous in the column-major matrix) against B's weight g = b[(j, k)]. Each entry
+    // still sums its bins in order k = 0, 1, …, so the result is the plain per-pair loop's
+    // bit for bit (a bin empty in both adds +0.0, which changes no sum of non-negative
+    // terms), but the m independent sums run in SIMD lanes: the per-pair loop was one long
+    // chain of dependent additions, and most of the shape contexts' time.
     let (m, bins) = (a.nrows(), a.ncols());
-    let mut out = DMatrix::zeros(m, b.nrows());
-    for (j, mut column) in out.column_iter_mut().enumerate() {
-        let sums = column.as_mut_slice();
+    let mut out = vec![0.0; m * columns.len()];
+    for (j, sums) in columns.zip(out.chunks_exact_mut(m.max(1))) {
         for k in 0..bins {
             let g = b[(j, k)];
             for (sum, &h) in sums.iter_mut().zip(a.column(k).as_slice()) {

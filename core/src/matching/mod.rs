@@ -461,11 +461,14 @@ pub fn modal_affinity(
         Method::Sequence => {
             // The contexts do not depend on the modes: side by side with eq. 9 on the second
             // thread (crate::threads), which eq. 9's offset search and the alignment share.
+            // Each shape's contexts, and χ² by halves of B's nodes, are tasks of their own: a
+            // thread done with its share takes one of the other's (rayon's work stealing).
             let (z, shape) = crate::threads::join(z, || {
-                context::chi_squared(
-                    &context::contexts(a.nodes, a.closed),
-                    &context::contexts(b.nodes, b.closed),
-                )
+                let (ca, cb) = crate::threads::join(
+                    || context::contexts(a.nodes, a.closed),
+                    || context::contexts(b.nodes, b.closed),
+                );
+                context::chi_squared(&ca, &cb)
             });
             let local = unit_mean(z?) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT;
             let turn = placement::turn_for(a.nodes, b.nodes, &local, a.closed && b.closed);
