@@ -126,11 +126,11 @@ pub struct MorphConfig {
     pub rigid: RigidMode,
     /// How nodes are matched when no matches are given (method.md §3).
     pub matching: MatchParams,
-    /// Approach criterion on the summed distance of the matched nodes to their partners,
-    /// pixels (the paper: 220 px over 59 nodes); default none.
+    /// Approach criterion on the summed distance of the nodes to their targets (method.md
+    /// §5-6), pixels (the paper: 220 px over 59 nodes); default none.
     pub stop_total: Option<f64>,
-    /// Approach criterion on the mean distance of the matched nodes to their partners,
-    /// pixels; default 3.7 (the paper's 220 px over 59 nodes).
+    /// Approach criterion on the mean distance of the nodes to their targets, pixels;
+    /// default 3.7 (the paper's 220 px over 59 nodes).
     pub stop_mean: Option<f64>,
     /// Equilibrium criterion: stop when no node moves more than this in a step, pixels;
     /// default 0.01. This and the approach thresholds shrink with a target of under 50 px
@@ -517,12 +517,11 @@ pub fn integrate(
         turn: *orientation,
         model,
         initial: &initial,
-        partners: &matches.pairs,
-        target: b,
+        targets: &targets.points,
     };
 
     let mut raw = recorder.record(&sim)?;
-    let first = shown(&raw, turn.as_ref(), &matches.pairs, b);
+    let first = shown(&raw, turn.as_ref(), &targets.points);
     if !first.is_finite() {
         return Err(DynamicsError::NonFiniteStart.into());
     }
@@ -553,7 +552,7 @@ pub fn integrate(
             t.advance();
         }
         raw = recorder.record(&sim)?;
-        let step = shown(&raw, turn.as_ref(), &matches.pairs, b);
+        let step = shown(&raw, turn.as_ref(), &targets.points);
         if !step.is_finite() {
             // The blown-up state is not recorded: the result holds finite numbers only.
             stop = Some(Stop::Diverged);
@@ -600,7 +599,7 @@ pub fn integrate(
     if let (Some(t), Some(last)) = (turn.as_mut(), steps.last_mut()) {
         if t.progress() < 1.0 && raw.t == last.t {
             t.finish();
-            *last = shown(&raw, Some(t), &matches.pairs, b);
+            *last = shown(&raw, Some(t), &targets.points);
         }
     }
     let quality = Quality::of_steps(&steps, a.closed);
@@ -1066,6 +1065,42 @@ mod tests {
         let r = elementary(&case, &MorphConfig::default());
         assert_eq!(r.stop, Stop::Approach);
         assert!(steps(&r) <= 15, "{}", steps(&r));
+    }
+
+    #[test]
+    fn a_morph_between_different_objects_ends_on_the_whole_target_outline() {
+        // Pairs of the different-object survey whose matching left a stretch of B (a T's foot,
+        // an E's arms) opposite no node of A before the alignment balanced what it leaves out
+        // (matching::criteria::BALANCE): the last state's outline cut across it, 0.44-0.87 of
+        // B's RMS radius from B's farthest node. Now every node of B lies near the last state's
+        // outline; what is left is the unmatched nodes' lag when the matched ones have
+        // arrived (0.01-0.15 of the radius on these pairs).
+        let shapes = synth::outlines(60);
+        let get = |name: &str| shapes.iter().find(|s| s.0 == name).unwrap().1.clone();
+        for (from, to) in [("superellipse", "T"), ("L", "E"), ("T", "E")] {
+            let (a, b) = (get(from), get(to));
+            let r = morph(&a, &b, None, &MorphConfig::default()).unwrap();
+            assert_eq!(r.stop, Stop::Approach, "{from} -> {to}");
+            let last = &r.steps.last().unwrap().nodes;
+            let m = last.len();
+            let off = |q: Point| {
+                (0..m)
+                    .map(|i| {
+                        let (p0, p1) = (last[i], last[(i + 1) % m]);
+                        let e = p1 - p0;
+                        let s =
+                            ((q - p0).dot(e) / e.norm2().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+                        (q - (p0 + e * s)).norm()
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let farthest = b.nodes.iter().map(|&q| off(q)).fold(0.0, f64::max);
+            let radius = b.normalization().scale;
+            assert!(
+                farthest < 0.2 * radius,
+                "{from} -> {to}: {farthest} px of {radius}"
+            );
+        }
     }
 
     #[test]

@@ -5,7 +5,7 @@ use crate::dynamics::rigid_path::RigidPath;
 use crate::dynamics::{loads, Distance, Integration};
 use crate::energy::strain_energy;
 use crate::fem::Model;
-use crate::geometry::{unstack, Normalization, Point, Shape, Turn};
+use crate::geometry::{unstack, Normalization, Point, Turn};
 use crate::Error;
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
@@ -23,9 +23,10 @@ pub struct Step {
     pub energy_local: Vec<f64>,
     /// Magnitude |R_i| of each node's load ("charge", eq. 20-21), normalised force.
     pub charges: Vec<f64>,
-    /// Summed distance of the matched nodes to their partners, pixels.
+    /// Summed distance of the nodes to their targets (a matched node's partner, an
+    /// unmatched node's point of the target, method.md §5), pixels.
     pub total_distance: f64,
-    /// Mean distance of the matched nodes to their partners, pixels.
+    /// Mean distance of the nodes to their targets, pixels.
     pub mean_distance: f64,
 }
 
@@ -36,8 +37,8 @@ pub(crate) struct Recorder<'a> {
     pub(crate) turn: Turn,
     pub(crate) model: &'a Model,
     pub(crate) initial: &'a DVector<f64>,
-    pub(crate) partners: &'a [(usize, usize)],
-    pub(crate) target: &'a Shape,
+    /// The target point of every node (dynamics::Targets), pixels.
+    pub(crate) targets: &'a [Point],
 }
 
 impl Recorder<'_> {
@@ -48,7 +49,7 @@ impl Recorder<'_> {
             .map(|p| self.frame.to_pixels(self.turn.apply(p)))
             .collect();
         let e = strain_energy(&self.model.stiffness, u)?;
-        let d = matched_distance(&nodes, self.partners, self.target);
+        let d = target_distance(&nodes, self.targets);
         Ok(Step {
             t: sim.time(),
             nodes,
@@ -80,26 +81,18 @@ pub(crate) fn distance_of(step: &Step) -> Distance {
     }
 }
 
-/// Summed and mean distance of the matched nodes to their partners, pixels.
-fn matched_distance(nodes: &[Point], pairs: &[(usize, usize)], target: &Shape) -> Distance {
-    let total: f64 = pairs
-        .iter()
-        .map(|&(i, j)| nodes[i].distance(target.nodes[j]))
-        .sum();
+/// Summed and mean distance of the nodes to their target points, pixels.
+fn target_distance(nodes: &[Point], targets: &[Point]) -> Distance {
+    let total: f64 = nodes.iter().zip(targets).map(|(p, t)| p.distance(*t)).sum();
     Distance {
         total,
-        mean: total / pairs.len().max(1) as f64,
+        mean: total / nodes.len().max(1) as f64,
     }
 }
 
 /// The recorded step as shown: the dynamics' own, or with [`crate::morph::RigidMode::Animate`] moved back
 /// by s⁻¹ and along s to the rigid path's progress, its distances to the target recomputed.
-pub(crate) fn shown(
-    step: &Step,
-    turn: Option<&RigidPath>,
-    pairs: &[(usize, usize)],
-    target: &Shape,
-) -> Step {
+pub(crate) fn shown(step: &Step, turn: Option<&RigidPath>, targets: &[Point]) -> Step {
     let Some(turn) = turn else {
         return step.clone();
     };
@@ -109,7 +102,7 @@ pub(crate) fn shown(
         .iter()
         .map(|&q| along.apply(turn.inverse().apply(q)))
         .collect();
-    let d = matched_distance(&nodes, pairs, target);
+    let d = target_distance(&nodes, targets);
     Step {
         nodes,
         total_distance: d.total,

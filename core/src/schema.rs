@@ -418,7 +418,7 @@ pub const STOP_TOTAL: Parameter = optional(number(
     Range::NON_NEGATIVE,
     "px",
     "§7, method.md §6",
-    "Stop when the summed distance of the matched nodes to their partners is at most this (the paper: 220 px over 59 nodes; for a target under 50 px RMS radius, this times its radius / 50 px). Empty: off.",
+    "Stop when the summed distance of the nodes to their targets (matched: the partner; unmatched: a point of B) is at most this (the paper: 220 px over 59 nodes; for a target under 50 px RMS radius, this times its radius / 50 px). Empty: off.",
 ));
 /// The approach criterion on the mean distance.
 pub const STOP_MEAN: Parameter = optional(number(
@@ -426,7 +426,7 @@ pub const STOP_MEAN: Parameter = optional(number(
     Range::NON_NEGATIVE,
     "px",
     "§7, method.md §6",
-    "Stop when the matched nodes are this close to their partners on average (the paper's 220 px over 59 nodes ≈ 3.7 px; for a target under 50 px RMS radius, this times its radius / 50 px). Empty: off.",
+    "Stop when the nodes are this close to their targets on average (matched: the partner; unmatched: a point of B) (the paper's 220 px over 59 nodes ≈ 3.7 px; for a target under 50 px RMS radius, this times its radius / 50 px). Empty: off.",
 ));
 /// The equilibrium criterion.
 pub const EQUILIBRIUM: Parameter = number(

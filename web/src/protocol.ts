@@ -344,7 +344,7 @@ export interface ProgressReply {
   readonly kind: 'progress';
   /** Steps recorded, or frames encoded. */
   readonly step: number;
-  /** The morph's mean distance to the partners (px); `null` for an export. */
+  /** The morph's mean distance of the nodes to their targets (px); `null` for an export. */
   readonly meanDistance: number | null;
   /** The step limit, or the number of frames. */
   readonly maxSteps: number;

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Stop {
-    /// The matched nodes came within the approach threshold of their targets.
+    /// The nodes came within the approach threshold of their targets.
     Approach,
     /// The shape stopped moving: the largest node displacement of a step fell below the
     /// equilibrium tolerance (the loads balance the elastic forces, maybe short of the target).
@@ -26,11 +26,12 @@ pub enum Stop {
 /// The stop criteria and their thresholds (method.md §6). Distances are in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Criteria {
-    /// Approach: stop when the summed distance of the matched nodes to their partners is at
-    /// most this (px; the paper uses 220 px over 59 nodes).
+    /// Approach: stop when the summed distance of the nodes to their targets (method.md §5:
+    /// the matched nodes' partners, the unmatched nodes' points of B) is at most this (px;
+    /// the paper uses 220 px over 59 nodes).
     pub total_px: Option<f64>,
-    /// Approach: stop when the mean distance of the matched nodes to their partners is at
-    /// most this (px; the paper's 220 px over 59 nodes is 3.7 px).
+    /// Approach: stop when the mean distance of the nodes to their targets is at most this
+    /// (px; the paper's 220 px over 59 nodes is 3.7 px).
     pub mean_px: Option<f64>,
     /// Equilibrium: stop when no node moved more than this in the last step (px).
     pub equilibrium_px: f64,
@@ -49,12 +50,12 @@ pub struct Criteria {
 /// elementary survey's 100 and 300 px shapes), so their thresholds stay the pixels measured.
 pub const REFERENCE_RADIUS: f64 = 50.0;
 
-/// Distance of the current shape to the target over the matched nodes, in pixels.
+/// Distance of the current shape to its targets over every node, in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Distance {
-    /// Σ over matched nodes of |X_i − X₂,ᵢ'| (px).
+    /// Σ over the nodes of |X_i − T_i|, T_i node i's target (px).
     pub total: f64,
-    /// `total` divided by the number of matched nodes (px).
+    /// `total` divided by the number of nodes (px).
     pub mean: f64,
 }
 

@@ -180,6 +180,20 @@ pub const GAP: f64 = 0.3;
 /// cost and almost nothing is matched (at GAP 0.25 without it, one survey pair kept 0 pairs).
 pub const LEAST_GAP: f64 = 0.6;
 
+/// Extra cost, in gaps, of a node that [`sequence`] leaves out alone rather than beside one
+/// of the other shape's: between two consecutive pairs a run of a nodes of A and b of B left
+/// out costs (a + b + BALANCE |a − b|) gaps. An unbalanced run is where a morph goes wrong:
+/// B's nodes left out opposite none of A's are a stretch of B's outline that no node of A is
+/// pulled onto, so the morph ends on a chord across it (a T's foot cut off, an E's arms), and
+/// A's left out opposite none of B's are pulled onto one edge of B and pile up there.
+/// Measured on the different-object survey's 56 pairs (`examples/different_objects_survey.rs`)
+/// at 60 / 120 nodes, with the approach criterion on every node (method.md §6): B's node
+/// farthest from the last state's outline is over a tenth of B's RMS radius away on 25 / 19
+/// pairs at 0, 14 / 11 at 0.25, 11 / 5 at 0.5 and 4 / 1 at 1, and the last state has edges
+/// under a fifth of B's spacing on 28 / 44 pairs at 0 and 1 / 2 at 1; the stretched pairs of
+/// `examples/match_survey.rs` are right on 75.3 %, 75.3 %, 74.8 % and 74.4 % of their pairs.
+pub const BALANCE: f64 = 1.0;
+
 /// Candidate starts of the cyclic alignment: the best few cyclic shifts of the even diagonal,
 /// each tried with its neighbours within [`START_WINDOW`] of B's nodes.
 const STARTS: usize = 3;
@@ -188,8 +202,10 @@ const STARTS: usize = 3;
 const START_WINDOW: f64 = 0.05;
 
 /// Order-preserving alignment of the two contours (Needleman–Wunsch on Z): pairs (i, j) in
-/// increasing order of both, each node in at most one pair, every node left out costing
-/// max([`GAP`] × mean Z, [`LEAST_GAP`] × mean row minimum of Z), and the total of the pairs' Z and the gaps least. Unlike [`ordered`],
+/// increasing order of both, each node in at most one pair, every node left out costing a gap
+/// of max([`GAP`] × mean Z, [`LEAST_GAP`] × mean row minimum of Z), and (1 + [`BALANCE`])
+/// gaps when no node of the other shape is left out beside it, and the total of the pairs' Z
+/// and the gaps least. Unlike [`ordered`],
 /// nodes of either shape may be left out, so a stretch of B with more nodes than the same stretch
 /// of A (an uneven deformation, a different sampling) skips nodes where it has them. For closed
 /// contours B's numbering may start anywhere: the starts tried are those around the best cyclic
@@ -292,11 +308,14 @@ fn align_from(rows: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usiz
     let (n, m) = rows.shape();
     let width = n + 1;
     // acc[i * width + j]: least cost of aligning A's first i nodes with B's first j (from s);
-    // step: 0 pair, 1 A left out, 2 B left out.
+    // step: 0 pair, 1 A left out, 2 B left out, 3 both left out.
     let mut acc = vec![0.0; (m + 1) * width];
     let mut step = vec![0u8; (m + 1) * width];
+    // A node left out beside one of the other shape's (step 3, both left out) costs a gap;
+    // one left out alone costs (1 + BALANCE) gaps.
+    let (both, one) = (2.0 * gap, gap * (1.0 + BALANCE));
     for j in 1..=n {
-        acc[j] = j as f64 * gap;
+        acc[j] = j as f64 * one;
         step[j] = 2;
     }
     for i in 1..=m {
@@ -307,21 +326,24 @@ fn align_from(rows: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usiz
         let above = &above[(i - 1) * width..];
         let here = &mut here[..width];
         let how = &mut step[i * width..(i + 1) * width];
-        here[0] = i as f64 * gap;
+        here[0] = i as f64 * one;
         how[0] = 1;
         let mut left = here[0];
         for (before, part) in [(0, &row[s..]), (n - s, &row[..s])] {
             for (k, &z) in part.iter().enumerate() {
                 let j = before + k + 1;
                 let pair = above[j - 1] + z;
-                let skip_a = above[j] + gap;
-                let skip_b = left + gap;
+                let skip_a = above[j] + one;
+                let skip_b = left + one;
                 // The pair when it is at most both skips, else the lesser skip, A's on a tie.
-                let (skip, skipped) = if skip_a <= skip_b {
+                let (mut skip, mut skipped) = if skip_a <= skip_b {
                     (skip_a, 1)
                 } else {
                     (skip_b, 2)
                 };
+                if above[j - 1] + both < skip {
+                    (skip, skipped) = (above[j - 1] + both, 3);
+                }
                 let (cost, way) = if pair <= skip {
                     (pair, 0)
                 } else {
@@ -343,7 +365,11 @@ fn align_from(rows: &DMatrix<f64>, s: usize, gap: f64) -> (f64, Vec<(usize, usiz
                 j -= 1;
             }
             1 => i -= 1,
-            _ => j -= 1,
+            2 => j -= 1,
+            _ => {
+                i -= 1;
+                j -= 1;
+            }
         }
     }
     (acc[m * width + n], pairs)
@@ -410,6 +436,72 @@ mod tests {
         // Open contours do not wrap.
         let open = sequence(&planted(6, 6, &|i| i), false);
         assert_eq!(open, (0..6).map(|i| (i, i)).collect::<Vec<_>>());
+    }
+
+    /// The cost [`sequence`]'s doc gives an alignment `pairs` (increasing) of m and n nodes:
+    /// the pairs' Z, and each run of a of A's and b of B's nodes left out between two pairs
+    /// (or before the first, after the last) (a + b + BALANCE |a − b|) gaps.
+    fn documented_cost(z: &DMatrix<f64>, pairs: &[(usize, usize)], gap: f64) -> f64 {
+        let (m, n) = z.shape();
+        let mut ends = vec![(-1i64, -1i64)];
+        ends.extend(pairs.iter().map(|&(i, j)| (i as i64, j as i64)));
+        ends.push((m as i64, n as i64));
+        let runs: f64 = ends
+            .windows(2)
+            .map(|w| {
+                let (a, b) = ((w[1].0 - w[0].0 - 1) as f64, (w[1].1 - w[0].1 - 1) as f64);
+                a + b + BALANCE * (a - b).abs()
+            })
+            .sum();
+        pairs.iter().map(|&(i, j)| z[(i, j)]).sum::<f64>() + runs * gap
+    }
+
+    #[test]
+    fn the_alignment_is_the_least_of_the_documented_cost_over_every_alignment() {
+        // Every order-keeping set of pairs of 5 × 6 nodes (from B's first node on), costed as
+        // the doc says, against the dynamic programme's least cost and its own pairs' cost.
+        fn every(
+            i: usize,
+            j: usize,
+            m: usize,
+            n: usize,
+            so_far: &mut Vec<(usize, usize)>,
+            out: &mut Vec<Vec<(usize, usize)>>,
+        ) {
+            out.push(so_far.clone());
+            for a in i..m {
+                for b in j..n {
+                    so_far.push((a, b));
+                    every(a + 1, b + 1, m, n, so_far, out);
+                    so_far.pop();
+                }
+            }
+        }
+        let (m, n) = (5, 6);
+        let mut all = Vec::new();
+        every(0, 0, m, n, &mut Vec::new(), &mut all);
+        for seed in 0..20u64 {
+            let z = DMatrix::from_fn(m, n, |i, j| {
+                let h = (i as u64 * 31 + j as u64 * 17 + seed * 101) % 23;
+                h as f64 / 23.0
+            });
+            let gap = 0.15 + 0.02 * seed as f64;
+            let least = all
+                .iter()
+                .map(|p| documented_cost(&z, p, gap))
+                .fold(f64::INFINITY, f64::min);
+            let (cost, mut pairs) = align_from(&z.transpose(), 0, gap);
+            pairs.sort_unstable();
+            // Sums of a dozen terms in another order: equal to a few ulps.
+            assert!(
+                (cost - least).abs() < 1e-12,
+                "seed {seed}: {cost} vs {least}"
+            );
+            assert!(
+                (documented_cost(&z, &pairs, gap) - least).abs() < 1e-12,
+                "seed {seed}"
+            );
+        }
     }
 
     #[test]

@@ -997,15 +997,18 @@ mod tests {
     fn sequence_keeps_the_image_up_between_different_objects() {
         // Z and the shape contexts alone paired L with T half a turn apart (the blend of those
         // pairs passes through a point); with the placement cost the pairs' own turn stays
-        // small on every different-object pair of the stretch module. 45°: the largest turn
-        // measured without placement on these pairs was 170° (L → T), with it 35° (blob → L).
+        // well short of that on every different-object pair of the stretch module. Measured:
+        // 170° (L → T) without placement; with it 37° (blob → L) at most before the alignment
+        // balanced what it leaves out (criteria::BALANCE), and since then 46.5° (L → T and
+        // T → L, 21-22° before: more of the L is now pulled onto the T's bar), 21° the next.
+        // 60° is a third of the half turn this guards against.
         for (na, nb) in crate::stretch::DIFFERENT {
             let a = crate::stretch::outline(na, 60).unwrap();
             let b = crate::stretch::outline(nb, 60).unwrap();
             let found = default_matches(&a, &b);
             let turn = placement::turn_of(&a.nodes, &b.nodes, &found.pairs);
             let angle = turn.sin.atan2(turn.cos).abs().to_degrees();
-            assert!(angle < 45.0, "{na} -> {nb}: pairs turned by {angle:.0}°");
+            assert!(angle < 60.0, "{na} -> {nb}: pairs turned by {angle:.0}°");
         }
     }
 

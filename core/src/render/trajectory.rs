@@ -21,7 +21,7 @@ pub struct StepData<'a> {
     /// Magnitude of the load on each node |R_i| (eq. 20-21); may be empty when not colouring
     /// by it.
     pub charges: &'a [f64],
-    /// Mean distance of the matched nodes to their targets, in pixels.
+    /// Mean distance of the nodes to their targets, in pixels.
     pub mean_distance: f64,
 }
 

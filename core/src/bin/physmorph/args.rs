@@ -417,14 +417,14 @@ pub struct DynamicsArgs {
 #[derive(Debug, Clone, Args)]
 #[command(next_help_heading = "Stop criteria")]
 pub struct StopArgs {
-    /// Approach (paper §7): stop when the summed distance of the matched nodes to their
-    /// targets is at most PX pixels (the paper: 220 px over 59 nodes), or `none`.
+    /// Approach (paper §7): stop when the summed distance of the nodes to their targets
+    /// (matched: the partner; unmatched: a point of B's outline) is at most PX pixels (the paper: 220 px over 59 nodes), or `none`.
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_total),
           value_parser = limit(schema::STOP_TOTAL))]
     pub stop_total: Limit,
 
-    /// Approach (paper §7): stop when the mean distance of the matched nodes to their
-    /// targets is at most PX pixels (the paper's 220 px over 59 nodes), or `none`. This, the
+    /// Approach (paper §7): stop when the mean distance of the nodes to their targets is at
+    /// most PX pixels (the paper's 220 px over 59 nodes), or `none`. This, the
     /// total and the equilibrium shrink with a target under 50 px RMS radius, × its radius
     /// / 50 px (method.md §6).
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_mean),

@@ -52,7 +52,7 @@ pub struct Outcome {
     /// Integration steps taken.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steps: Option<usize>,
-    /// Mean distance of the matched nodes to their targets at the end, pixels.
+    /// Mean distance of the nodes to their targets at the end, pixels.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mean_distance: Option<f64>,
     /// How the morph went, in words.
