@@ -18,16 +18,25 @@
 //! for the node-wise linear blend (1 − t) a_i + t T_i of the same matches (T_i the target of
 //! node i, method.md §5) at t = 0, 1/20, …, 1. The last lines count the pairs that arrive
 //! within 60 steps, those whose self-contact was released to arrive, and the fold-free
-//! pairs of each. `pair` runs that one pair only, and
+//! pairs of each. The end gap is the distance from B's node farthest from the last state's
+//! outline to that outline, in B's RMS radii: a stretch of B that no node reached (a T's foot
+//! cut off by a chord) shows there, and the last line counts the pairs within a tenth.
+//! `pair` runs that one pair only, and
 //! `dump` writes its whole result there (the CLI's JSON), to look at one pair's steps.
 
 use physmorph::contour::{from_rgba, ContourParams};
 use physmorph::dynamics::Targets;
+use physmorph::geometry::distance_to_polyline;
 use physmorph::matching::Method;
 use physmorph::morph::{morph, MorphConfig, MorphResult};
 use physmorph::quality::{linear_blend, Quality};
 use physmorph::synth::outlines;
 use physmorph::Shape;
+
+/// The end gap (B's node farthest from the last state's outline, in B's RMS radii) up to
+/// which a morph counts as ending on B's whole outline: a tenth of the radius, more than the
+/// approach criterion's 3.7 px a node leaves on these 75-101 px objects.
+const END_GAP: f64 = 0.1;
 use serde_json::{Map, Value};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -62,10 +71,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         shapes.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
     );
     println!(
-        "{:<26} {:>5} {:<12} {:>8} {:>8} {:>9} {:>8}",
-        "pair", "steps", "stop", "settled", "released", "fold-free", "blend"
+        "{:<26} {:>5} {:<12} {:>8} {:>8} {:>9} {:>8} {:>7}",
+        "pair", "steps", "stop", "settled", "released", "fold-free", "blend", "end gap"
     );
     let (mut total, mut arrived, mut free, mut blend_free, mut released) = (0, 0, 0, 0, 0);
+    let (mut on_b, mut gaps) = (0, Vec::new());
     let mut all_steps = Vec::new();
     for (na, a) in &shapes {
         for (nb, b) in &shapes {
@@ -97,8 +107,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let bq = Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?;
             let blend_ok = bq.first_self_intersection.is_none();
             blend_free += usize::from(blend_ok);
+            // B's node farthest from the last state's outline, in B's RMS radii.
+            let last = &r.steps[steps].nodes;
+            let gap = b
+                .nodes
+                .iter()
+                .map(|&q| distance_to_polyline(q, last, b.closed))
+                .fold(0.0, f64::max)
+                / b.normalization().scale;
+            on_b += usize::from(gap <= END_GAP);
+            gaps.push(gap);
             println!(
-                "{:<26} {steps:>5} {:<12} {:>8} {:>8} {:>9} {:>8}",
+                "{:<26} {steps:>5} {:<12} {:>8} {:>8} {:>9} {:>8} {gap:>7.3}",
                 name,
                 format!("{:?}", r.stop),
                 r.settled_from.map_or("-".to_string(), |s| s.to_string()),
@@ -118,6 +138,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("arrive within 60 steps: {arrived} of {total}");
     println!("self-contact released to arrive: {released} of {total}");
     println!("fold-free: physmorph {free} of {total}, node-wise linear blend of the same matches {blend_free} of {total}");
+    gaps.sort_by(f64::total_cmp);
+    println!(
+        "end on B's whole outline (every node of B within {END_GAP} of B's RMS radius of the last state's outline): {on_b} of {total}, end gap median {:.3}, largest {:.3}",
+        gaps.get(gaps.len() / 2).copied().unwrap_or(0.0),
+        gaps.last().copied().unwrap_or(0.0)
+    );
     Ok(())
 }
 

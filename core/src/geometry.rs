@@ -429,6 +429,30 @@ pub fn signed_area(points: &[Point]) -> f64 {
         * 0.5
 }
 
+/// The distance from `p` to the polyline `points` (closed: the last point joins the first),
+/// in the points' units: to the nearest point of its nearest segment; the distance to the one
+/// point of a single-point polyline, infinite for an empty one.
+pub fn distance_to_polyline(p: Point, points: &[Point], closed: bool) -> f64 {
+    let m = points.len();
+    if m == 1 {
+        return p.distance(points[0]);
+    }
+    let segments = if closed { m } else { m.saturating_sub(1) };
+    (0..segments)
+        .map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % m]);
+            let ab = b - a;
+            let len2 = ab.norm2();
+            let s = if len2 > 0.0 {
+                ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            p.distance(a + ab * s)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// True when two non-adjacent segments of the polyline cross (exact orientation tests).
 ///
 /// A sweep over x: segments sorted by their left end, each tested only against the ones after
@@ -576,6 +600,36 @@ impl Normalization {
 mod tests {
     use super::*;
 
+    #[test]
+    fn distance_to_a_polyline_is_to_its_nearest_segment() {
+        let square = [
+            Point::new(0.0, 0.0),
+            Point::new(2.0, 0.0),
+            Point::new(2.0, 2.0),
+            Point::new(0.0, 2.0),
+        ];
+        // Inside, nearest the left side; beyond a corner; on an edge.
+        assert_eq!(
+            distance_to_polyline(Point::new(0.5, 1.0), &square, true),
+            0.5
+        );
+        assert_eq!(
+            distance_to_polyline(Point::new(5.0, 6.0), &square, true),
+            5.0
+        );
+        assert_eq!(
+            distance_to_polyline(Point::new(1.0, 2.0), &square, true),
+            0.0
+        );
+        // Open, the closing side 3-0 is not there: (-1, 1) is nearest the corner (0, 0).
+        let open = distance_to_polyline(Point::new(-1.0, 1.0), &square, false);
+        assert!((open - 2f64.sqrt()).abs() < 1e-15);
+        assert_eq!(
+            distance_to_polyline(Point::new(3.0, 4.0), &square[..1], true),
+            5.0
+        );
+        assert!(distance_to_polyline(Point::new(3.0, 4.0), &[], true).is_infinite());
+    }
     #[test]
     fn a_turn_s_inverse_undoes_it() {
         for angle in [0.0, 0.4, -2.5, 3.1] {

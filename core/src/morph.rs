@@ -1082,19 +1082,11 @@ mod tests {
             let r = morph(&a, &b, None, &MorphConfig::default()).unwrap();
             assert_eq!(r.stop, Stop::Approach, "{from} -> {to}");
             let last = &r.steps.last().unwrap().nodes;
-            let m = last.len();
-            let off = |q: Point| {
-                (0..m)
-                    .map(|i| {
-                        let (p0, p1) = (last[i], last[(i + 1) % m]);
-                        let e = p1 - p0;
-                        let s =
-                            ((q - p0).dot(e) / e.norm2().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
-                        (q - (p0 + e * s)).norm()
-                    })
-                    .fold(f64::INFINITY, f64::min)
-            };
-            let farthest = b.nodes.iter().map(|&q| off(q)).fold(0.0, f64::max);
+            let farthest = b
+                .nodes
+                .iter()
+                .map(|&q| crate::geometry::distance_to_polyline(q, last, true))
+                .fold(0.0, f64::max);
             let radius = b.normalization().scale;
             assert!(
                 farthest < 0.2 * radius,
