@@ -32,12 +32,12 @@ use physmorph::morph::{morph, MorphConfig, MorphResult};
 use physmorph::quality::{linear_blend, Quality};
 use physmorph::synth::outlines;
 use physmorph::Shape;
+use serde_json::{Map, Value};
 
 /// The end gap (B's node farthest from the last state's outline, in B's RMS radii) up to
 /// which a morph counts as ending on B's whole outline: a tenth of the radius, more than the
 /// approach criterion's 3.7 px a node leaves on these 75-101 px objects.
 const END_GAP: f64 = 0.1;
-use serde_json::{Map, Value};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut nodes = 60;
@@ -75,7 +75,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "pair", "steps", "stop", "settled", "released", "fold-free", "blend", "end gap"
     );
     let (mut total, mut arrived, mut free, mut blend_free, mut released) = (0, 0, 0, 0, 0);
-    let (mut on_b, mut gaps) = (0, Vec::new());
+    let mut gaps = Vec::new();
     let mut all_steps = Vec::new();
     for (na, a) in &shapes {
         for (nb, b) in &shapes {
@@ -115,7 +115,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .map(|&q| distance_to_polyline(q, last, b.closed))
                 .fold(0.0, f64::max)
                 / b.normalization().scale;
-            on_b += usize::from(gap <= END_GAP);
             gaps.push(gap);
             println!(
                 "{:<26} {steps:>5} {:<12} {:>8} {:>8} {:>9} {:>8} {gap:>7.3}",
@@ -139,6 +138,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("self-contact released to arrive: {released} of {total}");
     println!("fold-free: physmorph {free} of {total}, node-wise linear blend of the same matches {blend_free} of {total}");
     gaps.sort_by(f64::total_cmp);
+    let on_b = gaps.iter().filter(|&&g| g <= END_GAP).count();
     println!(
         "end on B's whole outline (every node of B within {END_GAP} of B's RMS radius of the last state's outline): {on_b} of {total}, end gap median {:.3}, largest {:.3}",
         gaps.get(gaps.len() / 2).copied().unwrap_or(0.0),

@@ -4,7 +4,7 @@
 //! fixture `tests/fixtures/photo_like.jpg` and the page's end-to-end test use them. Seeded, so a
 //! seed always gives the same picture on every platform.
 
-use crate::geometry::Point;
+use crate::geometry::{distance_to_polyline, Point};
 
 /// A deterministic noise source (xorshift64*), uniform in [0, 1).
 pub(crate) struct Noise(pub(crate) u64);
@@ -99,16 +99,6 @@ pub fn picture(w: u32, h: u32, blob: Blob, colour: [f64; 3], seed: u64) -> Vec<u
 /// polygon `b` (a's edges sampled every 0.1 px, each sample's distance to b's edges): how much
 /// of an outline follows a true boundary.
 pub fn share_within(a: &[Point], b: &[Point], within: f64) -> f64 {
-    let distance = |p: Point| {
-        (0..b.len())
-            .map(|i| {
-                let (u, v) = (b[i], b[(i + 1) % b.len()]);
-                let e = v - u;
-                let t = ((p - u).dot(e) / e.norm2()).clamp(0.0, 1.0);
-                (u + e * t).distance(p)
-            })
-            .fold(f64::INFINITY, f64::min)
-    };
     let (mut near, mut total) = (0.0, 0.0);
     for i in 0..a.len() {
         let (u, v) = (a[i], a[(i + 1) % a.len()]);
@@ -117,7 +107,7 @@ pub fn share_within(a: &[Point], b: &[Point], within: f64) -> f64 {
         for k in 0..steps {
             let q = u.lerp(v, (k as f64 + 0.5) / steps as f64);
             total += len / steps as f64;
-            if distance(q) <= within {
+            if distance_to_polyline(q, b, true) <= within {
                 near += len / steps as f64;
             }
         }

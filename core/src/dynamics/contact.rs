@@ -272,17 +272,9 @@ fn energy_of_pairs(pairs: &[Near], kappa: f64, dhat: f64) -> f64 {
     kappa * e
 }
 
-/// The barrier's nodal forces −∇(κ Σ b) on the stacked positions `x` ([x…, y…], normalised
-/// units) of a contour (closed or open), with stiffness `kappa` and reach `dhat`: a vector in
-/// the same layout.
-pub fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<f64> {
-    if kappa == 0.0 {
-        return DVector::zeros(x.len());
-    }
-    forces_of_pairs(&near_pairs(x, closed, dhat), x.len() / 2, kappa, dhat)
-}
-
-/// −∇(κ Σ b) over `pairs` of a contour of `m` nodes (see [`forces`]).
+/// The barrier's nodal forces −∇(κ Σ b) over the node-edge pairs `pairs` ([`near_pairs`]) of
+/// a contour of `m` nodes, with stiffness `kappa` and reach `dhat`: a vector in the stacked
+/// layout [x…, y…] of the positions (normalised units).
 fn forces_of_pairs(pairs: &[Near], m: usize, kappa: f64, dhat: f64) -> DVector<f64> {
     let mut f = DVector::zeros(2 * m);
     for &Near {
@@ -439,6 +431,12 @@ impl Incremental<'_> {
 mod tests {
     use super::*;
     use crate::geometry::stack;
+
+    /// The barrier's nodal forces on the stacked positions `x` of a contour, as
+    /// [`Incremental::minimise`] takes them from the pairs its energy found.
+    fn forces(x: &DVector<f64>, closed: bool, kappa: f64, dhat: f64) -> DVector<f64> {
+        forces_of_pairs(&near_pairs(x, closed, dhat), x.len() / 2, kappa, dhat)
+    }
 
     /// A thin U whose node 5, on the right arm, sits `gap` from the edge 1-2 of the left arm
     /// (x = 0).

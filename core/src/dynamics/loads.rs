@@ -397,16 +397,7 @@ mod tests {
         // A square of 16 nodes onto a flower of 40: four matched corners, the rest between.
         let (a, b, pairs) = square_onto_flower();
         let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
-        let on_outline = |p: Point| {
-            (0..40)
-                .map(|j| {
-                    let (q, r) = (b.nodes[j], b.nodes[(j + 1) % 40]);
-                    let d = r - q;
-                    let f = ((p - q).dot(d) / d.norm2()).clamp(0.0, 1.0);
-                    p.distance(q + d * f)
-                })
-                .fold(f64::INFINITY, f64::min)
-        };
+        let on_outline = |p: Point| crate::geometry::distance_to_polyline(p, &b.nodes, true);
         // Every target on B's polygon, to rounding of the arc walk (1e-9 of a size of 20).
         for p in &t.points {
             assert!(on_outline(*p) < 1e-9, "{p:?}");
