@@ -477,7 +477,7 @@ pub const PARAMETERS: &[Parameter] = &[
         "unmatched",
         &["contour", "paper"],
         "eq. 21, method.md §5",
-        "Where unmatched nodes are pulled: contour puts each on B's outline between its matched neighbours' partners at its share of the arc, so the morph ends on B's outline; paper is eq. 21, a weighted mean of B's nodes between the partners.",
+        "Where unmatched nodes are pulled: contour puts the nodes between two matched neighbours on B's outline between their partners, on B's own nodes there first (its corners when they are fewer), the rest at their shares of the arc, so the morph ends on B's outline; paper is eq. 21, a weighted mean of B's nodes between the partners.",
     ),
     DT,
     DAMPING_LOW,

@@ -6,10 +6,13 @@
 //! (A ↔ A', C ↔ C'), a point of the target between A' and C', by one of two rules
 //! ([`Unmatched`]).
 //!
-//! **Along the contour** (the default): the point of the target's contour from A' to C' at B's
-//! share of the arc length from A to C. Every target then lies on the target's outline, so the
-//! morph ends on B's outline, not on chords or inside it, and the image morph's last frame is
-//! B itself (method.md §9).
+//! **Along the contour** (the default): the unmatched nodes between A and C are placed as one
+//! run on the target's stretch from A' to C' ([`super::runs`]): on the stretch's own nodes
+//! first (each of them taken when the run has as many nodes or more, its corners when it has
+//! fewer), the rest at their shares of the arc length from A to C between their placed
+//! neighbours. Every target then lies on the target's outline, so the morph ends on B's
+//! outline, not on chords or inside it, and the image morph's last frame is B itself
+//! (method.md §9).
 //!
 //! **Eq. 21** (`paper`): a point built from the target nodes B' between A' and C':
 //!
@@ -70,8 +73,9 @@ impl Loads {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Unmatched {
-    /// Along the target's contour between its matched neighbours' partners, at its share of
-    /// the arc between those neighbours: the morph ends on the target's outline.
+    /// Along the target's contour between its matched neighbours' partners: the run of
+    /// unmatched nodes between them on the target's own nodes there first, the rest at their
+    /// shares of the arc ([`super::runs`]): the morph ends on the target's outline.
     #[default]
     Contour,
     /// The paper's eq. 21: a weighted mean of the target nodes between the partners, which
@@ -161,11 +165,15 @@ impl Targets {
         let matched: Vec<(usize, usize)> = (0..m)
             .filter_map(|i| partner[i].map(|j| (i, if reversed { back(j) } else { j })))
             .collect();
+        let runs = match rule {
+            Unmatched::Contour => along_contour(initial, &walked, &matched),
+            Unmatched::Paper => Vec::new(),
+        };
         let points = (0..m)
             .map(|i| match partner[i] {
                 Some(j) => target.nodes[j],
                 None => match rule {
-                    Unmatched::Contour => along_contour(initial, &walked, &matched, i),
+                    Unmatched::Contour => runs[i].unwrap_or(walked.nodes[0]),
                     Unmatched::Paper => unmatched_target(initial, &walked, &matched, i),
                 },
             })
@@ -267,42 +275,75 @@ fn at_arc(points: &[Point], closed: bool, from: usize, s: f64) -> Point {
     points[i]
 }
 
-/// Target of the unmatched node `b` along the target's contour (module documentation);
-/// `matched` lists the (node, partner) pairs in contour order, at least one.
-fn along_contour(initial: &Shape, target: &Shape, matched: &[(usize, usize)], b: usize) -> Point {
+/// Targets of the unmatched nodes along the target's contour (module documentation), `None`
+/// for the matched ones; `matched` lists the (node, partner) pairs in contour order, at least
+/// one. The nodes between two matched neighbours are placed as one run ([`super::runs`]);
+/// on an open contour those before the first (after the last) matched node at their shares
+/// of the arc from the contour's start (to its end).
+fn along_contour(
+    initial: &Shape,
+    target: &Shape,
+    matched: &[(usize, usize)],
+) -> Vec<Option<Point>> {
     let (x1, x2) = (&initial.nodes, &target.nodes);
+    let (m, n) = (x1.len(), x2.len());
     let closed = initial.closed && target.closed;
-    let next = matched.iter().copied().find(|&(i, _)| i > b);
-    let prev = matched.iter().rev().copied().find(|&(i, _)| i < b);
     let share = |done: f64, all: f64| if all > 0.0 { done / all } else { 0.5 };
-    if !closed {
-        return match (prev, next) {
-            (None, Some((c, cp))) => {
-                let f = share(arc(x1, false, 0, b, false), arc(x1, false, 0, c, false));
-                at_arc(x2, false, 0, f * arc(x2, false, 0, cp, false))
-            }
-            (Some((a, ap)), None) => {
-                let (m, n) = (x1.len(), x2.len());
-                let f = share(arc(x1, false, a, b, false), arc(x1, false, a, m - 1, false));
-                at_arc(x2, false, ap, f * arc(x2, false, ap, n - 1, false))
-            }
-            (Some((a, ap)), Some((c, cp))) => {
-                let f = share(arc(x1, false, a, b, false), arc(x1, false, a, c, false));
-                let (lo, hi) = (ap.min(cp), ap.max(cp));
-                let along = arc(x2, false, lo, hi, false);
-                if ap <= cp {
-                    at_arc(x2, false, ap, f * along)
-                } else {
-                    at_arc(x2, false, cp, (1.0 - f) * along)
-                }
-            }
-            (None, None) => x2[0],
+    let mut out = vec![None; m];
+    let count = matched.len();
+    for r in 0..if closed { count } else { count - 1 } {
+        let (a, ap) = matched[r];
+        let (c, cp) = matched[(r + 1) % count];
+        // The run: A's nodes strictly between a and c (all but a when it is the only one).
+        let run: Vec<usize> = (1..m)
+            .map(|k| (a + k) % m)
+            .take_while(|&i| i != c)
+            .collect();
+        if run.is_empty() {
+            continue;
+        }
+        let total = arc(x1, closed, a, c, a == c);
+        let shares: Vec<f64> = run
+            .iter()
+            .map(|&i| share(arc(x1, closed, a, i, false), total))
+            .collect();
+        // The target's stretch from A' to C' the way A runs, its own nodes between.
+        let stretch: Vec<Point> = if closed {
+            let steps = if ap == cp && a == c {
+                n
+            } else {
+                (cp + n - ap) % n
+            };
+            (0..=steps).map(|k| x2[(ap + k) % n]).collect()
+        } else if ap <= cp {
+            x2[ap..=cp].to_vec()
+        } else {
+            x2[cp..=ap].iter().rev().copied().collect()
         };
+        for (&i, t) in run.iter().zip(super::runs::place(&shares, &stretch)) {
+            out[i] = Some(t);
+        }
     }
-    let (a, ap) = prev.unwrap_or(matched[matched.len() - 1]);
-    let (c, cp) = next.unwrap_or(matched[0]);
-    let f = share(arc(x1, true, a, b, false), arc(x1, true, a, c, a == c));
-    at_arc(x2, true, ap, f * arc(x2, true, ap, cp, a == c))
+    if !closed {
+        let (first, firstp) = matched[0];
+        let (last, lastp) = matched[count - 1];
+        for (b, t) in out.iter_mut().enumerate() {
+            if b < first {
+                let f = share(arc(x1, false, 0, b, false), arc(x1, false, 0, first, false));
+                *t = Some(at_arc(x2, false, 0, f * arc(x2, false, 0, firstp, false)));
+            } else if b > last {
+                let all = arc(x1, false, last, m - 1, false);
+                let f = share(arc(x1, false, last, b, false), all);
+                *t = Some(at_arc(
+                    x2,
+                    false,
+                    lastp,
+                    f * arc(x2, false, lastp, n - 1, false),
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// Target nodes strictly between `from` and `to` walking forward (the whole contour but
@@ -433,6 +474,24 @@ mod tests {
         let one = Targets::new(&a, &b, &[(3, 7)], Unmatched::Contour).unwrap();
         assert_eq!(one.points[3], b.nodes[7]);
         assert!(one.points.iter().all(|&p| on_outline(p) < 1e-9));
+    }
+
+    #[test]
+    fn along_the_contour_runs_land_on_the_target_s_own_nodes() {
+        // Square (16) onto flower (40), four corners matched: runs of 3 nodes for stretches of
+        // 9 flower nodes go onto 3 of those nodes (runs.rs, a < b), exactly.
+        let (a, b, pairs) = square_onto_flower();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        for (i, p) in t.points.iter().enumerate() {
+            assert!(b.nodes.contains(p), "node {i}'s target {p:?} is not a flower node");
+        }
+        // The other way round, a flower of 40 onto a square of 16 matched at four nodes: runs
+        // of 9 for stretches of 3 cover every node of the square (a >= b).
+        let pairs: Vec<(usize, usize)> = pairs.iter().map(|&(i, j)| (j, i)).collect();
+        let t = Targets::new(&b, &a, &pairs, Unmatched::Contour).unwrap();
+        for q in &a.nodes {
+            assert!(t.points.contains(q), "square node {q:?} is no node's target");
+        }
     }
 
     #[test]

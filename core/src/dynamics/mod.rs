@@ -8,6 +8,7 @@ pub mod loads;
 pub mod mode;
 pub mod newmark;
 pub mod rigid_path;
+pub mod runs;
 pub mod stop;
 
 pub use loads::{LoadError, Targets};

@@ -382,10 +382,11 @@ pub struct DynamicsArgs {
     #[arg(long, value_name = "KIND", default_value = "consistent", value_parser = parse_loads)]
     pub loads: Loads,
 
-    /// Where unmatched nodes are pulled: `contour` puts each on B's outline between its
-    /// matched neighbours' partners, at its share of the arc between those neighbours, so the
-    /// morph ends on B's outline; `paper` is eq. 21, a weighted mean of B's nodes between the
-    /// partners (method.md §5).
+    /// Where unmatched nodes are pulled: `contour` puts the nodes between two matched
+    /// neighbours on B's outline between their partners, on B's own nodes there first (its
+    /// corners when they are fewer), the rest at their shares of the arc, so the morph ends on
+    /// B's outline; `paper` is eq. 21, a weighted mean of B's nodes between the partners
+    /// (method.md §5).
     #[arg(long, value_name = "RULE", default_value = "contour", value_parser = parse_unmatched)]
     pub unmatched: Unmatched,
 
