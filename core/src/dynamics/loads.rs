@@ -483,14 +483,20 @@ mod tests {
         let (a, b, pairs) = square_onto_flower();
         let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
         for (i, p) in t.points.iter().enumerate() {
-            assert!(b.nodes.contains(p), "node {i}'s target {p:?} is not a flower node");
+            assert!(
+                b.nodes.contains(p),
+                "node {i}'s target {p:?} is not a flower node"
+            );
         }
         // The other way round, a flower of 40 onto a square of 16 matched at four nodes: runs
         // of 9 for stretches of 3 cover every node of the square (a >= b).
         let pairs: Vec<(usize, usize)> = pairs.iter().map(|&(i, j)| (j, i)).collect();
         let t = Targets::new(&b, &a, &pairs, Unmatched::Contour).unwrap();
         for q in &a.nodes {
-            assert!(t.points.contains(q), "square node {q:?} is no node's target");
+            assert!(
+                t.points.contains(q),
+                "square node {q:?} is no node's target"
+            );
         }
     }
 
