@@ -31,10 +31,11 @@
 
 use crate::dynamics::arrival::Arrival;
 use crate::dynamics::rigid_path::RigidPath;
+use crate::dynamics::stop::FARTHEST;
 use crate::dynamics::{contact, ContactSettings};
 use crate::dynamics::{
-    Criteria, Distance, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark, Settings,
-    Stop, System, Targets, Unmatched,
+    Criteria, DynamicsError, Integration, LoadError, Loads, Monitor, Newmark, Settings, Stop,
+    System, Targets, Unmatched,
 };
 use crate::energy;
 use crate::fem::damping::DampingFit;
@@ -196,6 +197,11 @@ impl MorphConfig {
         Criteria {
             total_px: self.stop_total,
             mean_px: self.stop_mean,
+            // Only a settling morph can be held to every node: the free dynamics swings past.
+            farthest_px: self
+                .stop_mean
+                .filter(|_| self.settle && self.loads == Loads::Consistent)
+                .map(|t| FARTHEST * t),
             equilibrium_px: self.equilibrium,
             max_steps: self.max_steps,
             divergence_steps: self.divergence_steps,
@@ -525,15 +531,9 @@ pub fn integrate(
     if !first.is_finite() {
         return Err(DynamicsError::NonFiniteStart.into());
     }
-    let mut monitor = Monitor::new(
-        criteria,
-        Distance {
-            total: first.total_distance,
-            mean: first.mean_distance,
-        },
-    );
+    let mut monitor = Monitor::new(criteria, distance_of(&first, &targets.points));
     let keep_going = progress(0, first.mean_distance);
-    let mut stop = if criteria.approached(distance_of(&first)) {
+    let mut stop = if criteria.approached(distance_of(&first, &targets.points)) {
         Some(Stop::Approach)
     } else if !keep_going {
         Some(Stop::Cancelled)
@@ -565,7 +565,7 @@ pub fn integrate(
             .zip(&step.nodes)
             .map(|(p, q)| p.distance(*q))
             .fold(0.0, f64::max);
-        let mut verdict = monitor.observe(n, distance_of(&step), movement, true);
+        let mut verdict = monitor.observe(n, distance_of(&step, &targets.points), movement, true);
         if let Some(arrival) = arrival.as_mut() {
             // The free dynamics short of the target, at rest or swinging: settle instead.
             let equilibrium = verdict == Some(Stop::Equilibrium);

@@ -74,11 +74,21 @@ impl Step {
     }
 }
 
-pub(crate) fn distance_of(step: &Step) -> Distance {
+pub(crate) fn distance_of(step: &Step, targets: &[Point]) -> Distance {
     Distance {
         total: step.total_distance,
         mean: step.mean_distance,
+        farthest: farthest(&step.nodes, targets),
     }
+}
+
+/// The largest distance of a node to its target point, pixels.
+fn farthest(nodes: &[Point], targets: &[Point]) -> f64 {
+    nodes
+        .iter()
+        .zip(targets)
+        .map(|(p, t)| p.distance(*t))
+        .fold(0.0, f64::max)
 }
 
 /// Summed and mean distance of the nodes to their target points, pixels.
@@ -87,6 +97,7 @@ fn target_distance(nodes: &[Point], targets: &[Point]) -> Distance {
     Distance {
         total,
         mean: total / nodes.len().max(1) as f64,
+        farthest: farthest(nodes, targets),
     }
 }
 

@@ -33,6 +33,11 @@ pub struct Criteria {
     /// Approach: stop when the mean distance of the nodes to their targets is at most this
     /// (px; the paper's 220 px over 59 nodes is 3.7 px).
     pub mean_px: Option<f64>,
+    /// Approach, besides `total_px` or `mean_px`: no node farther than this from its target
+    /// (px; `None`, the paper's criterion, has no such bound). [`crate::morph::MorphConfig`]
+    /// sets it to [`FARTHEST`] × `mean_px` when the morph settles (method.md §6), so that a
+    /// few nodes still on their way, which a small mean hides, arrive too.
+    pub farthest_px: Option<f64>,
     /// Equilibrium: stop when no node moved more than this in the last step (px).
     pub equilibrium_px: f64,
     /// Stop after this many steps.
@@ -50,6 +55,15 @@ pub struct Criteria {
 /// elementary survey's 100 and 300 px shapes), so their thresholds stay the pixels measured.
 pub const REFERENCE_RADIUS: f64 = 50.0;
 
+/// The bound on the farthest node's distance to its target, in multiples of the mean's
+/// threshold, that a settling morph's approach also needs ([`Criteria::farthest_px`]): 7.4 px
+/// at the default 3.7 px. Measured on the different-object survey (60 and 120 nodes, with and
+/// without the glyphs): the pairs whose last state reaches within a tenth of B's RMS radius of
+/// every node of B went from 52, 55, 138 and 140 without the bound to 55, 55, 151 and 151
+/// with twice the mean (148 and 142 with three times it), for 1-2 % more steps, every pair
+/// still fold-free.
+pub const FARTHEST: f64 = 2.0;
+
 /// Distance of the current shape to its targets over every node, in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Distance {
@@ -57,6 +71,8 @@ pub struct Distance {
     pub total: f64,
     /// `total` divided by the number of nodes (px).
     pub mean: f64,
+    /// The largest |X_i − T_i| (px).
+    pub farthest: f64,
 }
 
 impl Criteria {
@@ -69,6 +85,9 @@ impl Criteria {
         }
         if let Some(v) = self.mean_px {
             check(schema::STOP_MEAN, v)?;
+        }
+        if let Some(v) = self.farthest_px {
+            DynamicsError::check("farthest_px", v, schema::STOP_MEAN.range())?;
         }
         check(schema::EQUILIBRIUM, self.equilibrium_px)?;
         check(schema::DIVERGENCE_STEPS, self.divergence_steps as f64)
@@ -89,14 +108,17 @@ impl Criteria {
         Criteria {
             total_px: self.total_px.map(|t| t * f),
             mean_px: self.mean_px.map(|t| t * f),
+            farthest_px: self.farthest_px.map(|t| t * f),
             equilibrium_px: self.equilibrium_px * f,
             ..self
         }
     }
 
-    /// True when the distance is within an approach threshold.
+    /// True when the distance is within an approach threshold, and the farthest node within
+    /// its bound if there is one.
     pub fn approached(&self, d: Distance) -> bool {
-        self.total_px.is_some_and(|t| d.total <= t) || self.mean_px.is_some_and(|t| d.mean <= t)
+        (self.total_px.is_some_and(|t| d.total <= t) || self.mean_px.is_some_and(|t| d.mean <= t))
+            && self.farthest_px.is_none_or(|f| d.farthest <= f)
     }
 }
 
@@ -160,6 +182,7 @@ mod tests {
         Criteria {
             total_px: Some(100.0),
             mean_px: Some(2.0),
+            farthest_px: None,
             equilibrium_px: 0.01,
             max_steps: 50,
             divergence_steps: 3,
@@ -180,10 +203,12 @@ mod tests {
         }
     }
 
+    /// A distance of `total` px over 100 nodes, each as far as the mean.
     fn d(total: f64) -> Distance {
         Distance {
             total,
             mean: total / 100.0,
+            farthest: total / 100.0,
         }
     }
 
@@ -201,6 +226,33 @@ mod tests {
         let mut m = Monitor::new(c, d(1000.0));
         assert_eq!(m.observe(1, d(500.0), 5.0, true), None);
         assert_eq!(m.observe(2, d(90.0), 5.0, true), Some(Stop::Approach));
+    }
+
+    #[test]
+    fn a_bound_on_the_farthest_node_holds_the_approach_back_until_it_arrives() {
+        // A mean within the threshold with one node 5 px off: not there with a 4 px bound,
+        // there once that node is within 4 px; without a bound, there at once.
+        let bounded = Criteria {
+            farthest_px: Some(4.0),
+            ..criteria()
+        };
+        let lagging = Distance {
+            farthest: 5.0,
+            ..d(90.0)
+        };
+        assert!(criteria().approached(lagging));
+        assert!(!bounded.approached(lagging));
+        assert!(bounded.approached(Distance {
+            farthest: 4.0,
+            ..d(90.0)
+        }));
+        let mut m = Monitor::new(bounded, d(1000.0));
+        assert_eq!(m.observe(1, lagging, 5.0, true), None);
+        // The bound shrinks with a small target as the other distances do.
+        assert_eq!(
+            bounded.for_target(REFERENCE_RADIUS / 4.0).farthest_px,
+            Some(1.0)
+        );
     }
 
     #[test]
