@@ -197,10 +197,14 @@ impl MorphConfig {
         Criteria {
             total_px: self.stop_total,
             mean_px: self.stop_mean,
-            // Only a settling morph can be held to every node: the free dynamics swings past.
+            // Only a settling morph on every mode can be held to every node: the free dynamics
+            // swings past, and a part of the modes cannot move a node everywhere (two thirds
+            // of them: 7 of the survey's 56 pairs ran to the step limit with the bound).
             farthest_px: self
                 .stop_mean
-                .filter(|_| self.settle && self.loads == Loads::Consistent)
+                .filter(|_| {
+                    self.settle && self.loads == Loads::Consistent && self.modes_fraction >= 1.0
+                })
                 .map(|t| FARTHEST * t),
             equilibrium_px: self.equilibrium,
             max_steps: self.max_steps,
@@ -1072,12 +1076,22 @@ mod tests {
         // Pairs of the different-object survey whose matching left a stretch of B (a T's foot,
         // an E's arms) opposite no node of A before the alignment balanced what it leaves out
         // (matching::criteria::BALANCE): the last state's outline cut across it, 0.44-0.87 of
-        // B's RMS radius from B's farthest node. Now every node of B lies near the last state's
-        // outline; what is left is the unmatched nodes' lag when the matched ones have
-        // arrived (0.01-0.15 of the radius on these pairs).
+        // B's RMS radius from B's farthest node. The next three ended 0.13-0.24 off: their runs
+        // of unmatched nodes fell between B's corners (dynamics::runs), and a few nodes were
+        // still on their way when the mean distance met the approach criterion
+        // (dynamics::stop::FARTHEST). Now every node of B lies within 0.007-0.078 of the radius
+        // of the last state's outline; a tenth is the survey's bound (END_GAP).
         let shapes = synth::outlines(60);
         let get = |name: &str| shapes.iter().find(|s| s.0 == name).unwrap().1.clone();
-        for (from, to) in [("superellipse", "T"), ("L", "E"), ("T", "E")] {
+        let pairs = [
+            ("superellipse", "T"),
+            ("L", "E"),
+            ("T", "E"),
+            ("C", "E"),
+            ("E", "C"),
+            ("L", "T"),
+        ];
+        for (from, to) in pairs {
             let (a, b) = (get(from), get(to));
             let r = morph(&a, &b, None, &MorphConfig::default()).unwrap();
             assert_eq!(r.stop, Stop::Approach, "{from} -> {to}");
@@ -1089,7 +1103,7 @@ mod tests {
                 .fold(0.0, f64::max);
             let radius = b.normalization().scale;
             assert!(
-                farthest < 0.2 * radius,
+                farthest < 0.1 * radius,
                 "{from} -> {to}: {farthest} px of {radius}"
             );
         }

@@ -426,7 +426,7 @@ pub const STOP_MEAN: Parameter = optional(number(
     Range::NON_NEGATIVE,
     "px",
     "§7, method.md §6",
-    "Stop when the nodes are this close to their targets on average (matched: the partner; unmatched: a point of B) (the paper's 220 px over 59 nodes ≈ 3.7 px; for a target under 50 px RMS radius, this times its radius / 50 px); a settling morph also waits until no node is farther than twice this. Empty: off.",
+    "Stop when the nodes are this close to their targets on average (matched: the partner; unmatched: a point of B) (the paper's 220 px over 59 nodes ≈ 3.7 px; for a target under 50 px RMS radius, this times its radius / 50 px); a settling morph on all of A's modes also waits until no node is farther than twice this. Empty: off.",
 ));
 /// The equilibrium criterion.
 pub const EQUILIBRIUM: Parameter = number(

@@ -35,8 +35,9 @@ pub struct Criteria {
     pub mean_px: Option<f64>,
     /// Approach, besides `total_px` or `mean_px`: no node farther than this from its target
     /// (px; `None`, the paper's criterion, has no such bound). [`crate::morph::MorphConfig`]
-    /// sets it to [`FARTHEST`] × `mean_px` when the morph settles (method.md §6), so that a
-    /// few nodes still on their way, which a small mean hides, arrive too.
+    /// sets it to [`FARTHEST`] × `mean_px` when the morph settles on all of A's modes
+    /// (method.md §6), so that a few nodes still on their way, which a small mean hides,
+    /// arrive too.
     pub farthest_px: Option<f64>,
     /// Equilibrium: stop when no node moved more than this in the last step (px).
     pub equilibrium_px: f64,

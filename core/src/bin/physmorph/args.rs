@@ -425,9 +425,10 @@ pub struct StopArgs {
     pub stop_total: Limit,
 
     /// Approach (paper §7): stop when the mean distance of the nodes to their targets is at
-    /// most PX pixels (the paper's 220 px over 59 nodes), or `none`; a settling morph also
-    /// waits until no node is farther than 2 × PX. This, the total and the equilibrium
-    /// shrink with a target under 50 px RMS radius, × its radius / 50 px (method.md §6).
+    /// most PX pixels (the paper's 220 px over 59 nodes), or `none`; a settling morph on all
+    /// of A's modes also waits until no node is farther than 2 × PX. This, the total and the
+    /// equilibrium shrink with a target under 50 px RMS radius, × its radius / 50 px
+    /// (method.md §6).
     #[arg(long, value_name = "PX", default_value_t = Limit(MorphConfig::default().stop_mean),
           value_parser = limit(schema::STOP_MEAN))]
     pub stop_mean: Limit,
