@@ -439,18 +439,20 @@ pub fn distance_to_polyline(p: Point, points: &[Point], closed: bool) -> f64 {
     }
     let segments = if closed { m } else { m.saturating_sub(1) };
     (0..segments)
-        .map(|i| {
-            let (a, b) = (points[i], points[(i + 1) % m]);
-            let ab = b - a;
-            let len2 = ab.norm2();
-            let s = if len2 > 0.0 {
-                ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            p.distance(a + ab * s)
-        })
+        .map(|i| p.distance(closest_on_segment(p, points[i], points[(i + 1) % m])))
         .fold(f64::INFINITY, f64::min)
+}
+
+/// The point of the segment from `a` to `b` nearest `p` (`a` when the segment is a point).
+pub fn closest_on_segment(p: Point, a: Point, b: Point) -> Point {
+    let ab = b - a;
+    let len2 = ab.norm2();
+    let s = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    a + ab * s
 }
 
 /// True when two non-adjacent segments of the polyline cross (exact orientation tests).

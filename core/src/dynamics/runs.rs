@@ -23,7 +23,7 @@
 //! Every target lies on the target's outline, as before, and now every node of the stretch
 //! lies on the last state's outline when a ≥ b.
 
-use crate::geometry::Point;
+use crate::geometry::{closest_on_segment, Point};
 
 /// Weight of a node's share, relative to the stretch's length squared, against the squared
 /// distances of the approximation: a node moved a tenth of the stretch from its share costs
@@ -158,14 +158,7 @@ fn simplify(shares: &[f64], stretch: &[Point], own: &[f64], total: f64) -> Vec<O
 
 /// Squared distance from `p` to the segment from `u` to `v`.
 fn segment_distance2(p: Point, u: Point, v: Point) -> f64 {
-    let d = v - u;
-    let len2 = d.norm2();
-    let t = if len2 > 0.0 {
-        ((p - u).dot(d) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (u + d * t - p).norm2()
+    (closest_on_segment(p, u, v) - p).norm2()
 }
 
 /// Arc length from the first point to each point of the polyline.
