@@ -192,6 +192,12 @@ impl Default for MorphConfig {
 }
 
 impl MorphConfig {
+    /// Whether the morph settles (method.md §6): asked for, and possible with consistent
+    /// loads only (the uncoupled modal equations).
+    pub fn settles(&self) -> bool {
+        self.settle && self.loads == Loads::Consistent
+    }
+
     /// The stop criteria of this configuration (method.md §6).
     pub fn criteria(&self) -> Criteria {
         Criteria {
@@ -202,9 +208,7 @@ impl MorphConfig {
             // of them: 7 of the survey's 56 pairs ran to the step limit with the bound).
             farthest_px: self
                 .stop_mean
-                .filter(|_| {
-                    self.settle && self.loads == Loads::Consistent && self.modes_fraction >= 1.0
-                })
+                .filter(|_| self.settles() && self.modes_fraction >= 1.0)
                 .map(|t| FARTHEST * t),
             equilibrium_px: self.equilibrium,
             max_steps: self.max_steps,
@@ -535,9 +539,10 @@ pub fn integrate(
     if !first.is_finite() {
         return Err(DynamicsError::NonFiniteStart.into());
     }
-    let mut monitor = Monitor::new(criteria, distance_of(&first, &targets.points));
+    let start = distance_of(&first, &targets.points);
+    let mut monitor = Monitor::new(criteria, start);
     let keep_going = progress(0, first.mean_distance);
-    let mut stop = if criteria.approached(distance_of(&first, &targets.points)) {
+    let mut stop = if criteria.approached(start) {
         Some(Stop::Approach)
     } else if !keep_going {
         Some(Stop::Cancelled)
@@ -546,7 +551,8 @@ pub fn integrate(
     } else {
         None
     };
-    let mut arrival = (config.settle && config.loads == Loads::Consistent)
+    let mut arrival = config
+        .settles()
         .then(|| Arrival::new(sim.spring(), config.dt, first.mean_distance));
     let mut contact_released = None;
     let mut steps = vec![first];

@@ -49,15 +49,15 @@ impl Recorder<'_> {
             .map(|p| self.frame.to_pixels(self.turn.apply(p)))
             .collect();
         let e = strain_energy(&self.model.stiffness, u)?;
-        let d = target_distance(&nodes, self.targets);
+        let (total, mean) = target_distance(&nodes, self.targets);
         Ok(Step {
             t: sim.time(),
             nodes,
             energy_global: e.global,
             energy_local: e.local,
             charges: loads::magnitudes(sim.loads()),
-            total_distance: d.total,
-            mean_distance: d.mean,
+            total_distance: total,
+            mean_distance: mean,
         })
     }
 }
@@ -74,6 +74,8 @@ impl Step {
     }
 }
 
+/// The step's distance to its targets for the stop criteria: its summed and mean distance,
+/// and its farthest node's, pixels.
 pub(crate) fn distance_of(step: &Step, targets: &[Point]) -> Distance {
     Distance {
         total: step.total_distance,
@@ -91,14 +93,11 @@ fn farthest(nodes: &[Point], targets: &[Point]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Summed and mean distance of the nodes to their target points, pixels.
-fn target_distance(nodes: &[Point], targets: &[Point]) -> Distance {
+/// Summed and mean distance of the nodes to their target points, pixels (what a step keeps;
+/// [`distance_of`] adds the farthest node when the stop asks).
+fn target_distance(nodes: &[Point], targets: &[Point]) -> (f64, f64) {
     let total: f64 = nodes.iter().zip(targets).map(|(p, t)| p.distance(*t)).sum();
-    Distance {
-        total,
-        mean: total / nodes.len().max(1) as f64,
-        farthest: farthest(nodes, targets),
-    }
+    (total, total / nodes.len().max(1) as f64)
 }
 
 /// The recorded step as shown: the dynamics' own, or with [`crate::morph::RigidMode::Animate`] moved back
@@ -113,11 +112,11 @@ pub(crate) fn shown(step: &Step, turn: Option<&RigidPath>, targets: &[Point]) ->
         .iter()
         .map(|&q| along.apply(turn.inverse().apply(q)))
         .collect();
-    let d = target_distance(&nodes, targets);
+    let (total, mean) = target_distance(&nodes, targets);
     Step {
         nodes,
-        total_distance: d.total,
-        mean_distance: d.mean,
+        total_distance: total,
+        mean_distance: mean,
         ..step.clone()
     }
 }

@@ -303,9 +303,16 @@ fn along_contour(
             continue;
         }
         let total = arc(x1, closed, a, c, a == c);
+        // Each node's arc from A, summed edge by edge in the order `arc` sums them.
+        let mut along = 0.0;
+        let mut before = a;
         let shares: Vec<f64> = run
             .iter()
-            .map(|&i| share(arc(x1, closed, a, i, false), total))
+            .map(|&i| {
+                along += x1[before].distance(x1[i]);
+                before = i;
+                share(along, total)
+            })
             .collect();
         // The target's stretch from A' to C' the way A runs, its own nodes between.
         let stretch: Vec<Point> = if closed {
