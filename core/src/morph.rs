@@ -1085,8 +1085,11 @@ mod tests {
         // B's RMS radius from B's farthest node. The next three ended 0.13-0.24 off: their runs
         // of unmatched nodes fell between B's corners (dynamics::runs), and a few nodes were
         // still on their way when the mean distance met the approach criterion
-        // (dynamics::stop::FARTHEST). Now every node of B lies within 0.007-0.078 of the radius
-        // of the last state's outline; a tenth is the survey's bound (END_GAP).
+        // (dynamics::stop::FARTHEST). Star → E ended 0.103 off: matched neighbours skipped
+        // two nodes at the tips of the E's arms with no node of A between them, until the run
+        // was widened over a neighbour with nodes to spare (dynamics::loads, CUT). Now every
+        // node of B lies within 0.008-0.078 of the radius of the last state's outline; a
+        // tenth is the survey's bound (END_GAP).
         let shapes = synth::outlines(60);
         let get = |name: &str| shapes.iter().find(|s| s.0 == name).unwrap().1.clone();
         let pairs = [
@@ -1096,6 +1099,7 @@ mod tests {
             ("C", "E"),
             ("E", "C"),
             ("L", "T"),
+            ("star", "E"),
         ];
         for (from, to) in pairs {
             let (a, b) = (get(from), get(to));

@@ -169,13 +169,13 @@ impl Targets {
             Unmatched::Contour => along_contour(initial, &walked, &matched),
             Unmatched::Paper => Vec::new(),
         };
+        // A matched node inside a mended window ([`mend`]) goes where its run places it.
         let points = (0..m)
-            .map(|i| match partner[i] {
-                Some(j) => target.nodes[j],
-                None => match rule {
-                    Unmatched::Contour => runs[i].unwrap_or(walked.nodes[0]),
-                    Unmatched::Paper => unmatched_target(initial, &walked, &matched, i),
-                },
+            .map(|i| match (partner[i], rule) {
+                (_, Unmatched::Contour) if runs[i].is_some() => runs[i].unwrap_or_default(),
+                (Some(j), _) => target.nodes[j],
+                (None, Unmatched::Contour) => walked.nodes[0],
+                (None, Unmatched::Paper) => unmatched_target(initial, &walked, &matched, i),
             })
             .collect();
         Ok(Targets { points, partner })
@@ -276,10 +276,11 @@ fn at_arc(points: &[Point], closed: bool, from: usize, s: f64) -> Point {
 }
 
 /// Targets of the unmatched nodes along the target's contour (module documentation), `None`
-/// for the matched ones; `matched` lists the (node, partner) pairs in contour order, at least
-/// one. The nodes between two matched neighbours are placed as one run ([`super::runs`]);
-/// on an open contour those before the first (after the last) matched node at their shares
-/// of the arc from the contour's start (to its end).
+/// for the matched nodes outside every mended window; `matched` lists the (node, partner)
+/// pairs in contour order, at least one. The nodes between two matched neighbours are placed
+/// as one run ([`super::runs`]), and a run that would cut B's outline short is widened over
+/// its neighbours ([`mend`]); on an open contour the nodes before the first (after the last)
+/// matched node go to their shares of the arc from the contour's start (to its end).
 fn along_contour(
     initial: &Shape,
     target: &Shape,
@@ -291,43 +292,8 @@ fn along_contour(
     let share = |done: f64, all: f64| if all > 0.0 { done / all } else { 0.5 };
     let mut out = vec![None; m];
     let count = matched.len();
-    for r in 0..if closed { count } else { count - 1 } {
-        let (a, ap) = matched[r];
-        let (c, cp) = matched[(r + 1) % count];
-        // The run: A's nodes strictly between a and c (all but a when it is the only one).
-        let run: Vec<usize> = (1..m)
-            .map(|k| (a + k) % m)
-            .take_while(|&i| i != c)
-            .collect();
-        if run.is_empty() {
-            continue;
-        }
-        let total = arc(x1, closed, a, c, a == c);
-        // Each node's arc from A, summed edge by edge in the order `arc` sums them.
-        let mut along = 0.0;
-        let mut before = a;
-        let shares: Vec<f64> = run
-            .iter()
-            .map(|&i| {
-                along += x1[before].distance(x1[i]);
-                before = i;
-                share(along, total)
-            })
-            .collect();
-        // The target's stretch from A' to C' the way A runs, its own nodes between.
-        let stretch: Vec<Point> = if closed {
-            let steps = if ap == cp && a == c {
-                n
-            } else {
-                (cp + n - ap) % n
-            };
-            (0..=steps).map(|k| x2[(ap + k) % n]).collect()
-        } else if ap <= cp {
-            x2[ap..=cp].to_vec()
-        } else {
-            x2[cp..=ap].iter().rev().copied().collect()
-        };
-        for (&i, t) in run.iter().zip(super::runs::place(&shares, &stretch)) {
+    for window in mend(initial, target, matched) {
+        for (i, t) in window.run.into_iter().zip(window.placed) {
             out[i] = Some(t);
         }
     }
@@ -351,6 +317,228 @@ fn along_contour(
         }
     }
     out
+}
+
+/// How far a placed run may leave the target's nodes of its stretch off its polygon before
+/// [`mend`] widens it, as a share of the target's mean node spacing. A run that skips a node
+/// of an evenly curved stretch stays well within it (the sagitta across two spacings of a
+/// circle of 60 nodes is 5 % of one spacing); a corner left to a chord does not. Measured on
+/// the different-object survey with the glyphs (`examples/different_objects_survey.rs`,
+/// 156 pairs at 60 / 120 nodes): pairs ending with every node of B within a tenth of B's RMS
+/// radius of the last state's outline, 151 / 151 unmended, 151 / 156 at 1, 155 / 156 at 0.5,
+/// 156 / 156 at 0.25 and at 0; 0 widens for any node left off, even on a straight stretch,
+/// and changed 42 / 28 of the pairs' survey lines against 12 / 8 at 0.25. Every pair arrives
+/// fold-free at each.
+pub const CUT: f64 = 0.25;
+
+/// A window of consecutive matched pairs: `len` steps from pair `first` to pair
+/// `first + len` (cyclically), and the run of A's nodes strictly between its two ends placed
+/// on the target's stretch between their partners. The matched pairs inside the window are
+/// part of its run.
+struct Window {
+    first: usize,
+    len: usize,
+    /// Edges of A and of B from the window's first end to its last, walked forward.
+    steps: (usize, usize),
+    run: Vec<usize>,
+    placed: Vec<Point>,
+    /// Farthest node of the target's stretch from the polygon of the placed run (px).
+    cut: f64,
+}
+
+impl Window {
+    /// Nodes of A and of B strictly inside: a − b is what the window has to spare.
+    fn surplus(&self) -> isize {
+        self.steps.0 as isize - self.steps.1 as isize
+    }
+}
+
+/// The runs between matched neighbours, mended where one cuts the target short.
+///
+/// Between two matched neighbours whose partners are b nodes of B apart, a run of a < b
+/// nodes of A leaves b − a of B's nodes to its polygon's edges; where those nodes are a corner
+/// (a glyph 3 whose neighbouring nodes match across the whole curl of an S) no node of A ever
+/// goes there, and the morph ends on a chord across it. Such a run is *cut*: a node of its
+/// stretch lies more than [`CUT`] × B's spacing from the polygon of its placement. When A has
+/// as many nodes as B or more, a run short of nodes here leaves nodes to spare elsewhere: a cut
+/// window is merged, one neighbour at a time, towards the nearest windows with nodes to spare
+/// (the fewest merges after which it has a ≥ b), and placed again, the matched pairs inside it
+/// now part of its run; it stops as soon as it is no longer cut (with a ≥ b every node of the
+/// stretch is a node's target, [`super::runs`]). A cut window that no widening can give
+/// enough nodes (B has more nodes than A, or the partners do not keep B's order) stays as it
+/// is. The worst cut is mended first.
+fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)]) -> Vec<Window> {
+    let closed = initial.closed && target.closed;
+    let count = matched.len();
+    let segments = if closed { count } else { count - 1 };
+    let tolerance = CUT * target.mean_spacing();
+    let mut windows: Vec<Window> = (0..segments)
+        .map(|r| window(initial, target, matched, r, 1))
+        .collect();
+    // Windows that no widening mends.
+    let mut hopeless = vec![false; windows.len()];
+    loop {
+        let worst = (0..windows.len())
+            .filter(|&w| !hopeless[w] && windows[w].surplus() < 0 && windows[w].cut > tolerance)
+            .max_by(|&p, &q| windows[p].cut.total_cmp(&windows[q].cut));
+        let Some(w) = worst else { break };
+        let Some(side) = widening(&windows, w, closed, (initial.len(), target.len())) else {
+            hopeless[w] = true;
+            continue;
+        };
+        // Merge w with its neighbour on `side` (−1 before, +1 after).
+        let k = windows.len();
+        let other = if side < 0 {
+            (w + k - 1) % k
+        } else {
+            (w + 1) % k
+        };
+        let (lo, hi) = if side < 0 { (other, w) } else { (w, other) };
+        let merged = window(
+            initial,
+            target,
+            matched,
+            windows[lo].first,
+            windows[lo].len + windows[hi].len,
+        );
+        let (keep, gone) = (lo.min(hi), lo.max(hi));
+        windows[keep] = merged;
+        windows.remove(gone);
+        hopeless.remove(gone);
+        hopeless[keep] = false;
+    }
+    windows
+}
+
+/// The side (−1 before, +1 after) towards which window `w` widens: the first step of the
+/// fewest merges, on either side, after which it has nodes to spare (a ≥ b), the side whose
+/// next window spares more when both are needed; `None` when no widening within the contour
+/// gets there. `nodes` are the node counts of A and B.
+fn widening(windows: &[Window], w: usize, closed: bool, nodes: (usize, usize)) -> Option<isize> {
+    let k = windows.len();
+    // Steps of A and B of w and its first d neighbours on one side, d = 0, 1, …, as far as
+    // the contour goes (on a closed one, k − 1 neighbours at most on both sides together).
+    let sums = |side: isize| -> Vec<(usize, usize)> {
+        let mut out = vec![windows[w].steps];
+        for d in 1..k {
+            let at = w as isize + side * d as isize;
+            let at = if closed {
+                at.rem_euclid(k as isize)
+            } else if (0..k as isize).contains(&at) {
+                at
+            } else {
+                break;
+            };
+            let (sa, sb) = out[d - 1];
+            let v = windows[at as usize].steps;
+            out.push((sa + v.0, sb + v.1));
+        }
+        out
+    };
+    let (left, right) = (sums(-1), sums(1));
+    let own = windows[w].steps;
+    let fits = |before: usize, after: usize| -> bool {
+        let (sa, sb) = (
+            left[before].0 + right[after].0 - own.0,
+            left[before].1 + right[after].1 - own.1,
+        );
+        // A window over the whole contour ends where it starts: B walked exactly once.
+        let whole = closed && before + after + 1 == k;
+        sa >= sb && sa <= nodes.0 && sb <= nodes.1 && (!whole || sb == nodes.1)
+    };
+    let (before, after) = (0..k)
+        .flat_map(|total| (0..=total).map(move |before| (before, total - before)))
+        .filter(|&(before, after)| before < left.len() && after < right.len())
+        .filter(|&(before, after)| !closed || before + after < k)
+        .find(|&(before, after)| fits(before, after))?;
+    Some(match (before, after) {
+        (0, _) => 1,
+        (_, 0) => -1,
+        _ => {
+            let spare = |v: &Window| v.surplus();
+            let next = |side: isize| &windows[(w as isize + side).rem_euclid(k as isize) as usize];
+            if spare(next(-1)) > spare(next(1)) {
+                -1
+            } else {
+                1
+            }
+        }
+    })
+}
+
+/// The window of `len` steps from matched pair `first`: its run placed ([`Window`]).
+fn window(
+    initial: &Shape,
+    target: &Shape,
+    matched: &[(usize, usize)],
+    first: usize,
+    len: usize,
+) -> Window {
+    let (x1, x2) = (&initial.nodes, &target.nodes);
+    let (m, n) = (x1.len(), x2.len());
+    let closed = initial.closed && target.closed;
+    let count = matched.len();
+    let (a, ap) = matched[first];
+    let (c, cp) = matched[(first + len) % count];
+    // The run: A's nodes strictly between a and c (all but a when the window is the whole
+    // contour).
+    let run: Vec<usize> = (1..m)
+        .map(|k| (a + k) % m)
+        .take_while(|&i| i != c)
+        .collect();
+    // B's steps: those of the window's matched steps added up (each from its partner to the
+    // next one's, forward), so that a window walks B as its pairs do.
+    let b_steps = |from: usize, to: usize, all: bool| -> usize {
+        if closed {
+            if from == to && all {
+                n
+            } else {
+                (to + n - from) % n
+            }
+        } else {
+            from.abs_diff(to)
+        }
+    };
+    let steps_b: usize = (first..first + len)
+        .map(|r| {
+            let (i, p) = matched[r % count];
+            let (j, q) = matched[(r + 1) % count];
+            b_steps(p, q, i == j)
+        })
+        .sum();
+    let steps = (run.len() + 1, steps_b);
+    let share = |done: f64, all: f64| if all > 0.0 { done / all } else { 0.5 };
+    let total = arc(x1, closed, a, c, a == c);
+    // Each node's arc from A, summed edge by edge in the order `arc` sums them.
+    let mut along = 0.0;
+    let mut before = a;
+    let shares: Vec<f64> = run
+        .iter()
+        .map(|&i| {
+            along += x1[before].distance(x1[i]);
+            before = i;
+            share(along, total)
+        })
+        .collect();
+    // The target's stretch from A' to C' the way A runs, its own nodes between.
+    let stretch: Vec<Point> = if closed {
+        (0..=steps_b.min(n)).map(|k| x2[(ap + k) % n]).collect()
+    } else if ap <= cp {
+        x2[ap..=cp].to_vec()
+    } else {
+        x2[cp..=ap].iter().rev().copied().collect()
+    };
+    // With no node of A between them, the pairs' edge is the chord across the stretch.
+    let placed = super::runs::place(&shares, &stretch);
+    let cut = super::runs::cut(&placed, &stretch);
+    Window {
+        first,
+        len,
+        steps,
+        run,
+        placed,
+        cut,
+    }
 }
 
 /// Target nodes strictly between `from` and `to` walking forward (the whole contour but
@@ -504,6 +692,79 @@ mod tests {
                 t.points.contains(q),
                 "square node {q:?} is no node's target"
             );
+        }
+    }
+
+    /// A circle of 16 nodes of radius 10, against B: the same circle, or with nodes 5 and 6
+    /// pushed out to radius 16 (a tooth), matched node for node except that A's 5 goes to
+    /// B's 8 and A's 6-8 are left out (three of B's nodes skipped between A's 4 and 5, three
+    /// of A's to spare before A's 9).
+    fn skipped_tooth(tooth: bool) -> (Shape, Shape, Vec<(usize, usize)>) {
+        let a = circle(10.0, 16);
+        let radius = |j: usize| {
+            if tooth && (j == 5 || j == 6) {
+                16.0
+            } else {
+                10.0
+            }
+        };
+        let node = |t: f64| (t * 16.0 / std::f64::consts::TAU).round() as usize;
+        let b = Shape::new(polar(Point::new(0.0, 0.0), 16, |t| radius(node(t)))).unwrap();
+        let mut pairs: Vec<(usize, usize)> = (0..5).map(|i| (i, i)).collect();
+        pairs.push((5, 8));
+        pairs.extend((9..16).map(|i| (i, i)));
+        (a, b, pairs)
+    }
+
+    #[test]
+    fn a_corner_skipped_by_matched_neighbours_takes_nodes_from_a_run_that_spares_them() {
+        let (a, b, pairs) = skipped_tooth(true);
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        // Without the mend, A's 4 → 5 would be the chord from B's 4 to 8, leaving the tooth
+        // (6 from the centre) off it. Widened over A's spare run, A's 5-8 take B's 5-8.
+        for i in 5..9 {
+            assert_eq!(t.points[i], b.nodes[i], "node {i}");
+        }
+        // The matched pairs outside the window keep their partners; A's 5 stays matched to
+        // B's 8 in the correspondence itself.
+        for &(i, j) in pairs.iter().filter(|&&(i, _)| i != 5) {
+            assert_eq!(t.points[i], b.nodes[j], "node {i}");
+        }
+        assert_eq!(t.partner[5], Some(8));
+        // Every node of B on the targets' polygon.
+        for q in &b.nodes {
+            assert!(crate::geometry::distance_to_polyline(*q, &t.points, true) < 1e-12);
+        }
+    }
+
+    #[test]
+    fn a_node_skipped_on_an_evenly_curved_stretch_leaves_the_matches_as_they_are() {
+        // On the plain circle, A's 4 → 5 skips B's 5, 6 and 7: a chord across four spacings,
+        // whose sagitta (10 (1 − cos 45°) = 2.9) is 0.75 of a spacing (3.9): mended.
+        let (a, b, pairs) = skipped_tooth(false);
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        assert_eq!(t.points[5], b.nodes[5]);
+        // One node skipped (A's 5 onto B's 6, A's 6 onto B's 7, A's 7 and 8 onto B's 8): the
+        // sagitta across two spacings, 10 (1 − cos 22.5°) = 0.76, is under CUT × 3.9 = 0.98.
+        let mut pairs: Vec<(usize, usize)> = (0..5).map(|i| (i, i)).collect();
+        pairs.extend([(5, 6), (6, 7), (7, 8)]);
+        pairs.extend((9..16).map(|i| (i, i)));
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        for &(i, j) in &pairs {
+            assert_eq!(t.points[i], b.nodes[j], "node {i}");
+        }
+        // And the node A spares lands between B's 8 and 9.
+        assert!(crate::geometry::distance_to_polyline(t.points[8], &b.nodes, true) < 1e-9);
+    }
+
+    #[test]
+    fn a_cut_that_no_run_can_spare_nodes_for_stays() {
+        // More nodes of B than of A: the square's four matched corners onto the flower leave
+        // every run short, and no widening gives one enough (the matches stay).
+        let (a, b, pairs) = square_onto_flower();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        for &(i, j) in &pairs {
+            assert_eq!(t.points[i], b.nodes[j]);
         }
     }
 

@@ -23,7 +23,7 @@
 //! Every target lies on the target's outline, as before, and now every node of the stretch
 //! lies on the last state's outline when a ≥ b.
 
-use crate::geometry::{closest_on_segment, Point};
+use crate::geometry::{closest_on_segment, distance_to_polyline, Point};
 
 /// Weight of a node's share, relative to the stretch's length squared, against the squared
 /// distances of the approximation: a node moved a tenth of the stretch from its share costs
@@ -156,6 +156,23 @@ fn simplify(shares: &[f64], stretch: &[Point], own: &[f64], total: f64) -> Vec<O
     chosen
 }
 
+/// How far the target's nodes of `stretch` (first and last excepted) lie from the polygon
+/// through its first point, the `placed` run and its last point: the farthest node's distance
+/// (px), 0 when the run covers every node.
+pub fn cut(placed: &[Point], stretch: &[Point]) -> f64 {
+    let [first, .., last] = stretch else {
+        return 0.0;
+    };
+    let polygon: Vec<Point> = std::iter::once(*first)
+        .chain(placed.iter().copied())
+        .chain(std::iter::once(*last))
+        .collect();
+    stretch[1..stretch.len() - 1]
+        .iter()
+        .map(|&p| distance_to_polyline(p, &polygon, false))
+        .fold(0.0, f64::max)
+}
+
 /// Squared distance from `p` to the segment from `u` to `v`.
 fn segment_distance2(p: Point, u: Point, v: Point) -> f64 {
     (closest_on_segment(p, u, v) - p).norm2()
@@ -213,6 +230,28 @@ mod tests {
             p(227.0, 180.0),
             p(210.0, 180.0),
         ]
+    }
+
+    #[test]
+    fn a_cut_is_the_farthest_node_of_the_stretch_off_the_placed_polygon() {
+        // A roof: (0,0), (1,1), (2,2) up, (3,1), (4,0). With no node between the ends, the
+        // chord on y = 0 leaves the apex 2 off; with the apex placed, the nodes on either side
+        // lie on the polygon's edges.
+        let roof = [
+            p(0.0, 0.0),
+            p(1.0, 1.0),
+            p(2.0, 2.0),
+            p(3.0, 1.0),
+            p(4.0, 0.0),
+        ];
+        assert_eq!(cut(&[], &roof), 2.0);
+        assert_eq!(cut(&[roof[2]], &roof), 0.0);
+        // The edge from (1,1) to (4,0), direction (3,−1)/√10: (2,2) is |(1,1) × (3,−1)|/√10
+        // = 4/√10 off it, (3,1) is |(2,0) × (3,−1)|/√10 = 2/√10.
+        let one = cut(&[roof[1]], &roof);
+        assert!((one - 4.0 / 10f64.sqrt()).abs() < 1e-12, "{one}");
+        // A stretch of its two ends alone has nothing to leave off.
+        assert_eq!(cut(&[], &roof[..2]), 0.0);
     }
 
     #[test]
