@@ -769,6 +769,47 @@ mod tests {
     }
 
     #[test]
+    fn any_pairs_give_targets_on_the_target_outline() {
+        // Pairs as a user may give them or `mutual` and `optimal` read them: any nodes, in any
+        // order of B (crossing), B's nodes partnered twice, few or many, on closed and open
+        // contours of different node counts. Every target lies on B's outline (to rounding of
+        // the arc walks, 1e-9 of shapes of radius 20-40), mended or not.
+        let mut rng = fastrand::Rng::with_seed(23);
+        let mut mended = 0;
+        for case in 0..400 {
+            let (m, n) = (rng.usize(3..40), rng.usize(3..40));
+            let closed = case % 4 != 0;
+            let wobbly = |rng: &mut fastrand::Rng, count: usize| {
+                let radii: Vec<f64> = (0..count).map(|_| rng.f64() * 20.0 + 20.0).collect();
+                let node = |t: f64| (t * count as f64 / std::f64::consts::TAU).round() as usize;
+                polar(Point::new(0.0, 0.0), count, |t| radii[node(t) % count])
+            };
+            let a = Shape::with_closed(wobbly(&mut rng, m), closed).unwrap();
+            let b = Shape::with_closed(wobbly(&mut rng, n), closed).unwrap();
+            let mut pairs: Vec<(usize, usize)> = Vec::new();
+            for i in 0..m {
+                if rng.f64() < [0.2, 0.6, 0.95][case % 3] {
+                    pairs.push((i, rng.usize(0..n)));
+                }
+            }
+            if pairs.is_empty() {
+                pairs.push((rng.usize(0..m), rng.usize(0..n)));
+            }
+            let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+            for p in &t.points {
+                let off = crate::geometry::distance_to_polyline(*p, &b.nodes, closed);
+                assert!(off < 1e-9, "case {case}: {p:?} is {off} off B");
+            }
+            if pairs.iter().any(|&(i, j)| t.points[i] != b.nodes[j]) {
+                mended += 1;
+            }
+        }
+        // Widened windows were among them: a matched node sent elsewhere than its partner in
+        // 82 of the 400 cases.
+        assert!(mended > 40, "{mended}");
+    }
+
+    #[test]
     fn matched_nodes_target_their_partners() {
         let a = circle(10.0, 8);
         let b = circle(20.0, 8);
