@@ -102,7 +102,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let fold_free = q.first_self_intersection.is_none();
             free += usize::from(fold_free);
             released += usize::from(r.contact_released.is_some());
-            let targets = Targets::new(a, b, &r.matches.pairs, config.unmatched)?;
+            let computed = r.matches.method != physmorph::matching::GIVEN;
+            let targets = Targets::new(a, b, &r.matches.pairs, config.unmatched, computed)?;
             let (states, t) = linear_blend(&a.nodes, &targets.points, 20);
             let bq = Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?;
             let blend_ok = bq.first_self_intersection.is_none();

@@ -123,7 +123,8 @@ fn score(p: &Pair, angle_deg: f64, seed: u64) -> Result<Row, Box<dyn std::error:
         steps.push(r.steps.len() - 1);
         quality.push(r.quality.ok_or("a morph without quality")?);
     }
-    let targets = Targets::new(&p.a, &p.b, &pairs, Unmatched::default())?;
+    // The truth is given: the morph keeps it, and so does the blend.
+    let targets = Targets::new(&p.a, &p.b, &pairs, Unmatched::default(), false)?;
     let (states, t) = linear_blend(&p.a.nodes, &targets.points, BLEND_STATES);
     quality.push(Quality::of_trajectory(&states, &t, true).ok_or("blend states disagree")?);
     steps.push(BLEND_STATES);

@@ -41,7 +41,7 @@ use crate::energy;
 use crate::fem::damping::DampingFit;
 use crate::fem::{Material, ModelParams, RigidModes, Sigma};
 use crate::geometry::{centroid, stack, Normalization, Point, Shape, Turn};
-use crate::matching::{common_sigma, match_modes, MatchParams, Matches};
+use crate::matching::{common_sigma, match_modes, MatchParams, Matches, GIVEN};
 use crate::modal::{PreparedShape, PreparedShapes};
 use crate::quality::Quality;
 pub use crate::record::Step;
@@ -414,8 +414,11 @@ pub fn prepare_in(
         Some(s) => Shape::with_closed(a.nodes.iter().map(|&p| s.apply(p)).collect(), a.closed)?,
         None => a.clone(),
     };
-    let targets =
-        Targets::new(&start, b, &matches.pairs, config.unmatched).map_err(DynamicsError::from)?;
+    // The user's own pairs are kept as given; a computed correspondence may be widened where
+    // it cuts B short (dynamics::loads).
+    let computed = matches.method != GIVEN;
+    let targets = Targets::new(&start, b, &matches.pairs, config.unmatched, computed)
+        .map_err(DynamicsError::from)?;
 
     let solved = match found_a {
         Some(own) => own,
@@ -1120,6 +1123,33 @@ mod tests {
     }
 
     #[test]
+    fn the_user_s_pairs_are_kept_where_a_computed_correspondence_is_widened() {
+        // Star → E: the computed matches skip the tips of the E's arms, and the loads widen
+        // those runs (dynamics::loads), so some matched node ends away from its partner. The
+        // same pairs given by the user are kept: every matched node ends on its partner, to
+        // the approach criterion's farthest node (2 × 3.7 px, dynamics::stop::FARTHEST).
+        // Measured: 33 px off at most computed, 0.9 px given.
+        let shapes = synth::outlines(60);
+        let get = |name: &str| shapes.iter().find(|s| s.0 == name).unwrap().1.clone();
+        let (a, b) = (get("star"), get("E"));
+        let config = MorphConfig::default();
+        let computed = morph(&a, &b, None, &config).unwrap();
+        let off = |r: &MorphResult| {
+            let last = &r.steps.last().unwrap().nodes;
+            r.matches
+                .pairs
+                .iter()
+                .map(|&(i, j)| last[i].distance(b.nodes[j]))
+                .fold(0.0, f64::max)
+        };
+        assert!(off(&computed) > 10.0, "{}", off(&computed));
+        let given = Matches::given(computed.matches.pairs.clone(), a.len(), b.len()).unwrap();
+        let kept = morph(&a, &b, Some(&given), &config).unwrap();
+        assert_eq!(kept.stop, Stop::Approach);
+        assert!(off(&kept) < 2.0 * 3.7, "{}", off(&kept));
+    }
+
+    #[test]
     fn self_contact_keeps_a_morph_between_different_objects_simple_where_the_blend_folds() {
         // The letter E into a blob (issue #19's survey, examples/different_objects_survey.rs),
         // ordered matches: the node-wise blend of those matches crosses itself, and so does
@@ -1159,7 +1189,8 @@ mod tests {
         .unwrap();
         let q = without.quality.unwrap();
         assert!(q.first_self_intersection.is_some(), "{q:?}");
-        let targets = Targets::new(&a, &b, &with.matches.pairs, Unmatched::default()).unwrap();
+        let targets =
+            Targets::new(&a, &b, &with.matches.pairs, Unmatched::default(), true).unwrap();
         let (states, t) = crate::quality::linear_blend(&a.nodes, &targets.points, 20);
         let blend = Quality::of_trajectory(&states, &t, true).unwrap();
         assert!(blend.first_self_intersection.is_some());
@@ -1593,7 +1624,7 @@ mod tests {
             q.halfway_area_ratio
         );
 
-        let targets = Targets::new(&p.a, &p.b, &m.pairs, Unmatched::default()).unwrap();
+        let targets = Targets::new(&p.a, &p.b, &m.pairs, Unmatched::default(), false).unwrap();
         let (blend, t) = crate::quality::linear_blend(&p.a.nodes, &targets.points, 20);
         let lost = Quality::of_trajectory(&blend, &t, true).unwrap();
         assert!(lost.halfway_area_ratio < 0.9, "{}", lost.halfway_area_ratio);

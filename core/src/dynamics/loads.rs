@@ -130,13 +130,16 @@ pub struct Targets {
 impl Targets {
     /// Targets of the nodes of `initial` towards `target` given the matched pairs
     /// (i in `initial`, j in `target`): eq. 20 for matched nodes, `rule` for the others
-    /// (method.md §5). The construction is invariant under a similarity applied to both
-    /// shapes.
+    /// (method.md §5). With `widen`, a stretch of the target that matched neighbours cut short
+    /// is widened over the pairs around it (along the contour only, [`mend`]): for a computed
+    /// correspondence. Without, every matched node keeps its partner: for pairs the user gave.
+    /// The construction is invariant under a similarity applied to both shapes.
     pub fn new(
         initial: &Shape,
         target: &Shape,
         pairs: &[(usize, usize)],
         rule: Unmatched,
+        widen: bool,
     ) -> Result<Targets, LoadError> {
         let (m, n) = (initial.len(), target.len());
         if pairs.is_empty() {
@@ -166,7 +169,7 @@ impl Targets {
             .filter_map(|i| partner[i].map(|j| (i, if reversed { back(j) } else { j })))
             .collect();
         let runs = match rule {
-            Unmatched::Contour => along_contour(initial, &walked, &matched),
+            Unmatched::Contour => along_contour(initial, &walked, &matched, widen),
             Unmatched::Paper => Vec::new(),
         };
         // A matched node inside a mended window ([`mend`]) goes where its run places it.
@@ -285,6 +288,7 @@ fn along_contour(
     initial: &Shape,
     target: &Shape,
     matched: &[(usize, usize)],
+    widen: bool,
 ) -> Vec<Option<Point>> {
     let (x1, x2) = (&initial.nodes, &target.nodes);
     let (m, n) = (x1.len(), x2.len());
@@ -292,7 +296,7 @@ fn along_contour(
     let share = |done: f64, all: f64| if all > 0.0 { done / all } else { 0.5 };
     let mut out = vec![None; m];
     let count = matched.len();
-    for window in mend(initial, target, matched) {
+    for window in mend(initial, target, matched, widen) {
         for (i, t) in window.run.into_iter().zip(window.placed) {
             out[i] = Some(t);
         }
@@ -366,8 +370,9 @@ impl Window {
 /// now part of its run; it stops as soon as it is no longer cut (with a ≥ b every node of the
 /// stretch is a node's target, [`super::runs`]). A cut window that no widening can give
 /// enough nodes (B has more nodes than A, or the partners do not keep B's order) stays as it
-/// is. The worst cut is mended first.
-fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)]) -> Vec<Window> {
+/// is. The worst cut is mended first. Without `widen`, every window is one run between two
+/// matched neighbours.
+fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)], widen: bool) -> Vec<Window> {
     let closed = initial.closed && target.closed;
     let count = matched.len();
     let segments = if closed { count } else { count - 1 };
@@ -376,7 +381,7 @@ fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)]) -> Vec<Wind
         .map(|r| window(initial, target, matched, r, 1))
         .collect();
     // Windows that no widening mends.
-    let mut hopeless = vec![false; windows.len()];
+    let mut hopeless = vec![!widen; windows.len()];
     loop {
         let worst = (0..windows.len())
             .filter(|&w| !hopeless[w] && windows[w].surplus() < 0 && windows[w].cut > tolerance)
@@ -632,7 +637,7 @@ mod tests {
     fn along_the_contour_unmatched_nodes_land_on_the_target_outline_in_order() {
         // A square of 16 nodes onto a flower of 40: four matched corners, the rest between.
         let (a, b, pairs) = square_onto_flower();
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         let on_outline = |p: Point| crate::geometry::distance_to_polyline(p, &b.nodes, true);
         // Every target on B's polygon, to rounding of the arc walk (1e-9 of a size of 20).
         for p in &t.points {
@@ -663,10 +668,10 @@ mod tests {
             "{walked} {perimeter}"
         );
         // Eq. 21's weighted means of several nodes lie inside B's convex stretches instead.
-        let paper = Targets::new(&a, &b, &pairs, Unmatched::Paper).unwrap();
+        let paper = Targets::new(&a, &b, &pairs, Unmatched::Paper, true).unwrap();
         assert!(paper.points.iter().any(|&p| on_outline(p) > 0.5));
         // A single matched node: the others spread round the whole outline.
-        let one = Targets::new(&a, &b, &[(3, 7)], Unmatched::Contour).unwrap();
+        let one = Targets::new(&a, &b, &[(3, 7)], Unmatched::Contour, true).unwrap();
         assert_eq!(one.points[3], b.nodes[7]);
         assert!(one.points.iter().all(|&p| on_outline(p) < 1e-9));
     }
@@ -676,7 +681,7 @@ mod tests {
         // Square (16) onto flower (40), four corners matched: runs of 3 nodes for stretches of
         // 9 flower nodes go onto 3 of those nodes (runs.rs, a < b), exactly.
         let (a, b, pairs) = square_onto_flower();
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         for (i, p) in t.points.iter().enumerate() {
             assert!(
                 b.nodes.contains(p),
@@ -686,7 +691,7 @@ mod tests {
         // The other way round, a flower of 40 onto a square of 16 matched at four nodes: runs
         // of 9 for stretches of 3 cover every node of the square (a >= b).
         let pairs: Vec<(usize, usize)> = pairs.iter().map(|&(i, j)| (j, i)).collect();
-        let t = Targets::new(&b, &a, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&b, &a, &pairs, Unmatched::Contour, true).unwrap();
         for q in &a.nodes {
             assert!(
                 t.points.contains(q),
@@ -719,7 +724,7 @@ mod tests {
     #[test]
     fn a_corner_skipped_by_matched_neighbours_takes_nodes_from_a_run_that_spares_them() {
         let (a, b, pairs) = skipped_tooth(true);
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         // Without the mend, A's 4 → 5 would be the chord from B's 4 to 8, leaving the tooth
         // (6 from the centre) off it. Widened over A's spare run, A's 5-8 take B's 5-8.
         for i in 5..9 {
@@ -735,6 +740,13 @@ mod tests {
         for q in &b.nodes {
             assert!(crate::geometry::distance_to_polyline(*q, &t.points, true) < 1e-12);
         }
+        // Pairs the user gave are kept: A's 5 goes to B's 8, and the tooth is left off.
+        let kept = Targets::new(&a, &b, &pairs, Unmatched::Contour, false).unwrap();
+        for &(i, j) in &pairs {
+            assert_eq!(kept.points[i], b.nodes[j], "node {i}");
+        }
+        let tooth = crate::geometry::distance_to_polyline(b.nodes[5], &kept.points, true);
+        assert!(tooth > 5.0, "{tooth}");
     }
 
     #[test]
@@ -742,14 +754,14 @@ mod tests {
         // On the plain circle, A's 4 → 5 skips B's 5, 6 and 7: a chord across four spacings,
         // whose sagitta (10 (1 − cos 45°) = 2.9) is 0.75 of a spacing (3.9): mended.
         let (a, b, pairs) = skipped_tooth(false);
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         assert_eq!(t.points[5], b.nodes[5]);
         // One node skipped (A's 5 onto B's 6, A's 6 onto B's 7, A's 7 and 8 onto B's 8): the
         // sagitta across two spacings, 10 (1 − cos 22.5°) = 0.76, is under CUT × 3.9 = 0.98.
         let mut pairs: Vec<(usize, usize)> = (0..5).map(|i| (i, i)).collect();
         pairs.extend([(5, 6), (6, 7), (7, 8)]);
         pairs.extend((9..16).map(|i| (i, i)));
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         for &(i, j) in &pairs {
             assert_eq!(t.points[i], b.nodes[j], "node {i}");
         }
@@ -762,7 +774,7 @@ mod tests {
         // More nodes of B than of A: the square's four matched corners onto the flower leave
         // every run short, and no widening gives one enough (the matches stay).
         let (a, b, pairs) = square_onto_flower();
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         for &(i, j) in &pairs {
             assert_eq!(t.points[i], b.nodes[j]);
         }
@@ -795,7 +807,7 @@ mod tests {
             if pairs.is_empty() {
                 pairs.push((rng.usize(0..m), rng.usize(0..n)));
             }
-            let t = Targets::new(&a, &b, &pairs, Unmatched::Contour).unwrap();
+            let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
             for p in &t.points {
                 let off = crate::geometry::distance_to_polyline(*p, &b.nodes, closed);
                 assert!(off < 1e-9, "case {case}: {p:?} is {off} off B");
@@ -814,7 +826,7 @@ mod tests {
         let a = circle(10.0, 8);
         let b = circle(20.0, 8);
         let pairs: Vec<_> = (0..8).map(|i| (i, (i + 1) % 8)).collect();
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Paper).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Paper, true).unwrap();
         for (i, p) in t.points.iter().enumerate() {
             assert_eq!(*p, b.nodes[(i + 1) % 8]);
         }
@@ -828,7 +840,7 @@ mod tests {
         let a = circle(10.0, 8);
         let b = circle(12.0, 6);
         let pairs = [(0, 0), (4, 3), (6, 4)];
-        let t = Targets::new(&a, &b, &pairs, Unmatched::Paper).unwrap();
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Paper, true).unwrap();
         for node in [1, 2, 3] {
             let (p1, p2) = (b.nodes[1], b.nodes[2]);
             let (d1, d2) = (a.nodes[node].distance(p1), a.nodes[node].distance(p2));
@@ -851,7 +863,7 @@ mod tests {
         // the target of each unmatched node is a convex combination of them.
         let a = circle(10.0, 6);
         let b = Shape::new(polar(Point::new(3.0, 1.0), 9, |t| 15.0 + 3.0 * t.cos())).unwrap();
-        let t = Targets::new(&a, &b, &[(2, 5)], Unmatched::Paper).unwrap();
+        let t = Targets::new(&a, &b, &[(2, 5)], Unmatched::Paper, true).unwrap();
         for (i, p) in t.points.iter().enumerate() {
             if i == 2 {
                 assert_eq!(*p, b.nodes[5]);
@@ -874,7 +886,7 @@ mod tests {
         let shift = Point::new(40.0, -7.0);
         let b2 = Shape::new(b.nodes.iter().map(|&p| p + shift).collect()).unwrap();
         let a2 = Shape::new(a.nodes.iter().map(|&p| p + shift).collect()).unwrap();
-        let t2 = Targets::new(&a2, &b2, &[(2, 5)], Unmatched::Paper).unwrap();
+        let t2 = Targets::new(&a2, &b2, &[(2, 5)], Unmatched::Paper, true).unwrap();
         for (p, q) in t.points.iter().zip(&t2.points) {
             assert!((*q - *p - shift).norm() < 1e-10);
         }
@@ -884,7 +896,7 @@ mod tests {
     fn open_contour_ends_follow_their_only_matched_neighbour() {
         let a = Shape::with_closed(circle(10.0, 8).nodes, false).unwrap();
         let b = Shape::with_closed(circle(14.0, 8).nodes, false).unwrap();
-        let t = Targets::new(&a, &b, &[(1, 0), (5, 6)], Unmatched::Paper).unwrap();
+        let t = Targets::new(&a, &b, &[(1, 0), (5, 6)], Unmatched::Paper, true).unwrap();
         // Node 0 is before the first match, whose partner is B's first node: no candidate.
         assert_eq!(t.points[0], b.nodes[0]);
         // Node 7 is after the last match (partner 6): the single candidate is B's node 7.
@@ -898,11 +910,11 @@ mod tests {
         let a = circle(10.0, 5);
         let b = circle(10.0, 4);
         assert_eq!(
-            Targets::new(&a, &b, &[], Unmatched::Paper),
+            Targets::new(&a, &b, &[], Unmatched::Paper, true),
             Err(LoadError::NoMatches)
         );
         assert!(matches!(
-            Targets::new(&a, &b, &[(0, 4)], Unmatched::Paper),
+            Targets::new(&a, &b, &[(0, 4)], Unmatched::Paper, true),
             Err(LoadError::OutOfRange {
                 a: 0,
                 b: 4,
@@ -911,7 +923,7 @@ mod tests {
             })
         ));
         assert_eq!(
-            Targets::new(&a, &b, &[(1, 0), (1, 2)], Unmatched::Paper),
+            Targets::new(&a, &b, &[(1, 0), (1, 2)], Unmatched::Paper, true),
             Err(LoadError::MatchedTwice(1))
         );
     }
@@ -939,8 +951,8 @@ mod tests {
             .collect();
         for rule in [Unmatched::Contour, Unmatched::Paper] {
             let (x, y) = (
-                Targets::new(&a, &b, &pairs, rule).unwrap(),
-                Targets::new(&a, &r, &turned, rule).unwrap(),
+                Targets::new(&a, &b, &pairs, rule, true).unwrap(),
+                Targets::new(&a, &r, &turned, rule, true).unwrap(),
             );
             for (p, q) in x.points.iter().zip(&y.points) {
                 // The same arcs walked from the other end: rounding only.
