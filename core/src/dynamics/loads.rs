@@ -174,12 +174,14 @@ impl Targets {
         };
         // A matched node inside a mended window ([`mend`]) goes where its run places it.
         let points = (0..m)
-            .map(|i| match (partner[i], rule) {
-                (_, Unmatched::Contour) if runs[i].is_some() => runs[i].unwrap_or_default(),
-                (Some(j), _) => target.nodes[j],
-                (None, Unmatched::Contour) => walked.nodes[0],
-                (None, Unmatched::Paper) => unmatched_target(initial, &walked, &matched, i),
-            })
+            .map(
+                |i| match (partner[i], rule, runs.get(i).copied().flatten()) {
+                    (_, Unmatched::Contour, Some(t)) => t,
+                    (Some(j), _, _) => target.nodes[j],
+                    (None, Unmatched::Contour, None) => walked.nodes[0],
+                    (None, Unmatched::Paper, _) => unmatched_target(initial, &walked, &matched, i),
+                },
+            )
             .collect();
         Ok(Targets { points, partner })
     }
