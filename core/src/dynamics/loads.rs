@@ -12,7 +12,9 @@
 //! fewer), the rest at their shares of the arc length from A to C between their placed
 //! neighbours. Every target then lies on the target's outline, so the morph ends on B's
 //! outline, not on chords or inside it, and the image morph's last frame is B itself
-//! (method.md §9).
+//! (method.md §9). Where matched neighbours (or a run short of nodes) would leave a corner of
+//! B off the last state's outline, the run is widened over the pairs around it, for a computed
+//! correspondence (`mend` below); pairs the user gave are kept.
 //!
 //! **Eq. 21** (`paper`): a point built from the target nodes B' between A' and C':
 //!
@@ -131,7 +133,7 @@ impl Targets {
     /// Targets of the nodes of `initial` towards `target` given the matched pairs
     /// (i in `initial`, j in `target`): eq. 20 for matched nodes, `rule` for the others
     /// (method.md §5). With `widen`, a stretch of the target that matched neighbours cut short
-    /// is widened over the pairs around it (along the contour only, [`mend`]): for a computed
+    /// is widened over the pairs around it (along the contour only, the module's `mend`): for a computed
     /// correspondence. Without, every matched node keeps its partner: for pairs the user gave.
     /// The construction is invariant under a similarity applied to both shapes.
     pub fn new(
@@ -326,7 +328,7 @@ fn along_contour(
 }
 
 /// How far a placed run may leave the target's nodes of its stretch off its polygon before
-/// [`mend`] widens it, as a share of the target's mean node spacing. A run that skips a node
+/// `mend` widens it, as a share of the target's mean node spacing. A run that skips a node
 /// of an evenly curved stretch stays well within it (the sagitta across two spacings of a
 /// circle of 60 nodes is 5 % of one spacing); a corner left to a chord does not. Measured on
 /// the different-object survey with the glyphs (`examples/different_objects_survey.rs`,
