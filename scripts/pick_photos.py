@@ -130,8 +130,11 @@ def audit():
                ("dark edge", range(140, 153), range(50, 55)),
                ("crema", range(140, 153), range(70, 81)),
                ("white", range(140, 153), range(98, 101))]
-    for what, xs, ys in regions:
-        print(f"  {what:9s} L* {{:5.1f}}  a* {{:5.1f}}  b* {{:5.1f}}".format(*mean_lab(xs, ys)))
+    refs = {k: np.array(mean_lab(xs, ys)) for k, xs, ys in regions}
+    for what, _, _ in regions:
+        print(f"  {what:9s} L* {{:5.1f}}  a* {{:5.1f}}  b* {{:5.1f}}".format(*refs[what]))
+    # The band is printed to be compared with the wall; the samples are classed by the others.
+    classes = ["wall", "dark edge", "crema", "white"]
     print("coffee: along the ray from (146, 72) through each vertex, offsets outward in px")
     for x, y in COFFEE:
         r = math.hypot(x - 146, y - 72)
@@ -142,9 +145,8 @@ def audit():
         # Each sample's class: the nearest (CIE76) of the four reference colours. The edge is
         # the outermost place where the coffee's (dark edge or crema) gives way to the wall's or
         # the white rim's, where the two distances are equal.
-        refs = {k: np.array(mean_lab(xs, ys)) for k, xs, ys in regions}
         samples = np.stack([lv, av, v], 1)
-        near = {k: np.linalg.norm(samples - c, axis=1) for k, c in refs.items()}
+        near = {k: np.linalg.norm(samples - refs[k], axis=1) for k in classes}
         inside = np.minimum(near["dark edge"], near["crema"])
         outside = np.minimum(near["wall"], near["white"])
         margin = outside - inside
@@ -160,17 +162,19 @@ def audit():
             print(f"  ({x:5.1f}, {y:4.1f}): the coffee's colours out to {cross:+.2f}, then the"
                   f" wall's over {wall * 0.25:.2f} px: edge {cross:+.2f}")
             continue
-        steps = np.diff(v[24:])
-        k = int(np.argmin(steps)) + 24
+        # The steepest fall of b* from 10 px inside the vertex on.
+        first = int(np.searchsorted(offs, -10))
+        steps = np.diff(v[first:])
+        k = int(np.argmin(steps)) + first
         steepest = offs[k] + 0.125
         half = (v[(offs >= -10) & (offs <= -6)].mean() + v[(offs >= 0) & (offs <= 10)].min()) / 2
         cross = next((offs[i] + 0.25 * (v[i] - half) / (v[i] - v[i + 1])
                       for i in range(len(offs) - 1) if offs[i] >= -8 and v[i] >= half > v[i + 1]),
                      None)
-        sharp = -steps[k - 24] * 4 >= 8 and cross is not None and abs(cross - steepest) <= 1
+        sharp = -steps[k - first] * 4 >= 8 and cross is not None and abs(cross - steepest) <= 1
         where = f"{(cross + steepest) / 2:+.2f}" if sharp else "no sharp edge: placed by eye"
         print(f"  ({x:5.1f}, {y:4.1f}): the wall's colour over {wall * 0.25:.2f} px only;"
-              f" steepest {-steps[k - 24] * 4:4.1f} b*/px at {steepest:+5.2f},"
+              f" steepest {-steps[k - first] * 4:4.1f} b*/px at {steepest:+5.2f},"
               f" halfway at {'-' if cross is None else f'{cross:+.2f}'}: edge {where}")
     grey = np.asarray(Image.open(PHOTOS / "chelsea.jpg").convert("RGB"), dtype=float).mean(2)
     print("cat's left ear: each row's wall (x 0-4) and fur levels, and where it crosses halfway")

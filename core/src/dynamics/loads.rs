@@ -384,8 +384,11 @@ fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)], widen: bool
     let mut windows: Vec<Window> = (0..segments)
         .map(|r| window(initial, target, matched, r, 1))
         .collect();
+    if !widen {
+        return windows;
+    }
     // Windows that no widening mends.
-    let mut hopeless = vec![!widen; windows.len()];
+    let mut hopeless = vec![false; windows.len()];
     loop {
         let worst = (0..windows.len())
             .filter(|&w| !hopeless[w] && windows[w].surplus() < 0 && windows[w].cut > tolerance)
@@ -464,9 +467,8 @@ fn widening(windows: &[Window], w: usize, closed: bool, nodes: (usize, usize)) -
         (0, _) => 1,
         (_, 0) => -1,
         _ => {
-            let spare = |v: &Window| v.surplus();
             let next = |side: isize| &windows[(w as isize + side).rem_euclid(k as isize) as usize];
-            if spare(next(-1)) > spare(next(1)) {
+            if next(-1).surplus() > next(1).surplus() {
                 -1
             } else {
                 1
