@@ -443,6 +443,20 @@ pub fn distance_to_polyline(p: Point, points: &[Point], closed: bool) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Arc length from the first point to each point of the polyline, in the points' units: one
+/// entry per point, the first 0, and with `closed` one more, the perimeter (back round to the
+/// first point).
+pub fn cumulative_arc(points: &[Point], closed: bool) -> Vec<f64> {
+    let n = points.len();
+    let mut arc = Vec::with_capacity(n + 1);
+    arc.push(0.0);
+    let edges = if closed { n } else { n.saturating_sub(1) };
+    for i in 0..edges {
+        arc.push(arc[i] + points[i].distance(points[(i + 1) % n]));
+    }
+    arc
+}
+
 /// The point of the segment from `a` to `b` nearest `p` (`a` when the segment is a point).
 pub fn closest_on_segment(p: Point, a: Point, b: Point) -> Point {
     let ab = b - a;

@@ -10,8 +10,8 @@
 //! takes it on B, and a pair (i, j) is right when B's node j lies within [`RIGHT_WITHIN`] of
 //! B's node spacing, along B, of that place. Everything is drawn from a seeded generator.
 
-use crate::geometry::{signed_area, Point, Shape};
-use crate::synth::{cumulative_arc, locate, sample};
+use crate::geometry::{cumulative_arc, signed_area, Point, Shape};
+use crate::synth::{locate, sample};
 use std::f64::consts::TAU;
 
 /// Nodes of A in a stretched pair.
@@ -101,7 +101,7 @@ impl Stretched {
 /// counter-clockwise on screen, about (200, 200) with a size of about 100 px.
 pub fn outline(name: &str, m: usize) -> Option<Shape> {
     let dense = dense_outline(name)?;
-    let arc = cumulative_arc(&dense);
+    let arc = cumulative_arc(&dense, true);
     let len = arc[dense.len()];
     let nodes = (0..m)
         .map(|i| sample(&dense, locate(&arc, len * i as f64 / m as f64)))
@@ -172,7 +172,7 @@ fn try_stretch(
         c + q * (rms * (1.0 + growth * w))
     };
     let dense_b: Vec<Point> = dense.iter().map(|&p| map(p)).collect();
-    let arc_b = cumulative_arc(&dense_b);
+    let arc_b = cumulative_arc(&dense_b, true);
     let len_b = arc_b[DENSE];
     let step = DENSE / m;
     let landing = (0..m)
@@ -248,7 +248,7 @@ fn dense_outline(name: &str) -> Option<Vec<Point>> {
     // Evenly in arc length along the closed polygon of `corners`, in pixels, y down.
     let to_screen = |p: Point| Point::new(200.0 + 100.0 * p.x, 200.0 - 100.0 * p.y);
     let corners: Vec<Point> = corners.into_iter().map(to_screen).collect();
-    let arc = cumulative_arc(&corners);
+    let arc = cumulative_arc(&corners, true);
     let len = arc[corners.len()];
     let mut dense: Vec<Point> = (0..DENSE)
         .map(|k| sample(&corners, locate(&arc, len * k as f64 / DENSE as f64)))

@@ -11,7 +11,7 @@
 
 use crate::contour::resample::resample;
 use crate::examples::{ellipse, flower, polar};
-use crate::geometry::{centroid, Point, Shape};
+use crate::geometry::{centroid, cumulative_arc, Point, Shape};
 use crate::rigid::Similarity;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -202,8 +202,8 @@ fn try_pair(rng: &mut Gen, spec: &PairSpec) -> Option<Pair> {
     };
     let dense_b: Vec<Point> = base.iter().map(|&p| deform(p)).collect();
 
-    let arc_a = cumulative_arc(&base);
-    let arc_b = cumulative_arc(&dense_b);
+    let arc_a = cumulative_arc(&base, true);
+    let arc_b = cumulative_arc(&dense_b, true);
     let (m, n) = (spec.nodes_a.max(3), spec.nodes_b.max(3));
     let (len_a, len_b) = (arc_a[DENSE], arc_b[DENSE]);
     let start_b = rng.uniform(0.0, 1.0);
@@ -286,17 +286,6 @@ fn base_contour(rng: &mut Gen) -> Vec<Point> {
             return dense;
         }
     }
-}
-
-/// Cumulative arc length of a closed polyline: DENSE + 1 entries, the last the perimeter.
-pub(crate) fn cumulative_arc(points: &[Point]) -> Vec<f64> {
-    let mut arc = Vec::with_capacity(points.len() + 1);
-    arc.push(0.0);
-    for i in 0..points.len() {
-        let next = points[(i + 1) % points.len()];
-        arc.push(arc[i] + points[i].distance(next));
-    }
-    arc
 }
 
 /// Segment index and fraction along it of the arc position `s` (0 ≤ s < perimeter).

@@ -23,7 +23,7 @@
 //! Every target lies on the target's outline, as before, and now every node of the stretch
 //! lies on the last state's outline when a ≥ b.
 
-use crate::geometry::{closest_on_segment, distance_to_polyline, Point};
+use crate::geometry::{closest_on_segment, cumulative_arc, distance_to_polyline, Point};
 
 /// Weight of a node's share, relative to the stretch's length squared, against the squared
 /// distances of the approximation: a node moved a tenth of the stretch from its share costs
@@ -44,7 +44,7 @@ pub fn place(shares: &[f64], stretch: &[Point]) -> Vec<Point> {
     if shares.is_empty() {
         return Vec::new();
     }
-    let cumulative = lengths(stretch);
+    let cumulative = cumulative_arc(stretch, false);
     let total = cumulative.last().copied().unwrap_or(0.0);
     let at = |s: f64| at_length(stretch, &cumulative, s);
     if b == 0 || total <= 0.0 || !total.is_finite() || (shares.len() < b && b > MAX_NODES) {
@@ -178,21 +178,8 @@ fn segment_distance2(p: Point, u: Point, v: Point) -> f64 {
     (closest_on_segment(p, u, v) - p).norm2()
 }
 
-/// Arc length from the first point to each point of the polyline.
-fn lengths(points: &[Point]) -> Vec<f64> {
-    let mut out = Vec::with_capacity(points.len());
-    let mut s = 0.0;
-    for (k, p) in points.iter().enumerate() {
-        if k > 0 {
-            s += points[k - 1].distance(*p);
-        }
-        out.push(s);
-    }
-    out
-}
-
-/// The point at arc length `s` along the polyline (`cumulative` its [`lengths`]), clamped to
-/// its ends.
+/// The point at arc length `s` along the polyline (`cumulative` its [`cumulative_arc`]),
+/// clamped to its ends.
 fn at_length(points: &[Point], cumulative: &[f64], s: f64) -> Point {
     for k in 1..points.len() {
         if s <= cumulative[k] {
@@ -282,7 +269,7 @@ mod tests {
                 assert!(placed.contains(q), "{a} nodes: {q:?} not covered");
             }
             // In order along the stretch: each target at or after the one before.
-            let cumulative = lengths(&stretch);
+            let cumulative = cumulative_arc(&stretch, false);
             let along = |t: Point| {
                 (0..7)
                     .map(|k| {
