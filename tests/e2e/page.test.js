@@ -1265,6 +1265,10 @@ test('a contour drawn by hand becomes the shape of its pane', async () => {
   await page.goto(server.url);
   await ready();
   await page.click('#draw-a');
+  // Drawing is said by the pressed button and the hint under the preview; nothing is cut.
+  assert.equal(await page.getAttribute('#draw-a', 'aria-pressed'), 'true');
+  assert.match((await page.textContent('#hint-a')) ?? '', /Drag on the preview/);
+  assert.deepEqual(await clippedText(), []);
   const box = await page.locator('#preview-a').boundingBox();
   assert.ok(box);
   const [cx, cy, r] = [box.x + box.width / 2, box.y + box.height / 2, box.height / 3];
@@ -1310,6 +1314,17 @@ function clippedText(frame = page) {
         out.push(
           `${name}: ${r.left.toFixed(0)}..${r.right.toFixed(0)} outside ${box.left.toFixed(0)}..${box.right.toFixed(0)}`,
         );
+    }
+    // A text field whose value is wider than the field shows it cut (Young's modulus had
+    // shown 1080000 of 1080000000).
+    for (const e of /** @type {NodeListOf<HTMLInputElement>} */ (
+      document.querySelectorAll('input[type="text"], input:not([type])')
+    )) {
+      const r = e.getBoundingClientRect();
+      if (r.width === 0 || !e.value || e.closest('.visually-hidden, [hidden], details:not([open])'))
+        continue;
+      if (e.scrollWidth > e.clientWidth + 1)
+        out.push(`input#${e.id} “${e.value}”: ${e.scrollWidth} > ${e.clientWidth} px wide`);
     }
     return out;
   });

@@ -8,6 +8,7 @@ import {
   LAYOUT,
   parseNumber,
   set,
+  shown,
   within,
   type NumberParam,
 } from './params';
@@ -61,6 +62,23 @@ describe('parameters', () => {
   it('refuse a page that shows a parameter the core does not list', () => {
     expect(() => bind(SCHEMA.filter((e) => e.name !== 'k'))).toThrow(/no parameter “k”/);
     expect(LAYOUT.flatMap((g) => g.params).length).toBe(PARAMS.length);
+  });
+
+  it('show a number in at most a field’s width where the exponent form is shorter, exactly', () => {
+    expect(shown(1080000000)).toBe('1.08e+9');
+    expect(shown(2.4e10)).toBe('2.4e+10');
+    // Plain wherever it fits: the damping coefficients and small counts read as typed.
+    for (const v of [0.005, 0.03, 1, 0.46, 959, 12345678, -0.25]) expect(shown(v)).toBe(String(v));
+    // Too long either way: the plain digits, as exact as the exponent's.
+    expect(shown(0.1 + 0.2)).toBe('0.30000000000000004');
+    // Whatever is shown reads back as the same number, bit for bit (parseNumber reads by
+    // Number), over 41 decades.
+    let seed = 7;
+    for (let n = 0; n < 2000; n++) {
+      seed = (seed * 1103515245 + 12345) % 2147483648;
+      const v = (seed / 2147483648) * 10 ** ((n % 41) - 20) * (n % 2 ? 1 : -1);
+      expect(Number(shown(v))).toBe(v);
+    }
   });
 
   it('read numbers within the core’s bounds and say what is wrong otherwise', () => {

@@ -225,6 +225,22 @@ export function within(r: Range, v: number): boolean {
   return true;
 }
 
+/** Characters a number field (5 rem wide) shows whole. */
+const FIELD_CHARACTERS = 8;
+
+/**
+ * The text a number field shows for `v`: its plain form, or when that is longer than the
+ * field holds and the exponent form shorter, the exponent form (Young's modulus 1080000000 as
+ * 1.08e+9). Both are the shortest digits that read back as `v` exactly (ECMAScript's
+ * Number::toString and toExponential()), so showing a value and reading it back changes
+ * nothing.
+ */
+export function shown(v: number): string {
+  const plain = String(v);
+  const exponent = v.toExponential();
+  return plain.length > FIELD_CHARACTERS && exponent.length < plain.length ? exponent : plain;
+}
+
 /** Reads the text of a number field: the value, or a message saying what is wrong. */
 export function parseNumber(
   p: NumberParam,

@@ -30,6 +30,11 @@ export interface PaneHost {
 
 const SIDE_NAME = { a: 'Source A', b: 'Target B' } as const;
 const PREVIEW = { width: 320, height: 240 } as const;
+/** The line under a pane's preview: how to give it a shape, and while drawing, how to draw. */
+const HINT = {
+  idle: 'Drop or paste (Ctrl+V) an image or SVG here.',
+  drawing: 'Drag on the preview to draw the outline; press Draw again to stop.',
+} as const;
 
 /** The traced pixels behind a pane's shape, kept to trace again when a setting changes. */
 type Traceable = { image: ImageInput; name: string; bitmap: ImageBitmap | null };
@@ -94,7 +99,7 @@ export class Pane {
         role: 'img',
         'aria-label': `${SIDE_NAME[side]} preview: drop or paste an image here; click an object to pick it`,
       }),
-      h('p', { class: 'hint' }, 'Drop or paste (Ctrl+V) an image or SVG here.'),
+      h('p', { class: 'hint', id: id('hint'), 'aria-live': 'polite' }, HINT.idle),
       h(
         'details',
         { class: 'tracing', id: id('tracing') },
@@ -181,6 +186,7 @@ export class Pane {
       example: element(`#${id('example')}`, HTMLSelectElement, root),
       file: element(`#${id('file')}`, HTMLInputElement, root),
       draw: element(`#${id('draw')}`, HTMLButtonElement, root),
+      hint: element(`#${id('hint')}`, HTMLParagraphElement, root),
       preview: element(`#${id('preview')}`, HTMLCanvasElement, root),
       nodes: element(`#${id('nodes')}`, HTMLInputElement, root),
       thresholdMode: element(`#${id('threshold-mode')}`, HTMLSelectElement, root),
@@ -453,8 +459,10 @@ export class Pane {
     );
     ui.draw.addEventListener('click', () => {
       this.drawMode = !this.drawMode;
+      // A toggle keeps its label and says its state by aria-pressed (WAI-ARIA's button
+      // pattern); what to do next is the hint's, under the preview, where the column has room.
       ui.draw.setAttribute('aria-pressed', String(this.drawMode));
-      ui.draw.textContent = this.drawMode ? 'Drawing: drag on the preview' : 'Draw';
+      ui.hint.textContent = this.drawMode ? HINT.drawing : HINT.idle;
     });
     ui.preview.addEventListener('pointerdown', (e) => {
       if (!this.drawMode) return;

@@ -5,7 +5,16 @@
  */
 
 import type { Material, MorphConfig } from '../formats';
-import { crossCheck, flatten, get, parseNumber, set, type Group, type Param } from '../params';
+import {
+  crossCheck,
+  flatten,
+  get,
+  parseNumber,
+  set,
+  shown,
+  type Group,
+  type Param,
+} from '../params';
 import { METHODS, methodOf, withMethod } from '../presets';
 import { h, say } from './dom';
 
@@ -157,7 +166,8 @@ export class ParamsForm {
         (input as HTMLInputElement).checked = v === true;
         if (param.needs) input.disabled = get(this.config, param.needs.path) !== param.needs.value;
       } else {
-        input.value = v === null || v === undefined ? '' : String(v);
+        input.value =
+          v === null || v === undefined ? '' : typeof v === 'number' ? shown(v) : String(v);
       }
     }
     const name = this.config.material.name;
