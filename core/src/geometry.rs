@@ -420,6 +420,21 @@ pub fn reversed_index(k: usize, n: usize) -> usize {
     (n - k % n) % n
 }
 
+/// Whether `p` lies inside the closed polygon `polygon` by the even-odd (crossing-number)
+/// rule: a ray from `p` towards +x crosses its edges an odd number of times. Any winding and
+/// self-crossing polygons alike; a point exactly on an edge may fall either way.
+pub fn contains(polygon: &[Point], p: Point) -> bool {
+    let n = polygon.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
 /// Signed shoelace area of a closed polygon, in raw coordinates.
 pub fn signed_area(points: &[Point]) -> f64 {
     let m = points.len();
@@ -615,6 +630,34 @@ impl Normalization {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn containment_is_the_even_odd_rule_either_way_round() {
+        // An L (concave), both windings, and a bow tie whose crossing leaves two lobes.
+        let l = [
+            (0.0, 0.0),
+            (3.0, 0.0),
+            (3.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 3.0),
+            (0.0, 3.0),
+        ]
+        .map(|(x, y)| Point::new(x, y));
+        let mut back = l;
+        back.reverse();
+        for poly in [&l[..], &back[..]] {
+            assert!(contains(poly, Point::new(0.5, 2.5)) && contains(poly, Point::new(2.5, 0.5)));
+            // The L's notch, and beyond it on either side.
+            assert!(!contains(poly, Point::new(2.0, 2.0)));
+            assert!(
+                !contains(poly, Point::new(-0.5, 0.5)) && !contains(poly, Point::new(3.5, 0.5))
+            );
+        }
+        let bow = [(0.0, 0.0), (2.0, 2.0), (2.0, 0.0), (0.0, 2.0)].map(|(x, y)| Point::new(x, y));
+        assert!(contains(&bow, Point::new(0.3, 1.0)) && contains(&bow, Point::new(1.7, 1.0)));
+        assert!(!contains(&bow, Point::new(1.0, 0.3)) && !contains(&bow, Point::new(1.0, 1.7)));
+        assert!(!contains(&[], Point::new(0.0, 0.0)));
+    }
 
     #[test]
     fn distance_to_a_polyline_is_to_its_nearest_segment() {

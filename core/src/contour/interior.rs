@@ -7,7 +7,7 @@
 
 use super::resample::area_centroid;
 use super::{ContourError, MAX_NODES, MIN_SPACING};
-use crate::geometry::{Point, Shape};
+use crate::geometry::{contains, distance_to_polyline, Point, Shape};
 
 /// Grid points inside a closed shape, spaced `spacing` pixels apart (at least
 /// [`MIN_SPACING`]), in rows from top to bottom, each left to right.
@@ -35,7 +35,7 @@ pub fn interior_points(shape: &Shape, spacing: f64) -> Result<Vec<Point>, Contou
     for j in range(lo.y, hi.y, c.y) {
         for i in range(lo.x, hi.x, c.x) {
             let p = Point::new(c.x + i as f64 * spacing, c.y + j as f64 * spacing);
-            if contains(nodes, p) && distance_to_polygon(nodes, p) >= 0.5 * spacing {
+            if contains(nodes, p) && distance_to_polyline(p, nodes, true) >= 0.5 * spacing {
                 out.push(p);
             }
         }
@@ -47,34 +47,6 @@ pub fn interior_points(shape: &Shape, spacing: f64) -> Result<Vec<Point>, Contou
         });
     }
     Ok(out)
-}
-
-/// Even-odd rule point-in-polygon test.
-fn contains(poly: &[Point], p: Point) -> bool {
-    let m = poly.len();
-    let mut inside = false;
-    for i in 0..m {
-        let (a, b) = (poly[i], poly[(i + 1) % m]);
-        if (a.y > p.y) != (b.y > p.y) {
-            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-            if x > p.x {
-                inside = !inside;
-            }
-        }
-    }
-    inside
-}
-
-fn distance_to_polygon(poly: &[Point], p: Point) -> f64 {
-    let m = poly.len();
-    (0..m)
-        .map(|i| {
-            let (a, b) = (poly[i], poly[(i + 1) % m]);
-            let v = b - a;
-            let t = ((p - a).dot(v) / v.norm2()).clamp(0.0, 1.0);
-            (a + v * t).distance(p)
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 #[cfg(test)]

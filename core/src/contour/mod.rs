@@ -580,7 +580,7 @@ fn uniform_level(field: &GreyField) -> Option<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::signed_area;
+    use crate::geometry::{contains, distance_to_polyline, signed_area};
     use ::image::{GrayImage, Luma};
     use std::f64::consts::PI;
 
@@ -614,17 +614,7 @@ mod tests {
     }
 
     fn polygon(poly: Vec<Point>) -> impl Fn(f64, f64) -> bool {
-        move |x, y| {
-            let m = poly.len();
-            let mut inside = false;
-            for i in 0..m {
-                let (a, b) = (poly[i], poly[(i + 1) % m]);
-                if (a.y > y) != (b.y > y) && x < a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x) {
-                    inside = !inside;
-                }
-            }
-            inside
-        }
+        move |x, y| contains(&poly, Point::new(x, y))
     }
 
     fn trace(img: GrayImage, params: &ContourParams) -> Result<Traced, ContourError> {
@@ -636,18 +626,6 @@ mod tests {
             nodes,
             ..ContourParams::default()
         }
-    }
-
-    fn distance_to_segments(poly: &[Point], p: Point) -> f64 {
-        let m = poly.len();
-        (0..m)
-            .map(|i| {
-                let (a, b) = (poly[i], poly[(i + 1) % m]);
-                let v = b - a;
-                let t = ((p - a).dot(v) / v.norm2()).clamp(0.0, 1.0);
-                (a + v * t).distance(p)
-            })
-            .fold(f64::INFINITY, f64::min)
     }
 
     /// The conventions every traced shape must meet: N nodes, counter-clockwise on screen,
@@ -757,7 +735,7 @@ mod tests {
             // checked against the contract only; every node lies on an edge within 0.5 px.
             assert!(area_err < 0.01, "{name}: area error {area_err}");
             for p in &t.shape.nodes {
-                let d = distance_to_segments(&poly, *p);
+                let d = distance_to_polyline(*p, &poly, true);
                 assert!(d < 0.5, "{name}: node {p:?} is {d} px off");
             }
         }
@@ -1233,7 +1211,10 @@ mod tests {
         for p in &t.shape.nodes {
             let near_vertex = outline.iter().any(|q| q.distance(*p) < 6.0);
             let tolerance = if near_vertex { 0.75 } else { 0.5 };
-            assert!(distance_to_segments(&outline, *p) < tolerance, "{p:?}");
+            assert!(
+                distance_to_polyline(*p, &outline, true) < tolerance,
+                "{p:?}"
+            );
         }
         // Observed 0.3 %: the relaxed spacing puts nodes close to the tips.
         let area_err = (t.shape.area() / signed_area(&outline).abs() - 1.0).abs();

@@ -19,7 +19,7 @@
 //! this one on S (both are linear along each edge there) and fades to the identity.
 
 use super::ring::Ring;
-use crate::geometry::Point;
+use crate::geometry::{contains, Point};
 
 /// Where a point lies with respect to the cage.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,15 +76,7 @@ impl MeanValueMap {
         if p.x <= self.min.x || p.y <= self.min.y || p.x >= self.max.x || p.y >= self.max.y {
             return Region::Outside;
         }
-        let mut inside = false;
-        let n = self.frame.len();
-        for i in 0..n {
-            let (a, b) = (self.frame[i], self.frame[(i + 1) % n]);
-            if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y) {
-                inside = !inside;
-            }
-        }
-        if inside {
+        if contains(&self.frame, p) {
             Region::Inside
         } else {
             Region::Ring

@@ -31,7 +31,7 @@ use physmorph::matching;
 use physmorph::modal::Modes;
 use physmorph::morph::{self, MorphConfig};
 use physmorph::render::ColorMode;
-use physmorph::{Point, Shape};
+use physmorph::{geometry, Point, Shape};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -284,18 +284,7 @@ fn pipeline(
 /// A 400×400 picture of a shape: the shape filled in `color` on a light grey gradient.
 fn shape_image(shape: &Shape, color: [u8; 3]) -> image::DynamicImage {
     let side = examples::CANVAS as u32;
-    let inside = |x: f64, y: f64| {
-        // Even-odd rule on the polygon of the nodes.
-        let p = &shape.nodes;
-        let mut c = false;
-        for i in 0..p.len() {
-            let (u, v) = (p[i], p[(i + 1) % p.len()]);
-            if (u.y > y) != (v.y > y) && x < u.x + (y - u.y) * (v.x - u.x) / (v.y - u.y) {
-                c = !c;
-            }
-        }
-        c
-    };
+    let inside = |x: f64, y: f64| geometry::contains(&shape.nodes, Point::new(x, y));
     image::DynamicImage::ImageRgba8(image::RgbaImage::from_fn(side, side, |i, j| {
         let (x, y) = (i as f64 + 0.5, j as f64 + 0.5);
         if inside(x, y) {
