@@ -97,6 +97,79 @@ fn contour_traces_each_fixture() {
 }
 
 #[test]
+fn objects_the_tracing_leaves_out_are_said() {
+    // Two discs, the larger on the left: the largest is traced and the other one said to be
+    // left out, on standard error and in the source; one disc alone says nothing.
+    let dir = Scratch::new("others");
+    let disc = |img: &mut image::GrayImage, cx: f64, r: f64| {
+        for (x, y, p) in img.enumerate_pixels_mut() {
+            if (x as f64 + 0.5 - cx).hypot(y as f64 + 0.5 - 40.0) < r {
+                *p = image::Luma([255]);
+            }
+        }
+    };
+    let mut two = image::GrayImage::new(160, 80);
+    disc(&mut two, 40.0, 30.0);
+    disc(&mut two, 120.0, 15.0);
+    let mut one = image::GrayImage::new(160, 80);
+    disc(&mut one, 40.0, 30.0);
+    let (two_path, one_path) = (dir.path("two.png"), dir.path("one.png"));
+    two.save(&two_path).unwrap();
+    one.save(&one_path).unwrap();
+
+    let out = physmorph(&["contour", &two_path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let file = shape_json::parse(&stdout(&out)).unwrap();
+    assert!(
+        file.shape
+            .centroid()
+            .distance(physmorph::Point::new(40.0, 40.0))
+            < 1.0
+    );
+    assert_eq!(file.source.unwrap().others, Some(1));
+    let note = stderr(&out);
+    assert!(
+        note.starts_with("note: ")
+            && note.contains("two.png: 1 other object")
+            && note.contains("--object X,Y"),
+        "{note}"
+    );
+    // Asked for the small one: the large one is now the one left out.
+    let out = physmorph(&["contour", &two_path, "--object", "120,40"]);
+    assert!(
+        stderr(&out).contains("the one under --object is traced"),
+        "{}",
+        stderr(&out)
+    );
+    // The morph says it too; a lone object says nothing.
+    let out = physmorph(&[
+        "morph",
+        &two_path,
+        &one_path,
+        "-q",
+        "-o",
+        &dir.path("r.json"),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out).matches("note: ").count(),
+        1,
+        "{}",
+        stderr(&out)
+    );
+    let out = physmorph(&["contour", &one_path]);
+    assert!(out.stderr.is_empty(), "{}", stderr(&out));
+    assert_eq!(
+        shape_json::parse(&stdout(&out))
+            .unwrap()
+            .source
+            .unwrap()
+            .others,
+        None
+    );
+}
+
+#[test]
 fn contour_flags_reach_the_tracer() {
     let dir = Scratch::new("contour-flags");
     let out = dir.path("star.json");

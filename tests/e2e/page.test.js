@@ -855,6 +855,11 @@ test('drop and paste take images, a click picks the object, the threshold retrac
   const red = /** @type {[number, number, number]} */ ([200, 45, 45]);
   const largest = await colourHalves('#preview-a', red);
   assert.ok(largest.left > 10 * largest.right, 'the largest object was not traced first');
+  // The pane says that the square was left out, and how to trace it.
+  assert.match(
+    (await page.textContent('#info-a')) ?? '',
+    /^\d+ nodes · 1 other object left out: click one to trace it$/,
+  );
   // A click on the square picks it instead.
   const box = await page.locator('#preview-a').boundingBox();
   assert.ok(box);
@@ -870,6 +875,7 @@ test('drop and paste take images, a click picks the object, the threshold retrac
   );
   const picked = await colourHalves('#preview-a', red);
   assert.ok(picked.right > 10 * picked.left, 'the click did not pick the square');
+  assert.match((await page.textContent('#info-a')) ?? '', /1 other object left out/);
   await shot('11-picked-object');
 
   // Paste into pane B, then move its threshold slider: each position is traced at once.

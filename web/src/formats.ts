@@ -17,6 +17,8 @@ export interface ShapeJson {
     readonly threshold?: number;
     readonly inverted?: boolean;
     readonly pick?: ColourPick;
+    /** Objects the threshold found and the tracing left out (absent when none). */
+    readonly others?: number;
   };
 }
 

@@ -11,7 +11,7 @@
 
 use super::threshold::Binarized;
 use super::trace::outer_boundary;
-use crate::geometry::{signed_area, Point};
+use crate::geometry::{contains, signed_area, Point};
 
 /// Size and position of one component.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -177,6 +177,30 @@ pub fn largest(bin: &Binarized, comps: &Components) -> Option<(usize, Vec<Point>
         }
     }
     best.map(|(k, outline, _)| (k, outline))
+}
+
+/// Smallest share of the traced component's pixels at which another component counts as an
+/// object left out: a letter beside the word's largest one, a second coin, but not
+/// the specks that noise and JPEG artefacts leave around a threshold (the count is
+/// [`crate::contour::Traced::others`]).
+pub const OTHER_OBJECT_SHARE: f64 = 0.05;
+
+/// How many components other than `chosen` (whose outer boundary is `outline`) hold at least
+/// [`OTHER_OBJECT_SHARE`] of its pixels and lie outside that boundary: the objects the tracing
+/// left out. One inside a hole of the chosen one (the dot of a ring) is within its outline,
+/// which takes it in.
+pub fn others(comps: &Components, chosen: usize, outline: &[Point]) -> usize {
+    let least = OTHER_OBJECT_SHARE * comps.stats[chosen].pixels as f64;
+    comps
+        .stats
+        .iter()
+        .enumerate()
+        .filter(|&(k, c)| k != chosen && c.pixels as f64 >= least)
+        .filter(|(_, c)| {
+            let (x, y) = (c.first % comps.width, c.first / comps.width);
+            !contains(outline, Point::new(x as f64 + 0.5, y as f64 + 0.5))
+        })
+        .count()
 }
 
 /// Why no component was found under a point.

@@ -6,7 +6,10 @@
 //! 2. `threshold`: Otsu's level (centred between the classes' median greys) or the user's, and
 //!    which side is the object (the user's `invert`, or a guess: the border is background);
 //! 3. `components`: the 8-connected components of the object pixels, and the one asked for
-//!    (the largest enclosed area, or the one under a point);
+//!    (the largest enclosed area, or the one under a point); the others of at least
+//!    [`OTHER_OBJECT_SHARE`] of its pixels, outside its outline, are counted as left out
+//!    ([`Traced::others`], the shape file's `source.others`), so that the CLI and the page can
+//!    say so;
 //! 4. `trace`: its outer boundary at sub-pixel precision (marching squares on the grey field at
 //!    the threshold). **Holes are ignored**: only the outer boundary is traced, and a point
 //!    picked inside a hole selects the component around it;
@@ -41,6 +44,7 @@ mod smooth;
 mod threshold;
 mod trace;
 
+pub use components::OTHER_OBJECT_SHARE;
 pub use grey::MAX_BLUR;
 pub use interior::interior_points;
 pub use pick::{delta_e, lab, ColourPick, Mask, DEFAULT_TOLERANCE, MAX_TOLERANCE};
@@ -163,6 +167,10 @@ pub struct Traced {
     pub inverted: Option<bool>,
     /// The colour pick, and the region it picked (holes filled), for a pick.
     pub pick: Option<(ColourPick, Mask)>,
+    /// Objects of the thresholded image left out: other components of at least
+    /// [`OTHER_OBJECT_SHARE`] of the traced one's pixels, outside its outline; `None` for a
+    /// colour pick, which takes one region by construction.
+    pub others: Option<usize>,
     /// Image width, in pixels.
     pub width: u32,
     /// Image height, in pixels.
@@ -179,6 +187,7 @@ impl Traced {
             threshold: self.threshold,
             inverted: self.inverted,
             pick: self.pick.as_ref().map(|(p, _)| *p),
+            others: self.others.filter(|&n| n > 0),
         }
     }
 }
@@ -440,6 +449,7 @@ fn from_colours(
         width: picked.mask.width,
         height: picked.mask.height,
         pick: Some((*pick, picked.mask)),
+        others: None,
     })
 }
 
@@ -489,10 +499,10 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
     if comps.stats[0].pixels == u64::from(width) * u64::from(height) {
         return Err(ContourError::NoBackground { threshold, side });
     }
-    let outline = match params.object {
-        ObjectPick::Largest => components::largest(&bin, &comps)
-            .map(|(_, outline)| outline)
-            .ok_or(ContourError::NoObject { threshold, side })?,
+    let (chosen, outline) = match params.object {
+        ObjectPick::Largest => {
+            components::largest(&bin, &comps).ok_or(ContourError::NoObject { threshold, side })?
+        }
         ObjectPick::At(p) => {
             let outside = ContourError::PointOutside {
                 x: p.x,
@@ -507,7 +517,7 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
                 return Err(outside);
             }
             match components::at(&comps, p.x as u32, p.y as u32) {
-                Ok(k) => trace::outer_boundary(&bin, comps.stats[k].first),
+                Ok(k) => (k, trace::outer_boundary(&bin, comps.stats[k].first)),
                 Err(components::PickMiss::Outside) => return Err(outside),
                 Err(components::PickMiss::Background) => {
                     return Err(ContourError::NoObjectAt {
@@ -524,6 +534,7 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
         threshold: Some(threshold),
         inverted: Some(inverted),
         pick: None,
+        others: Some(components::others(&comps, chosen, &outline)),
         width,
         height,
     })
@@ -801,6 +812,39 @@ mod tests {
         render(120, 80, 0, 255, move |x, y| {
             big(x, y) || ((85.0..105.0).contains(&x) && (30.0..50.0).contains(&y))
         })
+    }
+
+    #[test]
+    fn the_objects_left_out_are_counted_but_not_specks_or_islands() {
+        // The disc and the square: one left out whichever is traced, and the source says so.
+        let largest = trace(two_objects(), &with_nodes(40)).unwrap();
+        assert_eq!(largest.others, Some(1));
+        assert_eq!(largest.source(None).others, Some(1));
+        let small = ContourParams {
+            object: ObjectPick::At(Point::new(95.0, 40.0)),
+            ..with_nodes(40)
+        };
+        assert_eq!(trace(two_objects(), &small).unwrap().others, Some(1));
+        // A ring with a dot in its hole, and specks of 2 × 2 px (under 5 % of the ring's
+        // pixels) beside it: nothing is left out, and the source says nothing.
+        let ring = disc(40.0, 40.0, 30.0);
+        let hole = disc(40.0, 40.0, 18.0);
+        let dot = disc(40.0, 40.0, 6.0);
+        let img = render(120, 80, 0, 255, move |x, y| {
+            let speck = (x - 90.0).rem_euclid(8.0) < 2.0 && (y - 10.0).rem_euclid(8.0) < 2.0;
+            (ring(x, y) && !hole(x, y)) || dot(x, y) || (x > 80.0 && speck)
+        });
+        let alone = trace(img, &with_nodes(40)).unwrap();
+        assert_eq!(alone.others, Some(0));
+        assert_eq!(alone.source(None).others, None);
+        // A pick by colour takes one region by construction.
+        assert!(Traced {
+            others: None,
+            ..alone
+        }
+        .source(None)
+        .others
+        .is_none());
     }
 
     #[test]

@@ -40,6 +40,11 @@ pub struct ShapeSource {
     /// The colour pick (seed and tolerance ΔE) when the object was picked by colour instead.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pick: Option<crate::contour::ColourPick>,
+    /// Other objects the threshold found and the tracing left out (each of at least
+    /// [`crate::contour::OTHER_OBJECT_SHARE`] of the traced one's pixels, outside its
+    /// outline); absent when there were none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub others: Option<usize>,
 }
 
 /// A validated shape with its optional source: the content of a `physmorph-shape/1` file.
@@ -204,6 +209,7 @@ mod tests {
                 threshold: Some(127),
                 inverted: Some(false),
                 pick: None,
+                others: Some(2),
             }),
         );
         let text = file.to_json();

@@ -36,6 +36,16 @@ const HINT = {
   drawing: 'Drag on the preview to draw the outline; press Draw again to stop.',
 } as const;
 
+/**
+ * What the pane's line says of the objects a threshold found and the tracing left out (a word's
+ * other letters): nothing when there are none, else how many and that a click traces another.
+ */
+function leftOut(shape: ShapeJson | null): string {
+  const others = shape?.source?.others ?? 0;
+  if (others === 0) return '';
+  return ` · ${others} other object${others === 1 ? '' : 's'} left out: click one to trace it`;
+}
+
 /** The traced pixels behind a pane's shape, kept to trace again when a setting changes. */
 type Traceable = { image: ImageInput; name: string; bitmap: ImageBitmap | null };
 
@@ -349,7 +359,7 @@ export class Pane {
     this.ui.invert.disabled = !tunable || picking;
     this.ui.tolerance.disabled = !tunable || !picking;
     const n = this.shape?.nodes.length;
-    this.ui.info.textContent = n === undefined ? '' : `${n} nodes`;
+    this.ui.info.textContent = n === undefined ? '' : `${n} nodes${leftOut(this.shape)}`;
   }
 
   /**

@@ -4,7 +4,7 @@
 //! `d`); a physmorph-shape/1 file; or a built-in example shape, `example:NAME:a|b`.
 
 use crate::failure::Failure;
-use physmorph::contour::{self, ContourParams};
+use physmorph::contour::{self, ContourParams, ObjectPick};
 use physmorph::examples;
 use physmorph::io::image::DecodeLimits;
 use physmorph::io::shape_json::{self, ShapeFile, ShapeSource};
@@ -153,11 +153,26 @@ pub fn outline(
     Ok(ShapeFile::new(shape, Some(source)))
 }
 
-/// The traced contour of an image file.
+/// The traced contour of an image file. Objects the tracing left out are said on standard
+/// error: a word's other letters, a second coin, which a user would otherwise not know were
+/// passed over.
 pub fn trace(path: &Path, bytes: &[u8], params: &ContourParams) -> Result<ShapeFile, Failure> {
     let name = path.file_name().and_then(|n| n.to_str());
-    contour::shape_file(bytes, name, params, &DecodeLimits::default())
-        .map_err(|e| Failure::about(path.display(), e))
+    let file = contour::shape_file(bytes, name, params, &DecodeLimits::default())
+        .map_err(|e| Failure::about(path.display(), e))?;
+    if let Some(n) = file.source.as_ref().and_then(|s| s.others) {
+        let traced = match params.object {
+            ObjectPick::Largest => "the largest is traced; trace another with --object X,Y",
+            ObjectPick::At(_) => "the one under --object is traced",
+        };
+        eprintln!(
+            "note: {}: {n} other object{} of at least {:.0} % of the traced one's pixels left out ({traced})",
+            path.display(),
+            if n == 1 { "" } else { "s" },
+            100.0 * contour::OTHER_OBJECT_SHARE
+        );
+    }
+    Ok(file)
 }
 
 /// An image file decoded (for the warp).
