@@ -167,7 +167,7 @@ impl Similarity {
     }
 }
 
-/// The similarity minimising Σ |s R aᵢ + t − bᵢ|² over the pairs (aᵢ, bᵢ) = (from[i], to[i])
+/// The similarity minimising Σ |s R aᵢ + t − bᵢ|² over the pairs (aᵢ, bᵢ) = (`from[i]`, `to[i]`)
 /// (Horn 1987 / Umeyama 1991 in the plane, method.md §8). Never returns a reflection.
 pub fn estimate(from: &[Point], to: &[Point]) -> Result<Similarity, RigidError> {
     if from.len() != to.len() {

@@ -216,7 +216,7 @@ pub fn match_shapes_js(a: &str, b: &str, model: &str, params: &str) -> Result<St
     match_shapes(a, b, model, params).map_err(js)
 }
 
-/// The JSON of [`match_shapes_js`].
+/// The JSON of `match_shapes_js`.
 pub fn match_shapes(a: &str, b: &str, model: &str, params: &str) -> Result<String, BindingError> {
     let params: MatchParams =
         serde_json::from_str(params).map_err(|e| BindingError::json("matching parameters", e))?;
@@ -233,7 +233,7 @@ pub fn given_matches_js(pairs: &[u32], m: usize, n: usize) -> Result<String, JsE
     given_matches(pairs, m, n).map_err(js)
 }
 
-/// The JSON of [`given_matches_js`].
+/// The JSON of `given_matches_js`.
 pub fn given_matches(pairs: &[u32], m: usize, n: usize) -> Result<String, BindingError> {
     let pairs = pairs
         .chunks_exact(2)
@@ -255,7 +255,7 @@ pub fn affinity_heatmap_js(
         .map_err(js)
 }
 
-/// The pixels of [`affinity_heatmap_js`].
+/// The pixels of `affinity_heatmap_js`.
 pub fn affinity_heatmap(matches: &str, width: u32, height: u32) -> Result<Vec<u8>, BindingError> {
     let matches: Matches =
         serde_json::from_str(matches).map_err(|e| BindingError::json("matches", e))?;
@@ -280,14 +280,14 @@ fn affinity_map<'a>(matches: &'a Matches, values: &'a [Vec<f64>]) -> HeatMap<'a>
     }
 }
 
-/// The colour bar of [`affinity_heatmap_js`] as the JSON of the core's `LegendInfo`, about
+/// The colour bar of `affinity_heatmap_js` as the JSON of the core's `LegendInfo`, about
 /// `ticks` ticks, for the page to write.
 #[wasm_bindgen(js_name = affinityLegend)]
 pub fn affinity_legend_js(matches: &str, ticks: usize) -> Result<String, JsError> {
     affinity_legend(matches, ticks).map_err(js)
 }
 
-/// The JSON of [`affinity_legend_js`].
+/// The JSON of `affinity_legend_js`.
 pub fn affinity_legend(matches: &str, ticks: usize) -> Result<String, BindingError> {
     let matches: Matches =
         serde_json::from_str(matches).map_err(|e| BindingError::json("matches", e))?;

@@ -106,7 +106,7 @@ pub fn morph_js(
     .map_err(js)
 }
 
-/// [`morph_js`] with a Rust progress callback.
+/// `morph_js` with a Rust progress callback.
 pub fn run(
     a: &str,
     b: &str,

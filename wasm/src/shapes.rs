@@ -59,7 +59,7 @@ pub fn example_pair_js(name: &str) -> Result<String, JsError> {
     example_pair(name).map_err(js)
 }
 
-/// The JSON of [`example_pair_js`].
+/// The JSON of `example_pair_js`.
 pub fn example_pair(name: &str) -> Result<String, BindingError> {
     let pair = find_pair(name)?;
     #[derive(Serialize)]
@@ -90,7 +90,7 @@ pub fn draw_example_pair_js(
         .map_err(js)
 }
 
-/// The pixels of [`draw_example_pair_js`].
+/// The pixels of `draw_example_pair_js`.
 pub fn draw_example_pair(
     name: &str,
     width: u32,
@@ -137,7 +137,7 @@ pub fn contour_rgba_js(
     contour_rgba(rgba, width, height, image_name, params).map_err(js)
 }
 
-/// The JSON of [`contour_rgba_js`].
+/// The JSON of `contour_rgba_js`.
 pub fn contour_rgba(
     rgba: &[u8],
     width: u32,
@@ -160,7 +160,7 @@ pub fn shape_from_outline_js(xy: &[f64], nodes: usize) -> Result<String, JsError
     shape_from_outline(xy, nodes).map_err(js)
 }
 
-/// The JSON of [`shape_from_outline_js`].
+/// The JSON of `shape_from_outline_js`.
 pub fn shape_from_outline(xy: &[f64], nodes: usize) -> Result<String, BindingError> {
     if xy.len() % 2 != 0 {
         return Err(BindingError::Coordinates { len: xy.len() });

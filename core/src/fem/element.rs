@@ -100,7 +100,7 @@ impl Element {
     }
 
     /// Condition number λ_max / λ_min of G (2-norm), at most [`MAX_CONDITION`]: estimated as
-    /// λ_max(G) · λ_max(G⁻¹) by Lanczos ([`largest_eigenvalue`]).
+    /// λ_max(G) · λ_max(G⁻¹) by Lanczos (the private `largest_eigenvalue`).
     pub fn condition_number(&self) -> f64 {
         self.condition
     }
@@ -130,7 +130,7 @@ impl Element {
         &self.coefficients * self.gaussians(x)
     }
 
-    /// h at many points at once: row p is h(points[p])ᵀ (a dense product, much faster than
+    /// h at many points at once: row p is h(`points[p]`)ᵀ (a dense product, much faster than
     /// one [`Element::interpolation`] per point when warping images).
     pub fn interpolation_matrix(&self, points: &[Point]) -> DMatrix<f64> {
         let s2 = 2.0 * self.sigma * self.sigma;

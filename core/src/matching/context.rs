@@ -8,7 +8,7 @@
 //! distances are in units of the shape's RMS radius about its centroid (method.md §0), so it
 //! does not change when the shape is scaled; every other node counts with its share of the
 //! contour's length, so two samplings of one curve give nearly the same histogram whatever
-//! their node counts. The bins' edges are soft ([`SOFT`]): a point within a tenth of a bin of
+//! their node counts. The bins' edges are soft (`SOFT`): a point within a tenth of a bin of
 //! an edge counts in both bins, so the histogram is continuous in the nodes and a turn of both
 //! shapes changes no pair through rounding. The cost of pairing i with j is the χ² distance of
 //! their histograms.

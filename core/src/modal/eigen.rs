@@ -3,7 +3,7 @@
 //!
 //! With M = L Lᵀ: C = L⁻¹ K L⁻ᵀ is symmetric with the same eigenvalues; C = U Ω Uᵀ with U
 //! orthogonal gives Φ = L⁻ᵀ U, and ΦᵀMΦ = UᵀU = I, ΦᵀKΦ = Ω. This is LAPACK's dsygvd
-//! algorithm (scipy.linalg.eigh(K, M)); the kernels are faer's (see [`crate::linalg`]). The
+//! algorithm (scipy.linalg.eigh(K, M)); the kernels are faer's (see the crate's `linalg` module). The
 //! element's M = diag(M_uu, M_uu) is detected and only M_uu is factored.
 
 use super::ModalError;

@@ -37,7 +37,7 @@ impl Legend<'_> {
         caption(self.title, self.unit)
     }
 
-    /// The caption as long as fits in `width` pixels at text scale `ts` ([`caption_within`]).
+    /// The caption as long as fits in `width` pixels at text scale `ts` (the private `caption_within`).
     pub fn caption_within(&self, width: f64, ts: u32) -> String {
         caption_within(self.title, self.unit, width, ts)
     }

@@ -1,13 +1,13 @@
 //! Image morphing onto one in-between outline (method.md §9, issue #21).
 //!
 //! At step t both images are mapped onto the same outline F_t (`Outline`): the step's shape
-//! S_t with B's contour nodes inserted on its edges along the [`seam`] of the morph's final
+//! S_t with B's contour nodes inserted on its edges along the `seam` of the morph's final
 //! shape on B's contour, carried the rest of the way onto B's contour by t³. Image A is mapped
 //! from the same refinement of its contour, image B from its contour itself, so the two objects
 //! cover the same outline, the cross-dissolve of their insides leaves no grey seam, the first
 //! frame is A and the last is B. Each is drawn by backward mapping: the frame pixel p shows its
-//! source at ψ(p), the mean-value map of [`mvc`] inside F_t (exact on its boundary, edge by
-//! edge) and the faded field of [`ring`] outside it.
+//! source at ψ(p), the mean-value map of `mvc` inside F_t (exact on its boundary, edge by
+//! edge) and the faded field of `ring` outside it.
 //!
 //! **Background.** Outside the outline the map falls off to the identity over the fall-off
 //! length L = max([`WarpOptions::falloff`] × the source shape's size (the RMS distance of its
@@ -19,7 +19,7 @@
 //! interpolated bilinearly inside the cells that are smooth: cells that the contour crosses,
 //! or whose corners lie on both sides of it, are evaluated at every pixel, so the boundary is
 //! exact (outside, ψ is C¹ across the edge of the fall-off's box); cells wholly beyond the box
-//! are the identity. The source is sampled by Catmull-Rom's cubic ([`CUBIC_WEIGHTS`]: exact at
+//! are the identity. The source is sampled by Catmull-Rom's cubic (`CUBIC_WEIGHTS`: exact at
 //! pixel centres, sharper at edges than bilinear) and is transparent outside its rectangle.
 //!
 //! **Folds and repairs.** ψ is continuous but not always one-to-one. Where a pixel outside
@@ -368,7 +368,7 @@ pub struct MorphImages<'a> {
     /// The morph's final shape: A's nodes where the morph took them on B, pixels.
     pub b_nodes: &'a [Point],
     /// The target's own contour, pixels: the outline image B is mapped from wherever the
-    /// final shape goes once round it ([`seam`], module documentation).
+    /// final shape goes once round it (`seam`, module documentation).
     pub b_contour: &'a [Point],
 }
 
