@@ -60,6 +60,7 @@ fmt: rust-tools $(WEB_DEPS)
 clippy: rust-tools
 	cargo clippy --workspace --all-targets -- -D warnings
 	cargo clippy -p physmorph --no-default-features --all-targets -- -D warnings
+	RUSTDOCFLAGS='-D warnings' cargo doc --workspace --no-deps --quiet
 
 test-rust:
 	cargo test --workspace
