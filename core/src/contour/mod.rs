@@ -13,14 +13,19 @@
 //! 4. `trace`: its outer boundary at sub-pixel precision (marching squares on the grey field at
 //!    the threshold). **Holes are ignored**: only the outer boundary is traced, and a point
 //!    picked inside a hole selects the component around it;
-//! 5. `smooth`: the boundary low-pass filtered along its arc length (a twiced Gaussian of
-//!    σ = h/2, h = L/N the node spacing, doubled while the resampled contour still crosses
-//!    itself, up to 16 h/2), so that the pixel-scale jags of a photo's edge cannot make the N
-//!    nodes' polygon cross itself;
+//! 5. `corners` and `smooth`: the boundary's corners found on it smoothed at the pixel's scale
+//!    (a turn of 45° or more over half a node spacing h = L/N either side, and over h), then
+//!    each stretch between two corners low-pass filtered along its arc length on its own, the
+//!    corners kept (a twiced Gaussian of σ = h/2); where that leaves the nodes' chords more
+//!    than 1.5 times uneven or the N-gon crossing itself, corners are let go one by one, and
+//!    with none left the whole boundary is filtered as one, σ doubled while the resampled
+//!    contour still crosses itself, up to 16 h/2; so that the pixel-scale jags of a photo's
+//!    edge cannot make the N nodes' polygon cross itself, and a drawing's corners stay sharp;
 //! 6. `resample`: N nodes, counter-clockwise as the image shows it (negative shoelace sum in
 //!    raw coordinates), node 0 at "three o'clock" (the rightmost point of the contour at the
-//!    height of its area centroid), evenly spaced (by arc length, then relaxed to equal chords
-//!    so that sharp corners do not leave one short chord).
+//!    height of its area centroid, or a kept corner within ¾ of a spacing of it), a node on
+//!    every kept corner, evenly spaced between them (by arc length, then relaxed to equal
+//!    chords so that sharp corners do not leave one short chord).
 //!
 //! Instead of steps 1-3, `pick` selects the object by colour from a seed pixel (a flood fill in
 //! CIE L\*a\*b\* within a tolerance ΔE, holes filled, its boundary refined by a graph cut,
@@ -34,6 +39,7 @@
 //! copy, flood-fill marks).
 
 mod components;
+mod corners;
 mod grey;
 mod interior;
 mod maxflow;
@@ -71,6 +77,13 @@ pub const MIN_SPACING: f64 = 0.5;
 /// The smoothing's σ as a fraction of the node spacing h (smooth.rs: at h/2 a wiggle of
 /// wavelength 2h, the finest N nodes can carry, keeps half its amplitude, one of h 1/70).
 const SMOOTHING: f64 = 0.5;
+
+/// Largest ratio of the longest chord between neighbouring nodes to the shortest with the
+/// corners kept (corners.rs); beyond it corners are let go. Two corners a spacing and a half
+/// apart leave the stretch between them one chord or two, half a spacing off the others:
+/// the element's σ is a multiple of the mean spacing (method.md §0), which assumes the nodes
+/// about evenly spaced.
+const MAX_CHORD_RATIO: f64 = 1.5;
 
 /// How often σ is doubled when the resampled contour still crosses itself (to 16 × h/2).
 const SMOOTHING_DOUBLINGS: usize = 4;
@@ -560,14 +573,53 @@ fn outline_to_shape(
             max_nodes,
         });
     }
-    let mut sigma = SMOOTHING * perimeter / nodes as f64;
+    // Twicing overshoots by a little where the outline follows the image's edge and turns away
+    // from it: the smoothed outline is kept on the image.
+    let (w, h) = (f64::from(width), f64::from(height));
+    let on_image = |p: Point| Point::new(p.x.clamp(0.0, w), p.y.clamp(0.0, h));
+    let spacing = perimeter / nodes as f64;
+    let mut sigma = SMOOTHING * spacing;
+    // First with the corners kept (corners.rs): the stretches between them smoothed on their
+    // own and a node on each. Where that leaves chords too uneven (corners a stretch of one
+    // and a half spacings apart) or crosses itself, the corner nearest the chord furthest from
+    // the mean is let go, one at a time; with none left, the whole outline is smoothed as one.
+    let light = smooth::smooth(outline, corners::LIGHT_SIGMA);
+    let mut found = corners::find(&light, spacing);
+    while !found.is_empty() {
+        let smoothed: Vec<Point> = corners::smooth_between(&light, &found, sigma)
+            .into_iter()
+            .map(on_image)
+            .collect();
+        let kept: Vec<Point> = found.iter().map(|&i| smoothed[i]).collect();
+        let resampled = resample::resample_keeping(&smoothed, nodes, &kept);
+        if resample::spacing_ratio(&resampled) <= MAX_CHORD_RATIO
+            && !crate::geometry::polyline_self_intersects(&resampled, true)
+        {
+            return Ok(Shape::new(resampled)?);
+        }
+        let n = resampled.len();
+        let chord = |i: usize| resampled[i].distance(resampled[(i + 1) % n]);
+        let mean = (0..n).map(chord).sum::<f64>() / n as f64;
+        let worst = (0..n)
+            .max_by(|&i, &j| {
+                let off = |k: usize| (chord(k) / mean).ln().abs();
+                off(i).total_cmp(&off(j))
+            })
+            .unwrap_or(0);
+        let middle = resampled[worst].lerp(resampled[(worst + 1) % n], 0.5);
+        let nearest = (0..found.len())
+            .min_by(|&i, &j| {
+                kept[i]
+                    .distance(middle)
+                    .total_cmp(&kept[j].distance(middle))
+            })
+            .unwrap_or(0);
+        found.remove(nearest);
+    }
     for _ in 0..=SMOOTHING_DOUBLINGS {
-        // Twicing overshoots by a little where the outline follows the image's edge and turns
-        // away from it: the smoothed outline is kept on the image.
-        let (w, h) = (f64::from(width), f64::from(height));
         let smoothed: Vec<Point> = smooth::smooth(outline, sigma)
             .into_iter()
-            .map(|p| Point::new(p.x.clamp(0.0, w), p.y.clamp(0.0, h)))
+            .map(on_image)
             .collect();
         let resampled = resample::resample(&smoothed, nodes);
         if !crate::geometry::polyline_self_intersects(&resampled, true) {
@@ -787,11 +839,13 @@ mod tests {
         let truth = PI * r * r - (r * r * (d / r).acos() - d * (r * r - d * d).sqrt());
         let area_err = (t.shape.area() / truth - 1.0).abs();
         assert!(area_err < 0.01, "area error {area_err}");
-        let on_edge = t.shape.nodes.iter().filter(|p| p.x.abs() < 1e-9).count();
+        // On the edge within 1e-3 px: the stretches between the cut's corners come from the
+        // lightly smoothed outline (corners.rs), whose twicing overshoots by 1e-4 px beside them.
+        let on_edge = t.shape.nodes.iter().filter(|p| p.x.abs() < 1e-3).count();
         assert!(on_edge >= 10, "{on_edge} nodes on the image edge");
         for p in &t.shape.nodes {
             assert!(p.x >= 0.0);
-            if p.x > 1e-9 {
+            if p.x > 1e-3 {
                 assert!((p.distance(Point::new(cx, cy)) - r).abs() < 0.5, "{p:?}");
             }
         }
@@ -1249,16 +1303,29 @@ mod tests {
                 Point::new(80.0 + r * a.sin(), 62.0 - r * a.cos())
             })
             .collect();
-        // The smoothing (σ = h/2 ≈ 3 px here) rounds the corners: a Gaussian moves a corner of
-        // angle θ about 0.4σ sin θ off its edges, twicing by less; observed ≤ 0.55 px within
-        // 2σ of a vertex (the inner ones), ≤ 0.42 px elsewhere.
+        // The corners are kept (corners.rs), the sides between them smoothed on their own:
+        // observed ≤ 0.54 px from the star within 6 px of a vertex, where the image's
+        // anti-aliased edge itself rounds the 36° tips, ≤ 0.06 px elsewhere.
         for p in &t.shape.nodes {
             let near_vertex = outline.iter().any(|q| q.distance(*p) < 6.0);
-            let tolerance = if near_vertex { 0.75 } else { 0.5 };
+            let tolerance = if near_vertex { 0.75 } else { 0.25 };
             assert!(
                 distance_to_polyline(*p, &outline, true) < tolerance,
                 "{p:?}"
             );
+        }
+        // A node on every corner: observed 0.27-0.39 px from the inner corners and 0.96-1.39 px
+        // from the tips, whose half-level line falls short of the tip by up to 0.5 px / sin 18°
+        // = 1.6 px; smoothed with the rest of the outline, the nodes missed the tips by
+        // 2.2-2.7 px.
+        for v in &outline {
+            let d = t
+                .shape
+                .nodes
+                .iter()
+                .map(|p| p.distance(*v))
+                .fold(f64::INFINITY, f64::min);
+            assert!(d < 1.5, "vertex {v:?}: {d} px from the nearest node");
         }
         // Observed 0.3 %: the relaxed spacing puts nodes close to the tips.
         let area_err = (t.shape.area() / signed_area(&outline).abs() - 1.0).abs();

@@ -14,6 +14,9 @@
 //!   shorten the chord straddling it to sin(θ/2) of the others (half at 60°, a third at a
 //!   star's 36° tip), it spreads the shortfall over the neighbouring nodes. The more even of the
 //!   two spacings (largest over smallest chord) is kept.
+//! - Corners kept ([`resample_keeping`], for the traced outline's corners, corners.rs): a node
+//!   on each, the others shared out between the stretches from corner to corner by their
+//!   lengths and relaxed within them, so that no node has to straddle a corner and cut it.
 
 use crate::geometry::{signed_area, Point};
 
@@ -46,8 +49,98 @@ pub fn area_centroid(points: &[Point]) -> Point {
 pub fn resample(points: &[Point], n: usize) -> Vec<Point> {
     let ring = Ring::new(points);
     let arcs = ring.equal_arcs(n);
+    let fixed = vec![false; n];
     let even = ring.points_at(&arcs);
-    let relaxed = ring.points_at(&ring.relaxed(arcs));
+    let relaxed = ring.points_at(&ring.relaxed(arcs, &fixed));
+    if spacing_ratio(&relaxed) <= spacing_ratio(&even) {
+        relaxed
+    } else {
+        even
+    }
+}
+
+/// [`resample`] with a node on each of the points `kept` (vertices of `points`: the outline's
+/// corners, contour/corners.rs). Node 0 is at three o'clock, or on the kept point nearest it
+/// where one lies within ¾ of a spacing of it (a node at three o'clock would leave a chord
+/// that short beside the corner); each stretch between two fixed nodes gets its share of the
+/// others by its length (largest remainders), evenly spaced, and the relaxation towards equal
+/// chords moves only those. Kept points that are not vertices of `points` or fall on another
+/// kept point are passed over; at most (n − 1)/2 are kept.
+pub fn resample_keeping(points: &[Point], n: usize, kept: &[Point]) -> Vec<Point> {
+    let mut ring = Ring::new(points);
+    let end = ring.length();
+    let near = 0.75 * end / n as f64;
+    let on_ring = |ring: &Ring, p: Point| {
+        ring.points[..ring.points.len() - 1]
+            .iter()
+            .position(|&q| q == p)
+    };
+    let from_start = |ring: &Ring, j: usize| ring.arc[j].min(end - ring.arc[j]);
+    if let Some(j) = kept
+        .iter()
+        .filter_map(|&p| on_ring(&ring, p))
+        .filter(|&j| from_start(&ring, j) < near)
+        .min_by(|&i, &j| from_start(&ring, i).total_cmp(&from_start(&ring, j)))
+    {
+        ring = ring.starting_at(j);
+    }
+    let mut fixed_arcs: Vec<f64> = kept
+        .iter()
+        .filter_map(|&p| on_ring(&ring, p).map(|j| ring.arc[j]))
+        .filter(|&a| a > 0.0)
+        .collect();
+    fixed_arcs.sort_by(f64::total_cmp);
+    fixed_arcs.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * end);
+    fixed_arcs.truncate(n.saturating_sub(1) / 2);
+    if fixed_arcs.is_empty() {
+        return resample(points, n);
+    }
+    fixed_arcs.insert(0, 0.0);
+    let f = fixed_arcs.len();
+    // Stretch k runs from fixed_arcs[k] to the next (or round to the end); its share of the
+    // n − f free nodes by largest remainders of n ℓ/L − 1 (at least none).
+    let lengths: Vec<f64> = (0..f)
+        .map(|k| fixed_arcs.get(k + 1).copied().unwrap_or(end) - fixed_arcs[k])
+        .collect();
+    let ideal: Vec<f64> = lengths
+        .iter()
+        .map(|&l| (n as f64 * l / end - 1.0).max(0.0))
+        .collect();
+    let mut count: Vec<usize> = ideal.iter().map(|&x| x.floor() as usize).collect();
+    let mut by_remainder: Vec<usize> = (0..f).collect();
+    by_remainder.sort_by(|&a, &b| {
+        let (ra, rb) = (ideal[a] - ideal[a].floor(), ideal[b] - ideal[b].floor());
+        rb.total_cmp(&ra).then(a.cmp(&b))
+    });
+    let mut free: isize = (n - f) as isize - count.iter().sum::<usize>() as isize;
+    // Too many (a stretch too short for a node of its own was given none): taken back from the
+    // smallest remainders.
+    if free < 0 {
+        by_remainder.reverse();
+    }
+    let mut k = 0;
+    while free != 0 {
+        let s = by_remainder[k % f];
+        if free > 0 {
+            count[s] += 1;
+            free -= 1;
+        } else if count[s] > 0 {
+            count[s] -= 1;
+            free += 1;
+        }
+        k += 1;
+    }
+    let (mut arcs, mut is_fixed) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for k in 0..f {
+        arcs.push(fixed_arcs[k]);
+        is_fixed.push(true);
+        for j in 1..=count[k] {
+            arcs.push(fixed_arcs[k] + lengths[k] * j as f64 / (count[k] + 1) as f64);
+            is_fixed.push(false);
+        }
+    }
+    let even = ring.points_at(&arcs);
+    let relaxed = ring.points_at(&ring.relaxed(arcs, &is_fixed));
     if spacing_ratio(&relaxed) <= spacing_ratio(&even) {
         relaxed
     } else {
@@ -93,14 +186,19 @@ impl Ring {
             }
         }
         ring.push(start);
-        let mut arc = Vec::with_capacity(ring.len());
-        let mut s = 0.0;
-        arc.push(0.0);
-        for w in ring.windows(2) {
-            s += w[0].distance(w[1]);
-            arc.push(s);
-        }
-        Ring { points: ring, arc }
+        Ring::closed(ring)
+    }
+
+    /// The ring of `points`, whose last repeats the first.
+    fn closed(points: Vec<Point>) -> Ring {
+        let arc = crate::geometry::cumulative_arc(&points, false);
+        Ring { points, arc }
+    }
+
+    /// The same closed polyline started at its vertex j.
+    fn starting_at(&self, j: usize) -> Ring {
+        let m = self.points.len() - 1;
+        Ring::closed((0..=m).map(|k| self.points[(j + k) % m]).collect())
     }
 
     fn length(&self) -> f64 {
@@ -127,13 +225,14 @@ impl Ring {
         s.iter().map(|&t| self.at(t)).collect()
     }
 
-    /// Arc positions of the nodes adjusted towards equal chords (node 0 fixed): Gauss-Seidel
+    /// Arc positions of the nodes adjusted towards equal chords (node 0 and those `fixed`
+    /// stay): Gauss-Seidel
     /// sweeps, alternately forwards and backwards, each moving node i along the contour by half
     /// the difference of its two chords, |pᵢ pᵢ₊₁| − |pᵢ₋₁ pᵢ| (moving by δ lengthens one chord
     /// and shortens the other by about δ each), kept strictly between its neighbours. At the
     /// fixed point every node is as far from its predecessor as from its successor, so all N
     /// chords are equal.
-    fn relaxed(&self, mut s: Vec<f64>) -> Vec<f64> {
+    fn relaxed(&self, mut s: Vec<f64>, fixed: &[bool]) -> Vec<f64> {
         let n = s.len();
         let end = self.length();
         let mut p: Vec<Point> = s.iter().map(|&t| self.at(t)).collect();
@@ -142,6 +241,9 @@ impl Ring {
             let mut moved = 0.0f64;
             for k in 1..n {
                 let i = if sweep % 2 == 0 { k } else { n - k };
+                if fixed[i] {
+                    continue;
+                }
                 let (prev, next) = (p[i - 1], p[(i + 1) % n]);
                 let (lo, hi) = (s[i - 1], if i + 1 < n { s[i + 1] } else { end });
                 let delta = 0.5 * (p[i].distance(next) - p[i].distance(prev));
@@ -236,6 +338,73 @@ mod tests {
         for p in &nodes {
             assert!(((*p - c).norm() - 20.0).abs() < 0.01);
         }
+    }
+
+    /// A square of 100 px with a notch of 40 × 55 px cut from its lower right (y down): its
+    /// area centroid is at y = (10000·50 − 2200·72.5)/7800 = 43.65, so three o'clock is
+    /// (100, 43.65), 1.35 px above the corner (100, 45).
+    const NOTCHED: [Point; 6] = [
+        Point::new(0.0, 0.0),
+        Point::new(100.0, 0.0),
+        Point::new(100.0, 45.0),
+        Point::new(60.0, 45.0),
+        Point::new(60.0, 100.0),
+        Point::new(0.0, 100.0),
+    ];
+
+    #[test]
+    fn kept_corners_are_nodes_and_the_others_spread_evenly_between_them() {
+        // Without the corner next to three o'clock: node 0 stays at three o'clock and every
+        // other corner is a node, exactly (they are vertices of the polygon).
+        let kept: Vec<Point> = NOTCHED
+            .iter()
+            .copied()
+            .filter(|p| p.y != 45.0 || p.x != 100.0)
+            .collect();
+        for n in [20, 40, 61] {
+            let nodes = resample_keeping(&NOTCHED, n, &kept);
+            assert_eq!(nodes.len(), n);
+            assert!(
+                nodes[0].distance(Point::new(100.0, 43.653_846)) < 1e-5,
+                "{:?}",
+                nodes[0]
+            );
+            for c in &kept {
+                let d = nodes
+                    .iter()
+                    .map(|p| p.distance(*c))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    d < 1e-9,
+                    "n = {n}: corner {c:?} {d} px from the nearest node"
+                );
+            }
+            // Each side between corners gets whole spacings of its own; sides of 40 to 100 px
+            // at spacings of 6.6-20 px leave chords within a factor 1.3 of one another.
+            assert!(
+                spacing_ratio(&nodes) < 1.3,
+                "n = {n}: {}",
+                spacing_ratio(&nodes)
+            );
+            assert!(signed_area(&nodes) < 0.0);
+        }
+        assert_eq!(resample_keeping(&NOTCHED, 40, &[]), resample(&NOTCHED, 40));
+    }
+
+    #[test]
+    fn a_corner_next_to_three_oclock_takes_node_0() {
+        // 1.35 px from three o'clock at a spacing of 10 px: a node at three o'clock beside a
+        // node on the corner would leave a chord of 1.35 px, so node 0 moves onto the corner.
+        let nodes = resample_keeping(&NOTCHED, 40, &NOTCHED);
+        assert_eq!(nodes[0], Point::new(100.0, 45.0));
+        for c in &NOTCHED {
+            let d = nodes
+                .iter()
+                .map(|p| p.distance(*c))
+                .fold(f64::INFINITY, f64::min);
+            assert!(d < 1e-9, "corner {c:?} {d} px from the nearest node");
+        }
+        assert!(spacing_ratio(&nodes) < 1.3, "{}", spacing_ratio(&nodes));
     }
 
     #[test]
