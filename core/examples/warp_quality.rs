@@ -4,6 +4,7 @@
 //! ```text
 //! cargo run --release -p physmorph --example warp_quality > docs/bench/warp_quality.txt
 //! cargo run --release -p physmorph --example warp_quality -- outlines
+//! cargo run --release -p physmorph --example warp_quality -- traced
 //! ```
 //!
 //! With `outlines`, the pairs are instead all 56 ordered pairs of the eight different objects
@@ -15,6 +16,10 @@
 //! or over 2 % of their area. With `moves`, each of those outlines at 0.8 of
 //! its size is instead moved by 1.2 of its RMS radius, scaled to 1.2, turned by 25°, or all
 //! three at once (1.1, −20°, moved diagonally): the elementary moves of issue #19, as images.
+//! With `traced`, the 56 pairs of `outlines` are drawn from those outlines at 600 nodes and
+//! each image is traced back to its 60 nodes by the contour tracer, as the CLI and the page
+//! do with a user's images ([`physmorph::contour::from_rgba`]): the morph then runs between
+//! the traced contours, and the frames are scored against the drawn images.
 //! With `WARP_DUMP=DIR` in the environment,
 //! each pair's middle frame is written to DIR/PAIR.png, to look at.
 //!
@@ -27,6 +32,7 @@
 //! the first frame from A and of the last from B, the folds (pixels where the backward map's
 //! Jacobian is not positive) summed over all frames, and the milliseconds per warped frame.
 
+use physmorph::contour::{from_rgba, ContourParams};
 use physmorph::examples::{ellipse, flower, polar, rounded_square};
 use physmorph::morph::{morph, MorphConfig};
 use physmorph::warp::score::{filled_polygon, mean_level_difference, score};
@@ -39,7 +45,8 @@ const NODES: usize = 60;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let c = Point::new(256.0, 256.0);
-    let outlines = std::env::args().any(|a| a == "outlines");
+    let traced = std::env::args().any(|a| a == "traced");
+    let outlines = traced || std::env::args().any(|a| a == "outlines");
     let moves = std::env::args().any(|a| a == "moves");
     let pairs: Vec<(String, Vec<Point>, Vec<Point>)> = if moves {
         let shapes = physmorph::synth::outlines(NODES);
@@ -73,7 +80,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         pairs
     } else if outlines {
-        let shapes = physmorph::synth::outlines(NODES);
+        let shapes = physmorph::synth::outlines(if traced { 10 * NODES } else { NODES });
         let placed = |s: &Shape| -> Vec<Point> {
             s.nodes
                 .iter()
@@ -136,11 +143,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut met = [0usize; 5];
     let total = pairs.len();
     for (name, a, b) in pairs {
-        let (a, b) = (Shape::new(a)?, Shape::new(b)?);
         let (ia, ib) = (
-            filled_polygon(&a.nodes, SIDE, SIDE)?,
-            filled_polygon(&b.nodes, SIDE, SIDE)?,
+            filled_polygon(&a, SIDE, SIDE)?,
+            filled_polygon(&b, SIDE, SIDE)?,
         );
+        let (a, b) = if traced {
+            let params = ContourParams {
+                nodes: NODES,
+                ..ContourParams::default()
+            };
+            let trace = |image: &tiny_skia::Pixmap| from_rgba(image.data(), SIDE, SIDE, &params);
+            (trace(&ia)?.shape, trace(&ib)?.shape)
+        } else {
+            (Shape::new(a)?, Shape::new(b)?)
+        };
         let result = morph(&a, &b, None, &MorphConfig::default())?;
         let images = result.image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())?;
         let count = result.steps.len();
