@@ -162,6 +162,7 @@ fn warp_frame() {
     let images = MorphImages {
         a: a_img.as_ref(),
         a_nodes: &a,
+        a_outline: None,
         b: b_img.as_ref(),
         b_nodes: &b,
         b_contour: &b,

@@ -19,7 +19,9 @@
 //! With `traced`, the 56 pairs of `outlines` are drawn from those outlines at 600 nodes and
 //! each image is traced back to its 60 nodes by the contour tracer, as the CLI and the page
 //! do with a user's images ([`physmorph::contour::from_rgba`]): the morph then runs between
-//! the traced contours, and the frames are scored against the drawn images.
+//! the traced contours, the images are mapped from the traced outlines between the nodes
+//! ([`physmorph::morph::MorphResult::image_morph_along`]), and the frames are scored against
+//! the drawn images.
 //! With `WARP_DUMP=DIR` in the environment,
 //! each pair's middle frame is written to DIR/PAIR.png, to look at.
 //!
@@ -147,18 +149,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             filled_polygon(&a, SIDE, SIDE)?,
             filled_polygon(&b, SIDE, SIDE)?,
         );
-        let (a, b) = if traced {
+        let (a, b, outlines) = if traced {
             let params = ContourParams {
                 nodes: NODES,
                 ..ContourParams::default()
             };
             let trace = |image: &tiny_skia::Pixmap| from_rgba(image.data(), SIDE, SIDE, &params);
-            (trace(&ia)?.shape, trace(&ib)?.shape)
+            let (ta, tb) = (trace(&ia)?, trace(&ib)?);
+            (ta.shape, tb.shape, Some((ta.outline, tb.outline)))
         } else {
-            (Shape::new(a)?, Shape::new(b)?)
+            (Shape::new(a)?, Shape::new(b)?, None)
         };
         let result = morph(&a, &b, None, &MorphConfig::default())?;
-        let images = result.image_morph(ia.as_ref(), ib.as_ref(), WarpOptions::default())?;
+        let images = result.image_morph_along(
+            ia.as_ref(),
+            outlines.as_ref().map(|o| o.0.as_slice()),
+            ib.as_ref(),
+            outlines.as_ref().map(|o| o.1.as_slice()),
+            WarpOptions::default(),
+        )?;
         let count = result.steps.len();
         let mid = (count - 1) / 2 + (count - 1) % 2;
         let t = mid as f64 / (count - 1).max(1) as f64;

@@ -472,6 +472,34 @@ pub fn cumulative_arc(points: &[Point], closed: bool) -> Vec<f64> {
     arc
 }
 
+/// Which points of the open polyline `points` to keep so that dropping the others moves none
+/// by more than `tolerance` from the chord that replaces it (Douglas–Peucker: the point
+/// furthest from the chord, the first of equals, is kept and both halves done again); the
+/// ends are kept.
+pub fn douglas_peucker(points: &[Point], tolerance: f64) -> Vec<bool> {
+    fn mark(points: &[Point], lo: usize, hi: usize, tolerance: f64, keep: &mut [bool]) {
+        if hi <= lo + 1 {
+            return;
+        }
+        let (a, b) = (points[lo], points[hi]);
+        let (far, gap) = (lo + 1..hi)
+            .map(|i| (i, points[i].distance(closest_on_segment(points[i], a, b))))
+            .fold((lo, 0.0), |best, x| if x.1 > best.1 { x } else { best });
+        if gap > tolerance {
+            keep[far] = true;
+            mark(points, lo, far, tolerance, keep);
+            mark(points, far, hi, tolerance, keep);
+        }
+    }
+    let mut keep = vec![false; points.len()];
+    if let Some(last) = points.len().checked_sub(1) {
+        keep[0] = true;
+        keep[last] = true;
+        mark(points, 0, last, tolerance, &mut keep);
+    }
+    keep
+}
+
 /// The point of the segment from `a` to `b` nearest `p` (`a` when the segment is a point).
 pub fn closest_on_segment(p: Point, a: Point, b: Point) -> Point {
     let ab = b - a;

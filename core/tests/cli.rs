@@ -93,6 +93,14 @@ fn contour_traces_each_fixture() {
         let source = file.source.expect("the tracer's settings");
         assert_eq!(source.image.as_deref(), Some(name));
         assert_eq!(source.inverted, Some(inverted), "{name}");
+        // The object's traced outline, for the image morph, goes round it: its points about a
+        // pixel apart, so more of them than nodes.
+        let outline = file.outline.expect("the traced outline");
+        assert!(
+            outline.len() > 40,
+            "{name}: {} outline points",
+            outline.len()
+        );
     }
 }
 
@@ -866,6 +874,83 @@ fn morph_examples_to_standard_output_and_warp_of_images() {
         2,
     );
     assert!(line.contains("images"), "{line}");
+}
+
+#[test]
+fn the_image_morph_of_traced_images_follows_their_edges_between_the_nodes() {
+    // A white disc and a white ellipse on black at 12 nodes: the chords between the nodes cut
+    // 2.4 px (disc) to 3.9 px (the ellipse's ends) off the objects. The warp maps each image
+    // from its traced outline, so at the middle frame both objects fill the same outline and
+    // only its own anti-aliased edge is grey (observed 1.3 % of the object's area; 4.4 % when
+    // the images are mapped from the chords).
+    let dir = Scratch::new("traced-warp");
+    let draw = |name: &str, rx: f64, ry: f64| {
+        // 4 × 4 samples a pixel: an anti-aliased edge, as a drawing program's.
+        let img = image::GrayImage::from_fn(256, 256, |x, y| {
+            let inside = (0..16)
+                .filter(|k| {
+                    let (sx, sy) = (f64::from(k % 4) + 0.5, f64::from(k / 4) + 0.5);
+                    let (dx, dy) = (
+                        (f64::from(x) + sx / 4.0 - 128.0) / rx,
+                        (f64::from(y) + sy / 4.0 - 128.0) / ry,
+                    );
+                    dx * dx + dy * dy < 1.0
+                })
+                .count();
+            image::Luma([(inside * 255 / 16) as u8])
+        });
+        let path = dir.path(name);
+        img.save(&path).unwrap();
+        (path, img)
+    };
+    let ((pa, ia), (pb, ib)) = (
+        draw("disc.png", 70.0, 70.0),
+        draw("ellipse.png", 95.0, 50.0),
+    );
+    let frames = dir.path("frames");
+    ok(&[
+        "morph",
+        &pa,
+        &pb,
+        "--nodes",
+        "12",
+        "--warp",
+        "--frames",
+        &frames,
+        "-q",
+        "-o",
+        &dir.path("r.json"),
+    ]);
+    let count = std::fs::read_dir(&frames)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .starts_with("warp_")
+        })
+        .count();
+    let frame = |k: usize| {
+        image::open(Path::new(&frames).join(format!("warp_{k:03}.png")))
+            .unwrap()
+            .to_luma8()
+    };
+    let grey = |img: &image::GrayImage| img.pixels().filter(|p| (64..=191).contains(&p[0])).count();
+    let area = |img: &image::GrayImage| img.pixels().filter(|p| p[0] > 127).count();
+    let middle = frame(count / 2);
+    let share = grey(&middle) as f64 / area(&middle) as f64;
+    assert!(share <= 0.018, "grey {:.2} % of the object", 100.0 * share);
+    // The ends are the images.
+    let mean_difference = |x: &image::GrayImage, y: &image::GrayImage| {
+        x.pixels()
+            .zip(y.pixels())
+            .map(|(p, q)| f64::from(p[0].abs_diff(q[0])))
+            .sum::<f64>()
+            / f64::from(x.width() * x.height())
+    };
+    assert!(mean_difference(&frame(0), &ia) <= 0.5);
+    assert!(mean_difference(&frame(count - 1), &ib) <= 0.5);
 }
 
 #[test]

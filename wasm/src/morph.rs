@@ -2,13 +2,13 @@
 //! a pixmap that JavaScript views in place, the energy chart, GIF, SVG and JSON. PNG is the
 //! page's to encode from the pixels (its worker has the browser's codec, web/src/codec.ts).
 
-use crate::analysis::shape;
 use crate::error::{js, BindingError};
 use crate::prepared::with_prepared;
 use crate::straight_rgba;
 use physmorph::dynamics::Stop;
 use physmorph::export::{self, GifOptions, GifWriter};
 use physmorph::fem::damping::DampingFit;
+use physmorph::io::shape_json;
 use physmorph::matching::Matches;
 use physmorph::morph::{self, MorphConfig, MorphResult};
 use physmorph::quality::Quality;
@@ -32,6 +32,9 @@ const LOAD_UNIT: &str = "normalised force";
 #[wasm_bindgen]
 pub struct Morph {
     result: MorphResult,
+    /// The traced objects' outlines of A and B, when their shape files had them: the image
+    /// morph follows them between the nodes ([`MorphResult::image_morph_along`]).
+    outlines: [Option<Vec<physmorph::Point>>; 2],
     renderer: Option<(String, u32, u32, FrameRenderer)>,
     pixmap: Option<Pixmap>,
     images: Option<ImageMorph>,
@@ -114,7 +117,9 @@ pub fn run(
     config_json: &str,
     progress: &mut dyn FnMut(usize, f64) -> bool,
 ) -> Result<Morph, BindingError> {
-    let (a, b) = (shape(a)?, shape(b)?);
+    let (a, b) = (shape_json::parse(a)?, shape_json::parse(b)?);
+    let outlines = [a.outline, b.outline];
+    let (a, b) = (a.shape, b.shape);
     let config = config(config_json)?;
     let matches = if matches.trim().is_empty() {
         None
@@ -125,6 +130,7 @@ pub fn run(
         with_prepared(|kept| morph::morph_in(kept, &a, &b, matches.as_ref(), &config, progress))?;
     Ok(Morph {
         result,
+        outlines,
         renderer: None,
         pixmap: None,
         images: None,
@@ -392,9 +398,12 @@ impl Morph {
     ) -> Result<(), BindingError> {
         let pa = render::pixmap_from_rgba(a, a_width, a_height)?;
         let pb = render::pixmap_from_rgba(b, b_width, b_height)?;
-        self.images = Some(self.result.image_morph(
+        let [oa, ob] = &self.outlines;
+        self.images = Some(self.result.image_morph_along(
             pa.as_ref(),
+            oa.as_deref(),
             pb.as_ref(),
+            ob.as_deref(),
             WarpOptions::default(),
         )?);
         Ok(())
@@ -486,6 +495,7 @@ impl Morph {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::shape;
     use crate::shapes::example_pair;
 
     fn pair() -> (String, String) {
@@ -602,6 +612,18 @@ mod tests {
         let last = m.warp_frame(m.steps() - 1).unwrap();
         assert_eq!(first.len(), 160 * 120 * 4);
         assert_ne!(first, last);
+        // The traced shapes bring their objects' outlines, which the warp follows, and the
+        // ends are the images (observed: 0.0 levels on average).
+        assert!(m.outlines.iter().all(Option::is_some));
+        let mean_difference = |x: &[u8], y: &[u8]| {
+            x.iter()
+                .zip(y)
+                .map(|(p, q)| f64::from(p.abs_diff(*q)))
+                .sum::<f64>()
+                / x.len() as f64
+        };
+        assert!(mean_difference(&first, &ea.0) <= 0.5);
+        assert!(mean_difference(&last, &sb.0) <= 0.5);
         // Pixels that are not width × height × 4 bytes are refused with what they should be.
         let short = m.prepare_images((&ea.0[..40], 160, 120), b).unwrap_err();
         assert!(

@@ -148,7 +148,11 @@ pub fn contour_rgba(
     let params = contour_params(params)?;
     let traced = contour::from_rgba(rgba, width, height, &params)?;
     let source = traced.source(Some(image_name));
-    Ok(ShapeFile::new(traced.shape, Some(source)).to_json())
+    Ok(ShapeFile {
+        outline: Some(traced.outline),
+        ..ShapeFile::new(traced.shape, Some(source))
+    }
+    .to_json())
 }
 
 /// A physmorph-shape/1 JSON value of `nodes` nodes evenly along the closed outline `xy`

@@ -20,6 +20,8 @@ export interface ShapeJson {
     /** Objects the threshold found and the tracing left out (absent when none). */
     readonly others?: number;
   };
+  /** A traced object's outline in its image, which the image morph follows between the nodes. */
+  readonly outline?: readonly Point[];
 }
 
 /** The core's `ColourPick`: the seed pixel and the tolerance ΔE (CIE76) of a pick by colour. */

@@ -11,8 +11,9 @@
 //!    ([`Traced::others`], the shape file's `source.others`), so that the CLI and the page can
 //!    say so;
 //! 4. `trace`: its outer boundary at sub-pixel precision (marching squares on the grey field at
-//!    the threshold). **Holes are ignored**: only the outer boundary is traced, and a point
-//!    picked inside a hole selects the component around it;
+//!    the threshold), kept as [`Traced::outline`] for the image morph, which follows the
+//!    object's edge between the nodes. **Holes are ignored**: only the outer boundary is
+//!    traced, and a point picked inside a hole selects the component around it;
 //! 5. `corners` and `smooth`: the boundary's corners found on it smoothed at the pixel's scale
 //!    (a turn of 45° or more over half a node spacing h = L/N either side, and over h), then
 //!    each stretch between two corners low-pass filtered along its arc length on its own, the
@@ -184,6 +185,11 @@ pub struct Traced {
     /// [`OTHER_OBJECT_SHARE`] of the traced one's pixels, outside its outline; `None` for a
     /// colour pick, which takes one region by construction.
     pub others: Option<usize>,
+    /// The object's traced outline before the smoothing (closed, its points about a pixel
+    /// apart, pixels): the object's edge between the nodes, which the image morph follows
+    /// (method.md §9). The nodes lie on it smoothed, a fraction of a pixel to a few pixels
+    /// off it where the smoothing rounds it.
+    pub outline: Vec<Point>,
     /// Image width, in pixels.
     pub width: u32,
     /// Image height, in pixels.
@@ -457,6 +463,7 @@ fn from_colours(
             picked.mask.width,
             picked.mask.height,
         )?,
+        outline,
         threshold: None,
         inverted: None,
         width: picked.mask.width,
@@ -478,7 +485,10 @@ pub fn shape_file(
     let img = decode(bytes, limits)?;
     let traced = from_image(&img, params)?;
     let source = traced.source(image_name);
-    Ok(ShapeFile::new(traced.shape, Some(source)))
+    Ok(ShapeFile {
+        outline: Some(traced.outline),
+        ..ShapeFile::new(traced.shape, Some(source))
+    })
 }
 
 /// Trace the object of a grey field (steps 1-5 of the module documentation); `params` are
@@ -542,19 +552,21 @@ fn from_grey(field: GreyField, params: &ContourParams) -> Result<Traced, Contour
             }
         }
     };
+    let others = components::others(&comps, chosen, &outline);
     Ok(Traced {
         shape: outline_to_shape(&outline, params.nodes, width, height)?,
+        outline,
         threshold: Some(threshold),
         inverted: Some(inverted),
         pick: None,
-        others: Some(components::others(&comps, chosen, &outline)),
+        others: Some(others),
         width,
         height,
     })
 }
 
 /// The traced outline smoothed and resampled to `nodes` nodes (steps 5-6 of the module
-/// documentation): σ = h/2 first, doubled while the nodes' polygon crosses itself.
+/// documentation).
 fn outline_to_shape(
     outline: &[Point],
     nodes: usize,
@@ -698,6 +710,13 @@ mod tests {
         assert!(t.shape.is_counter_clockwise());
         let ratio = resample::spacing_ratio(&t.shape.nodes);
         assert!(ratio <= 1.5, "spacing max/min {ratio}");
+        // The traced outline kept for the image morph lies within half a node spacing of
+        // every node (the smoothing moves them by less), which the image morph asks of it.
+        let spacing = resample::perimeter(&t.shape.nodes) / n as f64;
+        for p in &t.shape.nodes {
+            let d = distance_to_polyline(*p, &t.outline, true);
+            assert!(d <= 0.5 * spacing, "node {p:?} {d} px off the outline");
+        }
     }
 
     #[test]
@@ -1220,6 +1239,7 @@ mod tests {
         );
         assert_eq!(source["inverted"], false);
         assert!(source["threshold"].as_u64().is_some());
+        assert!(value["outline"].as_array().is_some_and(|o| o.len() > 40));
         assert_eq!(crate::io::shape_json::parse(&file.to_json()).unwrap(), file);
         // Bad bytes and bad parameters become the crate's error, with a one-line message.
         let errors = [
@@ -1326,6 +1346,15 @@ mod tests {
                 .map(|p| p.distance(*v))
                 .fold(f64::INFINITY, f64::min);
             assert!(d < 1.5, "vertex {v:?}: {d} px from the nearest node");
+        }
+        // The traced outline is as close to the star as the nodes are.
+        for p in &t.outline {
+            let near_vertex = outline.iter().any(|q| q.distance(*p) < 6.0);
+            let tolerance = if near_vertex { 0.75 } else { 0.25 };
+            assert!(
+                distance_to_polyline(*p, &outline, true) < tolerance,
+                "{p:?}"
+            );
         }
         // Observed 0.3 %: the relaxed spacing puts nodes close to the tips.
         let area_err = (t.shape.area() / signed_area(&outline).abs() - 1.0).abs();

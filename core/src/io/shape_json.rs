@@ -55,12 +55,19 @@ pub struct ShapeFile {
     pub shape: Shape,
     /// Where they came from, when known.
     pub source: Option<ShapeSource>,
+    /// The traced object's outline in its image ([`crate::contour::Traced::outline`]), which
+    /// the image morph follows between the nodes (method.md §9); absent for other shapes.
+    pub outline: Option<Vec<Point>>,
 }
 
 impl ShapeFile {
     /// A shape file for a shape, with or without a source.
     pub fn new(shape: Shape, source: Option<ShapeSource>) -> ShapeFile {
-        ShapeFile { shape, source }
+        ShapeFile {
+            shape,
+            source,
+            outline: None,
+        }
     }
 
     /// The file's text: pretty-printed JSON.
@@ -78,6 +85,8 @@ struct RawShapeFileOut<'a> {
     closed: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     source: Option<&'a ShapeSource>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    outline: Option<&'a [Point]>,
 }
 
 impl Serialize for ShapeFile {
@@ -87,6 +96,7 @@ impl Serialize for ShapeFile {
             nodes: &self.shape.nodes,
             closed: self.shape.closed,
             source: self.source.as_ref(),
+            outline: self.outline.as_deref(),
         }
         .serialize(serializer)
     }
@@ -100,6 +110,8 @@ struct RawShapeFile {
     closed: bool,
     #[serde(default)]
     source: Option<ShapeSource>,
+    #[serde(default)]
+    outline: Option<Vec<Point>>,
 }
 
 fn closed_by_default() -> bool {
@@ -111,9 +123,15 @@ impl TryFrom<RawShapeFile> for ShapeFile {
     fn try_from(raw: RawShapeFile) -> Result<ShapeFile, ShapeJsonError> {
         check_format(&raw.format)?;
         let shape = Shape::with_closed(raw.nodes, raw.closed)?;
+        // An outline is only a guide for the image morph: one with a non-finite point or
+        // fewer than three is set aside rather than refused.
+        let outline = raw
+            .outline
+            .filter(|o| o.len() >= 3 && o.iter().all(|p| p.is_finite()));
         Ok(ShapeFile {
             shape,
             source: raw.source,
+            outline,
         })
     }
 }

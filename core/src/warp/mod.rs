@@ -1,11 +1,12 @@
 //! Image morphing onto one in-between outline (method.md §9, issue #21).
 //!
 //! At step t both images are mapped onto the same outline F_t (`Outline`): the step's shape
-//! S_t with B's contour nodes inserted on its edges along the `seam` of the morph's final
-//! shape on B's contour, carried the rest of the way onto B's contour by t³. Image A is mapped
-//! from the same refinement of its contour, image B from its contour itself, so the two objects
-//! cover the same outline, the cross-dissolve of their insides leaves no grey seam, the first
-//! frame is A and the last is B. Each is drawn by backward mapping: the frame pixel p shows its
+//! S_t with B's contour points inserted on its edges along the `seam` of the morph's final
+//! shape on B's contour, and A's along the seam of A's nodes on A's (a traced object's outline,
+//! where the shape has one: [`MorphImages::a_outline`]), carried from A's contour by (1 − t)³
+//! and onto B's by t³. Each image is mapped from its own contour, so the two objects cover the
+//! same outline, the cross-dissolve of their insides leaves no grey seam, the first frame is A
+//! and the last is B. Each is drawn by backward mapping: the frame pixel p shows its
 //! source at ψ(p), the mean-value map of `mvc` inside F_t (exact on its boundary, edge by
 //! edge) and the faded field of `ring` outside it.
 //!
@@ -51,7 +52,7 @@ use crate::morph::MorphResult;
 use crate::render::RenderError;
 use crate::Error;
 use mvc::{MeanValueMap, Region};
-use seam::Seam;
+use seam::{Joint, Seam};
 use tiny_skia::{Pixmap, PixmapRef};
 
 mod mvc;
@@ -363,12 +364,17 @@ pub struct MorphImages<'a> {
     pub a: PixmapRef<'a>,
     /// The initial shape's nodes on it (the trajectory's `a`), pixels.
     pub a_nodes: &'a [Point],
+    /// The object's own outline in image A, through A's nodes (the traced outline,
+    /// [`crate::contour::Traced::outline`]), pixels: A is mapped from it instead of the chords
+    /// between the nodes, so the object's edge between them lines up too (`seam`).
+    pub a_outline: Option<&'a [Point]>,
     /// The target image.
     pub b: PixmapRef<'a>,
     /// The morph's final shape: A's nodes where the morph took them on B, pixels.
     pub b_nodes: &'a [Point],
-    /// The target's own contour, pixels: the outline image B is mapped from wherever the
-    /// final shape goes once round it (`seam`, module documentation).
+    /// The target's own contour, pixels (its nodes, or the object's outline through them):
+    /// the outline image B is mapped from wherever the final shape goes once round it
+    /// (`seam`, module documentation).
     pub b_contour: &'a [Point],
 }
 
@@ -668,31 +674,38 @@ fn outline_cover(frame: &[Point], width: u32, height: u32) -> Result<Vec<u8>, Wa
         .collect())
 }
 
-/// The frame's outline at each step: the step's shape, with B's contour nodes inserted on its
-/// edges where the final shape goes once round B ([`seam`]), carried the rest of the way onto
-/// B's contour by t³ of the gap. The gap is what the morph left when it stopped (within its
-/// approach criterion) and the arcs of B between the final shape's nodes; t³ keeps the
-/// outline on the morph's own in-betweens (an eighth of the gap at t = ½) and closes it in
-/// the last steps, so the last frame is B.
+/// The frame's outline at each step: the step's shape, with A's and B's contour points
+/// inserted on its edges ([`seam`]), carried from A's contour by (1 − t)³ of the gap between
+/// them and onto B's by t³. B's gap is what the morph left when it stopped (within its
+/// approach criterion) and the arcs of B between the final shape's nodes, A's the arcs of A's
+/// outline between its nodes; the cubes keep the outline on the morph's own in-betweens (an
+/// eighth of each gap at t = ½) and close the gaps at the ends, so the first frame is A and
+/// the last is B.
 struct Outline {
-    seam: Option<Seam>,
+    joint: Joint,
+    /// Per vertex of the refined outline: A's contour point minus A's refined shape's.
+    rest_a: Vec<Point>,
     /// Per vertex of the refined outline: B's contour point minus the final shape's.
-    rest: Vec<Point>,
+    rest_b: Vec<Point>,
 }
 
 impl Outline {
     fn at(&self, nodes: &[Point], t: f64) -> Vec<Point> {
-        match &self.seam {
-            Some(seam) => seam
-                .refine(nodes)
-                .into_iter()
-                .zip(&self.rest)
-                .map(|(p, r)| p + *r * (t * t * t))
-                .collect(),
-            None => nodes.to_vec(),
-        }
+        let (ta, tb) = ((1.0 - t).powi(3), t * t * t);
+        self.joint
+            .refine(nodes)
+            .into_iter()
+            .zip(self.rest_a.iter().zip(&self.rest_b))
+            .map(|(p, (ra, rb))| p + *ra * ta + *rb * tb)
+            .collect()
     }
 }
+
+/// How far a shape's node may lie off the outline given with its image for the outline to be
+/// taken ([`MorphResult::image_morph_along`]), as a share of the mean distance between
+/// neighbouring nodes: the smoothing of a traced outline moves the nodes by a fraction of
+/// that, a user's drag of a node usually by more.
+pub const ON_OUTLINE: f64 = 0.5;
 
 /// Warped, cross-dissolved frames of a morph: image A and image B both mapped onto each
 /// intermediate outline, blended by t. Holds its own copy of both images.
@@ -729,24 +742,30 @@ impl ImageMorph {
                 return Err(WarpError::NonFinite("contour nodes"));
             }
         }
-        let seam = Seam::new(images.b_nodes, images.b_contour);
-        let (a_source, b_source, rest) = match &seam {
-            Some(seam) => {
-                let last = seam.refine(images.b_nodes);
-                let rest = seam
-                    .source
-                    .iter()
-                    .zip(&last)
-                    .map(|(x, p)| *x - *p)
-                    .collect();
-                (seam.refine(images.a_nodes), seam.source.clone(), rest)
-            }
-            None => (images.a_nodes.to_vec(), images.b_nodes.to_vec(), Vec::new()),
+        let a_seam = images
+            .a_outline
+            .filter(|outline| outline.len() >= 3 && outline.iter().all(|p| p.is_finite()))
+            .and_then(|outline| Seam::new(images.a_nodes, outline))
+            .unwrap_or_else(|| Seam::chords(images.a_nodes));
+        let b_seam = Seam::new(images.b_nodes, images.b_contour)
+            .unwrap_or_else(|| Seam::chords(images.b_nodes));
+        let joint = Joint::new(&a_seam, &b_seam);
+        let gap = |source: &[Point], nodes: &[Point]| -> Vec<Point> {
+            source
+                .iter()
+                .zip(joint.refine(nodes))
+                .map(|(x, p)| *x - p)
+                .collect()
         };
+        let (rest_a, rest_b) = (gap(&joint.a, images.a_nodes), gap(&joint.b, images.b_nodes));
         Ok(ImageMorph {
-            a: Side::new(&images.a, a_source, options.falloff)?,
-            b: Side::new(&images.b, b_source, options.falloff)?,
-            outline: Outline { seam, rest },
+            a: Side::new(&images.a, joint.a.clone(), options.falloff)?,
+            b: Side::new(&images.b, joint.b.clone(), options.falloff)?,
+            outline: Outline {
+                joint,
+                rest_a,
+                rest_b,
+            },
             options,
             nodes: n,
         })
@@ -836,13 +855,42 @@ impl MorphResult {
         b: PixmapRef<'_>,
         options: WarpOptions,
     ) -> Result<ImageMorph, Error> {
+        self.image_morph_along(a, None, b, None, options)
+    }
+
+    /// [`MorphResult::image_morph`] with each object's outline in its image, through its
+    /// shape's nodes (the traced outline, [`crate::contour::Traced::outline`], pixels): both
+    /// images are then mapped from their objects' own edges, not only the chords between the
+    /// nodes (method.md §9). An outline that some node of its shape is farther from than
+    /// [`ON_OUTLINE`] of the mean distance between neighbouring nodes (the nodes were edited,
+    /// or the outline is another shape's) is passed over.
+    pub fn image_morph_along(
+        &self,
+        a: PixmapRef<'_>,
+        a_outline: Option<&[Point]>,
+        b: PixmapRef<'_>,
+        b_outline: Option<&[Point]>,
+        options: WarpOptions,
+    ) -> Result<ImageMorph, Error> {
         let last = self.steps.last().ok_or(RenderError::NoSteps)?;
+        fn through<'o>(outline: Option<&'o [Point]>, nodes: &[Point]) -> Option<&'o [Point]> {
+            let spacing = crate::geometry::cumulative_arc(nodes, true)
+                .last()
+                .map_or(0.0, |l| l / nodes.len().max(1) as f64);
+            outline.filter(|o| {
+                o.len() >= 3
+                    && nodes.iter().all(|&p| {
+                        crate::geometry::distance_to_polyline(p, o, true) <= ON_OUTLINE * spacing
+                    })
+            })
+        }
         let images = MorphImages {
             a,
             a_nodes: &self.a.nodes,
+            a_outline: through(a_outline, &self.a.nodes),
             b,
             b_nodes: &last.nodes,
-            b_contour: &self.b.nodes,
+            b_contour: through(b_outline, &self.b.nodes).unwrap_or(&self.b.nodes),
         };
         Ok(ImageMorph::new(images, options)?)
     }
@@ -950,6 +998,7 @@ mod tests {
         let images = MorphImages {
             a: a.as_ref(),
             a_nodes: an,
+            a_outline: None,
             b: b.as_ref(),
             b_nodes: bn,
             b_contour: bn,
@@ -1102,6 +1151,7 @@ mod tests {
             MorphImages {
                 a: img.as_ref(),
                 a_nodes: nodes,
+                a_outline: None,
                 b: img.as_ref(),
                 b_nodes: nodes,
                 b_contour: nodes,
@@ -1276,6 +1326,77 @@ mod tests {
                 "{from} to {to}: {off} off, {inside} in"
             );
         }
+    }
+
+    #[test]
+    fn the_objects_edges_between_the_nodes_line_up_when_their_outlines_are_given() {
+        // White objects on black, each shape 8 nodes on its object's edge: A a disc, whose
+        // edge bulges 4.6 px out of the chords between the nodes (1 − cos 22.5° of r = 60),
+        // B a scalloped disc, r(θ) = 70 − 14 |sin 4θ|, whose edge dips 8.7 px into them.
+        // Mapped from the chords, A's bulges and B's dips fall on either side of the
+        // in-between octagon and dissolve into grey; mapped from the objects' own outlines
+        // (as traced), both objects fill the frame's outline.
+        let outline = |c: Point, r: &dyn Fn(f64) -> f64, n: usize| -> Vec<Point> {
+            (0..n)
+                .map(|k| {
+                    let a = -std::f64::consts::TAU * k as f64 / n as f64;
+                    c + Point::new(a.cos(), a.sin()) * r(a)
+                })
+                .collect()
+        };
+        let (ca, cb) = (Point::new(100.0, 110.0), Point::new(150.0, 130.0));
+        let disc = |_: f64| 60.0;
+        let scallops = |a: f64| 70.0 - 14.0 * (4.0 * a).sin().abs();
+        let (oa, ob) = (outline(ca, &disc, 720), outline(cb, &scallops, 720));
+        let (ia, ib) = (
+            score::filled_polygon(&oa, 256, 256).unwrap(),
+            score::filled_polygon(&ob, 256, 256).unwrap(),
+        );
+        let (an, bn) = (outline(ca, &disc, 8), outline(cb, &scallops, 8));
+        let middle: Vec<Point> = an.iter().zip(&bn).map(|(p, q)| p.lerp(*q, 0.5)).collect();
+        let morph = |outlines: bool| {
+            let images = MorphImages {
+                a: ia.as_ref(),
+                a_nodes: &an,
+                a_outline: outlines.then_some(oa.as_slice()),
+                b: ib.as_ref(),
+                b_nodes: &bn,
+                b_contour: if outlines { &ob } else { &bn },
+            };
+            ImageMorph::new(images, WarpOptions::default()).unwrap()
+        };
+        let (along, chords) = (morph(true), morph(false));
+        let own = score::score(
+            &score::filled_polygon(&middle, 256, 256).unwrap(),
+            &ia,
+            &ib,
+            &middle,
+        )
+        .unwrap();
+        let mid = |m: &ImageMorph| {
+            score::score(&m.frame(&middle, 0.5).unwrap(), &ia, &ib, &middle).unwrap()
+        };
+        let (s_along, s_chords) = (mid(&along), mid(&chords));
+        // The frame's outline is the in-between octagon with an eighth of A's bulges and of
+        // B's dips at t = ½ (module documentation): observed grey 1.56 % (the octagon's own
+        // anti-aliased edge 1.62 %) and IoU 0.993 with it; from the chords 25.7 % and 0.874.
+        assert!(
+            s_along.grey <= own.grey + 0.005,
+            "grey {} against the octagon's own {}",
+            s_along.grey,
+            own.grey
+        );
+        assert!(s_along.iou >= 0.97, "IoU {}", s_along.iou);
+        assert!(
+            s_chords.grey >= s_along.grey + 0.01,
+            "{} {}",
+            s_chords.grey,
+            s_along.grey
+        );
+        // The ends are the images, to the rounding of the sampler.
+        let first = score::mean_level_difference(&along.frame(&an, 0.0).unwrap(), &ia);
+        let last = score::mean_level_difference(&along.frame(&bn, 1.0).unwrap(), &ib);
+        assert!(first <= 0.05 && last <= 0.05, "{first} {last}");
     }
 
     #[test]

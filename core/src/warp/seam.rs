@@ -17,39 +17,18 @@
 //! places never decrease; their edges then map onto a single point of B. When the places do
 //! not go round the contour exactly once in either direction (the final shape is folded over
 //! B), there is no such seam, and the warp keeps the final shape's own chords.
+//!
+//! **Both ends.** A's nodes get a seam along A's contour the same way where A's shape has its
+//! object's outline as traced (whose edge bulges out of the chords or dips into them between
+//! the nodes), and a [`Joint`] of the two puts every vertex of either on the in-between
+//! outline, each with its source on both contours.
 
-use crate::geometry::Point;
+use crate::geometry::{douglas_peucker, Point};
 
 /// B's nodes closer than this to the chord that would replace them are left out, pixels: the
 /// outline stays within a quarter pixel of B's, with far fewer vertices on B's smooth
 /// stretches (each vertex costs every pixel of the map near the outline its share).
 const CHORD_TOLERANCE: f64 = 0.25;
-
-/// Marks the points of `arc` strictly between `lo` and `hi` that the chord from `lo` to `hi`
-/// would leave more than [`CHORD_TOLERANCE`] away (Douglas–Peucker).
-fn keep_off_chord(arc: &[(f64, Point)], lo: usize, hi: usize, keep: &mut [bool]) {
-    if hi <= lo + 1 {
-        return;
-    }
-    let (a, b) = (arc[lo].1, arc[hi].1);
-    let d = b - a;
-    let off = |p: Point| {
-        if d.norm2() > 0.0 {
-            let f = ((p - a).dot(d) / d.norm2()).clamp(0.0, 1.0);
-            p.distance(a + d * f)
-        } else {
-            p.distance(a)
-        }
-    };
-    let (far, gap) = (lo + 1..hi)
-        .map(|i| (i, off(arc[i].1)))
-        .fold((lo, 0.0), |best, x| if x.1 > best.1 { x } else { best });
-    if gap > CHORD_TOLERANCE {
-        keep[far] = true;
-        keep_off_chord(arc, lo, far, keep);
-        keep_off_chord(arc, far, hi, keep);
-    }
-}
 
 /// The in-between outline refined with B's nodes, and its source polygon on B's contour.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,9 +38,73 @@ pub(crate) struct Seam {
     at: Vec<(usize, f64)>,
     /// The refined outline's source points on B's contour, pixels.
     pub(crate) source: Vec<Point>,
+    /// Where any share of any edge lies on the contour.
+    walk: Walk,
+}
+
+/// How a seam finds the contour's point for a share of an edge of the in-between outline.
+#[derive(Clone, Debug, PartialEq)]
+enum Walk {
+    /// No contour beyond the shape's own nodes: the chords between them.
+    Chords(Vec<Point>),
+    /// The contour walked from the first node's place (module documentation).
+    Contour {
+        contour: Vec<Point>,
+        /// Arc length of each contour vertex from vertex 0.
+        start: Vec<f64>,
+        total: f64,
+        /// +1 walking the contour forwards, −1 backwards.
+        sign: f64,
+        /// The first node's arc place on the contour, and its unwrapped place.
+        origin: (f64, f64),
+        /// Each node's unwrapped place, never back, and the first's again once round.
+        places: Vec<f64>,
+    },
+}
+
+impl Walk {
+    /// The contour's point at share f of edge k.
+    fn at(&self, k: usize, f: f64) -> Point {
+        match self {
+            Walk::Chords(nodes) => nodes[k].lerp(nodes[(k + 1) % nodes.len()], f),
+            Walk::Contour { places, .. } => {
+                self.point_at(places[k] + f * (places[k + 1] - places[k]))
+            }
+        }
+    }
+
+    /// The contour's point at unwrapped place u (a contour walk only).
+    fn point_at(&self, u: f64) -> Point {
+        let Walk::Contour {
+            contour,
+            start,
+            total,
+            sign,
+            origin,
+            ..
+        } = self
+        else {
+            return Point::default();
+        };
+        let m = contour.len();
+        let s = (sign * (u - origin.1) + origin.0).rem_euclid(*total);
+        let j = start.partition_point(|&x| x <= s).saturating_sub(1);
+        let (a, b) = (contour[j], contour[(j + 1) % m]);
+        let len = a.distance(b);
+        a.lerp(b, if len > 0.0 { (s - start[j]) / len } else { 0.0 })
+    }
 }
 
 impl Seam {
+    /// The seam of a shape on its own nodes: every vertex a node, the edges its chords.
+    pub(crate) fn chords(nodes: &[Point]) -> Seam {
+        Seam {
+            at: (0..nodes.len()).map(|k| (k, 0.0)).collect(),
+            source: nodes.to_vec(),
+            walk: Walk::Chords(nodes.to_vec()),
+        }
+    }
+
     /// The seam of final shape `last` (n nodes, closed) along contour `contour` (closed), or
     /// `None` when `last` does not go once round it (module documentation).
     pub(crate) fn new(last: &[Point], contour: &[Point]) -> Option<Seam> {
@@ -120,14 +163,16 @@ impl Seam {
             furthest = furthest.max(u).min(end);
             places.push(furthest);
         }
-        // The point of the contour at unwrapped place u walked in direction `sign`.
-        let point_at = |u: f64| {
-            let s = (sign * (u - unwrapped[0]) + raw[0]).rem_euclid(total);
-            let j = start.partition_point(|&x| x <= s).saturating_sub(1);
-            let (a, b) = edge(j);
-            let len = a.distance(b);
-            a.lerp(b, if len > 0.0 { (s - start[j]) / len } else { 0.0 })
+        let walk = Walk::Contour {
+            contour: contour.to_vec(),
+            start: start.clone(),
+            total,
+            sign,
+            origin: (raw[0], unwrapped[0]),
+            places: places.clone(),
         };
+        // The point of the contour at unwrapped place u walked in direction `sign`.
+        let point_at = |u: f64| walk.point_at(u);
         // The contour's nodes at their unwrapped places, in walking order, twice round so
         // every edge's arc finds its nodes in one ascending list.
         let mut nodes: Vec<(f64, Point)> = Vec::with_capacity(2 * m);
@@ -159,24 +204,88 @@ impl Seam {
                 )
                 .chain(std::iter::once((u1, point_at(u1))))
                 .collect();
-            let mut keep = vec![false; arc.len()];
-            keep_off_chord(&arc, 0, arc.len() - 1, &mut keep);
+            let points: Vec<Point> = arc.iter().map(|x| x.1).collect();
+            let mut keep = douglas_peucker(&points, CHORD_TOLERANCE);
+            // The ends are the edge's own nodes: node k, already in, and node k + 1, next.
+            keep[0] = false;
+            keep[arc.len() - 1] = false;
             for (&(u, p), _) in arc.iter().zip(&keep).filter(|(_, &k)| k) {
                 at.push((k, (u - u0) / (u1 - u0)));
                 source.push(p);
             }
         }
-        Some(Seam { at, source })
+        Some(Seam { at, source, walk })
     }
 
     /// The in-between outline `frame` (the final shape's node count and order) with B's
     /// nodes inserted on its edges: the polygon whose source is [`Seam::source`].
+    #[cfg(test)]
+    fn refine(&self, frame: &[Point]) -> Vec<Point> {
+        on_edges(&self.at, frame)
+    }
+}
+
+/// The points at (edge k, share f) of the closed polygon `frame`.
+fn on_edges(at: &[(usize, f64)], frame: &[Point]) -> Vec<Point> {
+    let n = frame.len();
+    at.iter()
+        .map(|&(k, f)| frame[k].lerp(frame[(k + 1) % n], f))
+        .collect()
+}
+
+/// The seams of both ends on the same in-between outline joined (method.md §9): every vertex
+/// of either, in order along each edge, with its source point on A's contour and on B's. A
+/// seam on a shape's own nodes ([`Seam::chords`]) adds no vertex but the nodes.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Joint {
+    /// Per vertex: the edge of the in-between outline it lies on and its share of the edge.
+    at: Vec<(usize, f64)>,
+    /// The vertices' source points on A's contour, pixels.
+    pub(crate) a: Vec<Point>,
+    /// The vertices' source points on B's contour, pixels.
+    pub(crate) b: Vec<Point>,
+}
+
+impl Joint {
+    /// The joint of `a`, the seam of A's nodes along A's contour, and `b`, the final shape's
+    /// along B's (both of the same node count).
+    pub(crate) fn new(a: &Seam, b: &Seam) -> Joint {
+        // Shares closer than this are one vertex (a node is at share 0 in both).
+        const TIE: f64 = 1e-12;
+        let (mut i, mut j) = (0, 0);
+        let size = a.at.len() + b.at.len();
+        let mut joint = Joint {
+            at: Vec::with_capacity(size),
+            a: Vec::with_capacity(size),
+            b: Vec::with_capacity(size),
+        };
+        while i < a.at.len() || j < b.at.len() {
+            let (ka, fa) = a.at.get(i).copied().unwrap_or((usize::MAX, 0.0));
+            let (kb, fb) = b.at.get(j).copied().unwrap_or((usize::MAX, 0.0));
+            if ka == kb && (fa - fb).abs() <= TIE {
+                joint.at.push((ka, fa));
+                joint.a.push(a.source[i]);
+                joint.b.push(b.source[j]);
+                (i, j) = (i + 1, j + 1);
+            } else if (ka, fa) < (kb, fb) {
+                joint.at.push((ka, fa));
+                joint.a.push(a.source[i]);
+                joint.b.push(b.walk.at(ka, fa));
+                i += 1;
+            } else {
+                joint.at.push((kb, fb));
+                joint.a.push(a.walk.at(kb, fb));
+                joint.b.push(b.source[j]);
+                j += 1;
+            }
+        }
+        joint
+    }
+
+    /// The in-between outline `frame` (the morph's node count and order) with the joint's
+    /// vertices on its edges.
     pub(crate) fn refine(&self, frame: &[Point]) -> Vec<Point> {
-        let n = frame.len();
-        self.at
-            .iter()
-            .map(|&(k, f)| frame[k].lerp(frame[(k + 1) % n], f))
-            .collect()
+        on_edges(&self.at, frame)
     }
 }
 
@@ -184,6 +293,7 @@ impl Seam {
 mod tests {
     use super::*;
     use crate::examples::{ellipse, flower};
+    use crate::geometry::distance_to_polyline;
 
     #[test]
     fn nodes_on_the_contour_bring_in_every_contour_node_between_them() {
@@ -208,6 +318,37 @@ mod tests {
         let len = |i: usize| contour[i].distance(contour[i + 1]);
         let share = len(0) / (len(0) + len(1) + len(2));
         assert!(refined[1].distance(contour[0].lerp(contour[3], share)) < 1e-9);
+    }
+
+    #[test]
+    fn a_joint_has_every_vertex_of_either_seam_with_its_source_on_both_contours() {
+        let contour_a = flower(Point::new(100.0, 100.0), 50.0, 5, 0.3, 40);
+        let contour_b = ellipse(Point::new(120.0, 90.0), 60.0, 35.0, 0.2, 30);
+        let a_nodes: Vec<Point> = (0..10).map(|k| contour_a[4 * k]).collect();
+        let b_nodes: Vec<Point> = (0..10).map(|k| contour_b[3 * k]).collect();
+        let (sa, sb) = (
+            Seam::new(&a_nodes, &contour_a).unwrap(),
+            Seam::new(&b_nodes, &contour_b).unwrap(),
+        );
+        let joint = Joint::new(&sa, &sb);
+        // The nodes are vertices of both (share 0); every other vertex of either comes once.
+        assert_eq!(joint.at.len(), sa.at.len() + sb.at.len() - 10);
+        assert!(joint.at.windows(2).all(|w| w[0] < w[1]));
+        // Each vertex's sources lie on both contours (to the rounding of the places), and
+        // A's own vertices keep their sources.
+        for (p, q) in joint.a.iter().zip(&joint.b) {
+            assert!(distance_to_polyline(*p, &contour_a, true) < 1e-9);
+            assert!(distance_to_polyline(*q, &contour_b, true) < 1e-9);
+        }
+        for (at, source) in sa.at.iter().zip(&sa.source) {
+            let i = joint.at.iter().position(|x| x == at).unwrap();
+            assert!(joint.a[i].distance(*source) < 1e-12);
+        }
+        // Joined with a shape's own chords, the joint is the seam as it was: A's sources on
+        // A's chords at B's vertices' shares.
+        let plain = Joint::new(&Seam::chords(&a_nodes), &sb);
+        assert_eq!(plain.a, sb.refine(&a_nodes));
+        assert_eq!(plain.b, sb.source);
     }
 
     #[test]

@@ -8,6 +8,7 @@ use physmorph::export::{self, ExportError, GifOptions, GifWriter};
 use physmorph::morph::MorphResult;
 use physmorph::render::{pixmap_from_rgba, FrameRenderer, FrameStyle, ViewMode};
 use physmorph::warp::WarpOptions;
+use physmorph::Point;
 use std::path::Path;
 use tiny_skia::Pixmap;
 
@@ -168,11 +169,12 @@ pub fn write_exports(result: &MorphResult, export: &ExportArgs) -> Result<(), Fa
 
 /// The warped, cross-dissolved image frames of a morph (method.md §9): image A warped to
 /// each intermediate shape, image B warped back from the final shape, blended by the step's
-/// share of the morph ([`MorphResult::warped_frame`]).
+/// share of the morph ([`MorphResult::warped_frame`]); each image with its traced object's
+/// outline, when it was traced here ([`MorphResult::image_morph_along`]).
 pub fn warped_frames<'a>(
     result: &'a MorphResult,
-    a: &image::DynamicImage,
-    b: &image::DynamicImage,
+    (a, a_outline): (&image::DynamicImage, Option<&[Point]>),
+    (b, b_outline): (&image::DynamicImage, Option<&[Point]>),
 ) -> Result<Frames<'a>, Failure> {
     let pixmap = |img: &image::DynamicImage| {
         let rgba = img.to_rgba8();
@@ -180,7 +182,13 @@ pub fn warped_frames<'a>(
     };
     let (pa, pb) = (pixmap(a)?, pixmap(b)?);
     let morph = result
-        .image_morph(pa.as_ref(), pb.as_ref(), WarpOptions::default())
+        .image_morph_along(
+            pa.as_ref(),
+            a_outline,
+            pb.as_ref(),
+            b_outline,
+            WarpOptions::default(),
+        )
         .map_err(failure)?;
     Ok(Frames {
         count: result.steps.len(),

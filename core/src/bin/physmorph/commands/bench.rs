@@ -249,7 +249,8 @@ fn stages(
     );
     // Warping alone: each frame is dropped once drawn.
     timer.stage("warp", steps, || {
-        pictures::warped_frames(&result, &ia, &ib).and_then(|f| f.each(|_, _| Ok(())))
+        pictures::warped_frames(&result, (&ia, None), (&ib, None))
+            .and_then(|f| f.each(|_, _| Ok(())))
     })?;
     let (pa, pb) = (png(&ia)?, png(&ib)?);
     timer.stage("pipeline", None, || {

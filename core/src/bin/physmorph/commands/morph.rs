@@ -59,7 +59,8 @@ pub fn run(cmd: &MorphCommand, quiet: bool) -> Result<(), Failure> {
     if let Some((ia, ib)) = &images {
         drawing.message(format!("warping {} steps", result.steps.len()));
         let pngs = cmd.export.frames.as_deref().filter(|_| cmd.warp);
-        let warped = pictures::warped_frames(&result, ia, ib)?;
+        let outlines = [a.file.outline.as_deref(), b.file.outline.as_deref()];
+        let warped = pictures::warped_frames(&result, (ia, outlines[0]), (ib, outlines[1]))?;
         if cmd.warp_gif.is_some() || pngs.is_some() {
             warped.write(
                 cmd.warp_gif.as_deref(),
