@@ -39,7 +39,8 @@ and the coffee's edge on the far half of the cup up to 14 px into the cup's wall
 For each photograph, seed, blur and tolerance, it runs `PHYSMORPH contour PHOTO --pick X,Y
 --tolerance T --blur B` (60 nodes) and prints the share of the outline's length within 3 px of
 the hand mask's boundary, and the share of that boundary within 3 px of the outline (the
-issue's target: 95 %).
+issue's target: 95 %): for the 60 nodes' polygon, and for the traced outline before the
+smoothing (the shape file's `outline`, which the image morph follows between the nodes).
 """
 import json
 import math
@@ -210,9 +211,13 @@ def main():
                 if run.returncode != 0:
                     print(what, run.stderr.strip())
                     continue
-                nodes = [tuple(p) for p in json.loads(run.stdout)["nodes"]]
+                shape = json.loads(run.stdout)
+                nodes = [tuple(p) for p in shape["nodes"]]
+                traced = [tuple(p) for p in shape["outline"]]
                 print(what, f"outline within 3 px of the mask {share_within(nodes, mask):.3f},",
-                      f"mask within 3 px of the outline {share_within(mask, nodes):.3f}")
+                      f"mask within 3 px of the outline {share_within(mask, nodes):.3f};",
+                      f"traced outline {share_within(traced, mask):.3f},",
+                      f"mask within 3 px of it {share_within(mask, traced):.3f}")
 
 
 if __name__ == "__main__":
