@@ -364,7 +364,7 @@ pub struct MorphImages<'a> {
     pub a: PixmapRef<'a>,
     /// The initial shape's nodes on it (the trajectory's `a`), pixels.
     pub a_nodes: &'a [Point],
-    /// The object's own outline in image A, through A's nodes (the traced outline,
+    /// The object's own outline in image A, about A's nodes (the traced outline,
     /// [`crate::contour::Traced::outline`]), pixels: A is mapped from it instead of the chords
     /// between the nodes, so the object's edge between them lines up too (`seam`).
     pub a_outline: Option<&'a [Point]>,
@@ -372,7 +372,7 @@ pub struct MorphImages<'a> {
     pub b: PixmapRef<'a>,
     /// The morph's final shape: A's nodes where the morph took them on B, pixels.
     pub b_nodes: &'a [Point],
-    /// The target's own contour, pixels (its nodes, or the object's outline through them):
+    /// The target's own contour, pixels (its nodes, or the object's outline about them):
     /// the outline image B is mapped from wherever the final shape goes once round it
     /// (`seam`, module documentation).
     pub b_contour: &'a [Point],
@@ -858,7 +858,7 @@ impl MorphResult {
         self.image_morph_along(a, None, b, None, options)
     }
 
-    /// [`MorphResult::image_morph`] with each object's outline in its image, through its
+    /// [`MorphResult::image_morph`] with each object's outline in its image, about its
     /// shape's nodes (the traced outline, [`crate::contour::Traced::outline`], pixels): both
     /// images are then mapped from their objects' own edges, not only the chords between the
     /// nodes (method.md §9). An outline that some node of its shape is farther from than

@@ -25,12 +25,13 @@
 
 use crate::geometry::{douglas_peucker, Point};
 
-/// B's nodes closer than this to the chord that would replace them are left out, pixels: the
-/// outline stays within a quarter pixel of B's, with far fewer vertices on B's smooth
-/// stretches (each vertex costs every pixel of the map near the outline its share).
+/// A contour's points closer than this to the chord that would replace them are left out,
+/// pixels: the outline stays within a quarter pixel of the contour, with far fewer vertices on
+/// its smooth stretches (each vertex costs every pixel of the map near the outline its share).
 const CHORD_TOLERANCE: f64 = 0.25;
 
-/// The in-between outline refined with B's nodes, and its source polygon on B's contour.
+/// The in-between outline refined with a contour's points (B's, or A's), and its source
+/// polygon on that contour.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Seam {
     /// Per vertex of the refined outline: the edge k of the in-between outline it lies on, and
@@ -48,18 +49,22 @@ enum Walk {
     /// No contour beyond the shape's own nodes: the chords between them.
     Chords(Vec<Point>),
     /// The contour walked from the first node's place (module documentation).
-    Contour {
-        contour: Vec<Point>,
-        /// Arc length of each contour vertex from vertex 0.
-        start: Vec<f64>,
-        total: f64,
-        /// +1 walking the contour forwards, −1 backwards.
-        sign: f64,
-        /// The first node's arc place on the contour, and its unwrapped place.
-        origin: (f64, f64),
-        /// Each node's unwrapped place, never back, and the first's again once round.
-        places: Vec<f64>,
-    },
+    Contour(ContourWalk),
+}
+
+/// A contour walked once round from the first node's place, and each node's place on it.
+#[derive(Clone, Debug, PartialEq)]
+struct ContourWalk {
+    contour: Vec<Point>,
+    /// Arc length of each contour vertex from vertex 0.
+    start: Vec<f64>,
+    total: f64,
+    /// +1 walking the contour forwards, −1 backwards.
+    sign: f64,
+    /// The first node's arc place on the contour, and its unwrapped place.
+    origin: (f64, f64),
+    /// Each node's unwrapped place, never back, and the first's again once round.
+    places: Vec<f64>,
 }
 
 impl Walk {
@@ -67,31 +72,29 @@ impl Walk {
     fn at(&self, k: usize, f: f64) -> Point {
         match self {
             Walk::Chords(nodes) => nodes[k].lerp(nodes[(k + 1) % nodes.len()], f),
-            Walk::Contour { places, .. } => {
-                self.point_at(places[k] + f * (places[k + 1] - places[k]))
+            Walk::Contour(walk) => {
+                walk.point_at(walk.places[k] + f * (walk.places[k + 1] - walk.places[k]))
             }
         }
     }
+}
 
-    /// The contour's point at unwrapped place u (a contour walk only).
+impl ContourWalk {
+    /// The contour's point at unwrapped place u.
     fn point_at(&self, u: f64) -> Point {
-        let Walk::Contour {
-            contour,
-            start,
-            total,
-            sign,
-            origin,
-            ..
-        } = self
-        else {
-            return Point::default();
-        };
-        let m = contour.len();
-        let s = (sign * (u - origin.1) + origin.0).rem_euclid(*total);
-        let j = start.partition_point(|&x| x <= s).saturating_sub(1);
-        let (a, b) = (contour[j], contour[(j + 1) % m]);
+        let m = self.contour.len();
+        let s = (self.sign * (u - self.origin.1) + self.origin.0).rem_euclid(self.total);
+        let j = self.start.partition_point(|&x| x <= s).saturating_sub(1);
+        let (a, b) = (self.contour[j], self.contour[(j + 1) % m]);
         let len = a.distance(b);
-        a.lerp(b, if len > 0.0 { (s - start[j]) / len } else { 0.0 })
+        a.lerp(
+            b,
+            if len > 0.0 {
+                (s - self.start[j]) / len
+            } else {
+                0.0
+            },
+        )
     }
 }
 
@@ -163,7 +166,7 @@ impl Seam {
             furthest = furthest.max(u).min(end);
             places.push(furthest);
         }
-        let walk = Walk::Contour {
+        let walk = ContourWalk {
             contour: contour.to_vec(),
             start: start.clone(),
             total,
@@ -214,7 +217,11 @@ impl Seam {
                 source.push(p);
             }
         }
-        Some(Seam { at, source, walk })
+        Some(Seam {
+            at,
+            source,
+            walk: Walk::Contour(walk),
+        })
     }
 
     /// The in-between outline `frame` (the final shape's node count and order) with B's
