@@ -30,9 +30,7 @@ const MOST_CORNERS: f64 = 0.5;
 /// [`MOST_CORNERS`] of the nodes (the sharpest kept).
 pub fn find(samples: &[Point], h: f64) -> Vec<usize> {
     let m = samples.len();
-    let length: f64 = (0..m)
-        .map(|i| samples[i].distance(samples[(i + 1) % m]))
-        .sum();
+    let length = super::resample::perimeter(samples);
     if m < 8 || length.is_nan() || length <= 0.0 || h.is_nan() || h <= 0.0 {
         return Vec::new();
     }
@@ -76,9 +74,7 @@ pub fn smooth_between(samples: &[Point], corners: &[usize], sigma: f64) -> Vec<P
     if corners.is_empty() || m < 2 || sigma.is_nan() || sigma <= 0.0 {
         return samples.to_vec();
     }
-    let length: f64 = (0..m)
-        .map(|i| samples[i].distance(samples[(i + 1) % m]))
-        .sum();
+    let length = super::resample::perimeter(samples);
     let s = sigma / (length / m as f64);
     let reach = (4.0 * s).ceil() as isize;
     let kernel: Vec<f64> = (-reach..=reach)

@@ -168,11 +168,11 @@ impl Seam {
         }
         let walk = ContourWalk {
             contour: contour.to_vec(),
-            start: start.clone(),
+            start,
             total,
             sign,
             origin: (raw[0], unwrapped[0]),
-            places: places.clone(),
+            places,
         };
         // The point of the contour at unwrapped place u walked in direction `sign`.
         let point_at = |u: f64| walk.point_at(u);
@@ -180,7 +180,7 @@ impl Seam {
         // every edge's arc finds its nodes in one ascending list.
         let mut nodes: Vec<(f64, Point)> = Vec::with_capacity(2 * m);
         for lap in 0..2 {
-            for (j, &s) in start.iter().enumerate() {
+            for (j, &s) in walk.start.iter().enumerate() {
                 let offset = (sign * (s - raw[0])).rem_euclid(total);
                 nodes.push((unwrapped[0] + offset + lap as f64 * total, contour[j]));
             }
@@ -191,7 +191,7 @@ impl Seam {
         let mut at = Vec::with_capacity(n + m);
         let mut source = Vec::with_capacity(n + m);
         for k in 0..n {
-            let (u0, u1) = (places[k], places[k + 1]);
+            let (u0, u1) = (walk.places[k], walk.places[k + 1]);
             at.push((k, 0.0));
             source.push(point_at(u0));
             if u1 - u0 <= tie {
