@@ -23,10 +23,12 @@
 
 use super::signature::{twin_of_previous, Signatures};
 use super::MatchError;
+use crate::geometry::Point;
 use nalgebra::{DMatrix, SVD};
 use rustfft::algorithm::Radix4;
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftDirection};
+use std::f64::consts::TAU;
 use std::ops::Range;
 
 /// Relative width of a cluster of near-degenerate modes: a mode joins the run of the mode k it
@@ -50,18 +52,18 @@ pub const CLUSTER_TOLERANCE: f64 = 0.1;
 /// 120 nodes have bands below 64 and do not change.
 const SEARCH_MODES: usize = 64;
 
-/// Peaks of the offset score within 2 % of the best are tied, and the one that lays B's nodes
+/// Offsets scoring within 2 % of the best are tied, and the one that lays B's nodes
 /// nearest to A's (in the standardised frame of [`Signatures::positions`]) is taken. Shapes of
 /// different symmetry — a square into a five-petal flower — score nearly alike at every turn
 /// (within 1.3 % there), and the largest score then picked a turn of 132°, which sends every
 /// node across the shape; the nearest of the tied turns keeps a plain morph from spinning.
 const OFFSET_TIE: f64 = 0.02;
 
-/// Tied peaks of the offset score refined to B's best node near them, the nearest (in the
-/// geometric misfit at the peak's grid offset) first; the refined offset nearest of these wins.
-/// A refinement moves an offset by at most one grid step, so the peak nearest at its grid
-/// offset is among the nearest after it unless several peaks lie within a step's misfit.
-const REFINED_PEAKS: usize = 4;
+/// Tied offsets of the score refined to B's best node near them, the nearest (in the
+/// geometric misfit at the grid offset) first; the refined offset nearest of these wins. A
+/// refinement moves an offset by at most one grid step, so the offset nearest at its grid
+/// place is among the nearest after it unless several lie within a step's misfit.
+const REFINED_OFFSETS: usize = 4;
 
 /// How B's modes were aligned with A's.
 #[derive(Clone, Debug, PartialEq)]
@@ -116,45 +118,63 @@ pub fn align(a: &Signatures, b: &Signatures, tolerance: f64) -> Result<Alignment
 }
 
 /// The offset of two closed contours (module docs): the score Σ_clusters ‖Bᵀ A‖_* at every one
-/// of N even offsets by FFT, its tied peaks each refined to the node of B scoring best within
-/// one step, and of those the one laying B nearest to A.
+/// of N even offsets by FFT, the tied offsets and the best moved by A's and B's turn
+/// symmetries ([`turn_symmetries`]) each refined to the node of B scoring best within one
+/// step, and of those the one laying B nearest to A. When A or B is round (the same at every
+/// turn), the offset laying B's nodes nearest to A's, the score unused.
 fn best_offset(
     a: &Signatures,
     b: &Signatures,
     searched: &[Range<usize>],
 ) -> Result<f64, MatchError> {
     let steps = a.len().max(b.len());
+    let all: Vec<usize> = (0..a.len()).collect();
+    let (turns_a, turns_b) = (turn_symmetries(a, steps), turn_symmetries(b, steps));
+    if turns_a.len() + 1 == steps || turns_b.len() + 1 == steps {
+        // A round shape (a disc) looks the same at every turn, so every offset fits its modes
+        // alike but for the pixel grid's small asymmetries, which the score turned the morph
+        // by (a disc shrunk by 12°, pressed into a square by up to 42°): the offset is where
+        // A's nodes lie nearest B's, node 0 of A on one of B's nodes.
+        let nearest =
+            b.arc.iter().copied().min_by(|&f, &g| {
+                misfit(a, b, &all, f, true).total_cmp(&misfit(a, b, &all, g, true))
+            });
+        return Ok(nearest.unwrap_or(0.0));
+    }
     let scores = offset_scores(a, b, searched, steps)?;
     let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let all: Vec<usize> = (0..a.len()).collect();
     let own = gather(a, searched, &all);
     let direct = |offset: f64| -> Result<f64, MatchError> {
         let cross = cross_correlations(a, b, &own, searched, &all, offset, true);
         cross.iter().map(nuclear_norm).sum()
     };
-    // The tied peaks, nearest first at their grid offset: only the nearest few are refined
+    // The tied offsets, nearest first at their grid offset: only the nearest few are refined
     // (each refinement evaluates the clusters' cross-correlations directly, O(m c²); a
-    // circle's flat score has hundreds of peaks within the tie, which made this search 6 s of
-    // the 1000-node matching of circle-to-ellipse).
-    let mut peaks: Vec<(f64, usize)> = Vec::new();
-    for (s, &score) in scores.iter().enumerate() {
-        // Only peaks compete: next to a peak its neighbours score nearly as well, and a
-        // slope's mirror-symmetric fit (a circle onto an ellipse at exactly 0°) leaves eq. 9
-        // with ties between a node and its mirror image.
-        // Differences within rounding (1e-9 of the best) are no slope: a circle's score is
-        // flat, and which of its offsets rounding made peaks would depend on the FFT's order of
-        // summation and on the basis of its degenerate modes.
-        let level = |k: usize| scores[k] - 1e-9 * best.abs();
-        let peak = score >= level((s + steps - 1) % steps) && score >= level((s + 1) % steps);
-        if !(peak && score >= best * (1.0 - OFFSET_TIE)) {
-            continue;
-        }
-        let grid = s as f64 / steps as f64;
-        peaks.push((misfit(a, b, &all, grid, true), s));
-    }
-    peaks.sort_by(|p, q| p.0.total_cmp(&q.0));
+    // circle's flat score has hundreds of offsets within the tie, which made this search 6 s
+    // of the 1000-node matching of circle-to-ellipse). Every offset within the tie competes,
+    // not only the score's peaks: the peaks of a nearly flat score (a nearly round shape's)
+    // are where the pixel grid's small asymmetries put them, and the upright offset between
+    // them was passed over.
+    // To them are added the best offset moved by each turn under which A or B looks the same
+    // ([`turn_symmetries`]): such a turn changes nothing but which of equally good offsets
+    // the score happened to favour.
+    let best_at = (0..steps)
+        .max_by(|&p, &q| scores[p].total_cmp(&scores[q]))
+        .unwrap_or(0);
+    let mut tied: Vec<usize> = (0..steps)
+        .filter(|&s| scores[s] >= best * (1.0 - OFFSET_TIE))
+        .collect();
+    tied.extend(turns_a.into_iter().map(|k| (best_at + steps - k) % steps));
+    tied.extend(turns_b.into_iter().map(|k| (best_at + k) % steps));
+    tied.sort_unstable();
+    tied.dedup();
+    let mut nearest_first: Vec<(f64, usize)> = tied
+        .into_iter()
+        .map(|s| (misfit(a, b, &all, s as f64 / steps as f64, true), s))
+        .collect();
+    nearest_first.sort_by(|p, q| p.0.total_cmp(&q.0));
     let (mut offset, mut nearest) = (0.0, f64::INFINITY);
-    for &(_, s) in peaks.iter().take(REFINED_PEAKS) {
+    for &(_, s) in nearest_first.iter().take(REFINED_OFFSETS) {
         // The nodes of B within one step of the peak, and the peak itself.
         let grid = s as f64 / steps as f64;
         let step = 1.0 / steps as f64;
@@ -174,6 +194,49 @@ fn best_offset(
         }
     }
     Ok(offset)
+}
+
+/// Largest RMS distance (RMS radii) between a contour's nodes turned by 2π δ and the contour
+/// δ further along it (δ a fraction of its length) at which it looks the same turned by δ.
+/// Measured at 60 nodes: discs traced from pixels are within 0.0021, 0.0095 and 0.0125 at
+/// every δ at radii of 60, 30 and 20 px (0.019 at 12 px, too rough a polygon to count as
+/// round), a traced square within 1e-5 at its quarter turns; the smooth shapes of the mild
+/// synthetic pairs (`synth::PairSpec`) are 0.030 and more off at one node's turn, where a
+/// looser test took their real turn for a symmetry.
+const LOOKS_THE_SAME: f64 = 0.015;
+
+/// Nodes of a contour the turn test reads at most (every k-th): a turn symmetry is a property
+/// of the whole outline, which a hundred nodes show as well as a thousand.
+const SYMMETRY_NODES: usize = 128;
+
+/// The grid shifts k (1 ≤ k < `steps`, of a turn by k / `steps` of the contour's length)
+/// under which the closed contour of `s` looks the same turned by 2π k / `steps`, either way
+/// round ([`LOOKS_THE_SAME`]). The standardised positions are compared, node i turned against
+/// the contour interpolated at arc fraction fᵢ + k / `steps`; a turn symmetry carries each
+/// point of the outline to one as far along it.
+fn turn_symmetries(s: &Signatures, steps: usize) -> Vec<usize> {
+    let stride = s.len().div_ceil(SYMMETRY_NODES).max(1);
+    let nodes: Vec<usize> = (0..s.len()).step_by(stride).collect();
+    let limit = LOOKS_THE_SAME * LOOKS_THE_SAME * nodes.len() as f64;
+    (1..steps)
+        .filter(|&k| {
+            let d = k as f64 / steps as f64;
+            let (cos, sin) = ((TAU * d).cos(), (TAU * d).sin());
+            [sin, -sin].into_iter().any(|sin| {
+                let mut sum = 0.0;
+                for &i in &nodes {
+                    let (j0, j1, w) = locate(&s.arc, (s.arc[i] + d).rem_euclid(1.0), true);
+                    let q = s.positions[j0] * (1.0 - w) + s.positions[j1] * w;
+                    let p = s.positions[i];
+                    sum += (Point::new(cos * p.x - sin * p.y, sin * p.x + cos * p.y) - q).norm2();
+                    if sum > limit {
+                        return false;
+                    }
+                }
+                true
+            })
+        })
+        .collect()
 }
 
 /// Σ_clusters ‖Bᵀ A‖_* at each offset s / `steps` (s = 0 … steps − 1), both shapes' signatures

@@ -50,6 +50,15 @@ pub const DEFAULT_COUNT_FRACTION: f64 = 0.25;
 /// 0.7 and at 0.8, all 12 different-object morphs fold-free at 0.7 and one folding at 0.8.
 pub const CONTEXT_WEIGHT: f64 = 0.7;
 
+/// Least mean χ² the shape contexts are scaled by in the `sequence` cost
+/// ([`modal_affinity`]): χ² / max(mean χ², 0.05). Two round shapes have every context alike,
+/// their χ² the tracer's noise (two traced discs: mean 0.004, spread 0.003), and scaled to
+/// mean 1 that noise outweighed Z and turned a disc shrunk by 12°. 0.05 lies below the mean χ²
+/// of every pair the surveys match (0.065 the least, among the match survey's stretched pairs;
+/// 0.16 and more between different objects and between turned copies), whose costs it leaves
+/// as they were.
+pub const CONTEXT_SCALE_FLOOR: f64 = 0.05;
+
 /// Weight of the placement cost ([`placement`], RMS radii squared) added to the `sequence`
 /// method's unit-mean cost of Z and the shape contexts. Measured by
 /// `core/examples/different_objects_survey.rs` (156 pairs of outlines and glyphs, fold-free
@@ -78,8 +87,8 @@ pub enum Method {
     Ordered,
     /// The least-cost order-preserving alignment of the two contours, nodes of either left out
     /// where that costs less ([`criteria::sequence`]), on Z as for `Mutual` plus the χ²
-    /// distance of the nodes' shape contexts ([`context`]), each scaled to mean 1 and weighted by
-    /// [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
+    /// distance of the nodes' shape contexts ([`context`]), each scaled to mean 1 (the contexts
+    /// by no less than [`CONTEXT_SCALE_FLOOR`]) and weighted by [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
     /// [`PLACEMENT_WEIGHT`].
     #[default]
     Sequence,
@@ -444,8 +453,8 @@ fn match_in_order(
 /// degenerate runs fixed to A's ([`gauge::align`] with tolerance 0); for `Mutual`, `Optimal`
 /// and `Ordered`, eq. 9 on signatures in the contour frame with B's basis aligned in clusters of
 /// near-degenerate modes ([`gauge::CLUSTER_TOLERANCE`]); for `Sequence`, that Z and the χ²
-/// distance of the shape contexts ([`context`]), each scaled to mean 1, weighted by
-/// [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
+/// distance of the shape contexts ([`context`]), each scaled to mean 1 (the contexts by no less
+/// than [`CONTEXT_SCALE_FLOOR`]), weighted by [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
 /// [`PLACEMENT_WEIGHT`].
 pub fn modal_affinity(
     a: ModalShape<'_>,
@@ -470,7 +479,9 @@ pub fn modal_affinity(
                 );
                 context::chi_squared(&ca, &cb)
             });
-            let local = unit_mean(z?) * (1.0 - CONTEXT_WEIGHT) + unit_mean(shape) * CONTEXT_WEIGHT;
+            let shape_scale = shape.mean().max(CONTEXT_SCALE_FLOOR);
+            let local =
+                unit_mean(z?) * (1.0 - CONTEXT_WEIGHT) + shape * (CONTEXT_WEIGHT / shape_scale);
             let turn = placement::turn_for(a.nodes, b.nodes, &local, a.closed && b.closed);
             local + placement::cost(a.nodes, b.nodes, turn) * PLACEMENT_WEIGHT
         }
@@ -988,6 +999,73 @@ mod tests {
                     (twins, found.pairs.len()),
                     (m, m),
                     "{name} turned {degrees}°"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_traced_disc_is_paired_without_a_turn() {
+        // A disc has no orientation, so nothing but the image's up tells its turn against
+        // another object, and the least-motion pairs turn it by nothing. Traced from pixels it
+        // is not quite round, and the offset search scored the grid's small asymmetries
+        // against B's modes, while the shape contexts, all alike on a disc, were scaled up to
+        // mean 1 from noise: a disc shrunk turned by 12°, one pressed into a square by up to
+        // 42° (gauge::turn_symmetries, CONTEXT_SCALE_FLOOR). The targets here are turned too
+        // (0°, 20°, 35°): a disc's pairs must not follow them.
+        let size = 200;
+        let traced = |nodes: Vec<Point>| {
+            let pixmap = crate::warp::score::filled_polygon(&nodes, size, size).unwrap();
+            let rgba = crate::export::straight_rgba(&pixmap);
+            crate::contour::from_rgba(&rgba, size, size, &Default::default())
+                .unwrap()
+                .shape
+        };
+        let c = Point::new(100.0, 100.0);
+        let polygon = |corners: &[Point], degrees: f64| -> Vec<Point> {
+            let turn = crate::geometry::Turn::new(f64::to_radians(degrees));
+            corners.iter().map(|&p| turn.apply(p) + c).collect()
+        };
+        let round = |r: f64, ry: f64| -> Vec<Point> {
+            (0..400)
+                .map(|k| {
+                    let t = TAU * k as f64 / 400.0;
+                    Point::new(r * t.cos(), ry * t.sin())
+                })
+                .collect()
+        };
+        let box_of = |w: f64, h: f64| {
+            vec![
+                Point::new(-w, -h),
+                Point::new(w, -h),
+                Point::new(w, h),
+                Point::new(-w, h),
+            ]
+        };
+        let triangle = vec![
+            Point::new(0.0, -70.0),
+            Point::new(70.0, 60.0),
+            Point::new(-70.0, 60.0),
+        ];
+        let disc = traced(polygon(&round(50.0, 50.0), 0.0));
+        for degrees in [0.0, 20.0, 35.0] {
+            for (name, corners) in [
+                ("square", box_of(50.0, 50.0)),
+                ("tall rectangle", box_of(30.0, 70.0)),
+                ("wide rectangle", box_of(70.0, 30.0)),
+                ("ellipse", round(70.0, 40.0)),
+                ("triangle", triangle.clone()),
+                ("smaller disc", round(40.0, 40.0)),
+            ] {
+                let b = traced(polygon(&corners, degrees));
+                let found = default_matches(&disc, &b);
+                let turn = placement::turn_of(&disc.nodes, &b.nodes, &found.pairs);
+                let angle = turn.sin.atan2(turn.cos).abs().to_degrees();
+                // 6°, one node spacing of the 60-node disc: the offset lands on one of B's
+                // nodes, and B's nodes are not where the disc's are.
+                assert!(
+                    angle <= 6.0,
+                    "disc -> {name} at {degrees}°: turned by {angle:.1}°"
                 );
             }
         }
