@@ -1002,11 +1002,15 @@ test('clicks and node numbers pair and unpair nodes in the matches view', async 
   await page.waitForFunction(() =>
     /\d+ pairs, modal/.test(document.querySelector('#match-info')?.textContent ?? ''),
   );
-  // By keyboard: type the two node numbers and press the button.
+  // By keyboard: type the two node numbers and press the button. Node 0 of A with the node of
+  // B half its contour away, which no modal matching pairs (node 0 of each may well be paired:
+  // the first press would then unpair it).
+  const opposite = Math.floor((Number(await page.getAttribute('#pair-j', 'max')) + 1) / 2);
+  assert.ok(opposite > 0, 'B has no nodes to pair');
   await page.focus('#pair-i');
   await page.keyboard.type('0');
   await page.keyboard.press('Tab');
-  await page.keyboard.type('0');
+  await page.keyboard.type(String(opposite));
   await page.keyboard.press('Tab');
   await page.keyboard.press('Enter');
   await page.waitForFunction(() =>
