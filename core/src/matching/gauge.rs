@@ -135,11 +135,12 @@ fn best_offset(
         // alike but for the pixel grid's small asymmetries, which the score turned the morph
         // by (a disc shrunk by 12°, pressed into a square by up to 42°): the offset is where
         // A's nodes lie nearest B's, node 0 of A on one of B's nodes.
-        let nearest =
-            b.arc.iter().copied().min_by(|&f, &g| {
-                misfit(a, b, &all, f, true).total_cmp(&misfit(a, b, &all, g, true))
-            });
-        return Ok(nearest.unwrap_or(0.0));
+        let nearest = b
+            .arc
+            .iter()
+            .map(|&f| (misfit(a, b, &all, f, true), f))
+            .min_by(|p, q| p.0.total_cmp(&q.0));
+        return Ok(nearest.map_or(0.0, |(_, f)| f));
     }
     let scores = offset_scores(a, b, searched, steps)?;
     let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -175,7 +176,7 @@ fn best_offset(
     nearest_first.sort_by(|p, q| p.0.total_cmp(&q.0));
     let (mut offset, mut nearest) = (0.0, f64::INFINITY);
     for &(_, s) in nearest_first.iter().take(REFINED_OFFSETS) {
-        // The nodes of B within one step of the peak, and the peak itself.
+        // The nodes of B within one step of the offset, and the offset itself.
         let grid = s as f64 / steps as f64;
         let step = 1.0 / steps as f64;
         let mut refined = (grid, direct(grid)?);

@@ -88,8 +88,8 @@ pub enum Method {
     /// The least-cost order-preserving alignment of the two contours, nodes of either left out
     /// where that costs less ([`criteria::sequence`]), on Z as for `Mutual` plus the χ²
     /// distance of the nodes' shape contexts ([`context`]), each scaled to mean 1 (the contexts
-    /// by no less than [`CONTEXT_SCALE_FLOOR`]) and weighted by [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
-    /// [`PLACEMENT_WEIGHT`].
+    /// by no less than [`CONTEXT_SCALE_FLOOR`]) and weighted by [`CONTEXT_WEIGHT`], plus the
+    /// placement cost ([`placement`]) weighted by [`PLACEMENT_WEIGHT`].
     #[default]
     Sequence,
 }
@@ -454,8 +454,8 @@ fn match_in_order(
 /// and `Ordered`, eq. 9 on signatures in the contour frame with B's basis aligned in clusters of
 /// near-degenerate modes ([`gauge::CLUSTER_TOLERANCE`]); for `Sequence`, that Z and the χ²
 /// distance of the shape contexts ([`context`]), each scaled to mean 1 (the contexts by no less
-/// than [`CONTEXT_SCALE_FLOOR`]), weighted by [`CONTEXT_WEIGHT`], plus the placement cost ([`placement`]) weighted by
-/// [`PLACEMENT_WEIGHT`].
+/// than [`CONTEXT_SCALE_FLOOR`]), weighted by [`CONTEXT_WEIGHT`], plus the placement cost
+/// ([`placement`]) weighted by [`PLACEMENT_WEIGHT`].
 pub fn modal_affinity(
     a: ModalShape<'_>,
     b: ModalShape<'_>,
