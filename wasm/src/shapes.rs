@@ -146,13 +146,9 @@ pub fn contour_rgba(
     params: &str,
 ) -> Result<String, BindingError> {
     let params = contour_params(params)?;
-    let traced = contour::from_rgba(rgba, width, height, &params)?;
-    let source = traced.source(Some(image_name));
-    Ok(ShapeFile {
-        outline: Some(traced.outline),
-        ..ShapeFile::new(traced.shape, Some(source))
-    }
-    .to_json())
+    Ok(contour::from_rgba(rgba, width, height, &params)?
+        .into_shape_file(Some(image_name))
+        .to_json())
 }
 
 /// A physmorph-shape/1 JSON value of `nodes` nodes evenly along the closed outline `xy`

@@ -209,6 +209,16 @@ impl Traced {
             others: self.others.filter(|&n| n > 0),
         }
     }
+
+    /// The `physmorph-shape/1` file of the traced shape: its `source` naming `image` when
+    /// given, and the object's outline for the image morph.
+    pub fn into_shape_file(self, image: Option<&str>) -> ShapeFile {
+        let source = self.source(image);
+        ShapeFile {
+            outline: Some(self.outline),
+            ..ShapeFile::new(self.shape, Some(source))
+        }
+    }
 }
 
 /// Why no contour could be traced.
@@ -483,12 +493,7 @@ pub fn shape_file(
 ) -> Result<ShapeFile, crate::Error> {
     params.validate()?;
     let img = decode(bytes, limits)?;
-    let traced = from_image(&img, params)?;
-    let source = traced.source(image_name);
-    Ok(ShapeFile {
-        outline: Some(traced.outline),
-        ..ShapeFile::new(traced.shape, Some(source))
-    })
+    Ok(from_image(&img, params)?.into_shape_file(image_name))
 }
 
 /// Trace the object of a grey field (steps 1-5 of the module documentation); `params` are

@@ -143,7 +143,10 @@ fn best_offset(
         return Ok(nearest.map_or(0.0, |(_, f)| f));
     }
     let scores = offset_scores(a, b, searched, steps)?;
-    let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let best_at = (0..steps)
+        .max_by(|&p, &q| scores[p].total_cmp(&scores[q]))
+        .unwrap_or(0);
+    let best = scores[best_at];
     let own = gather(a, searched, &all);
     let direct = |offset: f64| -> Result<f64, MatchError> {
         let cross = cross_correlations(a, b, &own, searched, &all, offset, true);
@@ -159,9 +162,6 @@ fn best_offset(
     // To them are added the best offset moved by each turn under which A or B looks the same
     // ([`turn_symmetries`]): such a turn changes nothing but which of equally good offsets
     // the score happened to favour.
-    let best_at = (0..steps)
-        .max_by(|&p, &q| scores[p].total_cmp(&scores[q]))
-        .unwrap_or(0);
     let mut tied: Vec<usize> = (0..steps)
         .filter(|&s| scores[s] >= best * (1.0 - OFFSET_TIE))
         .collect();

@@ -47,7 +47,7 @@
 //! direction; where an image does not reach, its share of the cross-dissolve is transparent
 //! and the background shows. frame(t) = (1 − t) · A mapped to F_t + t · B mapped to F_t.
 
-use crate::geometry::{Normalization, Point};
+use crate::geometry::{Normalization, Point, Shape};
 use crate::morph::MorphResult;
 use crate::render::RenderError;
 use crate::Error;
@@ -873,13 +873,11 @@ impl MorphResult {
         options: WarpOptions,
     ) -> Result<ImageMorph, Error> {
         let last = self.steps.last().ok_or(RenderError::NoSteps)?;
-        fn through<'o>(outline: Option<&'o [Point]>, nodes: &[Point]) -> Option<&'o [Point]> {
-            let spacing = crate::geometry::cumulative_arc(nodes, true)
-                .last()
-                .map_or(0.0, |l| l / nodes.len().max(1) as f64);
+        fn through<'o>(outline: Option<&'o [Point]>, shape: &Shape) -> Option<&'o [Point]> {
+            let spacing = shape.mean_spacing();
             outline.filter(|o| {
                 o.len() >= 3
-                    && nodes.iter().all(|&p| {
+                    && shape.nodes.iter().all(|&p| {
                         crate::geometry::distance_to_polyline(p, o, true) <= ON_OUTLINE * spacing
                     })
             })
@@ -887,10 +885,10 @@ impl MorphResult {
         let images = MorphImages {
             a,
             a_nodes: &self.a.nodes,
-            a_outline: through(a_outline, &self.a.nodes),
+            a_outline: through(a_outline, &self.a),
             b,
             b_nodes: &last.nodes,
-            b_contour: through(b_outline, &self.b.nodes).unwrap_or(&self.b.nodes),
+            b_contour: through(b_outline, &self.b).unwrap_or(&self.b.nodes),
         };
         Ok(ImageMorph::new(images, options)?)
     }

@@ -174,8 +174,6 @@ impl Seam {
             origin: (raw[0], unwrapped[0]),
             places,
         };
-        // The point of the contour at unwrapped place u walked in direction `sign`.
-        let point_at = |u: f64| walk.point_at(u);
         // The contour's nodes at their unwrapped places, in walking order, twice round so
         // every edge's arc finds its nodes in one ascending list.
         let mut nodes: Vec<(f64, Point)> = Vec::with_capacity(2 * m);
@@ -193,19 +191,19 @@ impl Seam {
         for k in 0..n {
             let (u0, u1) = (walk.places[k], walk.places[k + 1]);
             at.push((k, 0.0));
-            source.push(point_at(u0));
+            source.push(walk.point_at(u0));
             if u1 - u0 <= tie {
                 continue;
             }
             let first = nodes.partition_point(|x| x.0 <= u0 + tie);
-            let arc: Vec<(f64, Point)> = std::iter::once((u0, point_at(u0)))
+            let arc: Vec<(f64, Point)> = std::iter::once((u0, walk.point_at(u0)))
                 .chain(
                     nodes[first..]
                         .iter()
                         .copied()
                         .take_while(|x| x.0 < u1 - tie),
                 )
-                .chain(std::iter::once((u1, point_at(u1))))
+                .chain(std::iter::once((u1, walk.point_at(u1))))
                 .collect();
             let points: Vec<Point> = arc.iter().map(|x| x.1).collect();
             let mut keep = douglas_peucker(&points, CHORD_TOLERANCE);
