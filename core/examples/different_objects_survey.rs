@@ -4,9 +4,12 @@
 //!
 //! ```text
 //! cargo run --release -p physmorph --example different_objects_survey -- [nodes=60] \
-//!     [method=mutual|optimal|ordered] [font=FILE.ttf] [pair="A -> B" [dump=OUT.json]] \
+//!     [to=N] [method=mutual|optimal|ordered] [font=FILE.ttf] [pair="A -> B" [dump=OUT.json]] \
 //!     [CONFIG_FIELD=JSON_VALUE ...]
 //! ```
+//!
+//! With `to=N`, each pair's B is resampled to N nodes instead (A keeps `nodes`): shapes of
+//! different node counts, whose unmatched nodes the matching leaves (eq. 21, method.md §5).
 //!
 //! With `font=FILE` (e.g. Debian's fonts-dejavu-core,
 //! `/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf`) the glyphs S, G, a, 3 and & of that
@@ -41,6 +44,7 @@ const END_GAP: f64 = 0.1;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut nodes = 60;
+    let mut to = None;
     let mut fields = Map::new();
     let mut method = Method::Mutual;
     let mut font = None;
@@ -49,6 +53,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let (key, value) = arg.split_once('=').ok_or("arguments are key=value")?;
         match key {
             "nodes" => nodes = value.parse()?,
+            "to" => to = Some(value.parse()?),
             "method" => method = Method::parse(value)?,
             "font" => font = Some(value.to_string()),
             "pair" => only = Some(value.to_string()),
@@ -60,13 +65,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut config: MorphConfig = serde_json::from_value(Value::Object(fields))?;
     config.matching.method = method;
+    let to = to.unwrap_or(nodes);
     let mut shapes = outlines(nodes);
+    let mut targets = outlines(to);
     if let Some(path) = font {
         shapes.extend(glyphs(&path, nodes)?);
+        targets.extend(glyphs(&path, to)?);
     }
     println!(
-        "{} objects at {nodes} nodes, matching {}: {}",
+        "{} objects at {nodes} nodes{}, matching {}: {}",
         shapes.len(),
+        if to == nodes {
+            String::new()
+        } else {
+            format!(" into {to}")
+        },
         method.name(),
         shapes.iter().map(|s| s.0).collect::<Vec<_>>().join(", ")
     );
@@ -78,7 +91,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut gaps = Vec::new();
     let mut all_steps = Vec::new();
     for (na, a) in &shapes {
-        for (nb, b) in &shapes {
+        for (nb, b) in &targets {
             let name = format!("{na} -> {nb}");
             if na == nb || only.as_ref().is_some_and(|o| *o != name) {
                 continue;

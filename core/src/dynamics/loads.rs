@@ -372,10 +372,13 @@ impl Window {
 /// window is merged, one neighbour at a time, towards the nearest windows with nodes to spare
 /// (the fewest merges after which it has a ≥ b), and placed again, the matched pairs inside it
 /// now part of its run; it stops as soon as it is no longer cut (with a ≥ b every node of the
-/// stretch is a node's target, [`super::runs`]). A cut window that no widening can give
-/// enough nodes (B has more nodes than A, or the partners do not keep B's order) stays as it
-/// is. The worst cut is mended first. Without `widen`, every window is one run between two
-/// matched neighbours.
+/// stretch is a node's target, [`super::runs`]). When no widening can give a cut window enough
+/// nodes (B has more nodes than A about it), it is *thinned* instead ([`thinning`]): widened
+/// until its placement (a < b) leaves out of B's nodes those on its flattest stretches, not
+/// the corner (a thin rectangle of 60 nodes from a heart of 48 ended with a chord across one
+/// end, 0.33 of its RMS radius inside it). When the partners do not keep B's order, a cut
+/// window that no widening gives enough nodes stays as it is. The worst cut is mended first.
+/// Without `widen`, every window is one run between two matched neighbours.
 fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)], widen: bool) -> Vec<Window> {
     let closed = initial.closed && target.closed;
     let count = matched.len();
@@ -389,37 +392,142 @@ fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)], widen: bool
     }
     // Windows that no widening mends.
     let mut hopeless = vec![false; windows.len()];
+    // Whether the partners walk B once, in order: the windows' steps of B add up to B.
+    let walked: usize = windows.iter().map(|w| w.steps.1).sum();
+    let in_order = if closed {
+        walked == target.len()
+    } else {
+        walked == matched[0].1.abs_diff(matched[count - 1].1)
+    };
     loop {
         let worst = (0..windows.len())
             .filter(|&w| !hopeless[w] && windows[w].surplus() < 0 && windows[w].cut > tolerance)
             .max_by(|&p, &q| windows[p].cut.total_cmp(&windows[q].cut));
         let Some(w) = worst else { break };
-        let Some(side) = widening(&windows, w, closed, (initial.len(), target.len())) else {
-            hopeless[w] = true;
+        if let Some(side) = widening(&windows, w, closed, (initial.len(), target.len())) {
+            let merged = merged(initial, target, matched, &windows, w, side);
+            let keep = merge(&mut windows, &mut hopeless, w, side, merged);
+            hopeless[keep] = false;
             continue;
-        };
-        // Merge w with its neighbour on `side` (−1 before, +1 after).
-        let k = windows.len();
-        let other = if side < 0 {
-            (w + k - 1) % k
+        }
+        // No widening spares enough nodes: B has more nodes than A about w. A wider window
+        // still leaves B's nodes out where its outline is flattest rather than at a corner,
+        // when the partners keep B's order (crossing pairs walk B more than once, and no
+        // window of them is B's outline in order).
+        let sides = if in_order {
+            thinning(initial, target, matched, &windows, w, closed, tolerance)
         } else {
-            (w + 1) % k
+            Vec::new()
         };
-        let (lo, hi) = if side < 0 { (other, w) } else { (w, other) };
-        let merged = window(
-            initial,
-            target,
-            matched,
-            windows[lo].first,
-            windows[lo].len + windows[hi].len,
-        );
-        let (keep, gone) = (lo.min(hi), lo.max(hi));
-        windows[keep] = merged;
-        windows.remove(gone);
-        hopeless.remove(gone);
-        hopeless[keep] = false;
+        let mut at = w;
+        for &side in &sides {
+            let merged = merged(initial, target, matched, &windows, at, side);
+            at = merge(&mut windows, &mut hopeless, at, side, merged);
+        }
+        hopeless[at] = true;
     }
     windows
+}
+
+/// The window `w` merged with its neighbour on `side` (−1 before, +1 after).
+fn merged(
+    initial: &Shape,
+    target: &Shape,
+    matched: &[(usize, usize)],
+    windows: &[Window],
+    w: usize,
+    side: isize,
+) -> Window {
+    let (lo, hi) = neighbours(windows.len(), w, side);
+    window(
+        initial,
+        target,
+        matched,
+        windows[lo].first,
+        windows[lo].len + windows[hi].len,
+    )
+}
+
+/// The first and second of window `w` and its neighbour on `side`, in contour order.
+fn neighbours(k: usize, w: usize, side: isize) -> (usize, usize) {
+    if side < 0 {
+        ((w + k - 1) % k, w)
+    } else {
+        (w, (w + 1) % k)
+    }
+}
+
+/// Window `w` and its neighbour on `side` replaced by `merged`; the merged window's index.
+fn merge(
+    windows: &mut Vec<Window>,
+    hopeless: &mut Vec<bool>,
+    w: usize,
+    side: isize,
+    merged: Window,
+) -> usize {
+    let (lo, hi) = neighbours(windows.len(), w, side);
+    let (keep, gone) = (lo.min(hi), lo.max(hi));
+    windows[keep] = merged;
+    windows.remove(gone);
+    hopeless.remove(gone);
+    keep
+}
+
+/// The merges of window `w`, one neighbour at a time on the side whose merged window is cut
+/// least, that bring its cut within `tolerance`, or failing that the prefix of those merges
+/// whose window is cut least, if that is under half its own cut; none otherwise. For a window
+/// that no widening gives nodes to spare ([`widening`]): its placement (a < b) then chooses
+/// which of B's nodes to leave out over the whole widened stretch. Its stretch stays within
+/// [`super::runs::MAX_NODES`] nodes of B and short of the whole contour.
+fn thinning(
+    initial: &Shape,
+    target: &Shape,
+    matched: &[(usize, usize)],
+    windows: &[Window],
+    w: usize,
+    closed: bool,
+    tolerance: f64,
+) -> Vec<isize> {
+    let k = windows.len();
+    let (mut first, mut last) = (w, w);
+    let mut sides = Vec::new();
+    let mut best = (windows[w].cut * 0.5, 0);
+    while sides.len() + 2 < k.max(2) {
+        let mut options = Vec::new();
+        for side in [-1isize, 1] {
+            let (from, to) = if side < 0 {
+                ((first + k - 1) % k, last)
+            } else {
+                (first, (last + 1) % k)
+            };
+            if !closed && (side < 0 && first == 0 || side > 0 && last + 1 == k) {
+                continue;
+            }
+            let len: usize = (0..=(to + k - from) % k)
+                .map(|d| windows[(from + d) % k].len)
+                .sum();
+            let grown = window(initial, target, matched, windows[from].first, len);
+            if grown.steps.1 <= super::runs::MAX_NODES {
+                options.push((side, from, to, grown));
+            }
+        }
+        let Some((side, from, to, grown)) = options
+            .into_iter()
+            .min_by(|p, q| p.3.cut.total_cmp(&q.3.cut))
+        else {
+            break;
+        };
+        sides.push(side);
+        (first, last) = (from, to);
+        if grown.cut < best.0 {
+            best = (grown.cut, sides.len());
+        }
+        if grown.cut <= tolerance {
+            break;
+        }
+    }
+    sides.truncate(best.1);
+    sides
 }
 
 /// The side (−1 before, +1 after) towards which window `w` widens: the first step of the
@@ -775,15 +883,71 @@ mod tests {
         assert!(crate::geometry::distance_to_polyline(t.points[8], &b.nodes, true) < 1e-9);
     }
 
+    /// A square of side 40 walked by 20 nodes 8 apart (its corners 0, 5, 10 and 15), with
+    /// node 7, on its second side, pushed out by 10 (a tooth); a circle of 18 nodes, each
+    /// matched in order to the square's nodes but the tooth and node 12 (on the third side):
+    /// every node of A is matched, so no run has one to spare.
+    fn tooth_with_no_node_to_spare() -> (Shape, Shape, Vec<(usize, usize)>) {
+        let a = circle(20.0, 18);
+        // Walked the way the circle turns.
+        let side = |k: usize| -> Point {
+            let (s, t) = (k / 5, (k % 5) as f64 * 8.0);
+            match s {
+                0 => Point::new(-20.0, -20.0 + t),
+                1 => Point::new(-20.0 + t, 20.0),
+                2 => Point::new(20.0, 20.0 - t),
+                _ => Point::new(20.0 - t, -20.0),
+            }
+        };
+        let mut nodes: Vec<Point> = (0..20).map(side).collect();
+        nodes[7].y += 10.0;
+        let b = Shape::new(nodes).unwrap();
+        let partners = (0..20).filter(|&j| j != 7 && j != 12);
+        (a, b, (0..18).zip(partners).collect())
+    }
+
+    #[test]
+    fn a_corner_that_no_run_spares_nodes_for_takes_them_where_b_is_straight() {
+        let (a, b, pairs) = tooth_with_no_node_to_spare();
+        let tooth =
+            |t: &Targets| crate::geometry::distance_to_polyline(b.nodes[7], &t.points, true);
+        // Kept as matched, the tooth is the chord from B's 6 to 8: 10 off it.
+        let kept = Targets::new(&a, &b, &pairs, Unmatched::Contour, false).unwrap();
+        assert!((tooth(&kept) - 10.0).abs() < 1e-9, "{}", tooth(&kept));
+        // Widened, the window about the tooth leaves out one of B's nodes on a straight side
+        // instead (no distance lost there), and the tooth is a target.
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
+        assert!(t.points.contains(&b.nodes[7]), "{:?}", t.points);
+        // Every node of B on the targets' polygon (each left out lies on a straight side),
+        // every target one of B's nodes, and the pairs far from the tooth as matched.
+        for q in &b.nodes {
+            let off = crate::geometry::distance_to_polyline(*q, &t.points, true);
+            assert!(off < 1e-9, "{q:?} is {off} off");
+        }
+        for p in &t.points {
+            assert!(b.nodes.contains(p), "{p:?}");
+        }
+        for &(i, j) in pairs.iter().filter(|&&(_, j)| j >= 12) {
+            assert_eq!(t.points[i], b.nodes[j], "node {i}");
+        }
+        // The correspondence itself is unchanged.
+        for &(i, j) in &pairs {
+            assert_eq!(t.partner[i], Some(j));
+        }
+    }
+
     #[test]
     fn a_cut_that_no_run_can_spare_nodes_for_stays() {
         // More nodes of B than of A: the square's four matched corners onto the flower leave
-        // every run short, and no widening gives one enough (the matches stay).
+        // every run short, no widening gives one enough, and none halves a window's cut (each
+        // petal needs more nodes than the square has for it): the targets stay as placed.
         let (a, b, pairs) = square_onto_flower();
         let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
         for &(i, j) in &pairs {
             assert_eq!(t.points[i], b.nodes[j]);
         }
+        let kept = Targets::new(&a, &b, &pairs, Unmatched::Contour, false).unwrap();
+        assert_eq!(t.points, kept.points);
     }
 
     #[test]
