@@ -329,8 +329,8 @@ fn validate(nodes: &[Point]) -> Result<(), ShapeError> {
     let frame = Normalization::of(nodes);
     let reach = nodes
         .iter()
-        .fold(1.0f64, |r, p| r.max(p.x.abs()).max(p.y.abs()));
-    let min = MIN_RELATIVE_SIZE * reach;
+        .fold(0.0f64, |r, p| r.max(p.x.abs()).max(p.y.abs()));
+    let min = MIN_RELATIVE_SIZE * reach.max(1.0);
     if frame.scale < min {
         if nodes.iter().all(|&p| p == nodes[0]) {
             return Err(ShapeError::Duplicate {
