@@ -826,6 +826,66 @@ mod tests {
         }
     }
 
+    #[test]
+    fn an_open_curve_given_from_its_other_end_morphs_as_the_same_curve() {
+        // Open curves have no turning to tell their direction by: B given from its other end
+        // is matched the way round that pairs more nodes. Before, A against B given from its
+        // other end paired 2-3 of 40 nodes (arc, zigzag or hook into a spiral), and the morph
+        // diverged; an arc of 30 nodes into a spiral of 50 given from its inner end ended 0.16
+        // of the spiral's RMS radius off its outer turn.
+        let curve = |m: usize, f: &dyn Fn(f64) -> Point| -> Shape {
+            let nodes = (0..m).map(|i| f(i as f64 / (m - 1) as f64)).collect();
+            Shape::with_closed(nodes, false).unwrap()
+        };
+        let arc = |s: f64| {
+            let t = std::f64::consts::PI * (1.0 - s);
+            Point::new(256.0 + 150.0 * t.cos(), 300.0 - 150.0 * t.sin())
+        };
+        let spiral = |s: f64| {
+            let (r, t) = (30.0 + 120.0 * s, 3.0 * std::f64::consts::PI * s);
+            Point::new(256.0 + r * t.cos(), 256.0 + r * t.sin())
+        };
+        let zigzag = |s: f64| {
+            let z = ((s * 6.0) % 2.0 - 1.0).abs() * 2.0 - 1.0;
+            Point::new(100.0 + 300.0 * s, 256.0 + 40.0 * z)
+        };
+        for (m, n, a, b) in [
+            (
+                40,
+                40,
+                &zigzag as &dyn Fn(f64) -> Point,
+                &spiral as &dyn Fn(f64) -> Point,
+            ),
+            (30, 50, &arc, &spiral),
+            (40, 40, &spiral, &zigzag),
+        ] {
+            let (a, b) = (curve(m, a), curve(n, b));
+            let r = Shape::with_closed(b.nodes.iter().rev().copied().collect(), false).unwrap();
+            let (x, y) = (
+                morph(&a, &b, None, &MorphConfig::default()).unwrap(),
+                morph(&a, &r, None, &MorphConfig::default()).unwrap(),
+            );
+            let mapped: Vec<(usize, usize)> = y
+                .matches
+                .pairs
+                .iter()
+                .map(|&(i, j)| (i, n - 1 - j))
+                .collect();
+            assert_eq!(mapped, x.matches.pairs, "{m} → {n}");
+            for result in [&x, &y] {
+                assert_eq!(result.stop, Stop::Approach, "{m} → {n}");
+                // Every node of B within a tenth of its RMS radius of the last state (the
+                // surveys' measure of ending on B's whole outline).
+                let last = &result.steps[result.steps.len() - 1].nodes;
+                let radius = b.normalization().scale;
+                for q in &b.nodes {
+                    let off = crate::geometry::distance_to_polyline(*q, last, false);
+                    assert!(off < 0.1 * radius, "{m} → {n}: {q:?} is {off} off");
+                }
+            }
+        }
+    }
+
     /// The true correspondence of a synthetic pair as matches, keeping the first node of A
     /// for each node of B (the truth may send two neighbours to one node).
     fn truth(p: &Pair) -> Matches {

@@ -287,7 +287,8 @@ fn at_arc(points: &[Point], closed: bool, from: usize, s: f64) -> Point {
 /// pairs in contour order, at least one. The nodes between two matched neighbours are placed
 /// as one run ([`super::runs`]), and a run that would cut B's outline short is widened over
 /// its neighbours ([`mend`]); on an open contour the nodes before the first (after the last)
-/// matched node go to their shares of the arc from the contour's start (to its end).
+/// matched node go to their shares of the arc from the contour's start (to its end). With
+/// `widen`, an open contour's ends go to B's ends ([`pinned_ends`]).
 fn along_contour(
     initial: &Shape,
     target: &Shape,
@@ -299,6 +300,15 @@ fn along_contour(
     let closed = initial.closed && target.closed;
     let share = |done: f64, all: f64| if all > 0.0 { done / all } else { 0.5 };
     let mut out = vec![None; m];
+    let pinned;
+    let matched = if !closed && widen {
+        pinned = pinned_ends(matched, m, n);
+        out[0] = Some(x2[pinned[0].1]);
+        out[m - 1] = Some(x2[pinned[pinned.len() - 1].1]);
+        &pinned[..]
+    } else {
+        matched
+    };
     let count = matched.len();
     for window in mend(initial, target, matched, widen) {
         for (i, t) in window.run.into_iter().zip(window.placed) {
@@ -325,6 +335,27 @@ fn along_contour(
         }
     }
     out
+}
+
+/// The matched pairs of two open contours with their ends paired end to end, A's first node
+/// with B's first and A's last with B's last (or the other way round when the partners run
+/// backwards along B): a curve's ends are its own, and the modes can pair an end with a node
+/// inside the other curve (an arc of 30 nodes into a spiral of 50 paired its last node with
+/// the spiral's 39th, and the morph ended with the spiral's outer turn left out, 2.5 of its
+/// RMS radii from the arc's end). An end matched elsewhere keeps its partner in the
+/// correspondence; its target is B's end, and the nodes between go to the stretch between as
+/// any run does.
+fn pinned_ends(matched: &[(usize, usize)], m: usize, n: usize) -> Vec<(usize, usize)> {
+    let forward = matched[0].1 <= matched[matched.len() - 1].1;
+    let (first, last) = if forward { (0, n - 1) } else { (n - 1, 0) };
+    let mut pinned: Vec<(usize, usize)> = matched
+        .iter()
+        .copied()
+        .filter(|&(i, _)| i != 0 && i != m - 1)
+        .collect();
+    pinned.insert(0, (0, first));
+    pinned.push((m - 1, last));
+    pinned
 }
 
 /// How far a placed run may leave the target's nodes of its stretch off its polygon before
@@ -1073,6 +1104,47 @@ mod tests {
         assert_eq!(t.points[7], b.nodes[7]);
         // Node 6 likewise.
         assert_eq!(t.points[6], b.nodes[7]);
+    }
+
+    #[test]
+    fn an_open_contour_s_ends_go_to_the_other_s_ends() {
+        // A: a straight polyline of 10 nodes 10 apart. B: an L of 16 nodes 10 apart, its
+        // corner at node 9, the arm after it going up. A's node i matched with B's node i:
+        // A's last node with B's corner, and the arm (B's 10-15) no node's partner.
+        let a: Vec<Point> = (0..10)
+            .map(|i| Point::new(10.0 * i as f64, 0.01 * (i * i) as f64))
+            .collect();
+        let a = Shape::with_closed(a, false).unwrap();
+        let b: Vec<Point> = (0..16)
+            .map(|j| {
+                if j <= 9 {
+                    Point::new(10.0 * j as f64, 0.0)
+                } else {
+                    Point::new(90.0, -10.0 * (j - 9) as f64)
+                }
+            })
+            .collect();
+        let b = Shape::with_closed(b, false).unwrap();
+        let pairs: Vec<(usize, usize)> = (0..10).map(|i| (i, i)).collect();
+        // As given, the arm is left off: A's last node ends on the corner.
+        let kept = Targets::new(&a, &b, &pairs, Unmatched::Contour, false).unwrap();
+        assert_eq!(kept.points[9], b.nodes[9]);
+        // Computed, the ends go end to end, and the corner (B's 9) is still a target: the
+        // nodes before it leave out B's nodes on the straight stretch.
+        let t = Targets::new(&a, &b, &pairs, Unmatched::Contour, true).unwrap();
+        assert_eq!(t.points[0], b.nodes[0]);
+        assert_eq!(t.points[9], b.nodes[15]);
+        assert!(t.points.contains(&b.nodes[9]), "{:?}", t.points);
+        for q in &b.nodes {
+            let off = crate::geometry::distance_to_polyline(*q, &t.points, false);
+            assert!(off < 1e-9, "{q:?} is {off} off");
+        }
+        // The correspondence keeps A's last node with the corner.
+        assert_eq!(t.partner[9], Some(9));
+        // The other way round along B, the ends swap.
+        let back: Vec<(usize, usize)> = (0..10).map(|i| (i, 15 - i)).collect();
+        let t = Targets::new(&a, &b, &back, Unmatched::Contour, true).unwrap();
+        assert_eq!((t.points[0], t.points[9]), (b.nodes[15], b.nodes[0]));
     }
 
     #[test]

@@ -24,7 +24,7 @@ pub mod signature;
 pub use matches::{Matches, GIVEN, MATCHES_FORMAT};
 
 use crate::fem::{FemError, ModelParams, Sigma};
-use crate::geometry::{opposite_turns, reversed_index, reversed_nodes, Point, Shape};
+use crate::geometry::{opposite_turns, reversed_index, Point, Shape};
 use crate::modal::{ModalError, Modes, PrepareError, PreparedShape, PreparedShapes};
 use crate::schema;
 use nalgebra::DMatrix;
@@ -412,28 +412,62 @@ pub fn match_modal(
     // first node, and the pairs, B's unmatched nodes and Z given back in B's own numbering.
     if a.closed && b.closed && opposite_turns(a.nodes, b.nodes) {
         let n = b.nodes.len();
-        let back = |k: usize| reversed_index(k, n);
-        let nodes = reversed_nodes(b.nodes);
-        let vectors = DMatrix::from_fn(b.vectors.nrows(), b.vectors.ncols(), |r, c| {
-            b.vectors[((r / n) * n + back(r % n), c)]
-        });
-        let turned = ModalShape {
-            nodes: &nodes,
-            vectors: &vectors,
-            ..b
-        };
-        let mut out = match_in_order(a, turned, params)?;
-        out.pairs.iter_mut().for_each(|p| p.1 = back(p.1));
-        out.unmatched_b = out.unmatched_b.iter().map(|&j| back(j)).collect();
-        out.unmatched_b.sort_unstable();
-        if let Some(z) = out.affinity.as_mut() {
-            for row in z.iter_mut() {
-                *row = (0..n).map(|j| row[back(j)]).collect();
+        return match_walked_back(a, b, params, |k| reversed_index(k, n));
+    }
+    if !a.closed && !b.closed {
+        // Two open curves have no turning to compare: either end of B may be A's start. Both
+        // ways are matched and the one pairing more nodes kept (ties: the lower summed
+        // affinity). Walked against each other, the order-keeping criteria pair few nodes: an
+        // arc against a spiral given from its inner end paired 3 of 40, and the morph
+        // diverged.
+        // A way that pairs too few nodes for its criterion is an error of its own, and the
+        // other way then stands.
+        let n = b.nodes.len();
+        let forward = match_in_order(a, b, params);
+        let backward = match_walked_back(a, b, params, |k| n - 1 - k);
+        let cost = |m: &Matches| m.costs.iter().sum::<f64>();
+        return match (forward, backward) {
+            (Ok(f), Ok(w)) => {
+                let better = w.pairs.len() > f.pairs.len()
+                    || (w.pairs.len() == f.pairs.len() && cost(&w) < cost(&f));
+                Ok(if better { w } else { f })
             }
-        }
-        return Ok(out);
+            (Err(_), Ok(w)) => Ok(w),
+            (forward, _) => forward,
+        };
     }
     match_in_order(a, b, params)
+}
+
+/// [`match_in_order`] with B's nodes and mode rows taken in the order `back` (its own inverse:
+/// node k of the walk is B's node `back(k)`), and the pairs, B's unmatched nodes and Z given
+/// back in B's own numbering.
+fn match_walked_back(
+    a: ModalShape<'_>,
+    b: ModalShape<'_>,
+    params: &MatchParams,
+    back: impl Fn(usize) -> usize,
+) -> Result<Matches, MatchError> {
+    let n = b.nodes.len();
+    let nodes: Vec<Point> = (0..n).map(|k| b.nodes[back(k)]).collect();
+    let vectors = DMatrix::from_fn(b.vectors.nrows(), b.vectors.ncols(), |r, c| {
+        b.vectors[((r / n) * n + back(r % n), c)]
+    });
+    let turned = ModalShape {
+        nodes: &nodes,
+        vectors: &vectors,
+        ..b
+    };
+    let mut out = match_in_order(a, turned, params)?;
+    out.pairs.iter_mut().for_each(|p| p.1 = back(p.1));
+    out.unmatched_b = out.unmatched_b.iter().map(|&j| back(j)).collect();
+    out.unmatched_b.sort_unstable();
+    if let Some(z) = out.affinity.as_mut() {
+        for row in z.iter_mut() {
+            *row = (0..n).map(|j| row[back(j)]).collect();
+        }
+    }
+    Ok(out)
 }
 
 /// [`match_modal`] for contours that run round the same way (or are open).
