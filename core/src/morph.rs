@@ -827,6 +827,62 @@ mod tests {
     }
 
     #[test]
+    fn a_polygon_of_a_few_vertices_morphs_into_a_dense_outline() {
+        // A triangle or a square given by its corners, into a circle or a flower of 60 nodes.
+        // Before, the common σ / L was the dense shape's, a small fraction of the polygon's
+        // spacing: its Gaussians barely overlapped, its deformation modes shared one
+        // frequency, and the damping's two-point fit refused the morph.
+        let triangle = vec![
+            Point::new(256.0, 100.0),
+            Point::new(400.0, 380.0),
+            Point::new(112.0, 380.0),
+        ];
+        let square = vec![
+            Point::new(156.0, 156.0),
+            Point::new(356.0, 156.0),
+            Point::new(356.0, 356.0),
+            Point::new(156.0, 356.0),
+        ];
+        let circle = Shape::new(crate::examples::ellipse(
+            Point::new(256.0, 256.0),
+            100.0,
+            100.0,
+            0.0,
+            60,
+        ))
+        .unwrap();
+        let flower = Shape::new(crate::examples::flower(
+            Point::new(256.0, 256.0),
+            100.0,
+            5,
+            0.3,
+            60,
+        ))
+        .unwrap();
+        for corners in [triangle, square] {
+            let a = Shape::new(corners).unwrap();
+            let a = if crate::geometry::opposite_turns(&a.nodes, &circle.nodes) {
+                a.reversed()
+            } else {
+                a
+            };
+            // The polygon keeps at least half its own σ.
+            let (pa, _) = common_sigma(&a, &circle, &ModelParams::default());
+            let own = ModelParams::default().sigma.pixels(&a);
+            assert!(pa.sigma.pixels(&a) >= 0.5 * own - 1e-9);
+            for b in [&circle, &flower] {
+                for (x, y) in [(&a, b), (b, &a)] {
+                    let r = morph(x, y, None, &MorphConfig::default()).unwrap();
+                    assert_eq!(r.stop, Stop::Approach, "{} → {} nodes", x.len(), y.len());
+                    // Every mode damped between the two ratios asked for.
+                    let [lo, hi] = r.damping.unwrap().ratios_used();
+                    assert!(lo >= 0.005 - 1e-12 && hi <= 0.03 + 1e-12, "{lo} {hi}");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn an_open_curve_given_from_its_other_end_morphs_as_the_same_curve() {
         // Open curves have no turning to tell their direction by: B given from its other end
         // is matched the way round that pairs more nodes. Before, A against B given from its

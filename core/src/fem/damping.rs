@@ -96,11 +96,13 @@ impl DampingFit {
     /// [`Rayleigh::from_ratios`]). Then the stiffness-proportional damping α̂ = 0,
     /// β̂ = 2 √(ξ₁ξ₂ / (ω₁ω₂)) is used, and `exact` says so: its ratios β̂ω/2 run from
     /// √(ξ₁ξ₂ ω₁/ω₂) ≥ ξ₁ to √(ξ₁ξ₂ ω₂/ω₁) ≤ ξ₂, so every kept non-rigid mode is damped between
-    /// ξ₁ and ξ₂ — the paper's "critical damping levels between 0.5 % and 3 %". Every other
-    /// error of the fit is returned.
+    /// ξ₁ and ξ₂ — the paper's "critical damping levels between 0.5 % and 3 %". So is it when
+    /// ω₁ = ω₂ (a body of 3 or 4 nodes whose kept non-rigid modes share one frequency), where
+    /// no two-point fit exists: every mode is then damped at √(ξ₁ξ₂). Every other error of
+    /// the fit is returned.
     pub fn over_band(xi: [f64; 2], omega1: f64, omega2: f64) -> Result<DampingFit, FemError> {
         let (rayleigh, exact) = match Rayleigh::from_ratios(xi[0], omega1, xi[1], omega2) {
-            Err(FemError::NegativeDamping { .. }) => (
+            Err(FemError::NegativeDamping { .. } | FemError::EqualFrequencies(_)) => (
                 Rayleigh {
                     alpha: 0.0,
                     beta: 2.0 * (xi[0] * xi[1] / (omega1 * omega2)).sqrt(),
@@ -142,6 +144,18 @@ mod tests {
         let swapped = Rayleigh::from_ratios(0.03, 1.5, 0.005, 0.02).unwrap();
         assert!((swapped.alpha - r.alpha).abs() < 1e-15);
         assert!((swapped.beta - r.beta).abs() < 1e-15);
+    }
+
+    #[test]
+    fn one_frequency_is_damped_at_the_geometric_mean_of_the_ratios() {
+        // No two-point fit through one frequency: the stiffness-proportional substitute.
+        let fit = DampingFit::over_band([0.005, 0.03], 0.06, 0.06).unwrap();
+        assert!(!fit.exact);
+        assert_eq!(fit.rayleigh.alpha, 0.0);
+        let mean = (0.005f64 * 0.03).sqrt();
+        for r in fit.ratios_used() {
+            assert!((r - mean).abs() < 1e-15, "{r}");
+        }
     }
 
     #[test]

@@ -364,8 +364,9 @@ pub fn prepared_for_matching(
 
 /// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
 /// method.md §0): the smaller of the two that `model.sigma` gives, so that the shape with the
-/// denser nodes keeps its σ and its G stays as well-conditioned as `model` makes it. Equal
-/// node spacing relative to size leaves `model` unchanged.
+/// denser nodes keeps its σ and its G stays as well-conditioned as `model` makes it, but not
+/// below [`SPARSE_SIGMA`] of a shape's own. Equal node spacing relative to size leaves `model`
+/// unchanged.
 pub fn common_sigma(a: &Shape, b: &Shape, model: &ModelParams) -> (ModelParams, ModelParams) {
     let relative = |s: &Shape| model.sigma.pixels(s) / s.normalization().scale;
     let (ra, rb) = (relative(a), relative(b));
@@ -374,12 +375,22 @@ pub fn common_sigma(a: &Shape, b: &Shape, model: &ModelParams) -> (ModelParams, 
         return (model.clone(), model.clone());
     }
     let common = ra.min(rb);
-    let with = |s: &Shape| ModelParams {
-        sigma: Sigma::Absolute(common * s.normalization().scale),
+    // Not below half a shape's own σ: with nodes far sparser than the other's (a triangle of 3
+    // nodes into a circle of 60), the common σ / L is a small fraction of its spacing, its
+    // Gaussians barely overlap, and its nodes become separate blobs whose deformation modes
+    // share one frequency (the damping then had no two frequencies to fit and the morph was
+    // refused).
+    let with = |s: &Shape, own: f64| ModelParams {
+        sigma: Sigma::Absolute(common.max(SPARSE_SIGMA * own) * s.normalization().scale),
         ..model.clone()
     };
-    (with(a), with(b))
+    (with(a, ra), with(b, rb))
 }
+
+/// The least share of a shape's own σ that [`common_sigma`] gives it: where one shape's nodes
+/// are more than twice as sparse as the other's (relative to their sizes), the sparser keeps
+/// half its own σ instead of the denser shape's.
+const SPARSE_SIGMA: f64 = 0.5;
 
 /// Modal matching of two shapes whose modes are known (`modes_a` of `a`, `modes_b` of `b`,
 /// each in its own normalised frame). The affinity matrix Z is kept in the result.
