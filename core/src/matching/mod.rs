@@ -365,7 +365,7 @@ pub fn prepared_for_matching(
 /// Model parameters for A and B with one σ in normalised units (σ / L, L the RMS radius of
 /// method.md §0): the smaller of the two that `model.sigma` gives, so that the shape with the
 /// denser nodes keeps its σ and its G stays as well-conditioned as `model` makes it, but not
-/// below [`SPARSE_SIGMA`] of a shape's own. Equal node spacing relative to size leaves `model`
+/// below half a shape's own. Equal node spacing relative to size leaves `model`
 /// unchanged.
 pub fn common_sigma(a: &Shape, b: &Shape, model: &ModelParams) -> (ModelParams, ModelParams) {
     let relative = |s: &Shape| model.sigma.pixels(s) / s.normalization().scale;
