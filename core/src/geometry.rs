@@ -154,8 +154,9 @@ pub enum ShapeError {
         /// The later node.
         second: usize,
     },
-    /// All nodes on one line: the shape has no extent in one direction.
-    #[error("all nodes lie on one line (a shape needs extent in two directions)")]
+    /// All nodes of a closed shape on one line: it has no extent in one direction, and no
+    /// inside. (An open curve may be straight.)
+    #[error("all nodes lie on one line (a closed shape needs extent in two directions; a straight open curve is given with \"closed\": false)")]
     Collinear,
     /// A coordinate beyond [`MAX_COORDINATE`]: squared distances would overflow f64.
     #[error("node {index} at ({x:e}, {y:e}) is too far from the origin (give pixel coordinates within ±1e9)")]
@@ -204,9 +205,14 @@ impl Shape {
         Shape::with_closed(nodes, true)
     }
 
-    /// A shape, closed or open, validated as [`Shape::new`].
+    /// A shape, closed or open, validated as [`Shape::new`], except that an open curve may be
+    /// straight: a line of Gaussians is a body as any other (the element's integrals run over
+    /// the whole plane, method.md §1), and a line morphs into an arc and back.
     pub fn with_closed(nodes: Vec<Point>, closed: bool) -> Result<Shape, ShapeError> {
-        validate(&nodes)?;
+        match validate(&nodes) {
+            Err(ShapeError::Collinear) if !closed => {}
+            other => other?,
+        }
         Ok(Shape { nodes, closed })
     }
 
@@ -812,10 +818,12 @@ mod tests {
                 second: 3
             })
         );
-        let line = (0..5)
+        let line: Vec<Point> = (0..5)
             .map(|i| Point::new(i as f64, 2.0 * i as f64))
             .collect();
-        assert_eq!(Shape::new(line), Err(ShapeError::Collinear));
+        assert_eq!(Shape::new(line.clone()), Err(ShapeError::Collinear));
+        // An open curve may be straight.
+        assert!(Shape::with_closed(line, false).is_ok());
     }
 
     #[test]

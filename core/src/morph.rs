@@ -905,15 +905,20 @@ mod tests {
             let z = ((s * 6.0) % 2.0 - 1.0).abs() * 2.0 - 1.0;
             Point::new(100.0 + 300.0 * s, 256.0 + 40.0 * z)
         };
-        for (m, n, a, b) in [
+        // A straight line, refused before as a shape with no extent in one direction.
+        let line = |s: f64| Point::new(100.0 + 300.0 * s, 256.0);
+        for (m, n, a, b, same) in [
             (
                 40,
                 40,
                 &zigzag as &dyn Fn(f64) -> Point,
                 &spiral as &dyn Fn(f64) -> Point,
+                true,
             ),
-            (30, 50, &arc, &spiral),
-            (40, 40, &spiral, &zigzag),
+            (30, 50, &arc, &spiral, true),
+            (40, 40, &spiral, &zigzag, true),
+            (40, 40, &line, &arc, false),
+            (30, 50, &arc, &line, false),
         ] {
             let (a, b) = (curve(m, a), curve(n, b));
             let r = Shape::with_closed(b.nodes.iter().rev().copied().collect(), false).unwrap();
@@ -927,7 +932,11 @@ mod tests {
                 .iter()
                 .map(|&(i, j)| (i, n - 1 - j))
                 .collect();
-            assert_eq!(mapped, x.matches.pairs, "{m} → {n}");
+            // A line and an arc are their own mirror images end for end, so either way round
+            // pairs as well, and rounding chooses: only the other pairs must come back the same.
+            if same {
+                assert_eq!(mapped, x.matches.pairs, "{m} → {n}");
+            }
             for result in [&x, &y] {
                 assert_eq!(result.stop, Stop::Approach, "{m} → {n}");
                 // Every node of B within a tenth of its RMS radius of the last state (the

@@ -54,11 +54,12 @@ pub struct GradientIntegrals {
 
 impl Element {
     /// The element over `nodes` (normalised coordinates) with Gaussian width `sigma` (same
-    /// units). Errors: invalid nodes (fewer than 3, non-finite, coincident, collinear),
+    /// units). Errors: invalid nodes (fewer than 3, non-finite, coincident; nodes on a line
+    /// are accepted, as a straight open curve's),
     /// σ not a positive finite number, or G too ill-conditioned for f64 (σ too large for the
     /// node spacing).
     pub fn new(nodes: &[Point], sigma: f64) -> Result<Element, FemError> {
-        Shape::new(nodes.to_vec())?;
+        Shape::with_closed(nodes.to_vec(), false)?;
         if !(sigma.is_finite() && sigma > 0.0) {
             return Err(FemError::InvalidSigma(sigma));
         }
