@@ -427,10 +427,11 @@ pub fn match_modal(
     }
     if !a.closed && !b.closed {
         // Two open curves have no turning to compare: either end of B may be A's start. Both
-        // ways are matched and the one pairing more nodes kept (ties: the lower summed
-        // affinity). Walked against each other, the order-keeping criteria pair few nodes: an
-        // arc against a spiral given from its inner end paired 3 of 40, and the morph
-        // diverged.
+        // ways are matched and the one pairing more nodes kept (as many: the lower summed
+        // affinity; as low to rounding, as for a line against an arc, each its own mirror
+        // image end for end: B as given). Walked against each other, the order-keeping
+        // criteria pair few nodes: an arc against a spiral given from its inner end paired 3
+        // of 40, and the morph diverged.
         // A way that pairs too few nodes for its criterion is an error of its own, and the
         // other way then stands.
         let n = b.nodes.len();
@@ -439,8 +440,10 @@ pub fn match_modal(
         let cost = |m: &Matches| m.costs.iter().sum::<f64>();
         return match (forward, backward) {
             (Ok(f), Ok(w)) => {
+                let (cw, cf) = (cost(&w), cost(&f));
+                let lower = cw < cf - 1e-9 * cw.abs().max(cf.abs());
                 let better = w.pairs.len() > f.pairs.len()
-                    || (w.pairs.len() == f.pairs.len() && cost(&w) < cost(&f));
+                    || (w.pairs.len() == f.pairs.len() && lower);
                 Ok(if better { w } else { f })
             }
             (Err(_), Ok(w)) => Ok(w),
