@@ -442,8 +442,8 @@ pub fn match_modal(
             (Ok(f), Ok(w)) => {
                 let (cw, cf) = (cost(&w), cost(&f));
                 let lower = cw < cf - 1e-9 * cw.abs().max(cf.abs());
-                let better = w.pairs.len() > f.pairs.len()
-                    || (w.pairs.len() == f.pairs.len() && lower);
+                let better =
+                    w.pairs.len() > f.pairs.len() || (w.pairs.len() == f.pairs.len() && lower);
                 Ok(if better { w } else { f })
             }
             (Err(_), Ok(w)) => Ok(w),
