@@ -445,15 +445,19 @@ fn mend(initial: &Shape, target: &Shape, matched: &[(usize, usize)], widen: bool
         // still leaves B's nodes out where its outline is flattest rather than at a corner,
         // when the partners keep B's order (crossing pairs walk B more than once, and no
         // window of them is B's outline in order).
-        let sides = if in_order {
+        let thinned = if in_order {
             thinning(initial, target, matched, &windows, w, closed, tolerance)
         } else {
-            Vec::new()
+            None
         };
         let mut at = w;
-        for &side in &sides {
-            let merged = merged(initial, target, matched, &windows, at, side);
-            at = merge(&mut windows, &mut hopeless, at, side, merged);
+        if let Some((sides, widened)) = thinned {
+            // The windows merged one by one; the widened one, placed by `thinning` over the
+            // same pairs, replaces their sum.
+            for &side in &sides {
+                at = absorb(&mut windows, &mut hopeless, at, side);
+            }
+            windows[at] = widened;
         }
         hopeless[at] = true;
     }
@@ -496,9 +500,18 @@ fn merge(
     side: isize,
     merged: Window,
 ) -> usize {
+    let at = absorb(windows, hopeless, w, side);
+    windows[at] = merged;
+    at
+}
+
+/// Window `w` and its neighbour on `side` made one window of both pair steps, left unplaced
+/// (its run, placement and cut still the first's, for the caller to replace); its index.
+fn absorb(windows: &mut Vec<Window>, hopeless: &mut Vec<bool>, w: usize, side: isize) -> usize {
     let (lo, hi) = neighbours(windows.len(), w, side);
     let (keep, gone) = (lo.min(hi), lo.max(hi));
-    windows[keep] = merged;
+    windows[keep].first = windows[lo].first;
+    windows[keep].len = windows[lo].len + windows[hi].len;
     windows.remove(gone);
     hopeless.remove(gone);
     keep
@@ -506,7 +519,8 @@ fn merge(
 
 /// The merges of window `w`, one neighbour at a time on the side whose merged window is cut
 /// least, that bring its cut within `tolerance`, or failing that the prefix of those merges
-/// whose window is cut least, if that is under half its own cut; none otherwise. For a window
+/// whose window is cut least, if that is under half its own cut; `None` otherwise. With the
+/// sides, the widened window they make, placed. For a window
 /// that no widening gives nodes to spare ([`widening`]): its placement (a < b) then chooses
 /// which of B's nodes to leave out over the whole widened stretch. Its stretch stays within
 /// [`super::runs::MAX_NODES`] nodes of B and short of the whole contour.
@@ -518,11 +532,11 @@ fn thinning(
     w: usize,
     closed: bool,
     tolerance: f64,
-) -> Vec<isize> {
+) -> Option<(Vec<isize>, Window)> {
     let k = windows.len();
     let (mut first, mut last) = (w, w);
     let mut sides = Vec::new();
-    let mut best = (windows[w].cut * 0.5, 0);
+    let (mut least, mut best) = (windows[w].cut * 0.5, None);
     while sides.len() + 2 < k.max(2) {
         let mut options = Vec::new();
         for side in [-1isize, 1] {
@@ -550,15 +564,19 @@ fn thinning(
         };
         sides.push(side);
         (first, last) = (from, to);
-        if grown.cut < best.0 {
-            best = (grown.cut, sides.len());
+        let done = grown.cut <= tolerance;
+        if grown.cut < least {
+            least = grown.cut;
+            best = Some((sides.len(), grown));
         }
-        if grown.cut <= tolerance {
+        if done {
             break;
         }
     }
-    sides.truncate(best.1);
-    sides
+    best.map(|(count, widened)| {
+        sides.truncate(count);
+        (sides, widened)
+    })
 }
 
 /// The side (−1 before, +1 after) towards which window `w` widens: the first step of the
